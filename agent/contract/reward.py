@@ -1,0 +1,80 @@
+"""The reward of the paper, eq. (1)-(5), as named components."""
+
+from typing import NamedTuple
+
+import numpy as np
+
+from agent.contract.config import DrivingConfig
+
+
+class RewardTerms(NamedTuple):
+    """Each penalty of eq. (5), already weighted and negated, and their sum (arrays of shape (N,))."""
+
+    danger: np.ndarray
+    speed: np.ndarray
+    collision: np.ndarray
+    acceleration: np.ndarray
+    lane_change: np.ndarray
+    crash_terminal: np.ndarray
+
+    @property
+    def total(self) -> np.ndarray:
+        return (
+            self.danger
+            + self.speed
+            + self.collision
+            + self.acceleration
+            + self.lane_change
+            + self.crash_terminal
+        )
+
+
+def danger(gap_m: np.ndarray, cfg: DrivingConfig) -> np.ndarray:
+    """f(delta) of eq. (1) for gaps to obstacles in the ego's lane; overlaps count as gap 0."""
+    return np.exp(-(np.maximum(gap_m, 0.0) - cfg.delta0_m))
+
+
+def crash_step_penalty(cfg: DrivingConfig) -> float:
+    """Penalty of one second spent in a wreck: standing still, touching the obstacle.
+
+    A collision ends the episode, and the steps it leaves undriven are charged at this rate, so
+    crashing never pays. A driven step without collision costs at most
+    w2 * max(v_d, v_max - v_d)^2 + w4 * 2^2 + w5 + w1 * (one f < 1 per obstacle nearby); the wreck's
+    w3 + w1 * e^delta0 + w2 * v_d^2 is larger whenever fewer than about 27 obstacles sit right next
+    to the ego, which two lanes' worth of 5 m cars cannot do (``tests/agent/test_reward.py``).
+    """
+    w = cfg.weights
+    worst_speed_dev = max(cfg.desired_speed_mps, cfg.max_speed_mps - cfg.desired_speed_mps)
+    return w.collision + w.danger * float(np.exp(cfg.delta0_m)) + w.speed * worst_speed_dev**2
+
+
+def step_reward(
+    end_gap_m: np.ndarray,
+    end_gap_valid: np.ndarray,
+    collisions: np.ndarray,
+    speed_mps: np.ndarray,
+    prev_speed_mps: np.ndarray,
+    lane_changed: np.ndarray,
+    steps_left: np.ndarray,
+    cfg: DrivingConfig,
+) -> RewardTerms:
+    """Reward of one step for N scenes.
+
+    :param end_gap_m: (N, K) gaps to obstacles at the end of the step, in the ego's lane.
+    :param end_gap_valid: (N, K) which of those are real, sensed obstacles.
+    :param collisions: (N,) obstacles whose gap fell to delta0 or below at any instant of the
+        step (continuous time), i.e. the count of f >= 1 of eq. (5) without sampling gaps.
+    :param steps_left: (N,) undriven steps after this one; charged at :func:`crash_step_penalty`
+        where a collision ends the episode.
+    """
+    w = cfg.weights
+    f = np.where(end_gap_valid, danger(end_gap_m, cfg), 0.0)
+    crashed = collisions > 0
+    return RewardTerms(
+        danger=-w.danger * f.sum(axis=-1),
+        speed=-w.speed * (speed_mps - cfg.desired_speed_mps) ** 2,
+        collision=-w.collision * collisions,
+        acceleration=-w.acceleration * (speed_mps - prev_speed_mps) ** 2,
+        lane_change=-w.lane_change * lane_changed.astype(np.float64),
+        crash_terminal=np.where(crashed, -crash_step_penalty(cfg) * steps_left, 0.0),
+    )

@@ -1,0 +1,48 @@
+"""Policies: anything that maps a batch of tile grids (N, 525) to actions (N,)."""
+
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+
+from agent.checkpoint import load_checkpoint
+from agent.contract import Action
+from agent.model import NumpyQ, QNetwork
+
+
+class Policy(Protocol):
+    name: str
+
+    def act(self, grids: np.ndarray) -> np.ndarray:
+        """Actions (N,) for grids (N, 525)."""
+        ...
+
+
+class KeepPolicy:
+    """Keeps speed and lane: the ego drives like a manual vehicle of our simulator."""
+
+    name = "keep"
+
+    def act(self, grids: np.ndarray) -> np.ndarray:
+        return np.full(len(grids), int(Action.KEEP), dtype=np.int64)
+
+
+class QPolicy:
+    """Greedy policy of a trained Q-network (numpy forward pass)."""
+
+    name = "rl"
+
+    def __init__(self, net: QNetwork, meta: dict | None = None):
+        self.meta = meta or {}
+        self.q = NumpyQ(net)
+
+    @classmethod
+    def from_checkpoint(cls, path: str | Path) -> "QPolicy":
+        net, meta = load_checkpoint(path)
+        return cls(net, meta)
+
+    def q_values(self, grids: np.ndarray) -> np.ndarray:
+        return self.q(np.asarray(grids, dtype=np.float32).reshape(len(grids), -1))
+
+    def act(self, grids: np.ndarray) -> np.ndarray:
+        return self.q_values(grids).argmax(axis=1)

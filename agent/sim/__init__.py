@@ -1,0 +1,1 @@
+"""Simulators behind one gymnasium interface: ours (batched numpy) and SUMO's."""

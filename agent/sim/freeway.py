@@ -1,0 +1,228 @@
+"""Our simulator, natively batched: N scenarios advance in one set of numpy array operations.
+
+Manual vehicles drive at constant speed in their entry lane (x = v (t - t_entry)) and never
+interact; only the ego's collisions count. The ego holds the chosen acceleration for the whole
+step, so its path within a step is a parabola and collisions are found in continuous time: an
+obstacle cannot pass through the ego between two samples.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from agent.contract import (
+    ACCELERATION_MPS2,
+    LANE_DELTA,
+    Action,
+    DrivingConfig,
+    RewardTerms,
+    build_grids,
+    step_reward,
+)
+from agent.sim.scenario import Scenario, TrafficConfig, draw_scenario, episode_rng, n_manual
+
+
+@dataclass
+class EpisodeStats:
+    """Running metrics of the N episodes in a batch (arrays of shape (N,))."""
+
+    steps: np.ndarray
+    collisions: np.ndarray
+    lane_changes: np.ndarray
+    at_desired_speed: np.ndarray
+    speed_sum: np.ndarray
+    ret: np.ndarray
+
+    @classmethod
+    def zeros(cls, n: int) -> "EpisodeStats":
+        return cls(*(np.zeros(n, dtype=np.float64) for _ in range(6)))
+
+    def reset(self, mask: np.ndarray) -> None:
+        for arr in vars(self).values():
+            arr[mask] = 0.0
+
+
+@dataclass
+class StepResult:
+    obs: np.ndarray  # (N, 525) float32 grids of the new state
+    reward: np.ndarray  # (N,)
+    terminated: np.ndarray  # (N,) a collision ended the episode
+    truncated: np.ndarray  # (N,) the horizon ended it
+    terms: RewardTerms
+    applied: np.ndarray  # (N,) the action actually carried out (infeasible ones become keep)
+
+
+@dataclass
+class FreewayBatch:
+    """N scenarios of our simulator. Call :meth:`load` with scenarios, then :meth:`step`."""
+
+    n: int
+    traffic: TrafficConfig = field(default_factory=TrafficConfig)
+    cfg: DrivingConfig = field(default_factory=DrivingConfig)
+
+    def __post_init__(self) -> None:
+        self.m = n_manual(self.traffic, self.cfg.horizon_steps * self.cfg.step_s)
+        self.veh_lane = np.zeros((self.n, self.m), dtype=np.int64)
+        self.veh_speed = np.zeros((self.n, self.m))
+        self.veh_t0 = np.zeros((self.n, self.m))
+        self.ego_lane = np.zeros(self.n, dtype=np.int64)
+        self.ego_x = np.zeros(self.n)
+        self.ego_v = np.zeros(self.n)
+        self.t = np.zeros(self.n)  # seconds since the ego entered
+        self.stats = EpisodeStats.zeros(self.n)
+        self.noise_rngs: list[np.random.Generator | None] = [None] * self.n
+        self.last_action = np.full(self.n, int(Action.KEEP))
+
+    # -- scenarios -------------------------------------------------------------------------
+    def load(self, idx: np.ndarray | list[int], scenarios: list[Scenario], noise_rngs=None) -> None:
+        """Start the scenarios in slots ``idx`` at their t = 0."""
+        idx = np.asarray(idx, dtype=np.int64)
+        for k, (i, sc) in enumerate(zip(idx, scenarios, strict=True)):
+            self.veh_lane[i] = sc.lanes
+            self.veh_speed[i] = sc.speeds_mps
+            self.veh_t0[i] = sc.entry_times_s
+            self.ego_lane[i] = sc.ego_lane
+            self.ego_v[i] = sc.ego_speed_mps
+            self.noise_rngs[i] = None if noise_rngs is None else noise_rngs[k]
+        self.ego_x[idx] = 0.0
+        self.t[idx] = 0.0
+        self.last_action[idx] = int(Action.KEEP)
+        mask = np.zeros(self.n, dtype=bool)
+        mask[idx] = True
+        self.stats.reset(mask)
+
+    def load_seeded(self, idx, seed: int, episodes) -> list[Scenario]:
+        """Load episode ``episodes[k]`` of ``seed`` into slot ``idx[k]`` (same seed, same traffic)."""
+        horizon = self.cfg.horizon_steps * self.cfg.step_s
+        scenarios = [draw_scenario(episode_rng(seed, e), self.traffic, horizon) for e in episodes]
+        noise = [episode_rng(seed, e, stream=1) for e in episodes]
+        self.load(idx, scenarios, noise if self.traffic.noise > 0 else None)
+        return scenarios
+
+    # -- state -----------------------------------------------------------------------------
+    def positions(self, t: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Front positions (N, M) of the manual vehicles at time ``t`` and which exist yet."""
+        t = self.t if t is None else t
+        age = t[:, None] - self.veh_t0
+        return self.veh_speed * age, age >= 0
+
+    def observe(self) -> np.ndarray:
+        """The (N, 525) tile grids, with sensed positions perturbed when noise is on."""
+        x, exists = self.positions()
+        if self.traffic.noise > 0:
+            err = np.zeros_like(x)
+            for i, rng in enumerate(self.noise_rngs):
+                if rng is not None:
+                    err[i] = rng.uniform(-self.traffic.noise, self.traffic.noise, size=self.m)
+            x = x + err * (x - self.ego_x[:, None])
+        grids = build_grids(
+            ego_lane=self.ego_lane,
+            ego_front_m=self.ego_x,
+            ego_speed_mps=self.ego_v,
+            ego_length_m=self.cfg.vehicle_length_m,
+            veh_lane=self.veh_lane,
+            veh_front_m=x,
+            veh_length_m=np.full(x.shape, self.cfg.vehicle_length_m),
+            veh_speed_mps=self.veh_speed,
+            veh_valid=exists,
+            n_lanes=self.traffic.n_lanes,
+            spec=self.cfg.grid,
+        )
+        return grids.reshape(self.n, -1)
+
+    def feasible(self, actions: np.ndarray) -> np.ndarray:
+        """Which of the chosen actions are feasible: the lane exists and the speed stays in range."""
+        lane = self.ego_lane + LANE_DELTA[actions]
+        v = self.ego_v + ACCELERATION_MPS2[actions] * self.cfg.step_s
+        return (
+            (lane >= 0)
+            & (lane < self.traffic.n_lanes)
+            & (v >= 0.0)
+            & (v <= self.cfg.max_speed_mps)
+        )
+
+    def action_masks(self) -> np.ndarray:
+        """(N, 7) feasibility of every action in the current state."""
+        all_actions = np.broadcast_to(np.arange(len(Action)), (self.n, len(Action)))
+        return np.stack([self.feasible(all_actions[:, a]) for a in range(len(Action))], axis=1)
+
+    # -- dynamics --------------------------------------------------------------------------
+    def _collisions(self, x0: np.ndarray, v_e: np.ndarray, a: np.ndarray, new_lane: np.ndarray):
+        """Obstacles whose gap falls to delta0 or below at some instant of the step.
+
+        An obstacle's front is at v_m (t + tau - t_entry) from its entry on, the ego's at
+        x0 + v_e tau + a tau^2 / 2; their difference d(tau) is a parabola, so the smallest |d| on
+        the step is at an end point or the vertex, or 0 where d changes sign. During a lane change
+        the ego occupies both lanes for the whole step.
+        """
+        dt = self.cfg.step_s
+        reach = self.cfg.vehicle_length_m + self.cfg.delta0_m  # front-to-front, gap <= delta0
+        age = self.t[:, None] - self.veh_t0  # at the start of the step; < 0 before entry
+        present = age > -dt
+        tau_s = np.clip(-age, 0.0, dt)  # newcomers exist from their entry instant on
+        base = self.veh_speed * age - x0[:, None]
+        dv = self.veh_speed - v_e[:, None]
+        half_a = 0.5 * a[:, None]
+
+        def d(tau: np.ndarray | float) -> np.ndarray:
+            return base + dv * tau - half_a * tau**2
+
+        d_s, d_e = d(tau_s), d(dt)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tau_v = np.where(half_a != 0, dv / (2 * half_a), -1.0)
+        inside = (tau_v > tau_s) & (tau_v < dt)
+        d_v = np.where(inside, d(np.clip(tau_v, 0.0, dt)), d_s)
+        crosses = (np.sign(d_s) != np.sign(d_e)) | (np.sign(d_s) != np.sign(d_v))
+        min_abs = np.minimum(np.minimum(np.abs(d_s), np.abs(d_e)), np.abs(d_v))
+        min_abs = np.where(crosses, 0.0, min_abs)
+        in_lane = (self.veh_lane == self.ego_lane[:, None]) | (self.veh_lane == new_lane[:, None])
+        return (present & in_lane & (min_abs <= reach)).sum(axis=1)
+
+    def step(self, actions: np.ndarray) -> StepResult:
+        """Advance every scenario by one decision step; finished slots must be reloaded by the caller."""
+        cfg, dt = self.cfg, self.cfg.step_s
+        actions = np.asarray(actions, dtype=np.int64)
+        applied = np.where(self.feasible(actions), actions, int(Action.KEEP))
+        a = ACCELERATION_MPS2[applied]
+        new_lane = self.ego_lane + LANE_DELTA[applied]
+        x0, v0 = self.ego_x.copy(), self.ego_v.copy()
+
+        collisions = self._collisions(x0, v0, a, new_lane)
+
+        self.ego_x = x0 + v0 * dt + 0.5 * a * dt**2
+        self.ego_v = v0 + a * dt
+        lane_changed = new_lane != self.ego_lane
+        self.ego_lane = new_lane
+        self.t = self.t + dt
+        self.last_action = applied
+
+        x_m, exists = self.positions()
+        rel = x_m - self.ego_x[:, None]
+        gap = np.abs(rel) - cfg.vehicle_length_m
+        sensed = (rel - cfg.vehicle_length_m < cfg.grid.ahead_m) & (rel > -cfg.grid.behind_m)
+        valid = exists & sensed & (self.veh_lane == self.ego_lane[:, None])
+        steps_left = cfg.horizon_steps - np.rint(self.t / dt)
+        terms = step_reward(
+            end_gap_m=gap,
+            end_gap_valid=valid,
+            collisions=collisions.astype(np.float64),
+            speed_mps=self.ego_v,
+            prev_speed_mps=v0,
+            lane_changed=lane_changed,
+            steps_left=steps_left,
+            cfg=cfg,
+        )
+        reward = terms.total
+        terminated = collisions > 0
+        truncated = ~terminated & (steps_left <= 0)
+
+        s = self.stats
+        s.steps += 1
+        s.collisions += collisions > 0
+        s.lane_changes += lane_changed
+        s.at_desired_speed += (
+            np.abs(self.ego_v - cfg.desired_speed_mps) <= cfg.desired_speed_tolerance_mps
+        )
+        s.speed_sum += self.ego_v
+        s.ret += reward
+        return StepResult(self.observe(), reward, terminated, truncated, terms, applied)
