@@ -1,0 +1,36 @@
+"""The ``freeway`` command line: one subcommand per module, each with ``register``."""
+
+import argparse
+import importlib
+import sys
+
+from agent.cli.common import UsageError
+
+#: Modules under agent.cli that each add one or more subcommands.
+COMMANDS = ("train", "evaluate", "tables", "plot")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="freeway",
+        description="Double-DQN driving policy for a freeway, co-simulated with SUMO.",
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name in COMMANDS:
+        importlib.import_module(f"agent.cli.{name}").register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except UsageError as exc:
+        parser.exit(2, f"freeway {args.command}: error: {exc}\n")
+    except KeyboardInterrupt:
+        parser.exit(130, "interrupted: finished episodes are kept; rerun with --resume\n")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,51 @@
+"""``freeway evaluate``: one condition of our simulator, any of our policies."""
+
+import argparse
+import json
+
+from tqdm import tqdm
+
+from agent.cli.common import command_line, float_in, int_at_least, writable_dir
+from agent.evaluate import Condition, run_condition
+from agent.policy_registry import FREEWAY_POLICIES, DEFAULT_MODEL, make_policy
+from agent.results import ResultsDir
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("evaluate", help="evaluate a policy on our simulator")
+    p.add_argument("--policy", choices=FREEWAY_POLICIES, default="rl")
+    p.add_argument("--model", default=str(DEFAULT_MODEL), help="checkpoint of the rl policies")
+    p.add_argument(
+        "--entry-interval",
+        type=float_in(0, 3600, low_open=True),
+        default=2.0,
+        metavar="SECONDS",
+        help="one vehicle enters every SECONDS (> 0)",
+    )
+    p.add_argument(
+        "--noise",
+        type=float_in(0, 1),
+        default=0.0,
+        metavar="FRACTION",
+        help="position error, a fraction of distance in [0, 1)",
+    )
+    p.add_argument("--episodes", type=int_at_least(1), default=100)
+    p.add_argument("--seed", type=int_at_least(0), default=0)
+    p.add_argument("--out", type=writable_dir, default="runs/evaluate")
+    p.add_argument("--trajectories", action="store_true", help="write trajectories/EPISODE.json")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    policy = make_policy(args.policy, args.model)
+    results = ResultsDir(args.out)
+    results.start_fresh()
+    cond = Condition(args.entry_interval, args.noise)
+    with tqdm(total=args.episodes, desc=f"{args.policy} {cond.as_dict()}", unit="ep") as bar:
+        run_condition(
+            policy, cond, args.episodes, args.seed,
+            results=results, trajectories=args.trajectories, on_episodes=bar.update,
+        )
+    summary = results.write_summary(args.seed, command_line())
+    print(json.dumps(summary["rows"], indent=2))
+    return 0

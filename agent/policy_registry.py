@@ -1,0 +1,25 @@
+"""Policies by name, as the command line and the batch runners name them."""
+
+from pathlib import Path
+
+from agent.checkpoint import CheckpointError
+from agent.cli.common import UsageError
+from agent.policies import KeepPolicy, Policy, QPolicy
+
+#: The model shipped in the repository (trained by ``make train``).
+DEFAULT_MODEL = Path(__file__).resolve().parent.parent / "models" / "freeway" / "model.pt"
+
+#: Policies that run on our simulator.
+FREEWAY_POLICIES = ("rl", "keep")
+
+
+def make_policy(name: str, model: str | Path = DEFAULT_MODEL) -> Policy:
+    """Build a policy; a bad checkpoint becomes a :class:`UsageError` (exit code 2)."""
+    if name == "keep":
+        return KeepPolicy()
+    if name == "rl":
+        try:
+            return QPolicy.from_checkpoint(model)
+        except CheckpointError as exc:
+            raise UsageError(str(exc)) from None
+    raise UsageError(f"unknown policy {name!r}; choose from {', '.join(FREEWAY_POLICIES)}")

@@ -1,0 +1,119 @@
+"""Episode records and the files every evaluating command writes (BRIEF section 3).
+
+Episodes are appended to ``episodes.jsonl`` one line at a time and flushed, so a batch that is
+interrupted keeps every finished episode and ``--resume`` can skip them.
+"""
+
+import json
+import os
+from collections.abc import Iterable
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+
+@dataclass
+class EpisodeRecord:
+    """The metrics of one episode; ``return`` is the total reward."""
+
+    episode: str
+    seed: int
+    policy: str
+    condition: dict[str, Any]
+    steps: int
+    collisions: int
+    lane_changes: int
+    desired_speed_pct: float
+    mean_speed_mps: float
+    ret: float
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["return"] = d.pop("ret")
+        d.update(d.pop("extra"))
+        return d
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> "EpisodeRecord":
+        d = dict(d)
+        known = {k: d.pop(k) for k in list(d) if k in cls.__dataclass_fields__}
+        return cls(ret=d.pop("return"), extra=d, **known)
+
+
+def condition_key(condition: dict[str, Any]) -> str:
+    return json.dumps(condition, sort_keys=True)
+
+
+def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
+    """One summary row per (policy, condition), in order of first appearance."""
+    groups: dict[tuple[str, str], list[EpisodeRecord]] = {}
+    for r in records:
+        groups.setdefault((r.policy, condition_key(r.condition)), []).append(r)
+    rows = []
+    for (policy, _), recs in groups.items():
+        n = len(recs)
+        steps = sum(r.steps for r in recs)
+        collisions = sum(r.collisions for r in recs)
+        lane_changes = sum(r.lane_changes for r in recs)
+        at_desired = sum(r.desired_speed_pct * r.steps / 100.0 for r in recs)
+        rows.append(
+            {
+                "policy": policy,
+                "condition": recs[0].condition,
+                "episodes": n,
+                "collisions": collisions,
+                "collision_rate_pct": 100.0 * sum(r.collisions > 0 for r in recs) / n,
+                "lane_changes": lane_changes,
+                "lane_changes_per_episode": lane_changes / n,
+                "desired_speed_pct": 100.0 * at_desired / steps if steps else 0.0,
+                "mean_speed_mps": sum(r.mean_speed_mps for r in recs) / n,
+                "mean_return": sum(r.ret for r in recs) / n,
+            }
+        )
+    return rows
+
+
+class ResultsDir:
+    """An output folder: append-only ``episodes.jsonl`` and a rewritten ``summary.json``."""
+
+    def __init__(self, out: Path):
+        self.out = Path(out)
+        self.out.mkdir(parents=True, exist_ok=True)
+        self.episodes_path = self.out / "episodes.jsonl"
+
+    def load_episodes(self) -> list[EpisodeRecord]:
+        """Finished episodes; a torn last line (a kill mid-write) is ignored."""
+        if not self.episodes_path.exists():
+            return []
+        records = []
+        for line in self.episodes_path.read_text().splitlines():
+            try:
+                records.append(EpisodeRecord.from_json(json.loads(line)))
+            except (json.JSONDecodeError, KeyError, TypeError):
+                continue
+        return records
+
+    def done_keys(self) -> set[tuple[str, str, str]]:
+        return {(r.policy, condition_key(r.condition), r.episode) for r in self.load_episodes()}
+
+    def start_fresh(self) -> None:
+        self.episodes_path.write_text("")
+
+    def append(self, records: Iterable[EpisodeRecord]) -> None:
+        with self.episodes_path.open("a") as fh:
+            for r in records:
+                fh.write(json.dumps(r.to_json()) + "\n")
+            fh.flush()
+            os.fsync(fh.fileno())
+
+    def write_summary(self, seed: int, command: str, extra: dict[str, Any] | None = None) -> dict:
+        summary = {"rows": summarize(self.load_episodes()), "seed": seed, "command": command}
+        summary.update(extra or {})
+        (self.out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+        return summary
+
+    def trajectory_path(self, episode: str) -> Path:
+        path = self.out / "trajectories" / f"{episode}.json"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        return path
