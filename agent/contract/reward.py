@@ -37,8 +37,8 @@ def danger(gap_m: np.ndarray, cfg: DrivingConfig) -> np.ndarray:
 def crash_step_penalty(cfg: DrivingConfig) -> float:
     """Penalty of one second spent in a wreck: standing still, touching the obstacle.
 
-    A collision ends the episode, and the steps it leaves undriven are charged at this rate, so
-    crashing never pays. A driven step without collision costs at most
+    A collision ends the episode; the crash step itself and every step it leaves undriven are
+    charged at this rate on top of eq. (5), so crashing never pays, not even in the last step. A driven step without collision costs at most
     w2 * max(v_d, v_max - v_d)^2 + w4 * 2^2 + w5 + w1 * (one f < 1 per obstacle nearby); the wreck's
     w3 + w1 * e^delta0 + w2 * v_d^2 is larger whenever fewer than about 27 obstacles sit right next
     to the ego, which two lanes' worth of 5 m cars cannot do (``tests/agent/test_reward.py``).
@@ -64,8 +64,8 @@ def step_reward(
     :param end_gap_valid: (N, K) which of those are real, sensed obstacles.
     :param collisions: (N,) obstacles whose gap fell to delta0 or below at any instant of the
         step (continuous time), i.e. the count of f >= 1 of eq. (5) without sampling gaps.
-    :param steps_left: (N,) undriven steps after this one; charged at :func:`crash_step_penalty`
-        where a collision ends the episode.
+    :param steps_left: (N,) undriven steps after this one. Where a collision ends the episode,
+        this step and those are charged :func:`crash_step_penalty` each.
     """
     w = cfg.weights
     f = np.where(end_gap_valid, danger(end_gap_m, cfg), 0.0)
@@ -76,5 +76,5 @@ def step_reward(
         collision=-w.collision * collisions,
         acceleration=-w.acceleration * (speed_mps - prev_speed_mps) ** 2,
         lane_change=-w.lane_change * lane_changed.astype(np.float64),
-        crash_terminal=np.where(crashed, -crash_step_penalty(cfg) * steps_left, 0.0),
+        crash_terminal=np.where(crashed, -crash_step_penalty(cfg) * (steps_left + 1), 0.0),
     )

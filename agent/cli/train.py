@@ -1,0 +1,48 @@
+"""``freeway train``: Double DQN on our simulator or SUMO."""
+
+import argparse
+import json
+from dataclasses import replace
+
+from agent.cli.common import command_line, int_at_least, writable_dir
+from agent.train import TrainConfig, train
+
+DEFAULTS = TrainConfig()
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "train",
+        help="train the DDQN policy",
+        description="Writes model.pt, train_log.csv and learning_curve.png into --out.",
+    )
+    p.add_argument("--sim", choices=("freeway", "sumo"), default="freeway")
+    p.add_argument("--out", type=writable_dir, default="runs/train")
+    p.add_argument("--seed", type=int_at_least(0), default=DEFAULTS.seed)
+    p.add_argument(
+        "--steps", type=int_at_least(1), default=DEFAULTS.total_env_steps,
+        help=f"environment steps in all (default {DEFAULTS.total_env_steps})",
+    )
+    p.add_argument("--num-envs", type=int_at_least(1), default=DEFAULTS.num_envs)
+    p.add_argument("--learning-starts", type=int_at_least(0), default=DEFAULTS.learning_starts)
+    p.add_argument("--eval-every", type=int_at_least(1), default=DEFAULTS.eval_every_steps)
+    p.add_argument("--eval-episodes", type=int_at_least(1), default=DEFAULTS.eval_episodes)
+    p.add_argument("--threads", type=int_at_least(1), default=DEFAULTS.torch_threads)
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    cfg = replace(
+        DEFAULTS,
+        sim=args.sim,
+        seed=args.seed,
+        total_env_steps=args.steps,
+        num_envs=args.num_envs,
+        learning_starts=args.learning_starts,
+        eval_every_steps=args.eval_every,
+        eval_episodes=args.eval_episodes,
+        torch_threads=args.threads,
+    )
+    result = train(cfg, args.out, command_line())
+    print(json.dumps({"out": str(args.out), "selected": result["best"]}, indent=2, default=float))
+    return 0

@@ -1,0 +1,214 @@
+"""The training loop: batched environments, epsilon-greedy exploration, Double-DQN updates.
+
+Every artefact of a run lands in ``out``: ``model.pt`` (the best checkpoint on held-out
+validation scenarios), ``train_log.csv`` and ``learning_curve.png``.
+"""
+
+import csv
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from agent.checkpoint import save_checkpoint
+from agent.ddqn import DoubleDQN, LearnerConfig, ReplayBuffer
+from agent.evaluate import Condition, run_condition
+from agent.policies import QPolicy
+from agent.results import summarize
+
+#: Validation scenarios come from this seed, which no table uses by default.
+VALIDATION_SEED = 999_983
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    sim: str = "freeway"
+    total_env_steps: int = 3_000_000
+    num_envs: int = 64
+    #: (entry interval s, noise) of the trained traffic, one share of the envs each: the paper
+    #: trains at one vehicle every 2 s; the mix adds the other densities and sensor noise.
+    conditions: tuple[tuple[float, float], ...] = (
+        (2.0, 0.0), (2.0, 0.0), (1.0, 0.0), (4.0, 0.0),
+        (8.0, 0.0), (2.0, 0.1), (1.0, 0.05), (2.0, 0.15),
+    )
+    buffer_size: int = 300_000
+    batch_size: int = 256
+    learning_starts: int = 10_000
+    updates_per_step: int = 4
+    eps_start: float = 1.0
+    eps_end: float = 0.02
+    eps_fraction: float = 0.4
+    eval_every_steps: int = 100_000
+    eval_episodes: int = 100
+    seed: int = 0
+    torch_threads: int = 1
+    learner: LearnerConfig = field(default_factory=LearnerConfig)
+
+
+LOG_FIELDS = [
+    "env_steps", "updates", "episodes", "epsilon", "train_return", "loss", "q_mean",
+    "eval_return", "eval_collisions", "eval_desired_speed_pct", "eval_lane_changes",
+    "steps_per_s", "wall_s",
+]
+
+
+def epsilon_at(step: int, cfg: TrainConfig) -> float:
+    frac = min(1.0, step / max(1, cfg.eps_fraction * cfg.total_env_steps))
+    return cfg.eps_start + frac * (cfg.eps_end - cfg.eps_start)
+
+
+def make_envs(cfg: TrainConfig) -> list[gym.vector.VectorEnv]:
+    """One batched env per trained density; SUMO's is built by agent.sumo when asked for."""
+    if cfg.sim == "sumo":
+        from agent.sumo.env import make_vector_env  # imported late: SUMO only when needed
+
+        return [make_vector_env(cfg.num_envs, seed=cfg.seed)]
+    share = max(1, cfg.num_envs // len(cfg.conditions))
+    return [
+        gym.make_vec("freeway/Freeway-v0", num_envs=share, entry_interval_s=interval, noise=noise)
+        for interval, noise in cfg.conditions
+    ]
+
+
+def validate(learner: DoubleDQN, cfg: TrainConfig) -> dict[str, float]:
+    """Greedy policy on held-out scenarios of the first training condition."""
+    policy = QPolicy(learner.online)
+    cond = Condition(*cfg.conditions[0])
+    row = summarize(run_condition(policy, cond, cfg.eval_episodes, VALIDATION_SEED))[0]
+    return {
+        "eval_return": row["mean_return"],
+        "eval_collisions": row["collisions"],
+        "eval_desired_speed_pct": row["desired_speed_pct"],
+        "eval_lane_changes": row["lane_changes"],
+    }
+
+
+def train(
+    cfg: TrainConfig,
+    out: Path,
+    command: str,
+    validate_fn: Callable[[DoubleDQN, TrainConfig], dict[str, float]] = validate,
+    progress: bool = True,
+) -> dict:
+    """Train and write model.pt, train_log.csv and learning_curve.png into ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    torch.set_num_threads(cfg.torch_threads)
+    rng = np.random.default_rng(cfg.seed)
+    learner = DoubleDQN(cfg.learner, seed=cfg.seed)
+    envs = make_envs(cfg)
+    obs = [env.reset(seed=cfg.seed + 1000 * k)[0] for k, env in enumerate(envs)]
+    buffer = ReplayBuffer(cfg.buffer_size, obs[0].shape[1], seed=cfg.seed)
+    n_per_step = sum(o.shape[0] for o in obs)
+
+    log_path = out / "train_log.csv"
+    log_file = log_path.open("w", newline="")
+    writer = csv.DictWriter(log_file, fieldnames=LOG_FIELDS)
+    writer.writeheader()
+    rows: list[dict] = []
+    best: dict | None = None
+    start = time.perf_counter()
+    env_steps, episodes, recent_returns, losses = 0, 0, [], []
+    next_eval = cfg.eval_every_steps
+    bar = tqdm(total=cfg.total_env_steps, unit="step", desc="train", disable=not progress)
+    while env_steps < cfg.total_env_steps:
+        eps = epsilon_at(env_steps, cfg)
+        for k, env in enumerate(envs):
+            greedy = learner.greedy(obs[k])
+            explore = rng.random(len(greedy)) < eps
+            actions = np.where(explore, rng.integers(0, 7, len(greedy)), greedy)
+            next_obs, rewards, terminated, truncated, info = env.step(actions)
+            real_next = next_obs
+            if "_final_obs" in info:
+                real_next = np.where(info["_final_obs"][:, None], info["final_obs"], next_obs)
+                done = info["_final_obs"]
+                episodes += int(done.sum())
+                recent_returns += list(info["episode"]["r"][done])
+            buffer.add(obs[k], actions, rewards, real_next, terminated.astype(np.float32))
+            obs[k] = next_obs
+        env_steps += n_per_step
+        bar.update(n_per_step)
+        if buffer.size >= cfg.learning_starts:
+            for _ in range(cfg.updates_per_step):
+                losses.append(learner.update(buffer.sample(cfg.batch_size)))
+        if env_steps >= next_eval or env_steps >= cfg.total_env_steps:
+            next_eval += cfg.eval_every_steps
+            wall = time.perf_counter() - start
+            row = {
+                "env_steps": env_steps,
+                "updates": learner.updates,
+                "episodes": episodes,
+                "epsilon": round(eps, 4),
+                "train_return": float(np.mean(recent_returns[-200:])) if recent_returns else "",
+                "loss": float(np.mean([x["loss"] for x in losses[-500:]])) if losses else "",
+                "q_mean": float(np.mean([x["q_mean"] for x in losses[-500:]])) if losses else "",
+                **validate_fn(learner, cfg),
+                "steps_per_s": env_steps / wall,
+                "wall_s": wall,
+            }
+            writer.writerow(row)
+            log_file.flush()
+            rows.append(row)
+            bar.set_postfix(
+                ret=f"{row['eval_return']:.0f}", col=row["eval_collisions"],
+                des=f"{row['eval_desired_speed_pct']:.0f}%",
+            )
+            if best is None or _better(row, best):
+                best = row
+                save_checkpoint(
+                    out / "model.pt",
+                    learner.online,
+                    {
+                        "command": command,
+                        "train_config": _jsonable(asdict(cfg)),
+                        "selected_at": row,
+                    },
+                )
+    bar.close()
+    log_file.close()
+    plot_learning_curve(rows, out / "learning_curve.png")
+    return {"best": best, "rows": rows}
+
+
+def _better(row: dict, best: dict) -> bool:
+    """Fewer validation collisions first, then a higher mean return."""
+    return (row["eval_collisions"], -row["eval_return"]) < (
+        best["eval_collisions"], -best["eval_return"]
+    )
+
+
+def _jsonable(d):
+    if isinstance(d, dict):
+        return {k: _jsonable(v) for k, v in d.items()}
+    if isinstance(d, tuple | list):
+        return [_jsonable(v) for v in d]
+    return d
+
+
+def plot_learning_curve(rows: list[dict], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    steps = [r["env_steps"] for r in rows]
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
+    axes[0].plot(steps, [r["eval_return"] for r in rows], marker=".", label="validation")
+    train_ret = [(s, r["train_return"]) for s, r in zip(steps, rows) if r["train_return"] != ""]
+    if train_ret:
+        axes[0].plot(*zip(*train_ret), alpha=0.6, label="training (epsilon-greedy)")
+    axes[0].set(title="mean episode return", xlabel="environment steps")
+    axes[0].legend()
+    axes[1].plot(steps, [r["eval_collisions"] for r in rows], marker=".", color="tab:red")
+    axes[1].set(title="validation collisions / 100 episodes", xlabel="environment steps")
+    axes[2].plot(steps, [r["eval_desired_speed_pct"] for r in rows], marker=".", color="tab:green")
+    axes[2].set(title="validation time at desired speed (%)", xlabel="environment steps")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

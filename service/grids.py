@@ -1,0 +1,174 @@
+"""Turning request bodies into checked float32 grids, fast, with messages that name the problem.
+
+The fast path is one ``orjson.loads`` and one ``np.array``; the precise diagnosis (which grid,
+which tile, what is wrong) runs only once a body has already failed a cheap check.
+"""
+
+import json
+import math
+from typing import Any
+
+import numpy as np
+import orjson
+
+from agent.contract import GridSpec
+
+SPEC = GridSpec()
+ROWS, TILES = SPEC.shape
+SIZE = SPEC.size
+LOW, HIGH = SPEC.off_road_value, SPEC.max_value
+GRID_SHAPES = ((ROWS, TILES), (SIZE,))
+BYTES_PER_GRID = SIZE * 4
+EXPECTED = f"{ROWS} x {TILES} or {SIZE} numbers"
+
+
+class InputError(ValueError):
+    """A request the client must fix; ``status_code`` is the 4xx to answer with."""
+
+    def __init__(self, message: str, status_code: int = 422):
+        super().__init__(message)
+        self.message, self.status_code = message, status_code
+
+
+def parse_json(body: bytes) -> Any:
+    """Decode a JSON body; NaN and Infinity (which Python's json writes) are reported by position."""
+    if not body:
+        raise InputError("body is empty; expected a JSON object", 400)
+    try:
+        return orjson.loads(body)
+    except orjson.JSONDecodeError as exc:
+        try:  # the stdlib accepts NaN, Infinity and 1e999: the range check then says which tile
+            return json.loads(body)
+        except (ValueError, RecursionError):
+            raise InputError(f"body is not valid JSON: {exc}", 400) from None
+
+
+def field(document: Any, key: str) -> Any:
+    if not isinstance(document, dict):
+        raise InputError(f"body must be a JSON object with key {key!r}, got {_kind(document)}")
+    if key not in document:
+        raise InputError(f"body has no key {key!r}; it has {sorted(document)[:5]}")
+    return document[key]
+
+
+def grid_from_json(value: Any, name: str = "grid", *, maybe_bool: bool = True) -> np.ndarray:
+    """One grid (3 x 175 or 525 numbers) as float32 (525,); ``maybe_bool``: the body had true/false."""
+    array = _numeric_array(value, name, GRID_SHAPES, maybe_bool, diagnose=True)
+    check_range(array, name)
+    return array.reshape(SIZE).astype(np.float32)
+
+
+def grids_from_json(
+    value: Any, limit: int, name: str = "grids", *, maybe_bool: bool = True
+) -> np.ndarray:
+    """A batch of grids as float32 (N, 525); the grids may mix the two shapes."""
+    if not isinstance(value, list):
+        raise InputError(f"{name} must be an array of grids, got {_kind(value)}")
+    check_count(len(value), limit)
+    try:
+        shapes = ((len(value), ROWS, TILES), (len(value), SIZE))
+        array = _numeric_array(value, name, shapes, maybe_bool, diagnose=False)
+    except InputError:  # mixed shapes, or a bad grid: each grid on its own says which
+        return np.stack([grid_from_json(g, f"{name}[{i}]") for i, g in enumerate(value)])
+    check_range(array, name)
+    return array.reshape(len(value), SIZE).astype(np.float32)
+
+
+def grids_from_octets(body: bytes, limit: int) -> np.ndarray:
+    """N x 525 little-endian float32 values, grid after grid, as (N, 525)."""
+    if len(body) % BYTES_PER_GRID:
+        raise InputError(
+            f"binary body has {len(body)} bytes, not a multiple of {BYTES_PER_GRID} "
+            f"({SIZE} little-endian float32 per grid)"
+        )
+    check_count(len(body) // BYTES_PER_GRID, limit)
+    array = np.frombuffer(body, dtype="<f4").reshape(-1, SIZE)
+    check_range(array, "grids")
+    return array.astype(np.float32, copy=False)
+
+
+def check_count(count: int, limit: int) -> None:
+    if count == 0:
+        raise InputError(f"the batch is empty; send 1 to {limit} grids")
+    if count > limit:
+        raise InputError(f"the batch has {count} grids; the limit is {limit}", 413)
+
+
+def check_range(array: np.ndarray, name: str) -> None:
+    """Every value finite and within the contract's [off_road_value, max_value]."""
+    low, high = array.min(), array.max()  # NaN propagates, so both tests fail on it
+    if low >= LOW and high <= HIGH:
+        return
+    bad = ~((array >= LOW) & (array <= HIGH))
+    index = tuple(int(i) for i in np.argwhere(bad)[0])
+    value = float(array[index])
+    where = name + "".join(f"[{i}]" for i in index)
+    problem = "is not finite" if not math.isfinite(value) else f"is outside [{LOW:g}, {HIGH:g}]"
+    raise InputError(f"{where} = {value!r} {problem}")
+
+
+def _numeric_array(
+    value: Any, name: str, shapes: tuple[tuple[int, ...], ...], maybe_bool: bool, diagnose: bool
+) -> np.ndarray:
+    if not isinstance(value, list):
+        raise InputError(f"{name} must be an array of {EXPECTED}, got {_kind(value)}")
+    try:
+        array = np.array(value)
+    except (ValueError, TypeError, OverflowError):
+        array = None  # ragged or unconvertible: diagnosed below
+    if array is None or array.dtype.kind not in "iuf" or array.shape not in shapes:
+        if diagnose:
+            _diagnose(value, name)
+        raise InputError(f"{name} must be {EXPECTED}, got shape {_shape_of(array)}")
+    if maybe_bool:
+        _reject_bools(value, name)
+    return array
+
+
+def _diagnose(value: list, name: str) -> None:
+    """Raise the first structural or type problem of one grid."""
+    if not isinstance(value, list):
+        raise InputError(f"{name} must be an array of {EXPECTED}, got {_kind(value)}")
+    if len(value) == ROWS and all(isinstance(row, list) for row in value):
+        for r, row in enumerate(value):
+            if len(row) != TILES:
+                raise InputError(f"{name}[{r}] has {len(row)} numbers; each row needs {TILES}")
+            _check_numbers(row, f"{name}[{r}]")
+        return
+    if len(value) != SIZE:
+        raise InputError(f"{name} must be {EXPECTED}, got {len(value)} items")
+    _check_numbers(value, name)
+
+
+def _check_numbers(values: list, name: str) -> None:
+    for i, v in enumerate(values):
+        if isinstance(v, bool) or not isinstance(v, int | float):
+            raise InputError(f"{name}[{i}] = {_show(v)} is not a number ({_kind(v)})")
+        if isinstance(v, int) and not LOW <= v <= HIGH:
+            raise InputError(f"{name}[{i}] = {v} is outside [{LOW:g}, {HIGH:g}]")
+
+
+def _reject_bools(value: list, name: str) -> None:
+    """numpy reads ``true`` as 1.0 beside numbers: the one wrong type it accepts silently."""
+    stack = [(value, name)]
+    while stack:
+        items, where = stack.pop()
+        for i, v in enumerate(items):
+            if isinstance(v, list):
+                stack.append((v, f"{where}[{i}]"))
+            elif isinstance(v, bool):
+                raise InputError(f"{where}[{i}] = {_show(v)} is not a number (boolean)")
+
+
+def _shape_of(array: np.ndarray | None) -> str:
+    return "ragged" if array is None else " x ".join(map(str, array.shape)) or "scalar"
+
+
+def _kind(value: Any) -> str:
+    kinds = {bool: "boolean", int: "number", float: "number", str: "string", list: "array"}
+    return "null" if value is None else kinds.get(type(value), "object")
+
+
+def _show(value: Any) -> str:
+    text = orjson.dumps(value).decode() if value is None or isinstance(value, bool | str) else ""
+    return (text or repr(value))[:40]

@@ -1,0 +1,137 @@
+"""Request and response bodies as the OpenAPI document shows them.
+
+The action routes parse bodies with orjson and check them with numpy (``service.grids``), which is
+several times faster than validating 525 floats per grid with pydantic; these models are the
+documented contract, and clients (the SUMO bridge) may use them to build or read messages.
+"""
+
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from agent.contract import ACTION_NAMES, GridSpec
+
+SPEC = GridSpec()
+ROWS, TILES = SPEC.shape
+
+Tile = Annotated[float, Field(ge=SPEC.off_road_value, le=SPEC.max_value)]
+Row = Annotated[list[Tile], Field(min_length=TILES, max_length=TILES)]
+Grid = (
+    Annotated[list[Row], Field(min_length=ROWS, max_length=ROWS)]
+    | Annotated[list[Tile], Field(min_length=SPEC.size, max_length=SPEC.size)]
+)
+ActionName = Literal[ACTION_NAMES]  # type: ignore[valid-type]
+
+
+def example_grid() -> list[list[float]]:
+    """Left lane free, a car 5 m ahead at 19 m/s in the ego's lane, no lane to the right."""
+    middle = [0.0] * TILES
+    ahead = SPEC.behind_m + 5
+    middle[ahead : ahead + int(5 / SPEC.tile_m)] = [19.0] * 5
+    return [[SPEC.free_value] * TILES, middle, [SPEC.off_road_value] * TILES]
+
+
+GRID_DOC = (
+    f"{ROWS} x {TILES} tiles (row 0 = the lane to the ego's left) or the same {SPEC.size} numbers "
+    f"flat; each tile is {SPEC.off_road_value:g} (off road), {SPEC.free_value:g} (free) or the "
+    f"speed (m/s, at most {SPEC.max_value:g}) of the vehicle on it"
+)
+
+
+class ActRequest(BaseModel):
+    """One tile grid."""
+
+    grid: Grid = Field(description=GRID_DOC)
+    model_config = ConfigDict(json_schema_extra={"examples": [{"grid": example_grid()}]})
+
+
+class ActResponse(BaseModel):
+    """The greedy action and the Q-values it was chosen from."""
+
+    action: int = Field(ge=0, lt=len(ACTION_NAMES), description="index into the action names")
+    name: ActionName
+    q_values: list[float] = Field(
+        min_length=len(ACTION_NAMES), max_length=len(ACTION_NAMES), description="one per action"
+    )
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "action": 6,
+                    "name": "keep",
+                    "q_values": [-3.1, -9.7, -2.4, -2.9, -2.2, -2.6, -1.8],
+                }
+            ]
+        }
+    )
+
+
+class BatchActRequest(BaseModel):
+    """Many grids, each as in ``ActRequest``; also sent as ``application/octet-stream``."""
+
+    grids: list[Grid] = Field(
+        min_length=1, description="1 to max_batch_grids grids (see GET /v1/model)"
+    )
+    model_config = ConfigDict(json_schema_extra={"examples": [{"grids": [example_grid()]}]})
+
+
+class BatchActResponse(BaseModel):
+    """One action per grid, in request order."""
+
+    actions: list[int]
+    names: list[ActionName]
+    model_config = ConfigDict(
+        json_schema_extra={"examples": [{"actions": [6, 2], "names": ["keep", "accelerate_1"]}]}
+    )
+
+
+class GridInfo(BaseModel):
+    """The contract's tile grid (``agent.contract.GridSpec``)."""
+
+    shape: tuple[int, int]
+    size: int
+    rows: int
+    tiles: int
+    behind_m: int
+    ahead_m: int
+    tile_m: float
+    free_value: float
+    off_road_value: float
+    max_value: float
+
+
+class Limits(BaseModel):
+    """What one request may carry."""
+
+    max_batch_grids: int
+    max_body_bytes: int
+
+
+class ModelInfo(BaseModel):
+    """The model being served and where it came from."""
+
+    grid: GridInfo
+    actions: list[ActionName]
+    checksum: str = Field(description="sha256 of the weights (agent.checkpoint.weights_checksum)")
+    format: str
+    git_commit: str | None = None
+    provenance: dict[str, Any] = Field(
+        description="the checkpoint's remaining metadata: training command, seed, steps, ..."
+    )
+    limits: Limits
+
+
+class Health(BaseModel):
+    """Liveness: the model is loaded and the service answers."""
+
+    status: Literal["ok"] = "ok"
+    model_checksum: str
+
+
+class ErrorResponse(BaseModel):
+    """Every 4xx: ``detail`` names the problem (shape, position of a bad value, limit)."""
+
+    detail: str
+    model_config = ConfigDict(
+        json_schema_extra={"examples": [{"detail": "grid[1][17] = 75.0 is outside [-1, 60]"}]}
+    )
