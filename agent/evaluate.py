@@ -63,14 +63,19 @@ def run_condition(
     seed: int,
     cfg: DrivingConfig | None = None,
     results: ResultsDir | None = None,
-    trajectories: bool = False,
+    trajectories: bool | int = False,
     on_episodes: Callable[[int], None] | None = None,
     chunk: int = 256,
 ) -> list[EpisodeRecord]:
-    """Run ``episodes`` scenarios of one condition in batches of ``chunk``; append as they end."""
+    """Run ``episodes`` scenarios of one condition in batches of ``chunk``; append as they end.
+
+    ``trajectories``: True writes every episode's trajectory file, an integer the first n.
+    """
+    n_tracked = episodes if trajectories is True else int(trajectories)
     cfg = cfg or DrivingConfig()
     traffic = TrafficConfig(entry_interval_s=condition.entry_interval_s, noise=condition.noise)
     records: list[EpisodeRecord] = []
+    records_by_index: dict[int, EpisodeRecord] = {}
     for start in range(0, episodes, chunk):
         idx = list(range(start, min(start + chunk, episodes)))
         batch = FreewayBatch(len(idx), traffic, cfg)
@@ -78,47 +83,58 @@ def run_condition(
         if hasattr(policy, "begin"):
             policy.begin(scenarios, traffic, cfg)
         tracks: list[list[dict]] = [[] for _ in idx]
+        tracked = np.array([i < n_tracked for i in idx])
         active = np.ones(len(idx), dtype=bool)
         obs = batch.observe()
         while active.any():
             actions = policy.act(obs)
-            if trajectories:
-                for k in np.nonzero(active)[0]:
+            if tracked.any():
+                for k in np.nonzero(active & tracked)[0]:
                     tracks[k].append(_snapshot(batch, k, int(actions[k])))
             res = batch.step(actions)
             obs = res.obs
             ended_at = active & (res.terminated | res.truncated)
-            if trajectories:
-                for k in np.nonzero(ended_at)[0]:
+            if tracked.any():
+                for k in np.nonzero(ended_at & tracked)[0]:
                     tracks[k].append(_snapshot(batch, k, None))
             active &= ~ended_at
-            # Finished slots keep stepping harmlessly; their stats are frozen below.
+            # Finished slots keep stepping harmlessly; their records were taken when they ended.
             if ended_at.any():
-                records += _finish(batch, np.nonzero(ended_at)[0], idx, seed, policy, condition)
+                slots = np.nonzero(ended_at)[0]
+                new = _finish(batch, slots, idx, seed, policy, condition)
+                records += new
+                records_by_index.update(zip((idx[k] for k in slots), new, strict=True))
                 if results is not None:
-                    results.append(records[-int(ended_at.sum()) :])
+                    results.append(new)
                 if on_episodes is not None:
                     on_episodes(int(ended_at.sum()))
-        if trajectories and results is not None:
-            for k, i in enumerate(idx):
-                header = {
-                    "episode": episode_id(policy.name, seed, condition, i),
-                    "policy": policy.name,
-                    "condition": condition.as_dict(),
-                    "vehicle_length_m": cfg.vehicle_length_m,
-                    "delta0_m": cfg.delta0_m,
-                    "delta": cfg.delta,
-                    "step_s": cfg.step_s,
-                    "desired_speed_mps": cfg.desired_speed_mps,
-                    "weights": cfg.weights.as_list(),
-                    "n_lanes": traffic.n_lanes,
-                }
-                path = results.trajectory_path(header["episode"])
+        if results is not None:
+            for k in np.nonzero(tracked)[0]:
+                record = records_by_index[idx[k]]
+                header = _trajectory_header(record, cfg, traffic)
+                path = results.trajectory_path(record.episode)
                 path.write_text(json.dumps({"header": header, "steps": tracks[k]}))
     return records
 
 
+def _trajectory_header(record: EpisodeRecord, cfg: DrivingConfig, traffic: TrafficConfig) -> dict:
+    return {
+        "episode": record.episode,
+        "policy": record.policy,
+        "condition": record.condition,
+        "vehicle_length_m": cfg.vehicle_length_m,
+        "delta0_m": cfg.delta0_m,
+        "delta": cfg.delta,
+        "step_s": cfg.step_s,
+        "desired_speed_mps": cfg.desired_speed_mps,
+        "weights": cfg.weights.as_list(),
+        "n_lanes": traffic.n_lanes,
+        "collided": bool(record.collisions),
+    }
+
+
 def _finish(batch, slots, idx, seed, policy, condition) -> list[EpisodeRecord]:
+    """Records of the episodes in ``slots``, which just ended."""
     s = batch.stats
     out = []
     for k in slots:

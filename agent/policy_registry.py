@@ -10,13 +10,17 @@ from agent.policies import KeepPolicy, Policy, QPolicy
 DEFAULT_MODEL = Path(__file__).resolve().parent.parent / "models" / "freeway" / "model.pt"
 
 #: Policies that run on our simulator.
-FREEWAY_POLICIES = ("rl", "keep")
+FREEWAY_POLICIES = ("rl", "dp", "keep")
 
 
 def make_policy(name: str, model: str | Path = DEFAULT_MODEL) -> Policy:
     """Build a policy; a bad checkpoint becomes a :class:`UsageError` (exit code 2)."""
     if name == "keep":
         return KeepPolicy()
+    if name == "dp":
+        from agent.dp import DPPolicy  # numba compiles on first use; only load it when asked
+
+        return DPPolicy()
     if name == "rl":
         try:
             return QPolicy.from_checkpoint(model)

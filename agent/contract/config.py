@@ -70,10 +70,11 @@ class DrivingConfig:
     delta0_m: float = 2.0
     desired_speed_mps: float = 21.0
     #: The ego's speed stays in [0, max_speed_mps]; an action that would leave it acts as keep.
-    max_speed_mps: float = 25.0
-    #: A step counts as "at desired speed" when |v - v_d| <= this: the ego's speeds lie on the
-    #: lattice v0 + k (k integer), so this is exactly "at the lattice speed nearest v_d".
-    desired_speed_tolerance_mps: float = 0.5
+    #: Capped at the desired speed: going faster only costs reward.
+    max_speed_mps: float = 21.0
+    #: A step counts as "at desired speed" when |v - v_d| <= this. The ego enters at a whole m/s
+    #: and changes speed by whole m/s, so its speed is exactly v_d or at least 1 m/s off.
+    desired_speed_tolerance_mps: float = 1e-6
     step_s: float = 1.0
     horizon_steps: int = 60
     weights: RewardWeights = field(default_factory=RewardWeights)

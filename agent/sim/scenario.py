@@ -16,6 +16,9 @@ class TrafficConfig:
     entry_speed_max_mps: float = 17.0
     #: The ego is the 10th vehicle to enter; its entry is t = 0, the start of the 60 s.
     ego_entry_index: int = 9
+    #: The ego's entry speed, drawn like everyone's, is rounded to a whole m/s: with whole-m/s
+    #: actions its speed can then be exactly the desired 21 m/s (and the DP lattice is integral).
+    ego_whole_speed: bool = True
     #: Measurement error on sensed positions, a fraction of the distance to the ego (Table 2).
     noise: float = 0.0
 
@@ -58,9 +61,10 @@ def draw_scenario(rng: np.random.Generator, traffic: TrafficConfig, horizon_s: f
     order = np.arange(m + 1) - traffic.ego_entry_index
     ego = traffic.ego_entry_index
     others = np.arange(m + 1) != ego
+    ego_speed = float(np.rint(speeds[ego])) if traffic.ego_whole_speed else float(speeds[ego])
     return Scenario(
         ego_lane=int(lanes[ego]),
-        ego_speed_mps=float(speeds[ego]),
+        ego_speed_mps=ego_speed,
         lanes=lanes[others],
         speeds_mps=speeds[others],
         entry_times_s=order[others] * traffic.entry_interval_s,

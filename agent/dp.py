@@ -1,0 +1,271 @@
+"""The exact dynamic-programming optimum on our simulator (the paper's DP benchmark).
+
+In our simulator the manual vehicles' futures are known, and the ego's accelerations are whole
+m/s^2 held for 1 s, so from its entry speed v0 the ego's speeds are v0 + k and its positions
+t v0 + j / 2 (k, j integers): the states lie on a lattice and a backward recursion over it is the
+exact optimum of the same reward, with no discretisation error. ``tests/agent/test_dp.py`` checks
+it against exhaustive search over all 7^k action sequences.
+
+State at decision t: (lane, speed index k, position index p) with v = v0 - k0 + k and
+x = p / 2 + phase(t), phase(t) = t v0 - floor(2 t v0) / 2. Lanes are SUMO's (0 = rightmost).
+The backward recursion is compiled with numba: about 10^8 state-action pairs per scenario.
+"""
+
+import os
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+
+from agent.contract import ACCELERATION_MPS2, LANE_DELTA, DrivingConfig, crash_step_penalty
+from agent.sim.scenario import Scenario, TrafficConfig
+
+
+@dataclass(frozen=True)
+class DPSolution:
+    value: float  # optimal return of the scenario
+    actions: np.ndarray  # (H,) the optimal action at each decision (infeasible ones never chosen)
+
+
+@dataclass(frozen=True)
+class _Lattice:
+    v0: float
+    k_min: int  # speed index 0 is v0 + k_min >= 0
+    n_speeds: int
+    n_pos: int
+    base: np.ndarray  # (H + 1,) floor(2 t v0)
+    phase: np.ndarray  # (H + 1,) t v0 - base[t] / 2 in [0, 0.5): index p means x = p / 2 + phase
+
+
+def _lattice(v0: float, cfg: DrivingConfig) -> _Lattice:
+    h = cfg.horizon_steps
+    k_min = -int(np.floor(v0))
+    k_max = int(np.floor(cfg.max_speed_mps - v0))
+    t = np.arange(h + 1)
+    base = np.floor(2 * t * v0).astype(np.int64)
+    phase = t * v0 - base / 2.0
+    n_pos = int(2 * cfg.max_speed_mps * h) + 3
+    return _Lattice(v0, k_min, k_max - k_min + 1, n_pos, base, phase)
+
+
+def solve(scenario: Scenario, traffic: TrafficConfig, cfg: DrivingConfig | None = None) -> DPSolution:
+    """Optimal action sequence and value for one scenario (the ego enters at x = 0, t = 0)."""
+    cfg = cfg or DrivingConfig()
+    if cfg.step_s != 1.0:
+        raise ValueError("the lattice DP assumes 1 s decisions")
+    lat = _lattice(scenario.ego_speed_mps, cfg)
+    speeds = scenario.ego_speed_mps + lat.k_min + np.arange(lat.n_speeds)
+    lane0 = scenario.ego_lane
+    k0 = -lat.k_min
+    p_lo, p_hi = _position_bounds(speeds, k0, lat, cfg.horizon_steps)
+    value, actions = _solve(
+        scenario.lanes.astype(np.int64),
+        scenario.speeds_mps.astype(np.float64),
+        scenario.entry_times_s.astype(np.float64),
+        speeds,
+        lat.base,
+        lat.phase,
+        lat.n_pos,
+        p_lo,
+        p_hi,
+        traffic.n_lanes,
+        lane0,
+        k0,
+        cfg.horizon_steps,
+        cfg.vehicle_length_m,
+        cfg.delta0_m,
+        float(cfg.grid.ahead_m),
+        float(cfg.grid.behind_m),
+        cfg.desired_speed_mps,
+        np.array(cfg.weights.as_list()),
+        crash_step_penalty(cfg),
+        ACCELERATION_MPS2.astype(np.int64),
+        LANE_DELTA.astype(np.int64),
+    )
+    return DPSolution(float(value), actions)
+
+
+def _position_bounds(speeds: np.ndarray, k0: int, lat: _Lattice, horizon: int):
+    """Smallest and largest position index reachable at each t: brake hardest, or accelerate."""
+    lo, hi = np.zeros(horizon + 1, np.int64), np.zeros(horizon + 1, np.int64)
+    for bound, sign in ((lo, -1), (hi, 1)):
+        k, p = k0, 0
+        for t in range(horizon):
+            step = next(a for a in (2, 1, 0) if 0 <= k + sign * a < len(speeds))
+            a = sign * step
+            p += lat.base[t + 1] - lat.base[t] + 2 * (k - k0) + a
+            k += a
+            bound[t + 1] = p
+    return lo, hi
+
+
+@numba.njit(cache=True, nogil=True)
+def _danger_table(t1, lanes, vspeed, t0, n_lanes, base, phase, n_pos, length, delta0, ahead, behind):
+    """Sum of f(delta) at time t1 for the ego in each lane at each lattice position."""
+    out = np.zeros((n_lanes, n_pos))
+    for m in range(lanes.shape[0]):
+        age = t1 - t0[m]
+        if age < 0:
+            continue
+        xm = vspeed[m] * age
+        lane = lanes[m]
+        for p in range(n_pos):
+            x = p / 2.0 + phase[t1]
+            rel = xm - x
+            if rel - length < ahead and rel > -behind:
+                gap = abs(rel) - length
+                if gap < 0.0:
+                    gap = 0.0
+                out[lane, p] += np.exp(-(gap - delta0))
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _collision_table(t, lanes, vspeed, t0, n_lanes, speeds, base, phase, n_pos, reach, accels):
+    """Obstacles hit during step t for the ego in lane l with speed index k, acceleration a and
+    position p: an obstacle is hit iff the ego's start x lies in [min g - reach, max g + reach],
+    g(tau) = x_m(t + tau) - (v tau + a tau^2 / 2) over the part of the step the obstacle exists."""
+    n_speeds = speeds.shape[0]
+    n_acc = accels.shape[0]
+    diff = np.zeros((n_lanes, n_speeds, n_acc, n_pos + 1), dtype=np.int32)
+    for m in range(lanes.shape[0]):
+        age = t - t0[m]
+        if age <= -1.0:
+            continue
+        tau_s = -age if age < 0 else 0.0
+        vm = vspeed[m]
+        for k in range(n_speeds):
+            v = speeds[k]
+            for ia in range(n_acc):
+                a = accels[ia]
+                g_s = vm * (age + tau_s) - (v * tau_s + 0.5 * a * tau_s * tau_s)
+                g_e = vm * (age + 1.0) - (v + 0.5 * a)
+                lo = min(g_s, g_e)
+                hi = max(g_s, g_e)
+                if a != 0:
+                    tv = (vm - v) / a
+                    if tau_s < tv < 1.0:
+                        g_v = vm * (age + tv) - (v * tv + 0.5 * a * tv * tv)
+                        lo = min(lo, g_v)
+                        hi = max(hi, g_v)
+                # x = p / 2 + phase  =>  p = 2 (x - phase)
+                p_lo = int(np.ceil(2.0 * (lo - reach - phase[t])))
+                p_hi = int(np.floor(2.0 * (hi + reach - phase[t])))
+                if p_hi < 0 or p_lo >= n_pos:
+                    continue
+                p_lo = max(p_lo, 0)
+                p_hi = min(p_hi, n_pos - 1)
+                diff[lanes[m], k, ia, p_lo] += 1
+                diff[lanes[m], k, ia, p_hi + 1] -= 1
+    out = np.empty((n_lanes, n_speeds, n_acc, n_pos), dtype=np.int32)
+    for lane in range(n_lanes):
+        for k in range(n_speeds):
+            for ia in range(n_acc):
+                run = 0
+                for p in range(n_pos):
+                    run += diff[lane, k, ia, p]
+                    out[lane, k, ia, p] = run
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _solve(
+    lanes, vspeed, t0, speeds, base, phase, n_pos, p_lo, p_hi, n_lanes, lane0, k0, horizon,
+    length, delta0,
+    ahead, behind, v_des, w, crash_pen, acc_of, dl_of,
+):
+    n_speeds = speeds.shape[0]
+    n_act = acc_of.shape[0]
+    accels = np.array([-2, -1, 0, 1, 2], dtype=np.int64)
+    keep = n_act - 1
+    value_next = np.zeros((n_lanes, n_speeds, n_pos))
+    policy = np.zeros((horizon, n_lanes, n_speeds, n_pos), dtype=np.int8)
+    reach = length + delta0
+    for t in range(horizon - 1, -1, -1):
+        danger = _danger_table(
+            t + 1, lanes, vspeed, t0, n_lanes, base, phase, n_pos, length, delta0, ahead, behind
+        )
+        coll = _collision_table(
+            t, lanes, vspeed, t0, n_lanes, speeds, base, phase, n_pos, reach, accels
+        )
+        shift = base[t + 1] - base[t]
+        steps_left = horizon - (t + 1)
+        value = np.full((n_lanes, n_speeds, n_pos), -np.inf)
+        k_lo = max(0, k0 - 2 * t)
+        k_hi = min(n_speeds - 1, k0 + 2 * t)  # speeds reachable by t
+        for lane in range(n_lanes):
+            for k in range(k_lo, k_hi + 1):
+                v = speeds[k]
+                for p in range(p_lo[t], p_hi[t] + 1):  # positions reachable by t
+                    best = -np.inf
+                    best_a = keep
+                    for act in range(n_act):
+                        a = acc_of[act]
+                        nl = lane + dl_of[act]
+                        nk = k + a
+                        if nl < 0 or nl >= n_lanes or nk < 0 or nk >= n_speeds:
+                            continue  # infeasible: the simulator turns it into keep
+                        np_ = p + shift + 2 * (k - k0) + a
+                        if np_ >= n_pos:
+                            continue
+                        ia = a + 2
+                        hits = coll[lane, k, ia, p]
+                        if nl != lane:
+                            hits += coll[nl, k, 2, p]
+                        v1 = speeds[nk]
+                        r = (
+                            -w[0] * danger[nl, np_]
+                            - w[1] * (v1 - v_des) ** 2
+                            - w[2] * hits
+                            - w[3] * (v1 - v) ** 2
+                            - w[4] * (1.0 if nl != lane else 0.0)
+                        )
+                        if hits > 0:
+                            r -= crash_pen * (steps_left + 1)
+                        else:
+                            r += value_next[nl, nk, np_]
+                        if r > best:
+                            best = r
+                            best_a = act
+                    value[lane, k, p] = best
+                    policy[t, lane, k, p] = best_a
+        value_next = value
+    # Forward pass: follow the optimal actions from the entry state.
+    actions = np.empty(horizon, dtype=np.int64)
+    lane, k, p = lane0, k0, 0
+    total = value_next[lane0, k0, 0]
+    for t in range(horizon):
+        act = policy[t, lane, k, p]
+        actions[t] = act
+        a = acc_of[act]
+        p = p + (base[t + 1] - base[t]) + 2 * (k - k0) + a
+        k = k + a
+        lane = lane + dl_of[act]
+    return total, actions
+
+
+class DPPolicy:
+    """Replays the DP optimum of each scenario: it knows the traffic's future, the learner does not.
+
+    Scenarios are solved in threads (the compiled recursion releases the GIL).
+    """
+
+    name = "dp"
+
+    def __init__(self, workers: int | None = None):
+        self.workers = workers or min(2, os.cpu_count() or 1)
+        self.plans = np.zeros((0, 0), dtype=np.int64)
+        self.t = 0
+
+    def begin(self, scenarios: list[Scenario], traffic: TrafficConfig, cfg: DrivingConfig) -> None:
+        with ThreadPoolExecutor(self.workers) as pool:
+            sols = list(pool.map(lambda sc: solve(sc, traffic, cfg), scenarios))
+        self.plans = np.stack([s.actions for s in sols])
+        self.values = np.array([s.value for s in sols])
+        self.t = 0
+
+    def act(self, grids: np.ndarray) -> np.ndarray:
+        step = min(self.t, self.plans.shape[1] - 1)
+        self.t += 1
+        return self.plans[:, step]
