@@ -1,0 +1,183 @@
+"""``freeway scenario`` and ``freeway table3``: batches of SUMO episodes (paper, Table 3).
+
+Run stand-alone as ``python -m agent.cli.sumo`` too (same exit codes as ``freeway``).
+"""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from tqdm import tqdm
+
+from agent.checkpoint import CheckpointError
+from agent.cli.common import (
+    UsageError,
+    choice_list,
+    command_line,
+    float_in,
+    int_at_least,
+    writable_dir,
+)
+from agent.sumo.batch import (
+    SUMO_POLICIES,
+    BatchConfig,
+    Condition,
+    Task,
+    make_tasks,
+    run_batch,
+    write_summary,
+)
+from agent.sumo.config import RunnerConfig, SumoMode
+from agent.sumo.runner import display_available
+from agent.sumo.scenario import DEFAULT_NET, NetworkError, inspect_network
+from agent.sumo.table3 import chart, conditions, markdown
+
+
+def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
+    p.add_argument("--net", default=str(DEFAULT_NET), help="SUMO network (.net.xml)")
+    p.add_argument("--model", default=None, help="checkpoint of the rl policy")
+    p.add_argument("--episodes", type=int_at_least(1), default=episodes)
+    p.add_argument("--seed", type=int_at_least(0), default=0)
+    p.add_argument("--workers", type=int_at_least(1), default=workers, help="processes")
+    p.add_argument("--resume", action="store_true", help="skip episodes already in --out")
+    p.add_argument("--trajectories", action="store_true", help="write trajectories/EPISODE.json")
+    p.add_argument(
+        "--sumo-mode",
+        choices=[SumoMode.LIBSUMO.value, SumoMode.TRACI.value],
+        default=SumoMode.LIBSUMO.value,
+        help="libsumo in-process (default) or sumo as its own process",
+    )
+    p.add_argument(
+        "--sumo-port",
+        type=int_at_least(1),
+        default=None,
+        metavar="P",
+        help="attach to a SUMO started with --remote-port P (implies one worker)",
+    )
+    p.add_argument("--gui", action="store_true", help="watch in sumo-gui (needs a display)")
+    p.add_argument(
+        "--max-attempts", type=int_at_least(1), default=3, help="tries per episode when SUMO dies"
+    )
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("scenario", help="a batch of SUMO scenarios on any network")
+    p.add_argument("--policy", choices=SUMO_POLICIES, default="rl")
+    p.add_argument(
+        "--slow-speed",
+        type=float_in(0, 25, low_open=True, high_open=False),
+        default=18.0,
+        metavar="V",
+        help="desired speed of slow drivers (m/s)",
+    )
+    p.add_argument(
+        "--sigma",
+        type=float_in(0, 1, high_open=False),
+        default=0.0,
+        help="SUMO driver imperfection of the manual drivers",
+    )
+    p.add_argument("--out", type=writable_dir, default="runs/scenario")
+    _common(p, episodes=100, workers=1)
+    p.set_defaults(func=run_scenario)
+
+    t = sub.add_parser("table3", help="the paper's Table 3 in SUMO (12 rows)")
+    t.add_argument("--policies", type=choice_list(SUMO_POLICIES), default=list(SUMO_POLICIES))
+    t.add_argument("--out", type=writable_dir, default="runs/table3")
+    _common(t, episodes=100, workers=2)
+    t.set_defaults(func=run_table3)
+
+
+def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchConfig, str]:
+    """Validate the network, the model and the SUMO options; a problem is a UsageError."""
+    try:
+        info = inspect_network(Path(args.net))
+    except NetworkError as exc:
+        raise UsageError(str(exc)) from None
+    model = Path(args.model) if args.model else None
+    if "rl" in policies:
+        from agent.policy_registry import DEFAULT_MODEL, make_policy
+
+        try:
+            make_policy("rl", model or DEFAULT_MODEL)
+        except CheckpointError as exc:
+            raise UsageError(str(exc)) from None
+    mode = SumoMode(args.sumo_mode)
+    if args.sumo_port is not None:
+        mode = SumoMode.ATTACH
+    if args.gui:
+        if not display_available():
+            raise UsageError("--gui needs a display (DISPLAY or WAYLAND_DISPLAY is not set)")
+        if mode is SumoMode.LIBSUMO:
+            mode = SumoMode.TRACI  # libsumo has no GUI
+    workers = 1 if (args.gui or mode is SumoMode.ATTACH) else args.workers
+    args.workers = workers
+    runner = RunnerConfig(mode=mode, port=args.sumo_port, gui=args.gui)
+    cfg = BatchConfig(
+        out=args.out,
+        net_file=info.path.resolve(),
+        model=model,
+        runner=runner,
+        trajectories=args.trajectories,
+        max_attempts=args.max_attempts,
+    )
+    return cfg, info.path.name
+
+
+def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: str) -> dict:
+    done_before = 0
+    with tqdm(total=len(tasks), desc=desc, unit="ep") as bar:
+
+        def tick(_record) -> None:
+            bar.update(1)
+
+        result = run_batch(tasks, cfg, workers=args.workers, resume=args.resume, on_episode=tick)
+        done_before = result.skipped
+    from agent.results import ResultsDir
+
+    extra = {
+        "sumo_mode": cfg.runner.mode.value,
+        "workers": args.workers,
+        "wall_s": round(result.wall_s, 2),
+        "episodes_run": len(result.records),
+        "episodes_resumed": done_before,
+        "failures": result.failures,
+    }
+    return write_summary(ResultsDir(cfg.out), tasks, args.seed, command_line(), extra)
+
+
+def run_scenario(args: argparse.Namespace) -> int:
+    cfg, net = batch_config(args, [args.policy])
+    cond = Condition(args.slow_speed, args.sigma, net)
+    tasks = make_tasks([args.policy], [cond], args.episodes, args.seed)
+    summary = _run(args, tasks, cfg, f"{args.policy} v{args.slow_speed:g} s{args.sigma:g}")
+    print(json.dumps(summary["rows"], indent=2))
+    return 0
+
+
+def run_table3(args: argparse.Namespace) -> int:
+    cfg, net = batch_config(args, args.policies)
+    tasks = make_tasks(args.policies, conditions(net), args.episodes, args.seed)
+    summary = _run(args, tasks, cfg, "table3")
+    table = markdown(summary["rows"], args.seed)
+    (args.out / "table.md").write_text(table)
+    chart(summary["rows"], args.out / "table3.png")
+    print(table)
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="freeway", description="SUMO batches (Table 3)")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    register(sub)
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except UsageError as exc:
+        parser.exit(2, f"freeway {args.command}: error: {exc}\n")
+    except KeyboardInterrupt:
+        parser.exit(130, "interrupted: finished episodes are kept; rerun with --resume\n")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,279 @@
+"""SUMO scenario files, generated from :mod:`agent.sumo.config` rather than hand-copied.
+
+The committed files in ``sumo_scenarios/`` are one output of these functions (slow 18 m/s,
+sigma 0); every Table 3 condition writes its own variant into a scratch folder. A test
+regenerates the committed files and compares them, so they can never go stale.
+"""
+
+import subprocess
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+import sumolib
+
+from agent.contract import DrivingConfig
+from agent.sumo.config import EpisodeTiming, RoadConfig, SumoConfig, TrafficConfig
+
+#: Folder of the committed scenario (plain XML, generated network, vTypes, routes, .sumocfg).
+SCENARIO_DIR = Path(__file__).resolve().parent.parent.parent / "sumo_scenarios"
+DEFAULT_NET = SCENARIO_DIR / "freeway.net.xml"
+
+#: Route id of the main road; the flows and the ego use it.
+ROUTE_ID = "main"
+MANUAL_DIST_ID = "manual"
+EGO_TYPES = {"policy": "ego_policy", "sumo-default": "ego_default", "sumo-manual": "ego_manual"}
+
+
+class NetworkError(ValueError):
+    """A network file we cannot use: missing, unreadable, or without a road of >= 2 lanes."""
+
+
+@dataclass(frozen=True)
+class NetworkInfo:
+    """The road of a network the scenarios run on: its longest edge among those with most lanes."""
+
+    path: Path
+    edge_id: str
+    n_lanes: int
+    length_m: float
+
+
+def inspect_network(path: Path) -> NetworkInfo:
+    """Find the road to drive on; raise :class:`NetworkError` with a clear message if none."""
+    path = Path(path)
+    if not path.is_file():
+        raise NetworkError(f"network file {path} does not exist")
+    try:
+        root = ET.parse(path).getroot()
+    except (ET.ParseError, OSError, UnicodeDecodeError) as exc:
+        raise NetworkError(f"network file {path} is not readable SUMO XML: {exc}") from None
+    if root.tag != "net":
+        raise NetworkError(f"{path} is not a SUMO network (root element <{root.tag}>, not <net>)")
+    best: tuple[int, float, str] | None = None
+    for edge in root.iter("edge"):
+        if edge.get("function") == "internal":
+            continue
+        lanes = edge.findall("lane")
+        if len(lanes) < 2:
+            continue
+        try:
+            length = min(float(lane.get("length", "0")) for lane in lanes)
+        except ValueError:
+            continue
+        key = (len(lanes), length, edge.get("id", ""))
+        if best is None or key[:2] > best[:2]:
+            best = key
+    if best is None:
+        raise NetworkError(f"network {path} has no road with at least two lanes")
+    return NetworkInfo(path=path, edge_id=best[2], n_lanes=best[0], length_m=best[1])
+
+
+# -- the plain network -----------------------------------------------------------------------
+def nodes_xml(road: RoadConfig) -> str:
+    return (
+        '<?xml version="1.0" encoding="UTF-8"?>\n'
+        "<nodes>\n"
+        '    <node id="start" x="0.00" y="0.00" type="priority"/>\n'
+        f'    <node id="end" x="{road.length_m:.2f}" y="0.00" type="priority"/>\n'
+        "</nodes>\n"
+    )
+
+
+def edges_xml(road: RoadConfig) -> str:
+    return (
+        '<?xml version="1.0" encoding="UTF-8"?>\n'
+        "<edges>\n"
+        f'    <edge id="{road.edge_id}" from="start" to="end" numLanes="{road.n_lanes}" '
+        f'speed="{road.speed_limit_mps:.2f}" width="{road.lane_width_m:.2f}"/>\n'
+        "</edges>\n"
+    )
+
+
+def build_network(out_dir: Path, road: RoadConfig | None = None, stem: str = "freeway") -> Path:
+    """Write the plain node/edge files and run netconvert on them; returns the .net.xml."""
+    road = road or RoadConfig()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    nod, edg, net = (out_dir / f"{stem}{ext}" for ext in (".nod.xml", ".edg.xml", ".net.xml"))
+    nod.write_text(nodes_xml(road))
+    edg.write_text(edges_xml(road))
+    cmd = [
+        sumolib.checkBinary("netconvert"),
+        "--node-files",
+        nod.name,
+        "--edge-files",
+        edg.name,
+        "--output-file",
+        net.name,
+        "--no-turnarounds",
+        "true",
+        "--offset.disable-normalization",
+        "true",
+        "--no-warnings",
+        "true",
+    ]
+    subprocess.run(cmd, cwd=out_dir, check=True, capture_output=True, text=True)
+    return net
+
+
+def strip_generated_header(text: str) -> str:
+    """The network without netconvert's comment header (it carries the date and the paths)."""
+    start = text.find("<net ")
+    return text[start:] if start >= 0 else text
+
+
+# -- vehicle types and demand ------------------------------------------------------------------
+def _vtype(
+    type_id: str,
+    traffic: TrafficConfig,
+    max_speed: float,
+    sigma: float,
+    lc: bool,
+    probability: float | None = None,
+    color: str = "1,1,0",
+    sumo_driven: bool = True,
+) -> str:
+    """One passenger vType; ``lc=False`` switches off strategic and cooperative changes."""
+    attrs = {
+        "id": type_id,
+        "vClass": "passenger",
+        "length": f"{traffic.length_m:g}",
+        "minGap": f"{traffic.min_gap_m:g}",
+        "accel": f"{traffic.accel_mps2:g}",
+        "decel": f"{traffic.decel_mps2:g}",
+        "sigma": f"{sigma:g}",
+        "maxSpeed": f"{max_speed:g}",
+        "speedFactor": "1",
+        "speedDev": "0",
+        "color": color,
+    }
+    if sumo_driven:
+        attrs["actionStepLength"] = f"{traffic.action_step_s:g}"
+    if not lc:
+        attrs["lcStrategic"] = f"{traffic.lc_strategic:g}"
+        attrs["lcCooperative"] = f"{traffic.lc_cooperative:g}"
+    if probability is not None:
+        attrs["probability"] = f"{probability:g}"
+    return "<vType " + " ".join(f'{k}="{v}"' for k, v in attrs.items()) + "/>"
+
+
+def vtypes_xml(traffic: TrafficConfig, driving: DrivingConfig | None = None) -> str:
+    """Manual drivers (fast/slow distribution) and the three ego types of Table 3."""
+    driving = driving or DrivingConfig()
+    s, vd = traffic.sigma, driving.desired_speed_mps
+    fast = _vtype("fast", traffic, traffic.fast_speed_mps, s, False, traffic.fast_fraction)
+    slow = _vtype(
+        "slow",
+        traffic,
+        traffic.slow_speed_mps,
+        s,
+        False,
+        1 - traffic.fast_fraction,
+        color="0,0.6,1",
+    )
+    lines = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        "<additional>",
+        f'    <vTypeDistribution id="{MANUAL_DIST_ID}">',
+        f"        {fast}",
+        f"        {slow}",
+        "    </vTypeDistribution>",
+        # The bridge sets the policy ego's speed itself; maxSpeed only caps it at v_max.
+        "    "
+        + _vtype(
+            EGO_TYPES["policy"],
+            traffic,
+            driving.max_speed_mps,
+            0.0,
+            False,
+            None,
+            "1,0,0",
+            sumo_driven=False,
+        ),
+        "    " + _vtype(EGO_TYPES["sumo-default"], traffic, vd, s, True, None, "1,0,1"),
+        "    " + _vtype(EGO_TYPES["sumo-manual"], traffic, vd, s, False, None, "1,0.5,0"),
+        "</additional>",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def routes_xml(edge_id: str, n_lanes: int, traffic: TrafficConfig, timing: EpisodeTiming) -> str:
+    """One random flow per lane (Bernoulli per step, seeded by SUMO's --seed) on the road."""
+    p = traffic.flow_veh_per_lane_h / 3600.0
+    end = timing.warmup_s + timing.max_insert_wait_s + 60.0 + 30.0
+    lines = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        "<routes>",
+        f'    <route id="{ROUTE_ID}" edges="{edge_id}"/>',
+    ]
+    for lane in range(n_lanes):
+        lines.append(
+            f'    <flow id="m{lane}" type="{MANUAL_DIST_ID}" route="{ROUTE_ID}" begin="0" '
+            f'end="{end:g}" probability="{p:.6f}" departLane="{lane}" departPos="base" '
+            'departSpeed="max"/>'
+        )
+    lines.append("</routes>")
+    return "\n".join(lines) + "\n"
+
+
+def sumocfg_xml(net: str, routes: str, additional: str, timing: EpisodeTiming) -> str:
+    """A stand-alone configuration (``sumo -c``) of the committed scenario, for a human to run."""
+    return (
+        '<?xml version="1.0" encoding="UTF-8"?>\n'
+        "<configuration>\n"
+        "    <input>\n"
+        f'        <net-file value="{net}"/>\n'
+        f'        <route-files value="{routes}"/>\n'
+        f'        <additional-files value="{additional}"/>\n'
+        "    </input>\n"
+        "    <time>\n"
+        '        <begin value="0"/>\n'
+        f'        <end value="{timing.warmup_s + 60:g}"/>\n'
+        f'        <step-length value="{timing.step_length_s:g}"/>\n'
+        "    </time>\n"
+        "    <processing>\n"
+        '        <step-method.ballistic value="true"/>\n'
+        '        <collision.action value="warn"/>\n'
+        '        <collision.mingap-factor value="1"/>\n'
+        '        <time-to-teleport value="-1"/>\n'
+        "    </processing>\n"
+        "</configuration>\n"
+    )
+
+
+@dataclass(frozen=True)
+class ScenarioFiles:
+    """The files one condition runs on."""
+
+    net: Path
+    additional: Path
+    routes: Path
+    road: NetworkInfo
+
+
+def write_variant(
+    out_dir: Path, cfg: SumoConfig, driving: DrivingConfig | None = None
+) -> ScenarioFiles:
+    """vTypes and routes of one condition for ``cfg.net_file`` (default: our freeway)."""
+    info = inspect_network(cfg.net_file or DEFAULT_NET)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    t = cfg.traffic
+    stem = f"v{t.slow_speed_mps:g}_g{t.sigma:g}_f{t.fast_fraction:g}"
+    add = out_dir / f"vtypes_{stem}.add.xml"
+    rou = out_dir / f"routes_{stem}_{info.edge_id}.rou.xml"
+    add.write_text(vtypes_xml(t, driving))
+    rou.write_text(routes_xml(info.edge_id, info.n_lanes, t, cfg.timing))
+    return ScenarioFiles(net=info.path.resolve(), additional=add, routes=rou, road=info)
+
+
+def write_committed(out_dir: Path = SCENARIO_DIR, cfg: SumoConfig | None = None) -> list[Path]:
+    """(Re)generate everything committed in ``sumo_scenarios/``."""
+    cfg = cfg or SumoConfig()
+    net = build_network(out_dir, cfg.road)
+    add, rou, sumocfg = (
+        out_dir / n for n in ("vtypes.add.xml", "routes.rou.xml", "freeway.sumocfg")
+    )
+    add.write_text(vtypes_xml(cfg.traffic))
+    rou.write_text(routes_xml(cfg.road.edge_id, cfg.road.n_lanes, cfg.traffic, cfg.timing))
+    sumocfg.write_text(sumocfg_xml(net.name, rou.name, add.name, cfg.timing))
+    return [out_dir / "freeway.nod.xml", out_dir / "freeway.edg.xml", net, add, rou, sumocfg]

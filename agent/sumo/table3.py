@@ -1,0 +1,85 @@
+"""Table 3 of the paper: its figures, our rows beside them, as markdown and a PNG chart."""
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from agent.sumo.batch import Condition
+
+SLOW_SPEEDS_MPS = (18.0, 16.0)
+SIGMAS = (0.0, 0.5)
+#: Paper, Table 3: (collision rate %, lane changes per scenario, average speed m/s).
+PAPER: dict[tuple[str, float, float], tuple[float, float, float]] = {
+    ("rl", 18.0, 0.0): (2, 1.93, 20.71),
+    ("sumo-default", 18.0, 0.0): (0, 0.99, 20.22),
+    ("sumo-manual", 18.0, 0.0): (0, 0.0, 19.48),
+    ("rl", 18.0, 0.5): (3, 1.92, 20.09),
+    ("sumo-default", 18.0, 0.5): (0, 0.89, 19.57),
+    ("sumo-manual", 18.0, 0.5): (0, 0.0, 19.05),
+    ("rl", 16.0, 0.0): (2, 2.02, 20.04),
+    ("sumo-default", 16.0, 0.0): (0, 0.33, 18.41),
+    ("sumo-manual", 16.0, 0.0): (0, 0.0, 17.47),
+    ("rl", 16.0, 0.5): (4, 1.83, 19.87),
+    ("sumo-default", 16.0, 0.5): (0, 0.31, 17.67),
+    ("sumo-manual", 16.0, 0.5): (0, 0.0, 17.26),
+}
+
+
+def conditions(net: str) -> list[Condition]:
+    """The paper's order: slow 18 then 16, sigma 0 then 0.5."""
+    return [Condition(v, s, net) for v in SLOW_SPEEDS_MPS for s in SIGMAS]
+
+
+def _paper(row: dict[str, Any]) -> tuple[float, float, float] | None:
+    c = row["condition"]
+    return PAPER.get((row["policy"], float(c["slow_speed_mps"]), float(c["sigma"])))
+
+
+def markdown(rows: Sequence[dict[str, Any]], seed: int) -> str:
+    """One line per row: ours, then the paper's figures."""
+    head = (
+        "| policy | slow m/s | sigma | episodes | collisions % | lane changes / ep | "
+        "avg speed m/s | paper collisions % | paper lane changes | paper avg speed |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
+    )
+    lines = []
+    for r in rows:
+        c = r["condition"]
+        p = _paper(r)
+        paper = " | ".join(f"{x:g}" for x in p) if p else "- | - | -"
+        lines.append(
+            f"| {r['policy']} | {c['slow_speed_mps']:g} | {c['sigma']:g} | {r['episodes']} | "
+            f"{r['collision_rate_pct']:.1f} | {r['lane_changes_per_episode']:.2f} | "
+            f"{r['mean_speed_mps']:.2f} | {paper} |"
+        )
+    return f"# Table 3 (SUMO), seed {seed}\n\n" + head + "\n".join(lines) + "\n"
+
+
+def chart(rows: Sequence[dict[str, Any]], path: Path) -> None:
+    """Average speed and collision rate, ours beside the paper's, one bar pair per row."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    labels = [
+        f"{r['policy']}\nv{r['condition']['slow_speed_mps']:g} s{r['condition']['sigma']:g}"
+        for r in rows
+    ]
+    papers = [_paper(r) for r in rows]
+    x = range(len(rows))
+    fig, axes = plt.subplots(2, 1, figsize=(max(8, len(rows) * 0.9), 7), sharex=True)
+    for ax, key, idx, title in (
+        (axes[0], "mean_speed_mps", 2, "average speed (m/s)"),
+        (axes[1], "collision_rate_pct", 0, "collision rate (%)"),
+    ):
+        ax.bar([i - 0.2 for i in x], [r[key] for r in rows], 0.4, label="ours")
+        ax.bar([i + 0.2 for i in x], [p[idx] if p else 0 for p in papers], 0.4, label="paper")
+        ax.set_ylabel(title)
+        ax.legend()
+    axes[0].set_ylim(14, 22)
+    axes[1].set_xticks(list(x), labels, fontsize=7)
+    fig.suptitle("Table 3: SUMO scenarios, ours vs the paper")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
