@@ -1,6 +1,7 @@
 """Checkpoints that carry their own metadata and are loaded safely (``weights_only``)."""
 
 import hashlib
+import json
 import subprocess
 from pathlib import Path
 from typing import Any
@@ -44,14 +45,20 @@ def save_checkpoint(path: Path, net: QNetwork, meta: dict[str, Any]) -> str:
     """Write weights plus provenance; returns the weights' checksum."""
     state = {k: v.detach().cpu().clone() for k, v in net.state_dict().items()}
     checksum = weights_checksum(state)
-    full_meta = {
-        "format": FORMAT,
-        "grid": GridSpec().as_dict(),
-        "actions": list(ACTION_NAMES),
-        "checksum": checksum,
-        "git_commit": git_commit(),
-        **meta,
-    }
+    # Plain JSON types only, so that torch.load(weights_only=True) can read the metadata back.
+    full_meta = json.loads(
+        json.dumps(
+            {
+                "format": FORMAT,
+                "grid": GridSpec().as_dict(),
+                "actions": list(ACTION_NAMES),
+                "checksum": checksum,
+                "git_commit": git_commit(),
+                **meta,
+            },
+            default=float,
+        )
+    )
     path.parent.mkdir(parents=True, exist_ok=True)
     torch.save({"state_dict": state, "meta": full_meta}, path)
     return checksum
@@ -80,7 +87,9 @@ def load_checkpoint(path: str | Path) -> tuple[QNetwork, dict[str, Any]]:
             f"checkpoint {path} has actions {meta.get('actions')}, not {list(ACTION_NAMES)}"
         )
     if weights_checksum(state) != meta.get("checksum"):
-        raise CheckpointError(f"checkpoint {path} is corrupt: its weights do not match its checksum")
+        raise CheckpointError(
+            f"checkpoint {path} is corrupt: its weights do not match its checksum"
+        )
     net = QNetwork()
     try:
         net.load_state_dict(state)

@@ -66,9 +66,9 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
                 "collision_rate_pct": 100.0 * sum(r.collisions > 0 for r in recs) / n,
                 "lane_changes": lane_changes,
                 "lane_changes_per_episode": lane_changes / n,
-                "desired_speed_pct": 100.0 * at_desired / steps if steps else 0.0,
-                "mean_speed_mps": sum(r.mean_speed_mps for r in recs) / n,
-                "mean_return": sum(r.ret for r in recs) / n,
+                "desired_speed_pct": float(100.0 * at_desired / steps) if steps else 0.0,
+                "mean_speed_mps": float(sum(r.mean_speed_mps for r in recs) / n),
+                "mean_return": float(sum(r.ret for r in recs) / n),
             }
         )
     return rows

@@ -47,6 +47,8 @@ class TrainConfig:
     eval_episodes: int = 100
     seed: int = 0
     torch_threads: int = 1
+    #: Stop early after this many seconds of wall time (0 = no limit); for equal-time benchmarks.
+    max_wall_s: float = 0.0
     learner: LearnerConfig = field(default_factory=LearnerConfig)
 
 
@@ -135,6 +137,9 @@ def train(
         if buffer.size >= cfg.learning_starts:
             for _ in range(cfg.updates_per_step):
                 losses.append(learner.update(buffer.sample(cfg.batch_size)))
+        out_of_time = cfg.max_wall_s > 0 and time.perf_counter() - start > cfg.max_wall_s
+        if out_of_time:
+            next_eval = env_steps  # one last validation, then stop
         if env_steps >= next_eval or env_steps >= cfg.total_env_steps:
             next_eval += cfg.eval_every_steps
             wall = time.perf_counter() - start
@@ -168,6 +173,8 @@ def train(
                         "selected_at": row,
                     },
                 )
+            if out_of_time:
+                break
     bar.close()
     log_file.close()
     plot_learning_curve(rows, out / "learning_curve.png")

@@ -4,7 +4,7 @@ import argparse
 import importlib
 import sys
 
-from agent.cli.common import UsageError
+from agent.cli.common import UsageError, set_argv
 
 #: Modules under agent.cli that each add one or more subcommands.
 COMMANDS = ("train", "evaluate", "tables", "plot")
@@ -24,6 +24,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    set_argv(argv)
     try:
         return int(args.func(args) or 0)
     except UsageError as exc:

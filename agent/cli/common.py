@@ -80,5 +80,15 @@ def existing_file(text: str) -> Path:
     return path
 
 
+_argv: list[str] | None = None
+
+
+def set_argv(argv: list[str] | None) -> None:
+    """Remember the arguments that :func:`agent.cli.main` was given, for provenance."""
+    global _argv
+    _argv = None if argv is None else list(argv)
+
+
 def command_line() -> str:
-    return "freeway " + shlex.join(sys.argv[1:])
+    """The command line that is running, as recorded in summaries and checkpoints."""
+    return "freeway " + shlex.join(sys.argv[1:] if _argv is None else _argv)

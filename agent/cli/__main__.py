@@ -1,0 +1,7 @@
+"""``python -m agent.cli`` is the same as ``freeway``."""
+
+import sys
+
+from agent.cli import main
+
+sys.exit(main())

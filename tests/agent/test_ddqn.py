@@ -1,0 +1,40 @@
+"""Double DQN: the target on a hand-computed batch, and the replay buffer."""
+
+import numpy as np
+import torch
+
+from agent.ddqn import ReplayBuffer, double_dqn_targets
+
+
+class FixedQ(torch.nn.Module):
+    """A 'network' that returns a fixed table of Q-values per input row."""
+
+    def __init__(self, table):
+        super().__init__()
+        self.table = torch.tensor(table, dtype=torch.float32)
+
+    def forward(self, x):
+        return self.table[x[:, 0].long()]
+
+
+def test_online_net_selects_and_target_net_evaluates():
+    online = FixedQ([[1.0, 5.0, 2.0], [3.0, 0.0, 4.0]])
+    target = FixedQ([[10.0, 20.0, 30.0], [7.0, 8.0, 9.0]])
+    next_obs = torch.tensor([[0.0], [1.0], [0.0]])
+    rewards = torch.tensor([1.0, -2.0, 0.5])
+    terminated = torch.tensor([0.0, 0.0, 1.0])
+    y = double_dqn_targets(online, target, rewards, next_obs, terminated, gamma=0.9)
+    # Row 0: online argmax = action 1 -> target 20 -> 1 + 0.9 * 20 = 19 (plain DQN: 1 + 27).
+    # Row 1: online argmax = action 2 -> target 9 -> -2 + 8.1. Row 2: terminal -> reward only.
+    assert torch.allclose(y, torch.tensor([19.0, 6.1, 0.5]))
+
+
+def test_replay_buffer_wraps_around():
+    buf = ReplayBuffer(capacity=5, obs_size=2, seed=0)
+    for k in range(3):
+        obs = np.full((3, 2), k, dtype=np.float32)
+        buf.add(obs, np.full(3, k), np.full(3, float(k)), obs + 1, np.zeros(3))
+    assert buf.size == 5 and buf.pos == 4
+    assert set(buf.actions.tolist()) == {1, 2}  # the first batch was overwritten but one slot
+    batch = buf.sample(64)
+    assert torch.equal(batch.next_obs, batch.obs + 1)

@@ -1,0 +1,44 @@
+"""A short real training run, and the same seed twice gives identical results."""
+
+import csv
+import hashlib
+
+import pytest
+
+from agent.checkpoint import load_checkpoint
+from agent.cli import main
+from agent.train import TrainConfig, train
+
+TINY = dict(
+    total_env_steps=2048, num_envs=16, learning_starts=256, eval_every_steps=1024,
+    eval_episodes=8, batch_size=32, buffer_size=4096,
+)
+
+
+@pytest.mark.slow
+def test_training_writes_model_log_and_curve(tmp_path):
+    code = main([
+        "train", "--out", str(tmp_path), "--steps", "4096", "--num-envs", "16",
+        "--learning-starts", "512", "--eval-every", "2048", "--eval-episodes", "8",
+    ])
+    assert code == 0
+    net, meta = load_checkpoint(tmp_path / "model.pt")
+    assert meta["command"].startswith("freeway train")
+    assert meta["train_config"]["total_env_steps"] == 4096
+    rows = list(csv.DictReader((tmp_path / "train_log.csv").open()))
+    assert [int(r["env_steps"]) for r in rows] == [2048, 4096]
+    assert float(rows[-1]["loss"]) > 0
+    assert (tmp_path / "learning_curve.png").stat().st_size > 10_000
+
+
+def test_same_seed_same_training(tmp_path):
+    def run(name, seed):
+        out = tmp_path / name
+        train(TrainConfig(seed=seed, **TINY), out, "test", progress=False)
+        return hashlib.sha256((out / "train_log.csv").read_bytes().split(b"steps_per_s")[0]), (
+            load_checkpoint(out / "model.pt")[1]["checksum"]
+        )
+
+    a, b, c = run("a", 1), run("b", 1), run("c", 2)
+    assert a[1] == b[1]
+    assert a[1] != c[1]
