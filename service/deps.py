@@ -1,10 +1,15 @@
-"""Dependencies as ``Annotated`` aliases: the loaded policy, the settings, the key, the body."""
+"""Dependencies as ``Annotated`` aliases: the loaded policy, the settings, the metrics.
+
+The action routes are the hot path and take the bare ``Request`` instead, calling
+``action_call``: FastAPI spends ~50 us solving even one dependency with a security header, a
+fifth of a single-grid request. ``document_api_key`` puts the key back into the OpenAPI schema.
+"""
 
 import secrets
+from dataclasses import dataclass
 from typing import Annotated
 
-from fastapi import Depends, HTTPException, Request, Security
-from fastapi.security import APIKeyHeader
+from fastapi import Depends, FastAPI, HTTPException, Request
 
 from agent.policies import QPolicy
 from service.grids import InputError
@@ -12,11 +17,9 @@ from service.metrics import Metrics
 from service.settings import Settings
 
 API_KEY_HEADER = "X-API-Key"
-_api_key_header = APIKeyHeader(
-    name=API_KEY_HEADER,
-    auto_error=False,
-    description="required on /v1/act* when the service has FREEWAY_API_KEY set",
-)
+API_KEY_SCHEME = "APIKeyHeader"
+#: ``openapi_extra`` of a route that ``action_call`` guards.
+REQUIRES_API_KEY = {"security": [{API_KEY_SCHEME: []}]}
 
 
 async def get_app_settings(request: Request) -> Settings:
@@ -36,9 +39,38 @@ PolicyDep = Annotated[QPolicy, Depends(get_policy)]
 MetricsDep = Annotated[Metrics, Depends(get_metrics)]
 
 
-async def require_api_key(
-    settings: SettingsDep, key: Annotated[str | None, Security(_api_key_header)]
-) -> None:
+@dataclass(frozen=True, slots=True)
+class ActionCall:
+    """Everything an action route needs, gathered by ``action_call``."""
+
+    policy: QPolicy
+    settings: Settings
+    metrics: Metrics
+    body: bytes
+    content_type: str
+
+
+async def action_call(request: Request) -> ActionCall:
+    """Check the key, then read the body within its limit."""
+    state = request.app.state
+    check_api_key(state.settings, request.headers.get(API_KEY_HEADER))
+    body = await read_body(request, state.settings.max_body_bytes)
+    content_type = request.headers.get("content-type", "")
+    return ActionCall(state.policy, state.settings, state.metrics, body, content_type)
+
+
+def document_api_key(app: FastAPI) -> None:
+    """Declare the key's scheme in the app's (cached) OpenAPI schema."""
+    components = app.openapi().setdefault("components", {})
+    components.setdefault("securitySchemes", {})[API_KEY_SCHEME] = {
+        "type": "apiKey",
+        "in": "header",
+        "name": API_KEY_HEADER,
+        "description": "required on /v1/act* when the service has FREEWAY_API_KEY set",
+    }
+
+
+def check_api_key(settings: Settings, key: str | None) -> None:
     """Constant-time comparison; no key configured means an open (loopback) service."""
     if settings.api_key is None:
         return
@@ -51,9 +83,8 @@ async def require_api_key(
         )
 
 
-async def read_body(request: Request, settings: SettingsDep) -> bytes:
-    """The body, refused once it passes ``max_body_bytes`` (declared or streamed)."""
-    limit = settings.max_body_bytes
+async def read_body(request: Request, limit: int) -> bytes:
+    """The body, refused once it passes ``limit`` bytes (declared or streamed)."""
     declared = request.headers.get("content-length", "")
     if declared.isdigit() and int(declared) > limit:
         raise InputError(f"the body has {declared} bytes; the limit is {limit}", 413)
@@ -64,6 +95,3 @@ async def read_body(request: Request, settings: SettingsDep) -> bytes:
             raise InputError(f"the body exceeds the limit of {limit} bytes", 413)
         chunks.append(chunk)
     return b"".join(chunks)
-
-
-BodyDep = Annotated[bytes, Depends(read_body)]

@@ -31,7 +31,7 @@ class InputError(ValueError):
 
 
 def parse_json(body: bytes) -> Any:
-    """Decode a JSON body; NaN and Infinity (which Python's json writes) are reported by position."""
+    """Decode a JSON body; NaN and Infinity (Python's json writes them) get reported by tile."""
     if not body:
         raise InputError("body is empty; expected a JSON object", 400)
     try:
@@ -51,15 +51,25 @@ def field(document: Any, key: str) -> Any:
     return document[key]
 
 
-def grid_from_json(value: Any, name: str = "grid", *, maybe_bool: bool = True) -> np.ndarray:
-    """One grid (3 x 175 or 525 numbers) as float32 (525,); ``maybe_bool``: the body had true/false."""
-    array = _numeric_array(value, name, GRID_SHAPES, maybe_bool, diagnose=True)
+def only_numbers(body: bytes) -> bool:
+    """True when a one-key JSON body cannot hold a string, boolean or null anywhere.
+
+    Then numpy may convert with a fixed dtype, skipping its type inference (which is also what
+    tells a number from ``"1.5"``, ``true`` or ``null``): ``true`` and ``null`` hold a "u",
+    ``false`` an "a", and the key ("grid" or "grids") neither. Each test is one memchr pass.
+    """
+    return body.count(b'"') == 2 and b"u" not in body and b"a" not in body
+
+
+def grid_from_json(value: Any, name: str = "grid", *, numbers: bool = False) -> np.ndarray:
+    """One grid (3 x 175 or 525 numbers) as float32 (525,); see ``only_numbers``."""
+    array = _numeric_array(value, name, GRID_SHAPES, numbers, diagnose=True)
     check_range(array, name)
     return array.reshape(SIZE).astype(np.float32)
 
 
 def grids_from_json(
-    value: Any, limit: int, name: str = "grids", *, maybe_bool: bool = True
+    value: Any, limit: int, name: str = "grids", *, numbers: bool = False
 ) -> np.ndarray:
     """A batch of grids as float32 (N, 525); the grids may mix the two shapes."""
     if not isinstance(value, list):
@@ -67,7 +77,7 @@ def grids_from_json(
     check_count(len(value), limit)
     try:
         shapes = ((len(value), ROWS, TILES), (len(value), SIZE))
-        array = _numeric_array(value, name, shapes, maybe_bool, diagnose=False)
+        array = _numeric_array(value, name, shapes, numbers, diagnose=False)
     except InputError:  # mixed shapes, or a bad grid: each grid on its own says which
         return np.stack([grid_from_json(g, f"{name}[{i}]") for i, g in enumerate(value)])
     check_range(array, name)
@@ -108,19 +118,19 @@ def check_range(array: np.ndarray, name: str) -> None:
 
 
 def _numeric_array(
-    value: Any, name: str, shapes: tuple[tuple[int, ...], ...], maybe_bool: bool, diagnose: bool
+    value: Any, name: str, shapes: tuple[tuple[int, ...], ...], numbers: bool, diagnose: bool
 ) -> np.ndarray:
     if not isinstance(value, list):
         raise InputError(f"{name} must be an array of {EXPECTED}, got {_kind(value)}")
     try:
-        array = np.array(value)
+        array = np.array(value, dtype=np.float64 if numbers else None)
     except (ValueError, TypeError, OverflowError):
         array = None  # ragged or unconvertible: diagnosed below
     if array is None or array.dtype.kind not in "iuf" or array.shape not in shapes:
         if diagnose:
             _diagnose(value, name)
         raise InputError(f"{name} must be {EXPECTED}, got shape {_shape_of(array)}")
-    if maybe_bool:
+    if not numbers:
         _reject_bools(value, name)
     return array
 

@@ -28,12 +28,22 @@ class Metrics:
             buckets=LATENCY_BUCKETS_S,
             registry=self.registry,
         )
+        self._children: dict[tuple[str, str], tuple[Counter, Histogram]] = {}
         self.batch_grids = Histogram(
             "freeway_batch_grids",
             "grids per accepted POST /v1/act/batch",
             buckets=BATCH_BUCKETS,
             registry=self.registry,
         )
+
+    def observe(self, route: str, status: str, seconds: float) -> None:
+        """Label lookups take a lock and a tuple hash each: keep the children once made."""
+        children = self._children.get((route, status))
+        if children is None:
+            children = self.requests.labels(route, status), self.latency.labels(route)
+            self._children[(route, status)] = children
+        children[0].inc()
+        children[1].observe(seconds)
 
 
 class MetricsMiddleware:
@@ -62,5 +72,4 @@ class MetricsMiddleware:
         try:
             await self.app(scope, receive, send_and_record)
         finally:
-            self.metrics.requests.labels(route, status).inc()
-            self.metrics.latency.labels(route).observe(time.perf_counter() - start)
+            self.metrics.observe(route, status, time.perf_counter() - start)

@@ -33,6 +33,12 @@ class Settings(BaseSettings):
     allow_unauthenticated_remote: bool = Field(
         False, description="allow a non-loopback host without an api_key (unsafe)"
     )
+    blas_threads: int = Field(
+        1,
+        ge=1,
+        le=256,
+        description="BLAS threads per forward pass; more spin and stall on a busy machine",
+    )
     access_log: bool = Field(False, description="uvicorn's per-request log (costs ~30 us each)")
 
     @field_validator("api_key", mode="before")
@@ -43,8 +49,10 @@ class Settings(BaseSettings):
     @model_validator(mode="after")
     def _refuse_open_service(self) -> "Settings":
         """An open port on a network without a key would hand out the policy to anyone."""
-        if self.api_key is None and not self.allow_unauthenticated_remote and not _is_loopback(
-            self.host
+        if (
+            self.api_key is None
+            and not self.allow_unauthenticated_remote
+            and not _is_loopback(self.host)
         ):
             raise ValueError(
                 f"host {self.host!r} is not a loopback address and no api_key is set: set "

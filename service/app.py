@@ -1,0 +1,45 @@
+"""The app factory: settings in, a FastAPI app out; the model is loaded once, at start-up."""
+
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+
+from fastapi import FastAPI
+from threadpoolctl import threadpool_limits
+
+from agent.policies import QPolicy
+from service.deps import document_api_key
+from service.errors import install_error_handlers
+from service.metrics import Metrics, MetricsMiddleware
+from service.routes import act, health, model
+from service.settings import Settings, get_settings
+
+DESCRIPTION = """The Double-DQN freeway policy over HTTP: POST a 3 x 175 tile grid, get one of the
+seven actions. Bad input is answered with a 4xx whose `detail` names the problem."""
+
+
+def create_app(settings: Settings | None = None, policy: QPolicy | None = None) -> FastAPI:
+    """``policy`` lets a caller that already loaded the checkpoint (``freeway serve``, which must
+    report a bad model before uvicorn starts) hand it over instead of loading it twice.
+
+    For ``uvicorn --factory service.app:create_app`` the settings come from ``FREEWAY_*``.
+    """
+    settings = settings or get_settings()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        app.state.policy = policy or QPolicy.from_checkpoint(settings.model_path)
+        # A batch of 256 takes 40x longer with OpenBLAS's default threads beside a busy core.
+        with threadpool_limits(limits=settings.blas_threads, user_api="blas"):
+            yield
+
+    app = FastAPI(title="freeway-ddqn policy", description=DESCRIPTION, lifespan=lifespan)
+    app.state.settings = settings
+    app.state.metrics = Metrics()
+    for router in (act.router, model.router, health.router):
+        app.include_router(router)
+    install_error_handlers(app)
+    document_api_key(app)
+    # Included routers are resolved lazily by FastAPI, so their paths come from the schema.
+    routes = frozenset(app.openapi()["paths"]) | {app.openapi_url or "", app.docs_url or ""}
+    app.add_middleware(MetricsMiddleware, metrics=app.state.metrics, routes=routes)
+    return app

@@ -1,0 +1,1 @@
+"""One router per concern, each with its prefix and tags."""

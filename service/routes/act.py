@@ -1,0 +1,90 @@
+"""POST /v1/act and /v1/act/batch: grids in, greedy actions out."""
+
+from typing import Any
+
+import numpy as np
+from fastapi import APIRouter, Request
+from fastapi.concurrency import run_in_threadpool
+from pydantic import BaseModel
+
+from agent.contract import ACTION_NAMES
+from agent.policies import QPolicy
+from service.deps import REQUIRES_API_KEY, action_call
+from service.errors import ERROR_RESPONSES, NumpyJSONResponse
+from service.grids import (
+    SIZE,
+    field,
+    grid_from_json,
+    grids_from_json,
+    grids_from_octets,
+    only_numbers,
+    parse_json,
+)
+from service.schemas import ActRequest, ActResponse, BatchActRequest, BatchActResponse
+
+OCTET_STREAM = "application/octet-stream"
+#: Bodies above this are decoded and evaluated in a worker thread, keeping the event loop free.
+INLINE_BODY_BYTES = 64 * 1024
+
+router = APIRouter(
+    prefix="/v1/act",
+    tags=["act"],
+    responses=ERROR_RESPONSES,
+)
+
+
+def _body_doc(model: type[BaseModel], binary: bool = False) -> dict[str, Any]:
+    """OpenAPI for a route that reads raw bytes (FastAPI cannot infer the body) behind the key."""
+    content: dict[str, Any] = {"application/json": {"schema": model.model_json_schema()}}
+    if binary:
+        content[OCTET_STREAM] = {
+            "schema": {
+                "type": "string",
+                "format": "binary",
+                "description": f"N x {SIZE} little-endian float32, grid after grid (row-major)",
+            }
+        }
+    return {"requestBody": {"required": True, "content": content}, **REQUIRES_API_KEY}
+
+
+@router.post(
+    "",
+    response_model=ActResponse,
+    summary="The greedy action for one grid, with its Q-values",
+    openapi_extra=_body_doc(ActRequest),
+)
+async def act(request: Request) -> NumpyJSONResponse:
+    call = await action_call(request)
+    body = call.body
+    grid = grid_from_json(field(parse_json(body), "grid"), numbers=only_numbers(body))
+    q = call.policy.q_values(grid[None])[0]
+    action = int(q.argmax())
+    return NumpyJSONResponse({"action": action, "name": ACTION_NAMES[action], "q_values": q})
+
+
+def _batch_actions(body: bytes, binary: bool, limit: int, policy: QPolicy) -> np.ndarray:
+    if binary:
+        grids = grids_from_octets(body, limit)
+    else:
+        value = field(parse_json(body), "grids")
+        grids = grids_from_json(value, limit, numbers=only_numbers(body))
+    return policy.act(grids)
+
+
+@router.post(
+    "/batch",
+    response_model=BatchActResponse,
+    summary="Greedy actions for many grids (JSON, or float32 as application/octet-stream)",
+    openapi_extra=_body_doc(BatchActRequest, binary=True),
+)
+async def act_batch(request: Request) -> NumpyJSONResponse:
+    call = await action_call(request)
+    binary = call.content_type.startswith(OCTET_STREAM)
+    job = (call.body, binary, call.settings.max_batch_grids, call.policy)
+    if len(call.body) <= INLINE_BODY_BYTES:
+        actions = _batch_actions(*job)
+    else:
+        actions = await run_in_threadpool(_batch_actions, *job)
+    call.metrics.batch_grids.observe(len(actions))
+    names = [ACTION_NAMES[a] for a in actions.tolist()]
+    return NumpyJSONResponse({"actions": actions, "names": names})

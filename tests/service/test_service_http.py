@@ -1,0 +1,96 @@
+"""The service over a real socket: uvicorn on a free loopback port, httpx as the client."""
+
+import threading
+import time
+from collections.abc import Callable, Iterator
+from pathlib import Path
+
+import httpx
+import numpy as np
+import pytest
+import uvicorn
+
+from agent.contract import ACTION_NAMES
+from agent.policies import QPolicy
+from service.app import create_app
+from service.settings import Settings
+
+
+@pytest.fixture(scope="module")
+def base_url(model_path: Path) -> Iterator[str]:
+    app = create_app(Settings(model_path=model_path, port=0))
+    config = uvicorn.Config(app, host="127.0.0.1", port=0, log_level="warning")
+    server = uvicorn.Server(config)
+    thread = threading.Thread(target=server.run, daemon=True)
+    thread.start()
+    deadline = time.monotonic() + 30
+    while not server.started:
+        assert thread.is_alive() and time.monotonic() < deadline, "uvicorn did not start"
+        time.sleep(0.02)
+    port = server.servers[0].sockets[0].getsockname()[1]
+    yield f"http://127.0.0.1:{port}"
+    server.should_exit = True
+    thread.join(10)
+
+
+@pytest.fixture(scope="module")
+def http(base_url: str) -> Iterator[httpx.Client]:
+    with httpx.Client(base_url=base_url, timeout=10) as client:
+        yield client
+
+
+def test_act_returns_the_policy_q_values(
+    http: httpx.Client, policy: QPolicy, random_grids: Callable[..., np.ndarray]
+) -> None:
+    grids = random_grids(3)
+    for grid in grids:
+        for sent in (grid.tolist(), grid.ravel().tolist()):
+            r = http.post("/v1/act", json={"grid": sent})
+            assert r.status_code == 200, r.text
+            body = r.json()
+            expected = policy.q_values(grid[None])[0]
+            np.testing.assert_array_equal(np.float32(body["q_values"]), expected)
+            assert body["action"] == int(expected.argmax())
+            assert body["name"] == ACTION_NAMES[body["action"]]
+
+
+def test_batch_json_and_octets_match_the_policy(
+    http: httpx.Client, policy: QPolicy, random_grids: Callable[..., np.ndarray]
+) -> None:
+    grids = random_grids(40, seed=1)
+    expected = policy.act(grids).tolist()
+    as_json = http.post("/v1/act/batch", json={"grids": grids.tolist()})
+    assert as_json.status_code == 200, as_json.text
+    assert as_json.json() == {"actions": expected, "names": [ACTION_NAMES[a] for a in expected]}
+    octets = grids.astype("<f4").tobytes()
+    binary = http.post(
+        "/v1/act/batch", content=octets, headers={"content-type": "application/octet-stream"}
+    )
+    assert binary.status_code == 200, binary.text
+    assert binary.json()["actions"] == policy.act(grids.astype(np.float32)).tolist()
+
+
+def test_model_health_and_metrics(
+    http: httpx.Client, policy: QPolicy, random_grids: Callable[..., np.ndarray]
+) -> None:
+    info = http.get("/v1/model").json()
+    assert info["checksum"] == policy.meta["checksum"]
+    assert info["grid"]["shape"] == [3, 175] and info["actions"] == list(ACTION_NAMES)
+    assert info["provenance"] == {"command": "test", "seed": 0}
+    assert http.get("/healthz").json() == {"status": "ok", "model_checksum": info["checksum"]}
+    http.post("/v1/act/batch", json={"grids": random_grids(5).tolist()})
+    http.post("/v1/act", content=b"not json")
+    text = http.get("/metrics").text
+    assert 'freeway_http_requests_total{route="/v1/act",status="400"}' in text
+    assert 'freeway_http_request_duration_seconds_bucket{le="0.001",route="/v1/act/batch"}' in text
+    assert 'freeway_batch_grids_bucket{le="8.0"}' in text
+
+
+def test_streamed_body_over_the_limit_is_refused(http: httpx.Client) -> None:
+    def chunks() -> Iterator[bytes]:  # no Content-Length: the limit must hold while streaming
+        for _ in range(40):
+            yield b" " * (1024 * 1024)
+
+    r = http.post("/v1/act/batch", content=chunks())
+    assert r.status_code == 413 and "limit of 33554432 bytes" in r.json()["detail"]
+    assert http.get("/healthz").status_code == 200
