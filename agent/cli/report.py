@@ -1,0 +1,26 @@
+"""``freeway report``: put the tables' results into the README (used by ``make tables``)."""
+
+import argparse
+from pathlib import Path
+
+from agent.cli.common import UsageError
+from agent.report import update_readme
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("report", help="refresh the README's Results section from table folders")
+    p.add_argument("tables", nargs="+", type=Path, help="folders holding a table.md")
+    p.add_argument("--readme", type=Path, default=Path("README.md"))
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    missing = [str(t) for t in args.tables if not (t / "table.md").is_file()]
+    if missing:
+        raise UsageError(f"no table.md in {', '.join(missing)}")
+    try:
+        update_readme(args.readme, args.tables)
+    except (OSError, ValueError) as exc:
+        raise UsageError(str(exc)) from None
+    print(f"updated {args.readme}")
+    return 0
