@@ -7,7 +7,7 @@ import sys
 from agent.cli.common import UsageError, set_argv
 
 #: Modules under agent.cli that each add one or more subcommands.
-COMMANDS = ("train", "evaluate", "tables", "plot", "report")
+COMMANDS = ("train", "evaluate", "tables", "plot", "report", "sumo", "serve")
 
 
 def build_parser() -> argparse.ArgumentParser:
