@@ -11,6 +11,7 @@ exactly the finished episodes.
 
 import json
 import multiprocessing as mp
+import os
 import shutil
 import tempfile
 import time
@@ -30,6 +31,8 @@ from agent.sumo.scenario import DEFAULT_NET, ScenarioFiles, inspect_network, wri
 
 #: Policies of the SUMO commands and who drives the ego for each.
 SUMO_POLICIES = ("rl", "sumo-default", "sumo-manual")
+#: Test hook: a worker dies on the first try of the episode with this id (tests the retry path).
+CRASH_ENV = "FREEWAY_SUMO_CRASH_EPISODE"
 DRIVERS = {"sumo-default": EgoDriver.SUMO_DEFAULT, "sumo-manual": EgoDriver.SUMO_MANUAL}
 
 
@@ -174,6 +177,8 @@ class Worker:
 
     def run(self, task: Task, attempt: int) -> dict[str, Any]:
         """One task, retried here after a SUMO death; a dict the parent can pickle."""
+        if attempt == 1 and os.environ.get(CRASH_ENV) == task.episode_id:
+            os._exit(3)  # test hook: this worker "dies with its SUMO" on the first try
         failures: list[str] = []
         while True:
             try:

@@ -155,16 +155,22 @@ class SumoEpisode:
                 break
         else:
             raise SumoError(f"the ego could not enter within {t.max_insert_wait_s:g} s")
+        return self.attach_ego()
+
+    def attach_ego(self) -> Observation:
+        """Take over the ego just inserted: its modes, its subscriptions; t = 0 starts now."""
+        self.stats = EpisodeStats()
         self.depart_time_s = self.runner.time_s()
+        self.runner.subscribe_ego(EGO_ID, self._upstream_m, self._downstream_m)
+        ego = self.runner.ego(EGO_ID)
+        if ego is None:
+            raise SumoError("the ego is not in the simulation")
         if self.driver is EgoDriver.POLICY:
             self.runner.set_speed_mode(EGO_ID, SPEED_MODE_UNCHECKED)
             self.runner.set_lane_change_mode(EGO_ID, LANE_CHANGE_MODE_TRACI_ONLY)
-            self.runner.set_speed(EGO_ID, t.ego_depart_speed_mps)
+            self.runner.set_speed(EGO_ID, ego.speed_mps)  # held until an action changes it
         elif self.driver is EgoDriver.SUMO_MANUAL:
             self.runner.set_lane_change_mode(EGO_ID, LANE_CHANGE_MODE_TRACI_ONLY)
-        self.runner.subscribe_ego(EGO_ID, self._upstream_m, self._downstream_m)
-        ego = self.runner.ego(EGO_ID)
-        assert ego is not None
         self._x_origin = ego.lane_pos_m - ego.odometer_m
         return self.observe()
 

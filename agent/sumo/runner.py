@@ -205,9 +205,15 @@ class SumoRunner:
         return int(self._call(self.sim.edge.getLaneNumber, edge_id))
 
     def add_vehicle(
-        self, veh_id: str, route_id: str, type_id: str, lane: int, depart_speed_mps: float
+        self,
+        veh_id: str,
+        route_id: str,
+        type_id: str,
+        lane: int,
+        depart_speed_mps: float,
+        depart_pos: str = "base",
     ) -> None:
-        """Insert at the start of the route's first edge, rear bumper at 0 ('base')."""
+        """Insert now; ``depart_pos`` "base" puts the rear bumper at the start of the route."""
         self._call(
             lambda: self.sim.vehicle.add(
                 veh_id,
@@ -215,7 +221,7 @@ class SumoRunner:
                 typeID=type_id,
                 depart="now",
                 departLane=str(lane),
-                departPos="base",
+                departPos=depart_pos,
                 departSpeed=f"{depart_speed_mps:g}",
             )
         )

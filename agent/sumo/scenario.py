@@ -206,7 +206,7 @@ def routes_xml(edge_id: str, n_lanes: int, traffic: TrafficConfig, timing: Episo
         "<routes>",
         f'    <route id="{ROUTE_ID}" edges="{edge_id}"/>',
     ]
-    for lane in range(n_lanes):
+    for lane in range(n_lanes if p > 0 else 0):
         lines.append(
             f'    <flow id="m{lane}" type="{MANUAL_DIST_ID}" route="{ROUTE_ID}" begin="0" '
             f'end="{end:g}" probability="{p:.6f}" departLane="{lane}" departPos="base" '

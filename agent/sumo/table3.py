@@ -4,25 +4,11 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from agent.paper import TABLE3
 from agent.sumo.batch import Condition
 
 SLOW_SPEEDS_MPS = (18.0, 16.0)
 SIGMAS = (0.0, 0.5)
-#: Paper, Table 3: (collision rate %, lane changes per scenario, average speed m/s).
-PAPER: dict[tuple[str, float, float], tuple[float, float, float]] = {
-    ("rl", 18.0, 0.0): (2, 1.93, 20.71),
-    ("sumo-default", 18.0, 0.0): (0, 0.99, 20.22),
-    ("sumo-manual", 18.0, 0.0): (0, 0.0, 19.48),
-    ("rl", 18.0, 0.5): (3, 1.92, 20.09),
-    ("sumo-default", 18.0, 0.5): (0, 0.89, 19.57),
-    ("sumo-manual", 18.0, 0.5): (0, 0.0, 19.05),
-    ("rl", 16.0, 0.0): (2, 2.02, 20.04),
-    ("sumo-default", 16.0, 0.0): (0, 0.33, 18.41),
-    ("sumo-manual", 16.0, 0.0): (0, 0.0, 17.47),
-    ("rl", 16.0, 0.5): (4, 1.83, 19.87),
-    ("sumo-default", 16.0, 0.5): (0, 0.31, 17.67),
-    ("sumo-manual", 16.0, 0.5): (0, 0.0, 17.26),
-}
 
 
 def conditions(net: str) -> list[Condition]:
@@ -32,7 +18,8 @@ def conditions(net: str) -> list[Condition]:
 
 def _paper(row: dict[str, Any]) -> tuple[float, float, float] | None:
     c = row["condition"]
-    return PAPER.get((row["policy"], float(c["slow_speed_mps"]), float(c["sigma"])))
+    by_sigma = TABLE3.get(float(c["slow_speed_mps"]), {})
+    return by_sigma.get(float(c["sigma"]), {}).get(row["policy"])
 
 
 def markdown(rows: Sequence[dict[str, Any]], seed: int) -> str:

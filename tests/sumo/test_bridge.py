@@ -1,0 +1,80 @@
+"""The bridge on hand-placed scenes in the real SUMO: grid, actions, collisions."""
+
+import numpy as np
+import pytest
+
+from agent.contract import Action, DrivingConfig, crash_step_penalty
+
+
+def test_grid_of_a_hand_placed_scene(scene):
+    # Ego in the middle lane, front at 300 m, 20 m/s; the window is [225, 400) m.
+    scene.place("left", 2, 320.0, 15.0)  # occupies [315, 320): tiles 90..94 of row 0
+    scene.place("ahead", 1, 340.0, 19.0)  # [335, 340): tiles 110..114 of row 1
+    scene.place("behind", 1, 230.5, 12.0)  # [225.5, 230.5): tiles 0..5 (partly covered)
+    scene.place("right", 0, 260.0, 18.0)  # [255, 260): tiles 30..34 of row 2
+    scene.place("far", 0, 410.0, 16.0)  # [405, 410): beyond the 100 m ahead
+    obs = scene.start(lane=1, front_m=300.0, speed_mps=20.0)
+    expected = np.zeros((3, 175), dtype=np.float32)
+    expected[0, 90:95] = 15.0
+    expected[1, 110:115] = 19.0
+    expected[1, 0:6] = 12.0
+    expected[1, 70:75] = 20.0  # the ego itself
+    expected[2, 30:35] = 18.0
+    np.testing.assert_array_equal(obs.grid, expected)
+
+
+def test_grid_marks_off_road_rows(scene):
+    obs = scene.start(lane=2, front_m=300.0, speed_mps=20.0)
+    assert (obs.grid[0] == -1).all() and (obs.grid[2] == 0).all()
+
+
+def test_accelerate_2_gives_plus_2_after_one_second(scene):
+    scene.start(lane=1, front_m=100.0, speed_mps=15.0)
+    x0 = scene.episode.last.x_m
+    out = scene.episode.step(int(Action.ACCELERATE_2))
+    ego = scene.episode.last
+    assert out.applied == Action.ACCELERATE_2
+    assert ego.ego.speed_mps == pytest.approx(17.0, abs=1e-9)
+    assert ego.x_m - x0 == pytest.approx(15.0 + 1.0, abs=1e-6)  # x0 + v0 t + a t^2 / 2
+    scene.episode.step(int(Action.KEEP))
+    assert scene.episode.last.ego.speed_mps == pytest.approx(17.0, abs=1e-9)
+    scene.episode.step(int(Action.DECELERATE_1))
+    assert scene.episode.last.ego.speed_mps == pytest.approx(16.0, abs=1e-9)
+
+
+def test_lane_changes_and_infeasible_actions(scene):
+    scene.start(lane=1, front_m=100.0, speed_mps=DrivingConfig().max_speed_mps)
+    out = scene.episode.step(int(Action.LANE_LEFT))
+    assert out.applied == Action.LANE_LEFT and scene.episode.last.ego.lane == 2
+    assert scene.episode.stats.lane_changes == 1
+    out = scene.episode.step(int(Action.LANE_LEFT))  # no lane left of lane 2: keep
+    assert out.applied == Action.KEEP and scene.episode.last.ego.lane == 2
+    out = scene.episode.step(int(Action.ACCELERATE_1))  # above the maximum speed: keep
+    assert out.applied == Action.KEEP
+    out = scene.episode.step(int(Action.LANE_RIGHT))
+    assert scene.episode.last.ego.lane == 1 and scene.episode.stats.lane_changes == 2
+
+
+def test_sumo_collision_ends_the_episode_and_crashing_never_pays(scene):
+    scene.place("obstacle", 1, 200.0, 0.0)  # stopped, a 95 m gap ahead of the ego
+    scene.start(lane=1, front_m=100.0, speed_mps=20.0)
+    cfg = DrivingConfig()
+    outs = [scene.episode.step(int(Action.KEEP))]
+    while not (outs[-1].terminated or outs[-1].truncated):
+        outs.append(scene.episode.step(int(Action.KEEP)))
+    out = outs[-1]
+    assert out.terminated and not out.truncated and len(outs) == 5  # (95 - 2) m at 20 m/s: 4.65 s
+    assert out.collided_with == ("obstacle",)
+    assert scene.episode.stats.collisions == 1
+    charged = cfg.horizon_steps - len(outs) + 1  # the crash step and every undriven one
+    assert out.terms["crash_terminal"] == pytest.approx(-crash_step_penalty(cfg) * charged)
+    # Crashing costs more than the worst collision-free episode (worst speed term every step).
+    worst_driven = -cfg.weights.speed * cfg.desired_speed_mps**2 * cfg.horizon_steps
+    assert scene.episode.stats.ret < worst_driven
+
+
+def test_unsafe_lane_change_collides(scene):
+    scene.place("beside", 2, 101.0, 20.0)  # right next to the ego in the left lane
+    scene.start(lane=1, front_m=100.0, speed_mps=20.0)
+    out = scene.episode.step(int(Action.LANE_LEFT))  # safety is off: SUMO lets it happen
+    assert out.terminated and out.collided_with == ("beside",)
