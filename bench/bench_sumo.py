@@ -1,0 +1,50 @@
+"""Plain SUMO stepping vs stepping with the bridge, per 0.1 s step (printed, not asserted).
+
+Both run the same 600 veh/lane/h freeway on libsumo in this process: "plain" reloads and steps
+with no ego control at all; "bridge" runs full episodes of the policy ego (subscriptions, grid,
+policy, 10 speed set-points per second). Usage: ``python bench/bench_sumo.py [EPISODES]``.
+"""
+
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from agent.policies import KeepPolicy
+from agent.sumo.batch import run_episode
+from agent.sumo.bridge import SumoEpisode, episode_spec
+from agent.sumo.config import EgoDriver, SumoConfig
+from agent.sumo.runner import SumoRunner, sumo_args
+from agent.sumo.scenario import write_variant
+
+
+def main(episodes: int = 20) -> None:
+    cfg = SumoConfig()
+    files = write_variant(Path(tempfile.mkdtemp()), cfg)
+    runner = SumoRunner()
+    dt = cfg.timing.step_length_s
+    steps = int(round((cfg.timing.warmup_s + 60.0) / dt))
+    t0 = time.perf_counter()
+    for i in range(episodes):
+        runner.load(sumo_args(files.net, files.routes, files.additional, i + 1, dt, None))
+        for _ in range(steps):
+            runner.step()
+    plain_ms = 1e3 * (time.perf_counter() - t0) / (episodes * steps)
+    ep = SumoEpisode(runner, files, EgoDriver.POLICY, cfg)
+    policy, sim_steps = KeepPolicy(), 0
+    t0 = time.perf_counter()
+    for i in range(episodes):
+        run_episode(ep, episode_spec(f"b{i}", 0, i, 3), policy, trajectories=False)
+        sim_steps += int(round((runner.time_s()) / dt))
+    bridge_ms = 1e3 * (time.perf_counter() - t0) / sim_steps
+    runner.close()
+    print(f"plain SUMO step (libsumo, load included): {plain_ms:.3f} ms")
+    print(f"SUMO step with the bridge (keep policy):  {bridge_ms:.3f} ms")
+    print(
+        f"bridge overhead: {bridge_ms - plain_ms:+.3f} ms per step "
+        f"({100 * (bridge_ms / plain_ms - 1):+.0f} %)"
+    )
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 20)
