@@ -8,6 +8,9 @@ EPISODES ?= 20
 NET ?=
 POLICY ?= rl
 
+TABLE_EPISODES ?= 100
+RESULTS := docs/results
+
 .PHONY: setup test test-fast demo train bench tables scenario serve cosim lint clean
 
 $(STAMP): pyproject.toml
@@ -33,7 +36,25 @@ demo: setup
 	$(BIN)/freeway table1 --episodes $(EPISODES) --seed $(SEED) --policies rl,keep --out runs/demo
 
 train: setup
-	$(BIN)/freeway train --sim freeway --seed $(SEED) --out models/freeway
+	$(BIN)/freeway train --sim freeway --seed 0 --out models/freeway
+
+tables: setup
+	$(BIN)/freeway table1 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table1
+	$(BIN)/freeway table2 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table2
+	$(BIN)/freeway table3 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table3
+	$(BIN)/freeway report $(RESULTS)/table1 $(RESULTS)/table2 $(RESULTS)/table3
+
+scenario: setup
+	$(BIN)/freeway scenario $(if $(NET),--net $(NET)) --policy $(POLICY) --episodes $(EPISODES) --seed $(SEED) --out runs/scenario
+
+serve: setup
+	$(BIN)/freeway serve
+
+bench: setup
+	$(BIN)/pip install --quiet -e '.[dev,bench]'
+	$(BIN)/python bench/bench_sim.py
+	$(BIN)/python bench/bench_service.py
+	$(BIN)/python bench/bench_sumo.py
 
 clean:
 	rm -rf runs .pytest_cache

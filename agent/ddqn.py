@@ -101,7 +101,11 @@ class DoubleDQN:
     def update(self, batch: Batch) -> dict[str, float]:
         scale = self.cfg.reward_scale
         y = double_dqn_targets(
-            self.online, self.target, batch.rewards * scale, batch.next_obs, batch.terminated,
+            self.online,
+            self.target,
+            batch.rewards * scale,
+            batch.next_obs,
+            batch.terminated,
             self.cfg.gamma,
         )
         q = self.online(batch.obs).gather(1, batch.actions.unsqueeze(1)).squeeze(1)

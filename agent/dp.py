@@ -49,7 +49,9 @@ def _lattice(v0: float, cfg: DrivingConfig) -> _Lattice:
     return _Lattice(v0, k_min, k_max - k_min + 1, n_pos, base, phase)
 
 
-def solve(scenario: Scenario, traffic: TrafficConfig, cfg: DrivingConfig | None = None) -> DPSolution:
+def solve(
+    scenario: Scenario, traffic: TrafficConfig, cfg: DrivingConfig | None = None
+) -> DPSolution:
     """Optimal action sequence and value for one scenario (the ego enters at x = 0, t = 0)."""
     cfg = cfg or DrivingConfig()
     if cfg.step_s != 1.0:
@@ -101,7 +103,9 @@ def _position_bounds(speeds: np.ndarray, k0: int, lat: _Lattice, horizon: int):
 
 
 @numba.njit(cache=True, nogil=True)
-def _danger_table(t1, lanes, vspeed, t0, n_lanes, base, phase, n_pos, length, delta0, ahead, behind):
+def _danger_table(
+    t1, lanes, vspeed, t0, n_lanes, base, phase, n_pos, length, delta0, ahead, behind
+):
     """Sum of f(delta) at time t1 for the ego in each lane at each lattice position."""
     out = np.zeros((n_lanes, n_pos))
     for m in range(lanes.shape[0]):
@@ -171,9 +175,28 @@ def _collision_table(t, lanes, vspeed, t0, n_lanes, speeds, base, phase, n_pos, 
 
 @numba.njit(cache=True, nogil=True)
 def _solve(
-    lanes, vspeed, t0, speeds, base, phase, n_pos, p_lo, p_hi, n_lanes, lane0, k0, horizon,
-    length, delta0,
-    ahead, behind, v_des, w, crash_pen, acc_of, dl_of,
+    lanes,
+    vspeed,
+    t0,
+    speeds,
+    base,
+    phase,
+    n_pos,
+    p_lo,
+    p_hi,
+    n_lanes,
+    lane0,
+    k0,
+    horizon,
+    length,
+    delta0,
+    ahead,
+    behind,
+    v_des,
+    w,
+    crash_pen,
+    acc_of,
+    dl_of,
 ):
     n_speeds = speeds.shape[0]
     n_act = acc_of.shape[0]

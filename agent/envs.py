@@ -55,7 +55,13 @@ class FreewayEnv(gym.Env):
             "applied_action": int(res.applied[0]),
             "reward_terms": {k: float(v[0]) for k, v in res.terms._asdict().items()},
         }
-        return res.obs[0], float(res.reward[0]), bool(res.terminated[0]), bool(res.truncated[0]), info
+        return (
+            res.obs[0],
+            float(res.reward[0]),
+            bool(res.terminated[0]),
+            bool(res.truncated[0]),
+            info,
+        )
 
 
 class FreewayVectorEnv(gym.vector.VectorEnv):

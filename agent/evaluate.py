@@ -34,7 +34,9 @@ def _snapshot(batch: FreewayBatch, i: int, action: int | None) -> dict:
     cfg = batch.cfg
     x, exists = batch.positions()
     rel = x[i] - batch.ego_x[i]
-    sensed = exists[i] & (rel - cfg.vehicle_length_m < cfg.grid.ahead_m) & (rel > -cfg.grid.behind_m)
+    sensed = (
+        exists[i] & (rel - cfg.vehicle_length_m < cfg.grid.ahead_m) & (rel > -cfg.grid.behind_m)
+    )
     return {
         "t": float(batch.t[i]),
         "ego": {

@@ -21,11 +21,27 @@ TABLE2: dict[float, dict[float, int]] = {
 #: (collision rate %, lane changes per scenario, average speed m/s).
 TABLE3: dict[float, dict[float, dict[str, tuple[float, float, float]]]] = {
     18.0: {
-        0.0: {"rl": (2, 1.93, 20.71), "sumo-default": (0, 0.99, 20.22), "sumo-manual": (0, 0.0, 19.48)},
-        0.5: {"rl": (3, 1.92, 20.09), "sumo-default": (0, 0.89, 19.57), "sumo-manual": (0, 0.0, 19.05)},
+        0.0: {
+            "rl": (2, 1.93, 20.71),
+            "sumo-default": (0, 0.99, 20.22),
+            "sumo-manual": (0, 0.0, 19.48),
+        },
+        0.5: {
+            "rl": (3, 1.92, 20.09),
+            "sumo-default": (0, 0.89, 19.57),
+            "sumo-manual": (0, 0.0, 19.05),
+        },
     },
     16.0: {
-        0.0: {"rl": (2, 2.02, 20.04), "sumo-default": (0, 0.33, 18.41), "sumo-manual": (0, 0.0, 17.47)},
-        0.5: {"rl": (4, 1.83, 19.87), "sumo-default": (0, 0.31, 17.67), "sumo-manual": (0, 0.0, 17.26)},
+        0.0: {
+            "rl": (2, 2.02, 20.04),
+            "sumo-default": (0, 0.33, 18.41),
+            "sumo-manual": (0, 0.0, 17.47),
+        },
+        0.5: {
+            "rl": (4, 1.83, 19.87),
+            "sumo-default": (0, 0.31, 17.67),
+            "sumo-manual": (0, 0.0, 17.26),
+        },
     },
 }

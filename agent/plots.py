@@ -25,11 +25,11 @@ def plot_trajectory(trajectory: Path, out: Path) -> Path:
         for lane in range(n_lanes):
             pts = [(t, x) for t, x, ln in points if ln == lane]
             if pts:
-                axes[lane].plot(*zip(*pts), color="0.55", lw=1.0, marker=".", ms=2)
+                axes[lane].plot(*zip(*pts, strict=True), color="0.55", lw=1.0, marker=".", ms=2)
     ego = [(s["t"], s["ego"]["x"], s["ego"]["lane"]) for s in steps]
     for lane in range(n_lanes):
         pts = [(t, x) if ln == lane else (t, float("nan")) for t, x, ln in ego]
-        axes[lane].plot(*zip(*pts), color="tab:red", lw=2.2, label="ego")
+        axes[lane].plot(*zip(*pts, strict=True), color="tab:red", lw=2.2, label="ego")
         axes[lane].set_ylabel(f"lane {lane}\nx (m)")
         axes[lane].grid(alpha=0.3)
     if header.get("collided"):

@@ -14,7 +14,7 @@ def results_markdown(table_dirs: list[Path], readme: Path) -> str:
         md = (folder / "table.md").read_text()
         rel = folder.resolve().relative_to(readme.resolve().parent).as_posix()
 
-        def fix(match: re.Match) -> str:
+        def fix(match: re.Match, rel: str = rel) -> str:
             target = match.group(2)
             if "://" in target or target.startswith("/"):
                 return match.group(0)

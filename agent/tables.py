@@ -46,8 +46,13 @@ def run_table(
             for policy in policies:
                 bar.set_postfix_str(f"{policy.name} {cond.as_dict()}")
                 run_condition(
-                    policy, cond, episodes, seed,
-                    results=results, trajectories=1, on_episodes=bar.update,
+                    policy,
+                    cond,
+                    episodes,
+                    seed,
+                    results=results,
+                    trajectories=1,
+                    on_episodes=bar.update,
                 )
     summary = results.write_summary(seed, command, {"table": spec.name})
     plots = {}

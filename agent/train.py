@@ -33,8 +33,14 @@ class TrainConfig:
     #: (entry interval s, noise) of the trained traffic, one share of the envs each: the paper
     #: trains at one vehicle every 2 s; the mix adds the other densities and sensor noise.
     conditions: tuple[tuple[float, float], ...] = (
-        (2.0, 0.0), (2.0, 0.0), (1.0, 0.0), (4.0, 0.0),
-        (8.0, 0.0), (2.0, 0.1), (1.0, 0.05), (2.0, 0.15),
+        (2.0, 0.0),
+        (2.0, 0.0),
+        (1.0, 0.0),
+        (4.0, 0.0),
+        (8.0, 0.0),
+        (2.0, 0.1),
+        (1.0, 0.05),
+        (2.0, 0.15),
     )
     buffer_size: int = 300_000
     batch_size: int = 256
@@ -53,9 +59,19 @@ class TrainConfig:
 
 
 LOG_FIELDS = [
-    "env_steps", "updates", "episodes", "epsilon", "train_return", "loss", "q_mean",
-    "eval_return", "eval_collisions", "eval_desired_speed_pct", "eval_lane_changes",
-    "steps_per_s", "wall_s",
+    "env_steps",
+    "updates",
+    "episodes",
+    "epsilon",
+    "train_return",
+    "loss",
+    "q_mean",
+    "eval_return",
+    "eval_collisions",
+    "eval_desired_speed_pct",
+    "eval_lane_changes",
+    "steps_per_s",
+    "wall_s",
 ]
 
 
@@ -159,7 +175,8 @@ def train(
             log_file.flush()
             rows.append(row)
             bar.set_postfix(
-                ret=f"{row['eval_return']:.0f}", col=row["eval_collisions"],
+                ret=f"{row['eval_return']:.0f}",
+                col=row["eval_collisions"],
                 des=f"{row['eval_desired_speed_pct']:.0f}%",
             )
             if best is None or _better(row, best):
@@ -184,7 +201,8 @@ def train(
 def _better(row: dict, best: dict) -> bool:
     """Fewer validation collisions first, then a higher mean return."""
     return (row["eval_collisions"], -row["eval_return"]) < (
-        best["eval_collisions"], -best["eval_return"]
+        best["eval_collisions"],
+        -best["eval_return"],
     )
 
 
@@ -205,9 +223,11 @@ def plot_learning_curve(rows: list[dict], path: Path) -> None:
     steps = [r["env_steps"] for r in rows]
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
     axes[0].plot(steps, [r["eval_return"] for r in rows], marker=".", label="validation")
-    train_ret = [(s, r["train_return"]) for s, r in zip(steps, rows) if r["train_return"] != ""]
+    train_ret = [
+        (s, r["train_return"]) for s, r in zip(steps, rows, strict=True) if r["train_return"] != ""
+    ]
     if train_ret:
-        axes[0].plot(*zip(*train_ret), alpha=0.6, label="training (epsilon-greedy)")
+        axes[0].plot(*zip(*train_ret, strict=True), alpha=0.6, label="training (epsilon-greedy)")
     axes[0].set(title="mean episode return", xlabel="environment steps")
     axes[0].legend()
     axes[1].plot(steps, [r["eval_collisions"] for r in rows], marker=".", color="tab:red")

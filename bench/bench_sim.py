@@ -88,14 +88,20 @@ def equal_time_training(seconds: float) -> dict[str, dict]:
     out: dict[str, dict] = {}
     cond = Condition(2.0)
     with tempfile.TemporaryDirectory() as tmp:
-        cfg = TrainConfig(max_wall_s=seconds, total_env_steps=10**9, eval_every_steps=10**9,
-                          eps_fraction=0.1, torch_threads=2)
+        cfg = TrainConfig(
+            max_wall_s=seconds,
+            total_env_steps=10**9,
+            eval_every_steps=10**9,
+            eps_fraction=0.1,
+            torch_threads=2,
+        )
         t = time.perf_counter()
         train(cfg, Path(tmp), "bench", progress=False)
         policy = QPolicy.from_checkpoint(Path(tmp) / "model.pt")
         wall = time.perf_counter() - t
     out["ours (Double DQN, batched env)"] = {
-        **summarize(run_condition(policy, cond, 100, seed=0))[0], "wall_s": wall
+        **summarize(run_condition(policy, cond, 100, seed=0))[0],
+        "wall_s": wall,
     }
     try:
         import torch
@@ -113,8 +119,13 @@ def equal_time_training(seconds: float) -> dict[str, dict]:
 
     torch.set_num_threads(2)
     model = DQN(
-        "MlpPolicy", gym.make("freeway/Freeway-v0"), policy_kwargs={"net_arch": [256, 128]},
-        learning_starts=10_000, exploration_fraction=0.1, seed=0, verbose=0,
+        "MlpPolicy",
+        gym.make("freeway/Freeway-v0"),
+        policy_kwargs={"net_arch": [256, 128]},
+        learning_starts=10_000,
+        exploration_fraction=0.1,
+        seed=0,
+        verbose=0,
     )
     t = time.perf_counter()
     model.learn(total_timesteps=10**9, callback=TimeLimit())
@@ -136,21 +147,31 @@ def main() -> None:
     ours_single = steps_per_s_env(gym.make("freeway/Freeway-v0"))
     highway = highway_env_steps_per_s()
     print("| simulator | env steps/s | vs highway-fast-v0 |\n| --- | --- | --- |")
-    for name, sps in (("ours, batched (1,024 envs)", ours_batched), ("ours, single env", ours_single)):
+    for name, sps in (
+        ("ours, batched (1,024 envs)", ours_batched),
+        ("ours, single env", ours_single),
+    ):
         ratio = f"{sps / highway:,.0f}x" if highway else "n/a"
         print(f"| {name} | {sps:,.0f} | {ratio} |")
-    print(f"| highway-env highway-fast-v0 | {highway:,.1f} | 1x |" if highway else
-          "| highway-env | not installed (pip install -e '.[bench]') | |")
+    print(
+        f"| highway-env highway-fast-v0 | {highway:,.1f} | 1x |"
+        if highway
+        else "| highway-env | not installed (pip install -e '.[bench]') | |"
+    )
     print("\n| DP, one 60 s scenario | seconds |\n| --- | --- |")
     for interval in (2.0, 1.0):
         print(f"| 1 veh./{interval:g} s | {dp_seconds(interval):.3f} |")
     if args.skip_training:
         return
-    print(f"\n| learner, {args.train_seconds:g} s wall time | collisions / 100 | desired speed %"
-          " | mean return |\n| --- | --- | --- | --- |")
+    print(
+        f"\n| learner, {args.train_seconds:g} s wall time | collisions / 100 | desired speed %"
+        " | mean return |\n| --- | --- | --- | --- |"
+    )
     for name, row in equal_time_training(args.train_seconds).items():
-        print(f"| {name} | {row['collisions']} | {row['desired_speed_pct']:.1f} |"
-              f" {row['mean_return']:.1f} |")
+        print(
+            f"| {name} | {row['collisions']} | {row['desired_speed_pct']:.1f} |"
+            f" {row['mean_return']:.1f} |"
+        )
 
 
 if __name__ == "__main__":

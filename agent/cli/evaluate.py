@@ -7,7 +7,7 @@ from tqdm import tqdm
 
 from agent.cli.common import command_line, float_in, int_at_least, writable_dir
 from agent.evaluate import Condition, run_condition
-from agent.policy_registry import FREEWAY_POLICIES, DEFAULT_MODEL, make_policy
+from agent.policy_registry import DEFAULT_MODEL, FREEWAY_POLICIES, make_policy
 from agent.results import ResultsDir
 
 
@@ -43,8 +43,13 @@ def run(args: argparse.Namespace) -> int:
     cond = Condition(args.entry_interval, args.noise)
     with tqdm(total=args.episodes, desc=f"{args.policy} {cond.as_dict()}", unit="ep") as bar:
         run_condition(
-            policy, cond, args.episodes, args.seed,
-            results=results, trajectories=args.trajectories, on_episodes=bar.update,
+            policy,
+            cond,
+            args.episodes,
+            args.seed,
+            results=results,
+            trajectories=args.trajectories,
+            on_episodes=bar.update,
         )
     summary = results.write_summary(args.seed, command_line())
     print(json.dumps(summary["rows"], indent=2))

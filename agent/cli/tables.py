@@ -8,8 +8,10 @@ from agent.tables import TABLE1_SPEC, TABLE2_SPEC, TableSpec, run_table
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    for spec, what in ((TABLE1_SPEC, "RL vs DP at four densities"),
-                       (TABLE2_SPEC, "collisions under position errors")):
+    for spec, what in (
+        (TABLE1_SPEC, "RL vs DP at four densities"),
+        (TABLE2_SPEC, "collisions under position errors"),
+    ):
         p = sub.add_parser(spec.name, help=f"reproduce the paper's {spec.name}: {what}")
         p.add_argument("--episodes", type=int_at_least(1), default=100, help="per cell")
         p.add_argument("--seed", type=int_at_least(0), default=0)

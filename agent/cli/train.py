@@ -20,7 +20,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=writable_dir, default="runs/train")
     p.add_argument("--seed", type=int_at_least(0), default=DEFAULTS.seed)
     p.add_argument(
-        "--steps", type=int_at_least(1), default=DEFAULTS.total_env_steps,
+        "--steps",
+        type=int_at_least(1),
+        default=DEFAULTS.total_env_steps,
         help=f"environment steps in all (default {DEFAULTS.total_env_steps})",
     )
     p.add_argument("--num-envs", type=int_at_least(1), default=DEFAULTS.num_envs)

@@ -8,7 +8,7 @@ from agent.contract.config import DrivingConfig
 
 
 class RewardTerms(NamedTuple):
-    """Each penalty of eq. (5), already weighted and negated, and their sum (arrays of shape (N,))."""
+    """Each penalty of eq. (5), weighted and negated, and their sum; arrays of shape (N,)."""
 
     danger: np.ndarray
     speed: np.ndarray
@@ -38,10 +38,11 @@ def crash_step_penalty(cfg: DrivingConfig) -> float:
     """Penalty of one second spent in a wreck: standing still, touching the obstacle.
 
     A collision ends the episode; the crash step itself and every step it leaves undriven are
-    charged at this rate on top of eq. (5), so crashing never pays, not even in the last step. A driven step without collision costs at most
-    w2 * max(v_d, v_max - v_d)^2 + w4 * 2^2 + w5 + w1 * (one f < 1 per obstacle nearby); the wreck's
-    w3 + w1 * e^delta0 + w2 * v_d^2 is larger whenever fewer than about 27 obstacles sit right next
-    to the ego, which two lanes' worth of 5 m cars cannot do (``tests/agent/test_reward.py``).
+    charged at this rate on top of eq. (5), so crashing never pays, not even in the last step.
+    A driven step without collision costs at most w2 * max(v_d, v_max - v_d)^2 + w4 * 2^2 + w5
+    + w1 * (one f < 1 per obstacle nearby); the wreck's w3 + w1 * e^delta0 + w2 * v_d^2 is
+    larger whenever fewer than about 27 obstacles sit right next to the ego, which two lanes'
+    worth of 5 m cars cannot do (``tests/agent/test_reward.py``).
     """
     w = cfg.weights
     worst_speed_dev = max(cfg.desired_speed_mps, cfg.max_speed_mps - cfg.desired_speed_mps)

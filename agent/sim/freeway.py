@@ -92,7 +92,7 @@ class FreewayBatch:
         self.stats.reset(mask)
 
     def load_seeded(self, idx, seed: int, episodes) -> list[Scenario]:
-        """Load episode ``episodes[k]`` of ``seed`` into slot ``idx[k]`` (same seed, same traffic)."""
+        """Load episode ``episodes[k]`` of ``seed`` into slot ``idx[k]``."""
         horizon = self.cfg.horizon_steps * self.cfg.step_s
         scenarios = [draw_scenario(episode_rng(seed, e), self.traffic, horizon) for e in episodes]
         noise = [episode_rng(seed, e, stream=1) for e in episodes]
@@ -131,14 +131,11 @@ class FreewayBatch:
         return grids.reshape(self.n, -1)
 
     def feasible(self, actions: np.ndarray) -> np.ndarray:
-        """Which of the chosen actions are feasible: the lane exists and the speed stays in range."""
+        """Which chosen actions are feasible: the lane exists and the speed stays in range."""
         lane = self.ego_lane + LANE_DELTA[actions]
         v = self.ego_v + ACCELERATION_MPS2[actions] * self.cfg.step_s
         return (
-            (lane >= 0)
-            & (lane < self.traffic.n_lanes)
-            & (v >= 0.0)
-            & (v <= self.cfg.max_speed_mps)
+            (lane >= 0) & (lane < self.traffic.n_lanes) & (v >= 0.0) & (v <= self.cfg.max_speed_mps)
         )
 
     def action_masks(self) -> np.ndarray:
@@ -179,7 +176,7 @@ class FreewayBatch:
         return (present & in_lane & (min_abs <= reach)).sum(axis=1)
 
     def step(self, actions: np.ndarray) -> StepResult:
-        """Advance every scenario by one decision step; finished slots must be reloaded by the caller."""
+        """Advance every scenario by one decision; the caller reloads finished slots."""
         cfg, dt = self.cfg, self.cfg.step_s
         actions = np.asarray(actions, dtype=np.int64)
         applied = np.where(self.feasible(actions), actions, int(Action.KEEP))

@@ -22,18 +22,40 @@ def model(tmp_path):
 
 def test_evaluate_writes_summary_episodes_and_trajectories(tmp_path, model):
     out = tmp_path / "out"
-    code = main([
-        "evaluate", "--policy", "rl", "--model", str(model), "--entry-interval", "4",
-        "--noise", "0.05", "--episodes", "3", "--seed", "9", "--out", str(out), "--trajectories",
-    ])
+    code = main(
+        [
+            "evaluate",
+            "--policy",
+            "rl",
+            "--model",
+            str(model),
+            "--entry-interval",
+            "4",
+            "--noise",
+            "0.05",
+            "--episodes",
+            "3",
+            "--seed",
+            "9",
+            "--out",
+            str(out),
+            "--trajectories",
+        ]
+    )
     assert code == 0
     summary = json.loads((out / "summary.json").read_text())
     assert summary["seed"] == 9 and summary["command"].startswith("freeway evaluate")
     (row,) = summary["rows"]
     assert row["policy"] == "rl" and row["episodes"] == 3
     assert row["condition"] == {"entry_interval_s": 4.0, "noise": 0.05}
-    for key in ("collisions", "collision_rate_pct", "lane_changes", "lane_changes_per_episode",
-                "desired_speed_pct", "mean_speed_mps"):
+    for key in (
+        "collisions",
+        "collision_rate_pct",
+        "lane_changes",
+        "lane_changes_per_episode",
+        "desired_speed_pct",
+        "mean_speed_mps",
+    ):
         assert key in row
     episodes = [json.loads(line) for line in (out / "episodes.jsonl").read_text().splitlines()]
     assert len(episodes) == 3 and all("return" in e and e["seed"] == 9 for e in episodes)
@@ -42,18 +64,50 @@ def test_evaluate_writes_summary_episodes_and_trajectories(tmp_path, model):
     assert header["vehicle_length_m"] == 5.0 and header["delta"] == "gap"
     assert header["weights"] == [1, 0.5, 20, 0.01, 0.01] and header["step_s"] == 1.0
     step = traj["steps"][0]
-    assert step["t"] == 0.0 and step["ego"]["x"] == 0.0 and step["ego"]["action"] in {
-        "lane_left", "lane_right", "accelerate_1", "accelerate_2", "decelerate_1",
-        "decelerate_2", "keep",
-    }
+    assert (
+        step["t"] == 0.0
+        and step["ego"]["x"] == 0.0
+        and step["ego"]["action"]
+        in {
+            "lane_left",
+            "lane_right",
+            "accelerate_1",
+            "accelerate_2",
+            "decelerate_1",
+            "decelerate_2",
+            "keep",
+        }
+    )
     assert all({"id", "x", "lane", "v", "length"} <= set(v) for v in step["vehicles"])
 
 
 def test_same_seed_same_scenarios_for_every_policy(tmp_path, model):
-    main(["evaluate", "--policy", "keep", "--episodes", "2", "--out", str(tmp_path / "k"),
-          "--trajectories"])
-    main(["evaluate", "--policy", "rl", "--model", str(model), "--episodes", "2",
-          "--out", str(tmp_path / "r"), "--trajectories"])
+    main(
+        [
+            "evaluate",
+            "--policy",
+            "keep",
+            "--episodes",
+            "2",
+            "--out",
+            str(tmp_path / "k"),
+            "--trajectories",
+        ]
+    )
+    main(
+        [
+            "evaluate",
+            "--policy",
+            "rl",
+            "--model",
+            str(model),
+            "--episodes",
+            "2",
+            "--out",
+            str(tmp_path / "r"),
+            "--trajectories",
+        ]
+    )
     first = {}
     for name in ("k", "r"):
         (path, *_) = sorted((tmp_path / name / "trajectories").glob("*e0000.json"))
@@ -90,9 +144,21 @@ def test_missing_and_corrupt_models_exit_2_without_traceback(tmp_path):
     bad.write_text("garbage")
     for model, message in ((tmp_path / "none.pt", "does not exist"), (bad, "not a readable")):
         proc = subprocess.run(
-            [sys.executable, "-m", "agent.cli", "evaluate", "--model", str(model),
-             "--episodes", "1", "--out", str(tmp_path / "o")],
-            capture_output=True, text=True, timeout=120,
+            [
+                sys.executable,
+                "-m",
+                "agent.cli",
+                "evaluate",
+                "--model",
+                str(model),
+                "--episodes",
+                "1",
+                "--out",
+                str(tmp_path / "o"),
+            ],
+            capture_output=True,
+            text=True,
+            timeout=120,
         )
         assert proc.returncode == 2
         assert message in proc.stderr and "Traceback" not in proc.stderr

@@ -34,7 +34,9 @@ def test_a_step_in_a_wreck_costs_more_than_any_driven_step():
     # The worst driven step: stopped (or at max speed), hardest braking, a lane change and an
     # obstacle just beyond delta0 both ahead and behind.
     worst_speed = max(cfg.desired_speed_mps, cfg.max_speed_mps - cfg.desired_speed_mps)
-    worst_driven = 2 * w.danger * 1.0 + w.speed * worst_speed**2 + w.acceleration * 4 + w.lane_change
+    worst_driven = (
+        2 * w.danger * 1.0 + w.speed * worst_speed**2 + w.acceleration * 4 + w.lane_change
+    )
     assert crash_step_penalty(cfg) > worst_driven
     assert danger(np.array([cfg.delta0_m]), cfg)[0] == 1.0
 

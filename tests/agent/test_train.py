@@ -10,17 +10,35 @@ from agent.cli import main
 from agent.train import TrainConfig, train
 
 TINY = dict(
-    total_env_steps=2048, num_envs=16, learning_starts=256, eval_every_steps=1024,
-    eval_episodes=8, batch_size=32, buffer_size=4096,
+    total_env_steps=2048,
+    num_envs=16,
+    learning_starts=256,
+    eval_every_steps=1024,
+    eval_episodes=8,
+    batch_size=32,
+    buffer_size=4096,
 )
 
 
 @pytest.mark.slow
 def test_training_writes_model_log_and_curve(tmp_path):
-    code = main([
-        "train", "--out", str(tmp_path), "--steps", "4096", "--num-envs", "16",
-        "--learning-starts", "512", "--eval-every", "2048", "--eval-episodes", "8",
-    ])
+    code = main(
+        [
+            "train",
+            "--out",
+            str(tmp_path),
+            "--steps",
+            "4096",
+            "--num-envs",
+            "16",
+            "--learning-starts",
+            "512",
+            "--eval-every",
+            "2048",
+            "--eval-episodes",
+            "8",
+        ]
+    )
     assert code == 0
     net, meta = load_checkpoint(tmp_path / "model.pt")
     assert meta["command"].startswith("freeway train")
