@@ -8,6 +8,7 @@ import pytest
 import torch
 
 from agent.checkpoint import save_checkpoint
+from agent.contract import ACTION_NAMES
 from agent.cli import main
 from agent.model import QNetwork
 
@@ -64,20 +65,8 @@ def test_evaluate_writes_summary_episodes_and_trajectories(tmp_path, model):
     assert header["vehicle_length_m"] == 5.0 and header["delta"] == "gap"
     assert header["weights"] == [1, 0.5, 20, 0.01, 0.01] and header["step_s"] == 1.0
     step = traj["steps"][0]
-    assert (
-        step["t"] == 0.0
-        and step["ego"]["x"] == 0.0
-        and step["ego"]["action"]
-        in {
-            "lane_left",
-            "lane_right",
-            "accelerate_1",
-            "accelerate_2",
-            "decelerate_1",
-            "decelerate_2",
-            "keep",
-        }
-    )
+    assert step["t"] == 0.0 and step["ego"]["x"] == 0.0
+    assert step["ego"]["action"] in ACTION_NAMES
     assert all({"id", "x", "lane", "v", "length"} <= set(v) for v in step["vehicles"])
 
 
