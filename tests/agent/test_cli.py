@@ -8,8 +8,8 @@ import pytest
 import torch
 
 from agent.checkpoint import save_checkpoint
-from agent.contract import ACTION_NAMES
 from agent.cli import main
+from agent.contract import ACTION_NAMES
 from agent.model import QNetwork
 
 
