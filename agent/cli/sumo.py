@@ -5,6 +5,7 @@ Run stand-alone as ``python -m agent.cli.sumo`` too (same exit codes as ``freewa
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -57,6 +58,17 @@ def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
     )
     p.add_argument("--gui", action="store_true", help="watch in sumo-gui (needs a display)")
     p.add_argument(
+        "--service",
+        default=None,
+        metavar="URL",
+        help="take the rl policy's actions from the HTTP service (freeway serve) at URL",
+    )
+    p.add_argument(
+        "--api-key",
+        default=None,
+        help="X-API-Key for --service (default: $FREEWAY_API_KEY, which keeps it out of ps)",
+    )
+    p.add_argument(
         "--max-attempts", type=int_at_least(1), default=3, help="tries per episode when SUMO dies"
     )
 
@@ -95,7 +107,14 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
     except NetworkError as exc:
         raise UsageError(str(exc)) from None
     model = Path(args.model) if args.model else None
-    if "rl" in policies:
+    args.service_info = None
+    if args.service:
+        from agent.remote import API_KEY_ENV, check_service
+
+        args.api_key = args.api_key or os.environ.get(API_KEY_ENV)
+    if "rl" in policies and args.service:
+        args.service_info = check_service(args.service, args.api_key).as_dict()
+    elif "rl" in policies:
         from agent.policy_registry import DEFAULT_MODEL, make_policy
 
         try:
@@ -120,6 +139,8 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
         runner=runner,
         trajectories=args.trajectories,
         max_attempts=args.max_attempts,
+        service_url=args.service,
+        service_api_key=args.api_key,
     )
     return cfg, info.path.name
 
@@ -142,6 +163,7 @@ def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: st
         "episodes_run": len(result.records),
         "episodes_resumed": done_before,
         "failures": result.failures,
+        "service": args.service_info,
     }
     return write_summary(ResultsDir(cfg.out), tasks, args.seed, command_line(), extra)
 

@@ -22,6 +22,7 @@ from multiprocessing.connection import Connection, wait
 from pathlib import Path
 from typing import Any
 
+from agent.cli.common import UsageError
 from agent.contract import DrivingConfig
 from agent.results import EpisodeRecord, ResultsDir, condition_key, summarize
 from agent.sumo.bridge import EpisodeSpec, SumoEpisode, episode_spec
@@ -81,9 +82,10 @@ class BatchConfig:
     driving: DrivingConfig = field(default_factory=DrivingConfig)
     #: Attempts per episode (a SUMO or worker death costs one).
     max_attempts: int = 3
-    #: Reserved for ``--service URL`` (a later issue): a policy whose ``act`` asks the HTTP
-    #: service; :func:`make_action_source` is the one place to build it.
+    #: ``--service URL``: the rl policy's actions come from the HTTP service
+    #: (:class:`agent.remote.ServicePolicy`, built by :func:`make_action_source`).
     service_url: str | None = None
+    service_api_key: str | None = None
 
 
 def make_action_source(policy: str, cfg: BatchConfig):
@@ -97,7 +99,9 @@ def make_action_source(policy: str, cfg: BatchConfig):
     from agent.policy_registry import DEFAULT_MODEL, make_policy
 
     if cfg.service_url is not None:
-        raise NotImplementedError("--service arrives with the HTTP service's issue")
+        from agent.remote import ServicePolicy
+
+        return ServicePolicy(cfg.service_url, api_key=cfg.service_api_key, name=policy)
     return make_policy(policy, cfg.model or DEFAULT_MODEL)
 
 
@@ -258,6 +262,8 @@ def _worker_main(conn: Connection, cfg: BatchConfig) -> None:
             task, attempt = msg
             try:
                 conn.send(worker.run(task, attempt))
+            except UsageError as exc:  # no retry fixes it (e.g. the action service is gone)
+                conn.send({"task": task, "stop": str(exc)})
             except Exception:
                 conn.send({"task": task, "failed": [traceback.format_exc(limit=5)]})
     except (EOFError, KeyboardInterrupt):
@@ -305,6 +311,7 @@ def run_batch(
     slots: list[_Slot] = []
     new: list[EpisodeRecord] = []
     failures: list[dict] = []
+    stop: str | None = None
     t0 = time.perf_counter()
 
     def spawn() -> _Slot:
@@ -355,6 +362,10 @@ def run_batch(
                     continue
                 task = s.task
                 s.task = None
+                if "stop" in msg:  # let the busy workers finish their episodes, then stop
+                    stop = stop or msg["stop"]
+                    queue.clear()
+                    continue
                 if "failed" in msg:
                     fail(task, cfg.max_attempts, msg["failed"])
                     continue
@@ -371,6 +382,11 @@ def run_batch(
                 new.append(record)
                 if on_episode is not None:
                     on_episode(record)
+        if stop is not None:
+            raise UsageError(
+                f"{stop}; the batch stopped, its {len(new)} finished episodes are kept in "
+                f"{cfg.out} (rerun with --resume to finish it)"
+            )
     finally:
         for s in slots:
             try:

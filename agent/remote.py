@@ -1,0 +1,195 @@
+"""A policy whose actions come from the HTTP service (``freeway serve``): ``--service URL``.
+
+Why a client policy rather than a special case in the bridge: the bridge only needs the
+:class:`agent.policies.Policy` protocol, so the same episode code runs with the model in-process
+or behind HTTP, and the two give identical episodes (the float32 grids travel as raw bytes).
+
+A service that is unreachable or answers an error is retried briefly (a restart, a dropped
+connection), then :class:`ServiceError` stops the batch: no retry of the episode can fix it.
+"""
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from types import TracebackType
+from typing import Any
+
+import httpx
+import numpy as np
+import orjson
+
+from agent.cli.common import UsageError
+from agent.contract import ACTION_NAMES, GridSpec
+
+#: Header the service reads the key from (``service.deps.API_KEY_HEADER``; not imported so that
+#: the bridge's workers do not pay for importing FastAPI).
+API_KEY_HEADER = "X-API-Key"
+#: Environment variable of the key, shared with the service's own setting.
+API_KEY_ENV = "FREEWAY_API_KEY"
+OCTET_STREAM = "application/octet-stream"
+#: Answers worth another try: the service is starting, overloaded or restarting behind a proxy.
+RETRY_STATUS = frozenset({429, 502, 503, 504})
+SPEC = GridSpec()
+N_ACTIONS = len(ACTION_NAMES)
+
+
+class ServiceError(UsageError):
+    """The service is unreachable, refused us, or serves another contract.
+
+    A :class:`UsageError` so that every command turns it into a message and exit code 2 (the
+    URL, key or model given does not work), never a traceback.
+    """
+
+
+@dataclass(frozen=True)
+class ServiceInfo:
+    """What ``GET /v1/model`` says is served; kept for provenance (summary, logs)."""
+
+    url: str
+    checksum: str
+    git_commit: str | None
+    provenance: dict[str, Any]
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"url": self.url, "model_checksum": self.checksum, "git_commit": self.git_commit}
+
+
+class ServicePolicy:
+    """:class:`agent.policies.Policy` over ``POST /v1/act/batch`` on one keep-alive connection.
+
+    :param url: base URL of the service, e.g. ``http://127.0.0.1:8000``.
+    :param api_key: sent as ``X-API-Key`` (the service's ``FREEWAY_API_KEY``), if any.
+    :param timeout_s: per request; a batch of one grid takes well under a millisecond.
+    :param retries: further tries after a failed request, ``backoff_s * 2**i`` apart.
+    :param binary: float32 bytes (exact, fastest) instead of JSON numbers.
+    :param transport: an ``httpx`` transport (tests: ``httpx.MockTransport``).
+    """
+
+    def __init__(
+        self,
+        url: str,
+        api_key: str | None = None,
+        timeout_s: float = 5.0,
+        retries: int = 3,
+        backoff_s: float = 0.2,
+        name: str = "rl",
+        binary: bool = True,
+        transport: httpx.BaseTransport | None = None,
+        sleep: Callable[[float], None] = time.sleep,
+    ):
+        self.name = name
+        self.url = url.rstrip("/")
+        self.retries, self.backoff_s, self.binary = retries, backoff_s, binary
+        self._sleep = sleep
+        headers = {API_KEY_HEADER: api_key} if api_key else {}
+        self._client = httpx.Client(
+            base_url=self.url, headers=headers, timeout=timeout_s, transport=transport
+        )
+        try:
+            self.info = self._check_model()
+        except BaseException:
+            self.close()
+            raise
+
+    # -- the Policy protocol -------------------------------------------------------------------
+    def act(self, grids: np.ndarray) -> np.ndarray:
+        """Actions (N,) for grids (N, 525), as the service's model chooses them."""
+        grids = np.asarray(grids, dtype=np.float32).reshape(len(grids), -1)
+        if self.binary:
+            body = np.ascontiguousarray(grids, dtype="<f4").tobytes()
+            headers = {"content-type": OCTET_STREAM}
+        else:
+            body = orjson.dumps({"grids": grids}, option=orjson.OPT_SERIALIZE_NUMPY)
+            headers = {"content-type": "application/json"}
+        answer = self._request("POST", "/v1/act/batch", content=body, headers=headers)
+        actions = np.asarray(answer.get("actions", ()), dtype=np.int64)
+        if actions.shape != (len(grids),) or not np.all((actions >= 0) & (actions < N_ACTIONS)):
+            raise ServiceError(
+                f"the service at {self.url} answered {len(actions)} actions for {len(grids)} "
+                f"grids (or an action outside 0..{N_ACTIONS - 1})"
+            )
+        return actions
+
+    def probe(self) -> ServiceInfo:
+        """One action on an empty road: fails now, not mid-batch, on a wrong or missing key."""
+        self.act(np.zeros((1, SPEC.size), dtype=np.float32))
+        return self.info
+
+    # -- plumbing ------------------------------------------------------------------------------
+    def _check_model(self) -> ServiceInfo:
+        """The service must speak our contract: same grid shape, same actions in the same order."""
+        meta = self._request("GET", "/v1/model")
+        shape = tuple(meta.get("grid", {}).get("shape", ()))
+        if shape != SPEC.shape:
+            raise ServiceError(f"the service at {self.url} expects grids {shape}, not {SPEC.shape}")
+        actions = tuple(meta.get("actions", ()))
+        if actions != tuple(ACTION_NAMES):
+            raise ServiceError(
+                f"the service at {self.url} has actions {list(actions)}, not {list(ACTION_NAMES)}"
+            )
+        return ServiceInfo(
+            url=self.url,
+            checksum=str(meta.get("checksum", "")),
+            git_commit=meta.get("git_commit"),
+            provenance=dict(meta.get("provenance") or {}),
+        )
+
+    def _request(self, method: str, path: str, **kwargs: Any) -> dict[str, Any]:
+        """One request, retried on connection problems and 429/5xx; a JSON object back."""
+        problem = ""
+        for attempt in range(self.retries + 1):
+            if attempt:
+                self._sleep(self.backoff_s * 2 ** (attempt - 1))
+            try:
+                response = self._client.request(method, path, **kwargs)
+            except httpx.TransportError as exc:
+                problem = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+                continue
+            if response.status_code in RETRY_STATUS or response.status_code >= 500:
+                problem = _describe(response)
+                continue
+            if response.is_error:  # 4xx: our request or key is wrong; another try won't help
+                raise ServiceError(
+                    f"the service at {self.url} refused {path}: {_describe(response)}"
+                )
+            try:
+                document = orjson.loads(response.content)
+            except orjson.JSONDecodeError:
+                document = None
+            if not isinstance(document, dict):
+                raise ServiceError(f"the service at {self.url} answered {path} with non-JSON")
+            return document
+        tries = self.retries + 1
+        raise ServiceError(
+            f"the service at {self.url} did not answer {path} after {tries} "
+            f"{'try' if tries == 1 else 'tries'} ({problem})"
+        )
+
+    def close(self) -> None:
+        self._client.close()
+
+    def __enter__(self) -> "ServicePolicy":
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        self.close()
+
+
+def _describe(response: httpx.Response) -> str:
+    """``HTTP 401: missing or wrong X-API-Key header`` from the service's ``detail``."""
+    try:
+        detail = orjson.loads(response.content).get("detail", "")
+    except (orjson.JSONDecodeError, AttributeError):
+        detail = response.text[:200]
+    return f"HTTP {response.status_code}" + (f": {detail}" if detail else "")
+
+
+def check_service(url: str, api_key: str | None = None) -> ServiceInfo:
+    """Fail fast, before SUMO starts: the service answers, speaks our contract, takes the key."""
+    with ServicePolicy(url, api_key=api_key) as policy:
+        return policy.probe()
