@@ -52,7 +52,7 @@ class TrafficConfig:
     fast_speed_mps: float = 25.0
     slow_speed_mps: float = 18.0
     #: Share of fast drivers among the manual vehicles (the paper gives no figure; see docs).
-    fast_fraction: float = 0.5
+    fast_fraction: float = 0.1
     sigma: float = 0.0
     flow_veh_per_lane_h: float = 600.0
     #: Gap (m) car following keeps at standstill; equal to delta0 so that SUMO's collision
