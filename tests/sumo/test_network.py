@@ -1,0 +1,494 @@
+"""Route coordinates on networks made here with netgenerate/netconvert (agent.sumo.network).
+
+Each network is small and built once per module. Expected values are computed by hand from the
+geometry we gave netconvert (and the lane/junction lengths it wrote into the .net.xml), and then
+checked against what SUMO itself does: vehicles driven by the real ``sumo`` binary (fcd output)
+must move along the route coordinate by exactly their speed each second, across every edge and
+junction boundary.
+"""
+
+import subprocess
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sumolib
+
+from agent.contract import GridSpec, build_grid
+from agent.contract.grid import VehicleView
+from agent.sumo.network import (
+    GRID_EGO_LANE,
+    GRID_LANES,
+    FlowSpec,
+    NetworkError,
+    Route,
+    check_routes_file,
+    choose_route,
+    generate_routes,
+    lane_change_target_ok,
+    lane_continues,
+    load_network,
+    parse_route_option,
+    road_mask,
+)
+
+SPEC = GridSpec()
+TILES = np.arange(SPEC.tiles)
+
+
+def _run(tool: str, *args: str) -> None:
+    subprocess.run([sumolib.checkBinary(tool), *args], check=True, capture_output=True, text=True)
+
+
+def _plain(tmp: Path, name: str, nodes: str, edges: str, cons: str = "") -> Path:
+    """netconvert a plain-XML network (nodes, edges, optional connections) into tmp/name.net.xml."""
+    (tmp / f"{name}.nod.xml").write_text(f"<nodes>{nodes}</nodes>")
+    (tmp / f"{name}.edg.xml").write_text(f"<edges>{edges}</edges>")
+    args = ["-n", str(tmp / f"{name}.nod.xml"), "-e", str(tmp / f"{name}.edg.xml")]
+    if cons:
+        (tmp / f"{name}.con.xml").write_text(f"<connections>{cons}</connections>")
+        args += ["-x", str(tmp / f"{name}.con.xml")]
+    out = tmp / f"{name}.net.xml"
+    _run("netconvert", *args, "-o", str(out))
+    return out
+
+
+def _grid_net(tmp: Path, name: str, lanes: int, junctions: int, length: float) -> Path:
+    """A straight two-way road from netgenerate (turnarounds kept: the route must not use them)."""
+    out = tmp / f"{name}.net.xml"
+    _run(
+        "netgenerate",
+        "--grid",
+        "--grid.x-number",
+        str(junctions),
+        "--grid.y-number",
+        "1",
+        "--grid.x-length",
+        str(length),
+        "-L",
+        str(lanes),
+        "-o",
+        str(out),
+    )
+    return out
+
+
+@pytest.fixture(scope="module")
+def nets(tmp_path_factory) -> dict[str, Path]:
+    tmp = tmp_path_factory.mktemp("nets")
+    return {
+        "four": _grid_net(tmp, "four", 4, 3, 400.0),
+        "two": _grid_net(tmp, "two", 2, 2, 300.0),
+        "one": _grid_net(tmp, "one", 1, 3, 200.0),
+        "curve": _plain(
+            tmp,
+            "curve",
+            '<node id="c0" x="0" y="0"/><node id="c1" x="200" y="0"/>'
+            '<node id="c2" x="300" y="100"/><node id="c3" x="300" y="300"/>',
+            '<edge id="E1" from="c0" to="c1" numLanes="3" speed="30"/>'
+            '<edge id="E2" from="c1" to="c2" numLanes="3" speed="30"'
+            ' shape="200,0 270.71,29.29 300,100"/>'
+            '<edge id="E3" from="c2" to="c3" numLanes="3" speed="30"/>',
+        ),
+        # 3 lanes (A), a 1-lane on-ramp R joins as the new lane 0 of B (4 lanes), which ends
+        # (lane drop) where B meets C (3 lanes).
+        "merge": _plain(
+            tmp,
+            "merge",
+            '<node id="n0" x="0" y="0"/><node id="n1" x="500" y="0"/>'
+            '<node id="r0" x="300" y="-40"/><node id="n2" x="800" y="0"/>'
+            '<node id="n3" x="1200" y="0"/>',
+            '<edge id="A" from="n0" to="n1" numLanes="3" speed="33.33"/>'
+            '<edge id="R" from="r0" to="n1" numLanes="1" speed="25"/>'
+            '<edge id="B" from="n1" to="n2" numLanes="4" speed="33.33"/>'
+            '<edge id="C" from="n2" to="n3" numLanes="3" speed="33.33"/>',
+            '<connection from="A" to="B" fromLane="0" toLane="1"/>'
+            '<connection from="A" to="B" fromLane="1" toLane="2"/>'
+            '<connection from="A" to="B" fromLane="2" toLane="3"/>'
+            '<connection from="R" to="B" fromLane="0" toLane="0"/>',
+        ),
+    }
+
+
+def _length(net, lane_id: str) -> float:
+    return net.getLane(lane_id).getLength()
+
+
+def _via(net, a: str, b: str, from_lane: int) -> str:
+    """The internal lane of the connection a_from_lane -> b, as netconvert named it."""
+    (conn,) = [
+        c
+        for c in net.getEdge(a).getConnections(net.getEdge(b))
+        if c.getFromLane().getIndex() == from_lane
+    ]
+    return conn.getViaLaneID()
+
+
+def _mask_from(ranges: list[list[tuple[int, int]]]) -> np.ndarray:
+    """A hand-written mask: for each row, the half-open tile ranges that are road."""
+    mask = np.zeros(SPEC.shape, dtype=bool)
+    for row, spans in enumerate(ranges):
+        for lo, hi in spans:
+            mask[row, lo:hi] = True
+    return mask
+
+
+ALL = [(0, SPEC.tiles)]
+
+
+# --------------------------------------------------------------------------- 4 lanes
+
+
+def test_four_lanes_route_positions_and_mask(nets):
+    net = load_network(nets["four"])
+    route = choose_route(net)
+    # Both carriageways are 800.1 m; the tie goes to the smaller ids; no U-turn route.
+    assert route.edges == ("A0B0", "B0C0")
+    via = _via(net, "A0B0", "B0C0", 2)
+    gap = _length(net, via)
+    assert gap == pytest.approx(0.1)  # a straight junction: SUMO's minimal internal length
+    assert route.starts_m == pytest.approx((0.0, 400.0 + gap))
+    assert route.length_m == pytest.approx(800.0 + gap)
+    assert route.route_x("A0B0", 3, 123.4) == pytest.approx(123.4)
+    assert route.route_x("B0C0", 2, 10.0) == pytest.approx(410.0 + gap)
+    edge_id, lane = via.rsplit("_", 1)
+    assert route.route_x(edge_id, int(lane), 0.05) == pytest.approx(400.05)
+    assert route.route_x("B0A0", 0, 5.0) is None  # the opposite carriageway is not on the route
+    # Leftmost of 4 lanes at 100 m: no lane to the left; only ego +-1 shown.
+    assert np.array_equal(road_mask(route, 100.0, 3, "A0B0"), _mask_from([[], ALL, ALL]))
+    # Lane 1 near the start: tiles before x = 0 are off the road (centre 30 - 75 + j + 0.5 < 0).
+    start = [(45, SPEC.tiles)]
+    assert np.array_equal(road_mask(route, 30.0, 1, "A0B0"), _mask_from([start] * 3))
+    # Rightmost lane near the end: no lane to the right, road ends at 800.1 (675.5 + j < 800.1).
+    end = [(0, 125)]
+    assert np.array_equal(road_mask(route, 750.0, 0, "B0C0"), _mask_from([end, end, []]))
+    # Two lanes left of the ego: outside the grid, the builder drops it.
+    assert route.lateral_index("B0C0", 3, "A0B0", 1) == 2
+    assert lane_change_target_ok(route, "A0B0", 1, +1)
+    assert not lane_change_target_ok(route, "A0B0", 3, +1)
+    assert not lane_change_target_ok(route, "A0B0", 0, -1)
+    assert not lane_change_target_ok(route, edge_id, int(lane), -1)  # never on a junction
+
+
+# --------------------------------------------------------------------------- 2 lanes
+
+
+def test_two_lanes(nets):
+    net = load_network(nets["two"])
+    route = choose_route(net)
+    assert route.edges == ("A0B0",)
+    assert route.length_m == pytest.approx(300.0)
+    assert np.array_equal(road_mask(route, 150.0, 0, "A0B0"), _mask_from([ALL, ALL, []]))
+    assert np.array_equal(road_mask(route, 150.0, 1, "A0B0"), _mask_from([[], ALL, ALL]))
+    assert lane_change_target_ok(route, "A0B0", 0, +1)
+    assert not lane_change_target_ok(route, "A0B0", 1, +1)
+
+
+# --------------------------------------------------------------------------- curved road
+
+
+def test_curved_road_positions(nets):
+    net = load_network(nets["curve"])
+    route = choose_route(net)
+    assert route.edges == ("E1", "E2", "E3")
+    j1 = _length(net, _via(net, "E1", "E2", 1))
+    j2 = _length(net, _via(net, "E2", "E3", 1))
+    e2 = _length(net, "E2_0")
+    # The curve is longer than the chord polyline (2 x 76.54 m); all lanes share one length.
+    assert e2 > 150.0 and _length(net, "E2_2") == pytest.approx(e2)
+    assert route.starts_m == pytest.approx((0.0, 200.0 + j1, 200.0 + j1 + e2 + j2))
+    assert route.route_x("E2", 2, 50.0) == pytest.approx(200.0 + j1 + 50.0)
+    assert route.route_x("E3", 0, 5.0) == pytest.approx(200.0 + j1 + e2 + j2 + 5.0)
+    assert route.length_m == pytest.approx(400.0 + j1 + e2 + j2)
+    # Middle lane in the curve: all three lanes are road as far as the grid reaches.
+    assert np.array_equal(road_mask(route, 250.0, 1, "E2"), _mask_from([ALL] * 3))
+    assert route.lateral_index("E3", 2, "E2", 1) == 1
+
+
+def test_explicit_routes(nets):
+    net = load_network(nets["curve"])
+    assert choose_route(net, ["E2", "E3"]).edges == ("E2", "E3")
+    assert parse_route_option(" E1, E2 ,E3") == ["E1", "E2", "E3"]
+    assert parse_route_option("") is None
+
+
+# --------------------------------------------------------------------------- merge + lane drop
+
+
+@pytest.fixture(scope="module")
+def merge(nets) -> tuple[object, Route]:
+    net = load_network(nets["merge"])
+    return net, choose_route(net)
+
+
+def test_merge_route_and_positions(merge):
+    net, route = merge
+    assert route.edges == ("A", "B", "C")  # the 1-lane ramp is not part of the default route
+    a, b = _length(net, "A_0"), _length(net, "B_0")
+    j1 = _length(net, _via(net, "A", "B", 0))
+    j2 = _length(net, _via(net, "B", "C", 1))
+    assert a == pytest.approx(450.5) and b == pytest.approx(342.18)  # as netconvert wrote them
+    assert route.starts_m == pytest.approx((0.0, a + j1, a + j1 + b + j2))
+    assert route.route_x("B", 1, 10.0) == pytest.approx(a + j1 + 10.0)
+    assert route.route_x("C", 2, 100.0) == pytest.approx(a + j1 + b + j2 + 100.0)
+    # The ramp's junction lane spans the same gap as the main road's, from the end of A.
+    ramp_via = _via(net, "R", "B", 0)
+    edge_id, lane = ramp_via.rsplit("_", 1)
+    assert route.route_x(edge_id, int(lane), 0.0) == pytest.approx(a)
+    assert route.route_x(edge_id, int(lane), _length(net, ramp_via)) == pytest.approx(a + j1)
+    assert route.route_x("R", 0, 100.0) is None  # the ramp itself runs apart from the road
+
+
+def test_merge_lateral_mapping(merge):
+    _, route = merge
+    # Lane 0 of A continues as lane 1 of B and as lane 0 of C; B's lane 0 is the added one.
+    assert route.shifts == (0, -1, 0)
+    assert route.lateral_index("B", 1, "A", 0) == 0
+    assert route.lateral_index("B", 0, "A", 0) == -1
+    assert route.lateral_index("C", 0, "B", 1) == 0
+    assert route.lateral_index("B", 3, "C", 2) == 0
+    assert route.lateral_index("A", 1, "B", 0) == 2
+    ramp_lane = route.lateral_of(*_split(_via(merge[0], "R", "B", 0)))
+    assert ramp_lane == -1
+
+
+def _split(lane_id: str) -> tuple[str, int]:
+    edge_id, lane = lane_id.rsplit("_", 1)
+    return edge_id, int(lane)
+
+
+def test_merge_masks(merge):
+    net, route = merge
+    a, j1 = _length(net, "A_0"), _length(net, _via(net, "A", "B", 0))
+    b_end = a + j1 + _length(net, "B_0")
+    assert a == pytest.approx(450.5) and b_end == pytest.approx(796.0)
+    # Ego in A's right lane at 400 m: the added lane begins where A ends, 50.5 m ahead:
+    # centre 325 + j + 0.5 >= 450.5  <=>  j >= 125.
+    assert np.array_equal(
+        road_mask(route, 400.0, 0, "A"), _mask_from([ALL, ALL, [(125, SPEC.tiles)]])
+    )
+    # Ego in B's lane 1 at 750 m: the lane to its right drops at 796 m:
+    # 675.5 + j < 796 <=> j <= 120.
+    ego_b = 750.0 - a - j1
+    x = route.route_x("B", 1, ego_b)
+    assert x == pytest.approx(750.0)
+    assert np.array_equal(road_mask(route, x, 1, "B"), _mask_from([ALL, ALL, [(0, 121)]]))
+    # Ego in B's lane 0 (the acceleration lane): nothing to its right, its own row ends at 796 m.
+    assert np.array_equal(road_mask(route, x, 0, "B"), _mask_from([ALL, [(0, 121)], []]))
+
+
+def test_merge_grid_by_hand(merge):
+    """The grid the bridge builds at the lane drop equals a hand-written one."""
+    net, route = merge
+    ego_edge, ego_lane, ego_pos, ego_v = "B", 1, 750.0 - 453.82, 20.0
+    ego_x = route.route_x(ego_edge, ego_lane, ego_pos)
+    others = [  # (edge, lane, lane position, speed): right of the ego, ahead on C, left behind
+        ("B", 0, ego_pos + 20.0, 15.0),
+        ("C", 0, 30.0, 17.0),
+        ("A", 1, 440.0, 19.0),
+    ]
+    views = [
+        VehicleView(
+            GRID_EGO_LANE + route.lateral_index(e, lane, ego_edge, ego_lane),
+            route.route_x(e, lane, pos),
+            5.0,
+            v,
+        )
+        for e, lane, pos, v in others
+    ]
+    grid = build_grid(
+        GRID_EGO_LANE,
+        ego_x,
+        ego_v,
+        views,
+        n_lanes=GRID_LANES,
+        ego_length_m=5.0,
+        road_mask=road_mask(route, ego_x, ego_lane, ego_edge),
+    )
+    expected = np.zeros(SPEC.shape, dtype=np.float32)
+    expected[1, 70:75] = 20.0  # ego: front at tile 75, 5 m long
+    expected[2, 90:95] = 15.0  # B_0, 20 m ahead of the ego in the lane to the right
+    expected[2, 121:] = -1.0  # ... which ends at 796 m (46 m ahead of the ego)
+    c_front = 804.0 + 30.0  # C_0 continues B_1, the ego's own lane: 84 m ahead
+    expected[1, 154:159] = 17.0
+    assert route.route_x("C", 0, 30.0) == pytest.approx(c_front)
+    a_front = 440.0  # A_1 continues as B_2, left of the ego: 310 m behind, outside the grid
+    assert route.route_x("A", 1, 440.0) == pytest.approx(a_front)
+    np.testing.assert_array_equal(grid, expected)
+
+
+def test_merge_lane_changes(merge):
+    _, route = merge
+    assert not lane_change_target_ok(route, "B", 1, -1)  # into the lane that ends
+    assert lane_change_target_ok(route, "B", 2, -1)
+    assert not lane_change_target_ok(route, "A", 0, -1)
+    assert not lane_change_target_ok(route, "C", 2, +1)
+    assert not lane_continues(route, "B", 0) and lane_continues(route, "B", 1)
+
+
+# --------------------------------------------------------------------------- against SUMO itself
+
+
+STEP_S = 0.1
+
+
+def _fcd_steps(net_file: Path, routes: Path, tmp: Path, end_s: int) -> dict[str, list]:
+    """Drive the real sumo and collect each vehicle's (lane id, pos, speed) per step."""
+    vtypes = tmp / "vtypes.add.xml"
+    vtypes.write_text(
+        '<additional><vType id="fast" maxSpeed="25" speedDev="0" sigma="0"/>'
+        '<vType id="slow" maxSpeed="18" speedDev="0" sigma="0"/></additional>'
+    )
+    fcd = tmp / "fcd.xml"
+    _run(
+        "sumo",
+        "-n",
+        str(net_file),
+        "-r",
+        str(routes),
+        "-a",
+        str(vtypes),
+        "--end",
+        str(end_s),
+        "--fcd-output",
+        str(fcd),
+        "--no-step-log",
+        "--seed",
+        "1",
+        "--step-length",
+        str(STEP_S),
+    )
+    tracks: dict[str, list] = {}
+    for step in ET.parse(fcd).getroot():
+        for v in step:
+            tracks.setdefault(v.get("id"), []).append(
+                (v.get("lane"), float(v.get("pos")), float(v.get("speed")))
+            )
+    return tracks
+
+
+@pytest.mark.parametrize("name", ["curve", "merge"])
+def test_route_x_follows_sumo(nets, name, tmp_path):
+    """Each step a vehicle's route x grows by new speed x step (Euler), across every boundary.
+
+    Short steps, so that cars are seen on the few metres of junction lanes too.
+    """
+    net = load_network(nets[name])
+    route = choose_route(net)
+    routes = generate_routes(
+        net,
+        route,
+        tmp_path / "gen.rou.xml",
+        FlowSpec(vtype_ids=("fast", "slow"), fractions=(0.5, 0.5), end_s=30.0),
+    )
+    check_routes_file(net, routes)
+    if name == "merge":  # ramp traffic, to cross the ramp's junction lane
+        routes.write_text(
+            routes.read_text().replace(
+                "</routes>",
+                '<flow id="ramp" type="slow" begin="0" end="30" period="3" from="R" to="C"'
+                ' departLane="0" departSpeed="desired"/></routes>',
+            )
+        )
+    tracks = _fcd_steps(nets[name], routes, tmp_path, 60)
+    crossings, checked = set(), 0
+    for track in tracks.values():
+        prev = None
+        for lane_id, pos, speed in track:
+            edge_id, lane = _split(lane_id)
+            x = route.route_x(edge_id, lane, pos)
+            if x is not None and prev is not None:
+                assert x - prev[0] == pytest.approx(speed * STEP_S, abs=0.01), (lane_id, prev[1])
+                checked += 1
+                if edge_id != prev[1]:
+                    crossings.add((prev[1], edge_id))
+            prev = None if x is None else (x, edge_id)
+    assert checked > 200
+    assert any(a.startswith(":") or b.startswith(":") for a, b in crossings)
+    assert {e for pair in crossings for e in pair} >= set(route.edges)
+    if name == "merge":  # a ramp car went from the ramp's junction lane onto B, checked
+        assert (_split(_via(net, "R", "B", 0))[0], "B") in crossings
+
+
+# --------------------------------------------------------------------------- traffic files
+
+
+def test_generate_routes_rates(merge, tmp_path):
+    net, route = merge
+    out = generate_routes(
+        net,
+        route,
+        tmp_path / "r.rou.xml",
+        FlowSpec(vtype_ids=("fast", "slow"), fractions=(3, 1), arrivals="uniform"),
+    )
+    root = ET.parse(out).getroot()
+    assert root.find("route").get("edges") == "A B C"
+    rates = {f.get("type"): float(f.get("vehsPerHour")) for f in root.iter("flow")}
+    assert rates == pytest.approx({"fast": 1350.0, "slow": 450.0})  # 600 x 3 lanes, 3:1
+    with pytest.raises(NetworkError, match="fractions"):
+        generate_routes(net, route, tmp_path / "x.rou.xml", FlowSpec(("a",), fractions=(1, 2)))
+
+
+# --------------------------------------------------------------------------- bad input
+
+
+def test_bad_network_files(nets, tmp_path):
+    with pytest.raises(NetworkError, match="not found"):
+        load_network(tmp_path / "nope.net.xml")
+    garbage = tmp_path / "garbage.net.xml"
+    garbage.write_text("this is not xml <<<")
+    with pytest.raises(NetworkError, match="cannot read SUMO network"):
+        load_network(garbage)
+    routes_as_net = tmp_path / "routes.net.xml"
+    routes_as_net.write_text('<routes><route id="r" edges="a b"/></routes>')
+    with pytest.raises(NetworkError, match="no road edges"):
+        load_network(routes_as_net)
+    with pytest.raises(NetworkError, match="no edge with at least two lanes"):
+        load_network(nets["one"])
+
+
+def test_ring_needs_an_explicit_route(tmp_path):
+    ring = _plain(
+        tmp_path,
+        "ring",
+        '<node id="p" x="0" y="0"/><node id="q" x="300" y="0"/><node id="s" x="150" y="200"/>',
+        '<edge id="pq" from="p" to="q" numLanes="2"/><edge id="qs" from="q" to="s" numLanes="2"/>'
+        '<edge id="sp" from="s" to="p" numLanes="2"/>',
+    )
+    net = load_network(ring)
+    with pytest.raises(NetworkError, match="closed loops.*--route"):
+        choose_route(net)
+    assert choose_route(net, ["pq", "qs", "sp"]).edges == ("pq", "qs", "sp")
+
+
+def test_bad_routes(nets):
+    net = load_network(nets["merge"])
+    with pytest.raises(NetworkError, match="'Z' does not exist"):
+        choose_route(net, ["A", "Z"])
+    with pytest.raises(NetworkError, match="'A' and 'C' are not connected"):
+        choose_route(net, ["A", "C"])
+    with pytest.raises(NetworkError, match="'C' and 'A' are not connected"):
+        choose_route(net, ["C", "A"])
+    with pytest.raises(NetworkError, match="appears twice"):
+        choose_route(net, ["A", "A"])
+    with pytest.raises(NetworkError, match="empty"):
+        choose_route(net, [])
+    with pytest.raises(NetworkError, match="internal"):
+        choose_route(net, [_split(_via(net, "A", "B", 0))[0]])
+
+
+def test_bad_routes_file(nets, tmp_path):
+    net = load_network(nets["merge"])
+    with pytest.raises(NetworkError, match="routes file not found"):
+        check_routes_file(net, tmp_path / "none.rou.xml")
+    bad = tmp_path / "bad.rou.xml"
+    bad.write_text('<routes><route id="r1" edges="A B"/><route id="r2" edges="A Q C"/></routes>')
+    with pytest.raises(NetworkError, match=r"<route id='r2'> references edge 'Q'"):
+        check_routes_file(net, bad)
+    bad.write_text('<routes><trip id="t" from="A" to="nowhere"/></routes>')
+    with pytest.raises(NetworkError, match="'nowhere'"):
+        check_routes_file(net, bad)
+    bad.write_text("<routes><flow")
+    with pytest.raises(NetworkError, match="cannot read routes file"):
+        check_routes_file(net, bad)
