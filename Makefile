@@ -50,6 +50,9 @@ scenario: setup
 serve: setup
 	$(BIN)/freeway serve
 
+cosim: setup
+	$(BIN)/python -m agent.cosim --episodes $(or $(COSIM_EPISODES),2) --seed $(SEED)
+
 bench: setup
 	$(BIN)/pip install --quiet -e '.[dev,bench]'
 	$(BIN)/python bench/bench_sim.py
