@@ -1,0 +1,170 @@
+"""The bridge over HTTP: the service's actions give the in-process policy's episodes exactly;
+a service that is gone stops the batch with a message, keeping the finished episodes."""
+
+import json
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import httpx
+import numpy as np
+import pytest
+
+from agent.cli import main as freeway
+from agent.cli.common import UsageError
+from agent.contract import ACTION_NAMES, GridSpec
+from agent.cosim import free_port, http_ok
+from agent.policies import QPolicy
+from agent.remote import ServiceError, ServicePolicy
+from agent.results import ResultsDir
+from agent.sumo.batch import BatchConfig, Condition, make_tasks, run_batch
+
+SPEC = GridSpec()
+
+
+def start_service(model: Path) -> tuple[subprocess.Popen, str]:
+    """``freeway serve`` on a free loopback port, as its own process, once healthy."""
+    port = free_port()
+    cmd = [sys.executable, "-m", "agent.cli", "serve", "--model", str(model), "--port", str(port)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    url = f"http://127.0.0.1:{port}"
+    deadline = time.monotonic() + 30
+    while not http_ok(f"{url}/healthz"):
+        if proc.poll() is not None or time.monotonic() > deadline:
+            proc.kill()
+            pytest.fail(f"freeway serve did not start: {proc.communicate()[1].decode()[-2000:]}")
+        time.sleep(0.1)
+    return proc, url
+
+
+def stop(proc: subprocess.Popen) -> None:
+    proc.terminate()
+    try:
+        proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+
+
+@pytest.fixture(scope="module")
+def service(model_path) -> Iterator[str]:
+    proc, url = start_service(model_path)
+    yield url
+    stop(proc)
+
+
+def _scenario(out: Path, *source: str) -> list[str]:
+    return [
+        "scenario",
+        "--episodes",
+        "2",
+        "--seed",
+        "4",
+        "--trajectories",
+        "--out",
+        str(out),
+        *source,
+    ]
+
+
+def _episodes(out: Path) -> tuple[list[dict], dict[str, list]]:
+    records = [r.to_json() for r in ResultsDir(out).load_episodes()]
+    actions = {}
+    for r in records:
+        steps = json.loads((out / "trajectories" / f"{r['episode']}.json").read_text())["steps"]
+        actions[r["episode"]] = [s["ego"]["action"] for s in steps]
+    return records, actions
+
+
+def test_service_gives_the_in_process_episodes(tmp_path, model_path, service):
+    assert freeway(_scenario(tmp_path / "local", "--model", str(model_path))) == 0
+    assert freeway(_scenario(tmp_path / "http", "--service", service)) == 0
+    local, http = _episodes(tmp_path / "local"), _episodes(tmp_path / "http")
+    assert len(local[0]) == 2 and local == http
+    assert any(len(set(a)) > 1 for a in local[1].values()), "the policy never changed its action"
+    summary = json.loads((tmp_path / "http" / "summary.json").read_text())
+    assert summary["service"]["url"] == service
+    assert len(summary["service"]["model_checksum"]) == 64
+
+
+def test_json_and_binary_bodies_agree_with_the_model(model_path, service):
+    grids = np.random.default_rng(0).uniform(-1, 60, (32, SPEC.size)).astype(np.float32)
+    expected = QPolicy.from_checkpoint(model_path).act(grids)
+    for binary in (True, False):
+        with ServicePolicy(service, binary=binary) as policy:
+            assert np.array_equal(policy.act(grids), expected)
+
+
+def test_service_gone_midway_stops_the_batch_keeping_finished_episodes(tmp_path, model_path):
+    proc, url = start_service(model_path)
+    cfg = BatchConfig(out=tmp_path, service_url=url)
+    tasks = make_tasks(["rl"], [Condition(18.0, 0.0)], 3, seed=4)
+
+    def kill_service(record) -> None:
+        if proc.poll() is None:
+            stop(proc)
+
+    try:
+        with pytest.raises(UsageError, match="did not answer") as info:
+            run_batch(tasks, cfg, on_episode=kill_service)
+    finally:
+        stop(proc)
+    assert "1 finished episodes are kept" in str(info.value)
+    assert len(ResultsDir(tmp_path).load_episodes()) == 1
+    # --resume finishes the batch (here with the same model in-process), redoing nothing.
+    resumed = run_batch(tasks, BatchConfig(out=tmp_path, model=model_path), resume=True)
+    assert resumed.skipped == 1 and len(ResultsDir(tmp_path).load_episodes()) == 3
+
+
+def test_unreachable_service_is_a_message_and_exit_code_2(tmp_path):
+    url = f"http://127.0.0.1:{free_port()}"
+    cmd = [sys.executable, "-m", "agent.cli", "scenario", "--service", url, "--episodes", "1"]
+    done = subprocess.run([*cmd, "--out", str(tmp_path)], capture_output=True, text=True)
+    assert done.returncode == 2
+    assert f"the service at {url} did not answer /v1/model after 4 tries" in done.stderr
+    assert "Traceback" not in done.stderr
+
+
+# -- the client alone, against a stub transport -------------------------------------------
+MODEL = {"grid": {"shape": list(SPEC.shape)}, "actions": list(ACTION_NAMES), "checksum": "abc"}
+
+
+def _stub(answers: list[httpx.Response]) -> tuple[httpx.MockTransport, list[httpx.Request]]:
+    seen: list[httpx.Request] = []
+
+    def handle(request: httpx.Request) -> httpx.Response:
+        seen.append(request)
+        if request.url.path == "/v1/model":
+            return httpx.Response(200, json=MODEL)
+        return answers.pop(0)
+
+    return httpx.MockTransport(handle), seen
+
+
+def test_client_retries_a_busy_service_then_succeeds():
+    transport, seen = _stub([httpx.Response(503), httpx.Response(200, json={"actions": [3]})])
+    policy = ServicePolicy("http://stub", transport=transport, sleep=lambda s: None)
+    assert policy.info.checksum == "abc"
+    assert policy.act(np.zeros((1, SPEC.size))).tolist() == [3]
+    assert [r.url.path for r in seen] == ["/v1/model", "/v1/act/batch", "/v1/act/batch"]
+    assert seen[-1].headers["content-type"] == "application/octet-stream"
+    assert len(seen[-1].content) == SPEC.size * 4
+
+
+def test_client_does_not_retry_a_refusal():
+    refusal = httpx.Response(401, json={"detail": "missing or wrong X-API-Key header"})
+    transport, seen = _stub([refusal])
+    policy = ServicePolicy("http://stub", api_key="k", transport=transport)
+    with pytest.raises(ServiceError, match="HTTP 401: missing or wrong X-API-Key"):
+        policy.act(np.zeros((1, SPEC.size)))
+    assert len(seen) == 2 and seen[-1].headers["x-api-key"] == "k"
+
+
+def test_client_refuses_a_service_with_other_actions():
+    def handle(request: httpx.Request) -> httpx.Response:
+        return httpx.Response(200, json={**MODEL, "actions": ["keep"]})
+
+    with pytest.raises(ServiceError, match="has actions"):
+        ServicePolicy("http://stub", transport=httpx.MockTransport(handle))
