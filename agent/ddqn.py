@@ -51,6 +51,23 @@ class ReplayBuffer:
         )
 
 
+def value_rescale(x: torch.Tensor, eps: float = 1e-3) -> torch.Tensor:
+    """h(x) = sign(x)(sqrt(|x| + 1) - 1) + eps x (Pohlen et al., 2018).
+
+    A crash costs thousands of times a second at the wrong speed; learning h(Q) instead of Q
+    compresses that range so the small differences between good actions stay resolvable,
+    without clipping rewards (which would let crashing pay).
+    """
+    return torch.sign(x) * (torch.sqrt(torch.abs(x) + 1.0) - 1.0) + eps * x
+
+
+def value_unrescale(y, eps: float = 1e-3):
+    """The inverse of :func:`value_rescale`, for tensors and numpy arrays alike."""
+    xp = torch if isinstance(y, torch.Tensor) else np
+    root = (xp.sqrt(1.0 + 4.0 * eps * (xp.abs(y) + 1.0 + eps)) - 1.0) / (2.0 * eps)
+    return xp.sign(y) * (root**2 - 1.0)
+
+
 @torch.no_grad()
 def double_dqn_targets(
     online: QNetwork,
@@ -59,15 +76,20 @@ def double_dqn_targets(
     next_obs: torch.Tensor,
     terminated: torch.Tensor,
     gamma: float,
+    rescaled: bool = False,
 ) -> torch.Tensor:
     """y = r + gamma (1 - done) Q_target(s', argmax_a Q_online(s', a)).
 
     The online net picks the next action and the target net values it; plain DQN would take
-    max_a Q_target(s', a), which overestimates.
+    max_a Q_target(s', a), which overestimates. With ``rescaled`` the nets output h(Q) and the
+    target is h(r + gamma (1 - done) h^-1(...)).
     """
     next_actions = online(next_obs).argmax(dim=1, keepdim=True)
     next_values = target(next_obs).gather(1, next_actions).squeeze(1)
-    return rewards + gamma * (1.0 - terminated) * next_values
+    if rescaled:
+        next_values = value_unrescale(next_values)
+    y = rewards + gamma * (1.0 - terminated) * next_values
+    return value_rescale(y) if rescaled else y
 
 
 @dataclass(frozen=True)
@@ -79,12 +101,16 @@ class LearnerConfig:
     max_grad_norm: float = 10.0
     #: Rewards are multiplied by this before learning; a crash costs thousands of units.
     reward_scale: float = 0.01
+    #: Learn h(Q) (:func:`value_rescale`) rather than Q.
+    value_rescaling: bool = True
+    #: The learning rate falls linearly to this fraction of itself over the run.
+    lr_final_fraction: float = 0.1
 
 
 class DoubleDQN:
     """Online and target Q-networks and the Huber-loss update between them."""
 
-    def __init__(self, cfg: LearnerConfig, seed: int = 0):
+    def __init__(self, cfg: LearnerConfig, seed: int = 0, total_updates: int = 0):
         torch.manual_seed(seed)
         self.cfg = cfg
         self.online = QNetwork()
@@ -92,6 +118,11 @@ class DoubleDQN:
         self.target.load_state_dict(self.online.state_dict())
         self.target.eval()
         self.optimizer = torch.optim.Adam(self.online.parameters(), lr=cfg.learning_rate)
+        end = cfg.lr_final_fraction
+        self.scheduler = torch.optim.lr_scheduler.LambdaLR(
+            self.optimizer,
+            lambda k: 1.0 - (1.0 - end) * min(1.0, k / total_updates) if total_updates else 1.0,
+        )
         self.updates = 0
 
     @torch.no_grad()
@@ -99,7 +130,7 @@ class DoubleDQN:
         return self.online(torch.from_numpy(obs)).argmax(dim=1).numpy()
 
     def update(self, batch: Batch) -> dict[str, float]:
-        scale = self.cfg.reward_scale
+        scale, rescaled = self.cfg.reward_scale, self.cfg.value_rescaling
         y = double_dqn_targets(
             self.online,
             self.target,
@@ -107,6 +138,7 @@ class DoubleDQN:
             batch.next_obs,
             batch.terminated,
             self.cfg.gamma,
+            rescaled,
         )
         q = self.online(batch.obs).gather(1, batch.actions.unsqueeze(1)).squeeze(1)
         loss = F.smooth_l1_loss(q, y)
@@ -114,7 +146,9 @@ class DoubleDQN:
         loss.backward()
         torch.nn.utils.clip_grad_norm_(self.online.parameters(), self.cfg.max_grad_norm)
         self.optimizer.step()
+        self.scheduler.step()
         self.updates += 1
         if self.updates % self.cfg.target_sync_updates == 0:
             self.target.load_state_dict(self.online.state_dict())
-        return {"loss": float(loss.detach()), "q_mean": float(q.detach().mean()) / scale}
+        q_real = value_unrescale(q.detach()) if rescaled else q.detach()
+        return {"loss": float(loss.detach()), "q_mean": float(q_real.mean()) / scale}

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from agent.contract import ACCELERATION_MPS2, LANE_DELTA, DrivingConfig, crash_step_penalty
+from agent.contract import ACCELERATION_MPS2, LANE_DELTA, DrivingConfig, crash_penalty
 from agent.sim.scenario import Scenario, TrafficConfig
 
 
@@ -81,7 +81,7 @@ def solve(
         float(cfg.grid.behind_m),
         cfg.desired_speed_mps,
         np.array(cfg.weights.as_list()),
-        crash_step_penalty(cfg),
+        crash_penalty(cfg),
         ACCELERATION_MPS2.astype(np.int64),
         LANE_DELTA.astype(np.int64),
     )
@@ -213,7 +213,6 @@ def _solve(
             t, lanes, vspeed, t0, n_lanes, speeds, base, phase, n_pos, reach, accels
         )
         shift = base[t + 1] - base[t]
-        steps_left = horizon - (t + 1)
         value = np.full((n_lanes, n_speeds, n_pos), -np.inf)
         k_lo = max(0, k0 - 2 * t)
         k_hi = min(n_speeds - 1, k0 + 2 * t)  # speeds reachable by t
@@ -245,7 +244,7 @@ def _solve(
                             - w[4] * (1.0 if nl != lane else 0.0)
                         )
                         if hits > 0:
-                            r -= crash_pen * (steps_left + 1)
+                            r -= crash_pen
                         else:
                             r += value_next[nl, nk, np_]
                         if r > best:

@@ -7,6 +7,7 @@ import numpy as np
 
 from agent.checkpoint import load_checkpoint
 from agent.contract import Action
+from agent.ddqn import value_unrescale
 from agent.model import NumpyQ, QNetwork
 
 
@@ -35,14 +36,25 @@ class QPolicy:
     def __init__(self, net: QNetwork, meta: dict | None = None):
         self.meta = meta or {}
         self.q = NumpyQ(net)
+        learner = self.meta.get("train_config", {}).get("learner", {})
+        self.rescaled = bool(learner.get("value_rescaling", False))
+        self.reward_scale = float(learner.get("reward_scale", 1.0))
 
     @classmethod
     def from_checkpoint(cls, path: str | Path) -> "QPolicy":
         net, meta = load_checkpoint(path)
         return cls(net, meta)
 
-    def q_values(self, grids: np.ndarray) -> np.ndarray:
+    def raw_q(self, grids: np.ndarray) -> np.ndarray:
+        """The network's outputs; their argmax is the action."""
         return self.q(np.asarray(grids, dtype=np.float32).reshape(len(grids), -1))
 
+    def q_values(self, grids: np.ndarray) -> np.ndarray:
+        """Estimated returns in reward units (undoing the learner's scale and rescaling)."""
+        q = self.raw_q(grids)
+        if self.rescaled:
+            q = value_unrescale(q)
+        return q / self.reward_scale
+
     def act(self, grids: np.ndarray) -> np.ndarray:
-        return self.q_values(grids).argmax(axis=1)
+        return self.raw_q(grids).argmax(axis=1)

@@ -117,7 +117,8 @@ def train(
     out.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(cfg.torch_threads)
     rng = np.random.default_rng(cfg.seed)
-    learner = DoubleDQN(cfg.learner, seed=cfg.seed)
+    total_updates = cfg.total_env_steps // cfg.num_envs * cfg.updates_per_step
+    learner = DoubleDQN(cfg.learner, seed=cfg.seed, total_updates=total_updates)
     envs = make_envs(cfg)
     obs = [env.reset(seed=cfg.seed + 1000 * k)[0] for k, env in enumerate(envs)]
     buffer = ReplayBuffer(cfg.buffer_size, obs[0].shape[1], seed=cfg.seed)
@@ -199,11 +200,8 @@ def train(
 
 
 def _better(row: dict, best: dict) -> bool:
-    """Fewer validation collisions first, then a higher mean return."""
-    return (row["eval_collisions"], -row["eval_return"]) < (
-        best["eval_collisions"],
-        -best["eval_return"],
-    )
+    """A higher validation mean return: it weighs a crash against a whole scenario of speed."""
+    return row["eval_return"] > best["eval_return"]
 
 
 def _jsonable(d):

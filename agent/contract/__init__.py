@@ -7,7 +7,13 @@ service -- imports these definitions from here, so there is exactly one of each.
 from agent.contract.actions import ACCELERATION_MPS2, ACTION_NAMES, LANE_DELTA, Action
 from agent.contract.config import DrivingConfig, GridSpec, RewardWeights
 from agent.contract.grid import build_grid, build_grids
-from agent.contract.reward import RewardTerms, crash_step_penalty, danger, step_reward
+from agent.contract.reward import (
+    RewardTerms,
+    crash_penalty,
+    crash_step_penalty,
+    danger,
+    step_reward,
+)
 
 __all__ = [
     "ACCELERATION_MPS2",
@@ -20,6 +26,7 @@ __all__ = [
     "RewardWeights",
     "build_grid",
     "build_grids",
+    "crash_penalty",
     "crash_step_penalty",
     "danger",
     "step_reward",

@@ -37,16 +37,26 @@ def danger(gap_m: np.ndarray, cfg: DrivingConfig) -> np.ndarray:
 def crash_step_penalty(cfg: DrivingConfig) -> float:
     """Penalty of one second spent in a wreck: standing still, touching the obstacle.
 
-    A collision ends the episode; the crash step itself and every step it leaves undriven are
-    charged at this rate on top of eq. (5), so crashing never pays, not even in the last step.
-    A driven step without collision costs at most w2 * max(v_d, v_max - v_d)^2 + w4 * 2^2 + w5
-    + w1 * (one f < 1 per obstacle nearby); the wreck's w3 + w1 * e^delta0 + w2 * v_d^2 is
-    larger whenever fewer than about 27 obstacles sit right next to the ego, which two lanes'
-    worth of 5 m cars cannot do (``tests/agent/test_reward.py``).
+    It exceeds the worst driven step: w2 * max(v_d, v_max - v_d)^2 + w4 * 2^2 + w5 + w1 * (one
+    f < 1 per obstacle nearby), since the wreck's w3 + w1 * e^delta0 + w2 * v_d^2 is larger
+    whenever fewer than about 27 obstacles sit right next to the ego, which two lanes' worth of
+    5 m cars cannot do (``tests/agent/test_reward.py``).
     """
     w = cfg.weights
     worst_speed_dev = max(cfg.desired_speed_mps, cfg.max_speed_mps - cfg.desired_speed_mps)
     return w.collision + w.danger * float(np.exp(cfg.delta0_m)) + w.speed * worst_speed_dev**2
+
+
+def crash_penalty(cfg: DrivingConfig) -> float:
+    """What a collision costs on top of eq. (5): a whole scenario spent in a wreck.
+
+    A collision ends the episode. Every reward term is a penalty, so an episode that merely ended
+    would make crashing pay; charged this, a crash costs more than any crash-free rest of the
+    episode could (at most one wreck-second per step left), so crashing never pays, not even in
+    the last step. It is the same whenever the crash happens, so the learner, which does not see
+    the clock, faces one crash value rather than one per remaining time.
+    """
+    return crash_step_penalty(cfg) * cfg.horizon_steps
 
 
 def step_reward(
@@ -56,7 +66,6 @@ def step_reward(
     speed_mps: np.ndarray,
     prev_speed_mps: np.ndarray,
     lane_changed: np.ndarray,
-    steps_left: np.ndarray,
     cfg: DrivingConfig,
 ) -> RewardTerms:
     """Reward of one step for N scenes.
@@ -65,8 +74,7 @@ def step_reward(
     :param end_gap_valid: (N, K) which of those are real, sensed obstacles.
     :param collisions: (N,) obstacles whose gap fell to delta0 or below at any instant of the
         step (continuous time), i.e. the count of f >= 1 of eq. (5) without sampling gaps.
-    :param steps_left: (N,) undriven steps after this one. Where a collision ends the episode,
-        this step and those are charged :func:`crash_step_penalty` each.
+    Where a collision ends the episode, :func:`crash_penalty` is charged on top.
     """
     w = cfg.weights
     f = np.where(end_gap_valid, danger(end_gap_m, cfg), 0.0)
@@ -77,5 +85,5 @@ def step_reward(
         collision=-w.collision * collisions,
         acceleration=-w.acceleration * (speed_mps - prev_speed_mps) ** 2,
         lane_change=-w.lane_change * lane_changed.astype(np.float64),
-        crash_terminal=np.where(crashed, -crash_step_penalty(cfg) * (steps_left + 1), 0.0),
+        crash_terminal=np.where(crashed, -crash_penalty(cfg), 0.0),
     )

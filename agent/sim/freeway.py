@@ -206,7 +206,6 @@ class FreewayBatch:
             speed_mps=self.ego_v,
             prev_speed_mps=v0,
             lane_changed=lane_changed,
-            steps_left=steps_left,
             cfg=cfg,
         )
         reward = terms.total

@@ -3,7 +3,7 @@
 import numpy as np
 import torch
 
-from agent.ddqn import ReplayBuffer, double_dqn_targets
+from agent.ddqn import ReplayBuffer, double_dqn_targets, value_rescale, value_unrescale
 
 
 class FixedQ(torch.nn.Module):
@@ -38,3 +38,20 @@ def test_replay_buffer_wraps_around():
     assert set(buf.actions.tolist()) == {1, 2}  # the first batch was overwritten but one slot
     batch = buf.sample(64)
     assert torch.equal(batch.next_obs, batch.obs + 1)
+
+
+def test_value_rescaling_round_trips_and_wraps_the_target():
+    x = torch.tensor([-15000.0, -3.0, -0.01, 0.0, 2.0])
+    assert torch.allclose(value_unrescale(value_rescale(x)), x, rtol=1e-4, atol=1e-4)
+    online = FixedQ([[1.0, 5.0]])
+    target = FixedQ([[10.0, value_rescale(torch.tensor(20.0)).item()]])
+    y = double_dqn_targets(
+        online,
+        target,
+        torch.tensor([1.0]),
+        torch.tensor([[0.0]]),
+        torch.tensor([0.0]),
+        0.9,
+        rescaled=True,
+    )
+    assert torch.allclose(y, value_rescale(torch.tensor([19.0])), atol=1e-5)

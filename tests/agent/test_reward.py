@@ -18,7 +18,6 @@ def test_components_on_a_hand_computed_step():
         speed_mps=np.array([19.0]),
         prev_speed_mps=np.array([18.0]),
         lane_changed=np.array([True]),
-        steps_left=np.array([30]),
         cfg=cfg,
     )
     assert np.isclose(terms.danger[0], -(1.0 + np.exp(-1.0)))  # f(2) = e^0, f(3) = e^-1
