@@ -11,7 +11,7 @@ POLICY ?= rl
 TABLE_EPISODES ?= 100
 RESULTS := docs/results
 
-.PHONY: setup test test-fast demo train bench tables scenario serve cosim lint clean
+.PHONY: setup test test-fast demo train train-sumo bench tables scenario serve cosim lint clean
 
 $(STAMP): pyproject.toml
 	@command -v $(PY) >/dev/null 2>&1 || { echo "$(PY) not found: install Python 3.11 (apt-get install python3.11 python3.11-venv)"; exit 1; }
@@ -37,6 +37,12 @@ demo: setup
 
 train: setup
 	$(BIN)/freeway train --sim freeway --seed 0 --out models/freeway
+
+# The paper trains its SUMO policy on SUMO scenarios: we fine-tune our simulator's model there.
+train-sumo: setup
+	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/model.pt --steps 100000 \
+		--num-envs 4 --updates-per-step 1 --eps-start 0.1 --learning-starts 2000 \
+		--eval-every 20000 --eval-episodes 20 --out models/sumo
 
 tables: setup
 	$(BIN)/freeway table1 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table1

@@ -125,6 +125,11 @@ class DoubleDQN:
         )
         self.updates = 0
 
+    def load_weights(self, net: QNetwork) -> None:
+        """Start both nets from ``net``'s weights."""
+        self.online.load_state_dict(net.state_dict())
+        self.target.load_state_dict(net.state_dict())
+
     @torch.no_grad()
     def greedy(self, obs: np.ndarray) -> np.ndarray:
         return self.online(torch.from_numpy(obs)).argmax(dim=1).numpy()

@@ -15,7 +15,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from agent.checkpoint import save_checkpoint
+from agent.checkpoint import load_checkpoint, save_checkpoint
 from agent.ddqn import DoubleDQN, LearnerConfig, ReplayBuffer
 from agent.evaluate import Condition, run_condition
 from agent.policies import QPolicy
@@ -55,6 +55,8 @@ class TrainConfig:
     torch_threads: int = 1
     #: Stop early after this many seconds of wall time (0 = no limit); for equal-time benchmarks.
     max_wall_s: float = 0.0
+    #: Start from this checkpoint's weights (fine-tuning, e.g. in SUMO from our simulator's model).
+    init_model: str | None = None
     learner: LearnerConfig = field(default_factory=LearnerConfig)
 
 
@@ -96,6 +98,16 @@ def make_envs(cfg: TrainConfig) -> list[gym.vector.VectorEnv]:
 def validate(learner: DoubleDQN, cfg: TrainConfig) -> dict[str, float]:
     """Greedy policy on held-out scenarios of the first training condition."""
     policy = QPolicy(learner.online)
+    if cfg.sim == "sumo":
+        from agent.sumo.env import validation_rollouts
+
+        rows = validation_rollouts(policy, cfg.eval_episodes, VALIDATION_SEED)
+        return {
+            "eval_return": float(np.mean([r["ret"] for r in rows])),
+            "eval_collisions": int(sum(r["collisions"] for r in rows)),
+            "eval_desired_speed_pct": float(np.mean([r["desired_speed_pct"] for r in rows])),
+            "eval_lane_changes": int(sum(r["lane_changes"] for r in rows)),
+        }
     cond = Condition(*cfg.conditions[0])
     row = summarize(run_condition(policy, cond, cfg.eval_episodes, VALIDATION_SEED))[0]
     return {
@@ -119,6 +131,8 @@ def train(
     rng = np.random.default_rng(cfg.seed)
     total_updates = cfg.total_env_steps // cfg.num_envs * cfg.updates_per_step
     learner = DoubleDQN(cfg.learner, seed=cfg.seed, total_updates=total_updates)
+    if cfg.init_model:
+        learner.load_weights(load_checkpoint(cfg.init_model)[0])
     envs = make_envs(cfg)
     obs = [env.reset(seed=cfg.seed + 1000 * k)[0] for k, env in enumerate(envs)]
     buffer = ReplayBuffer(cfg.buffer_size, obs[0].shape[1], seed=cfg.seed)
@@ -143,10 +157,12 @@ def train(
             next_obs, rewards, terminated, truncated, info = env.step(actions)
             real_next = next_obs
             if "_final_obs" in info:
-                real_next = np.where(info["_final_obs"][:, None], info["final_obs"], next_obs)
-                done = info["_final_obs"]
+                done = np.asarray(info["_final_obs"], dtype=bool)
+                real_next = next_obs.copy()
+                for i in np.nonzero(done)[0]:  # the last state of each finished episode
+                    real_next[i] = info["final_obs"][i]
                 episodes += int(done.sum())
-                recent_returns += list(info["episode"]["r"][done])
+                recent_returns += [float(r) for r in np.asarray(info["episode"]["r"])[done]]
             buffer.add(obs[k], actions, rewards, real_next, terminated.astype(np.float32))
             obs[k] = next_obs
         env_steps += n_per_step

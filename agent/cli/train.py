@@ -4,7 +4,8 @@ import argparse
 import json
 from dataclasses import replace
 
-from agent.cli.common import command_line, int_at_least, writable_dir
+from agent.checkpoint import CheckpointError, load_checkpoint
+from agent.cli.common import UsageError, command_line, float_in, int_at_least, writable_dir
 from agent.train import TrainConfig, train
 
 DEFAULTS = TrainConfig()
@@ -29,6 +30,19 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--learning-starts", type=int_at_least(0), default=DEFAULTS.learning_starts)
     p.add_argument("--eval-every", type=int_at_least(1), default=DEFAULTS.eval_every_steps)
     p.add_argument("--eval-episodes", type=int_at_least(1), default=DEFAULTS.eval_episodes)
+    p.add_argument(
+        "--updates-per-step",
+        type=int_at_least(1),
+        default=DEFAULTS.updates_per_step,
+        help="gradient updates per step of all environments",
+    )
+    p.add_argument(
+        "--eps-start",
+        type=float_in(0, 1, high_open=False),
+        default=DEFAULTS.eps_start,
+        help="initial exploration rate in [0, 1]",
+    )
+    p.add_argument("--init", default=None, metavar="PATH", help="start from this checkpoint")
     p.add_argument("--threads", type=int_at_least(1), default=DEFAULTS.torch_threads)
     p.set_defaults(func=run)
 
@@ -44,7 +58,15 @@ def run(args: argparse.Namespace) -> int:
         eval_every_steps=args.eval_every,
         eval_episodes=args.eval_episodes,
         torch_threads=args.threads,
+        updates_per_step=args.updates_per_step,
+        eps_start=args.eps_start,
+        init_model=args.init,
     )
+    if args.init:
+        try:
+            load_checkpoint(args.init)
+        except CheckpointError as exc:
+            raise UsageError(f"--init: {exc}") from None
     result = train(cfg, args.out, command_line())
     print(json.dumps({"out": str(args.out), "selected": result["best"]}, indent=2, default=float))
     return 0

@@ -99,3 +99,57 @@ def register() -> None:
         gym.register(
             id="freeway/Sumo-v0", entry_point="agent.sumo.env:SumoEnv", max_episode_steps=None
         )
+
+
+#: (slow speed m/s, sigma) of the paper's four SUMO conditions; training cycles through them.
+TRAIN_CONDITIONS: tuple[tuple[float, float], ...] = (
+    (18.0, 0.0),
+    (16.0, 0.0),
+    (18.0, 0.5),
+    (16.0, 0.5),
+)
+
+
+def make_vector_env(num_envs: int, seed: int = 0) -> gym.vector.VectorEnv:
+    """``num_envs`` Sumo-v0 envs, one libsumo per subprocess, cycling through the conditions.
+
+    Autoreset in the same step and episode statistics in ``info["episode"]``, as
+    :class:`agent.envs.FreewayVectorEnv` gives them, so the trainer drives either unchanged.
+    """
+    from functools import partial
+
+    from gymnasium.vector import AsyncVectorEnv, AutoresetMode
+    from gymnasium.wrappers.vector import RecordEpisodeStatistics
+
+    fns = [
+        partial(SumoEnv, slow_speed_mps=slow, sigma=sigma)  # spawn-picklable, unlike gym.make
+        for slow, sigma in (TRAIN_CONDITIONS[k % len(TRAIN_CONDITIONS)] for k in range(num_envs))
+    ]
+    env = AsyncVectorEnv(fns, autoreset_mode=AutoresetMode.SAME_STEP, context="spawn")
+    return RecordEpisodeStatistics(env)
+
+
+def validation_rollouts(policy, episodes: int, seed: int) -> list[dict[str, float]]:
+    """Greedy episodes of ``policy`` in one SUMO of this process (the first condition)."""
+    env = SumoEnv(*TRAIN_CONDITIONS[0])
+    out = []
+    try:
+        obs, _ = env.reset(seed=seed)
+        for _ in range(episodes):
+            done = False
+            while not done:
+                obs, _, terminated, truncated, _ = env.step(int(policy.act(obs[None])[0]))
+                done = terminated or truncated
+            s = env.episode.stats
+            out.append(
+                {
+                    "ret": s.ret,
+                    "collisions": s.collisions,
+                    "lane_changes": s.lane_changes,
+                    "desired_speed_pct": 100.0 * s.at_desired_speed / max(1, s.steps),
+                }
+            )
+            obs, _ = env.reset()
+    finally:
+        env.close()
+    return out

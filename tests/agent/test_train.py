@@ -4,9 +4,11 @@ import csv
 import hashlib
 
 import pytest
+import torch
 
-from agent.checkpoint import load_checkpoint
+from agent.checkpoint import load_checkpoint, save_checkpoint
 from agent.cli import main
+from agent.model import QNetwork
 from agent.train import TrainConfig, train
 
 TINY = dict(
@@ -60,3 +62,43 @@ def test_same_seed_same_training(tmp_path):
     a, b, c = run("a", 1), run("b", 1), run("c", 2)
     assert a[1] == b[1]
     assert a[1] != c[1]
+
+
+@pytest.mark.slow
+def test_training_in_sumo_from_a_checkpoint(tmp_path):
+    torch.manual_seed(0)
+    init = tmp_path / "init.pt"
+    save_checkpoint(init, QNetwork(), {"command": "test"})
+    code = main(
+        [
+            "train",
+            "--sim",
+            "sumo",
+            "--init",
+            str(init),
+            "--num-envs",
+            "2",
+            "--steps",
+            "200",
+            "--learning-starts",
+            "50",
+            "--eval-every",
+            "200",
+            "--eval-episodes",
+            "1",
+            "--updates-per-step",
+            "1",
+            "--out",
+            str(tmp_path / "sumo"),
+        ]
+    )
+    assert code == 0
+    _, meta = load_checkpoint(tmp_path / "sumo" / "model.pt")
+    assert meta["train_config"]["sim"] == "sumo"
+    assert meta["train_config"]["init_model"] == str(init)
+
+
+def test_init_from_a_bad_checkpoint_exits_2(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["train", "--init", str(tmp_path / "none.pt"), "--out", str(tmp_path)])
+    assert exc.value.code == 2 and "--init" in capsys.readouterr().err
