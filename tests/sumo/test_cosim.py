@@ -7,11 +7,13 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 import yaml
 
 from agent.cosim import COMPOSE_FILE, REPO, CosimPlan, compose_text, free_port, port_in_use
 
 
+@pytest.mark.slow  # ~15 s idle, over 20 s beside a training run: three processes start
 def test_cosim_runs_three_processes_and_stops_them(tmp_path, model_path):
     out = tmp_path / "cosim"
     cmd = [sys.executable, "-m", "agent.cosim", "--episodes", "1", "--model", str(model_path)]
