@@ -345,6 +345,10 @@ def compose_text(plan: CosimPlan | None = None) -> str:
 
 
 # -- command line ----------------------------------------------------------------------------
+def _interrupt(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         prog="python -m agent.cosim",
@@ -381,6 +385,7 @@ def main(argv: list[str] | None = None) -> int:
         episodes=args.episodes,
         seed=args.seed,
     )
+    signal.signal(signal.SIGTERM, _interrupt)  # `kill` and `docker stop` clean up like Ctrl-C
     try:
         return run(plan, args.health_timeout)
     except CosimError as exc:
