@@ -71,6 +71,15 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
                 "mean_return": float(sum(r.ret for r in recs) / n),
             }
         )
+        if all("distance_km" in r.extra for r in recs):  # SUMO: per km of route driven
+            km = sum(float(r.extra["distance_km"]) for r in recs)
+            rows[-1].update(
+                {
+                    "km": km,
+                    "collisions_per_km": collisions / km if km > 0 else None,
+                    "lane_changes_per_km": lane_changes / km if km > 0 else None,
+                }
+            )
     return rows
 
 

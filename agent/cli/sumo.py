@@ -30,8 +30,9 @@ from agent.sumo.batch import (
     write_summary,
 )
 from agent.sumo.config import RunnerConfig, SumoMode
+from agent.sumo.network import choose_route, load_network, parse_route_option
 from agent.sumo.runner import display_available
-from agent.sumo.scenario import DEFAULT_NET, NetworkError, inspect_network
+from agent.sumo.scenario import DEFAULT_NET, NetworkError, check_user_routes
 from agent.sumo.table3 import chart, conditions, markdown
 
 
@@ -89,6 +90,19 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=0.0,
         help="SUMO driver imperfection of the manual drivers",
     )
+    p.add_argument(
+        "--route",
+        default=None,
+        metavar="EDGE,EDGE,...",
+        help="the ego's route (edge ids in driving order); default: the longest route through "
+        "multi-lane edges",
+    )
+    p.add_argument(
+        "--routes",
+        default=None,
+        metavar="FILE.rou.xml",
+        help="your own traffic (SUMO routes file); default: flows along the ego's route",
+    )
     p.add_argument("--out", type=writable_dir, default="runs/scenario")
     _common(p, episodes=100, workers=1)
     p.set_defaults(func=run_scenario)
@@ -101,11 +115,20 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchConfig, str]:
-    """Validate the network, the model and the SUMO options; a problem is a UsageError."""
+    """Validate the network, the route, the model and the SUMO options; a problem is a UsageError.
+
+    Sets ``args.route_info`` (the ego's route, reported in summary.json).
+    """
+    net_path = Path(args.net)
+    routes_file = Path(args.routes) if getattr(args, "routes", None) else None
     try:
-        info = inspect_network(Path(args.net))
+        net = load_network(net_path)
+        route = choose_route(net, parse_route_option(getattr(args, "route", None)))
+        if routes_file is not None:
+            check_user_routes(net, routes_file)
     except NetworkError as exc:
         raise UsageError(str(exc)) from None
+    args.route_info = {**route.describe(), "routes_file": str(routes_file) if routes_file else None}
     model = Path(args.model) if args.model else None
     args.service_info = None
     if args.service:
@@ -134,15 +157,17 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
     runner = RunnerConfig(mode=mode, port=args.sumo_port, gui=args.gui)
     cfg = BatchConfig(
         out=args.out,
-        net_file=info.path.resolve(),
+        net_file=net_path.resolve(),
         model=model,
         runner=runner,
         trajectories=args.trajectories,
         max_attempts=args.max_attempts,
         service_url=args.service,
         service_api_key=args.api_key,
+        route_edges=route.edges,
+        routes_file=routes_file.resolve() if routes_file else None,
     )
-    return cfg, info.path.name
+    return cfg, net_path.name
 
 
 def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: str) -> dict:
@@ -164,6 +189,7 @@ def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: st
         "episodes_resumed": done_before,
         "failures": result.failures,
         "service": args.service_info,
+        "route": args.route_info,
     }
     return write_summary(ResultsDir(cfg.out), tasks, args.seed, command_line(), extra)
 

@@ -86,6 +86,10 @@ class BatchConfig:
     #: (:class:`agent.remote.ServicePolicy`, built by :func:`make_action_source`).
     service_url: str | None = None
     service_api_key: str | None = None
+    #: ``--route``: the ego's route (edge ids); None = the network's longest multi-lane route.
+    route_edges: tuple[str, ...] | None = None
+    #: ``--routes``: the user's own traffic; None = flows along the ego's route.
+    routes_file: Path | None = None
 
 
 def make_action_source(policy: str, cfg: BatchConfig):
@@ -152,6 +156,8 @@ def record_of(task: Task, episode: SumoEpisode, attempts: int) -> EpisodeRecord:
             "ego_depart_s": episode.depart_time_s,
             "collided_with": s.collided_with,
             "attempts": attempts,
+            "end": s.end,
+            **s.per_km(),
         },
     )
 
@@ -170,7 +176,11 @@ class Worker:
     def _files(self, cond: Condition) -> ScenarioFiles:
         if cond not in self.files:
             self.files[cond] = write_variant(
-                self.tmp, conditions_config(self.cfg, cond), self.cfg.driving
+                self.tmp,
+                conditions_config(self.cfg, cond),
+                self.cfg.driving,
+                route_edges=self.cfg.route_edges,
+                routes_file=self.cfg.routes_file,
             )
         return self.files[cond]
 
@@ -246,6 +256,7 @@ def trajectory_header(task: Task, cfg: BatchConfig, spec: EpisodeSpec, ep: SumoE
         "desired_speed_mps": d.desired_speed_mps,
         "weights": d.weights.as_list(),
         "n_lanes": ep.files.road.n_lanes,
+        "route": ep.route.describe(),
         "sumo_seed": spec.sumo_seed,
         "sumo_step_s": ep.dt,
         "ego_depart_s": ep.depart_time_s,

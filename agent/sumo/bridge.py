@@ -1,11 +1,17 @@
 """The bridge: once per second, SUMO's scene -> tile grid -> action -> ego controls.
 
-It reads the ego's surroundings with a context subscription (ego lane +-1, 75 m upstream,
-100 m downstream), builds the grid with the contract's builder (the same picture our simulator
-hands the policy), and applies the action as ten speed set-points over the next second (SUMO step
-0.1 s) or as a lane change. Collisions are SUMO's own detections; the first one involving the ego
-ends the episode and the undriven steps are charged :func:`agent.contract.crash_step_penalty`
-each, exactly as in our simulator, so crashing never pays.
+It reads the ego's surroundings with a context subscription (ego lane +-2, 75 m upstream,
+100 m downstream), places every vehicle in the ego's route coordinates (distance along the route,
+lane relative to the ego's: :mod:`agent.sumo.network`, so curves, junctions, on-ramps and lane
+drops of any network give the straight picture the policy knows), builds the grid with the
+contract's builder (the same picture our simulator hands the policy; lanes that do not exist are
+-1 through :func:`agent.sumo.network.road_mask`), and applies the action as ten speed set-points
+over the next second (SUMO step 0.1 s) or as a lane change. On our one-edge freeway the route is
+that edge and everything reduces to what it always was.
+
+Collisions are SUMO's own detections; the first one involving the ego
+ends the episode and is charged :func:`agent.contract.crash_penalty`, exactly as in our
+simulator, so crashing never pays.
 
 How SUMO's collision relates to the contract's ``f(delta) >= 1``: every vehicle's minGap is
 delta0 (2 m) and SUMO runs with ``--collision.mingap-factor 1``, so SUMO registers a collision
@@ -30,6 +36,7 @@ from agent.contract import (
 )
 from agent.contract.grid import VehicleView
 from agent.sumo.config import EgoDriver, SumoConfig
+from agent.sumo.network import GRID_EGO_LANE, GRID_LANES, lane_change_target_ok, road_mask
 from agent.sumo.runner import EgoState, SumoError, SumoRunner, VehicleState, sumo_args
 from agent.sumo.scenario import EGO_TYPES, ROUTE_ID, ScenarioFiles
 
@@ -72,14 +79,29 @@ class EpisodeStats:
     speed_sum: float = 0.0
     ret: float = 0.0
     collided_with: list[str] = field(default_factory=list)
+    #: Metres driven along the route (for the per-km metrics).
+    distance_m: float = 0.0
+    #: Why the episode ended: "time", "collision", "route_end" or "left_route" ("" while running).
+    end: str = ""
+
+    def per_km(self) -> dict[str, float | None]:
+        """The episode's distance and its collisions and lane changes per km of route driven."""
+        km = self.distance_m / 1000.0
+        return {
+            "distance_km": round(km, 6),
+            "collisions_per_km": self.collisions / km if km > 0 else None,
+            "lane_changes_per_km": self.lane_changes / km if km > 0 else None,
+        }
 
 
 @dataclass(frozen=True)
 class Observation:
     grid: np.ndarray  # (3, 175) float32
     ego: EgoState
-    x_m: float  # ego front along its route
-    vehicles: tuple[tuple[VehicleState, float], ...]  # (vehicle, relative front position)
+    x_m: float  # ego front along its route (route coordinate)
+    #: (vehicle, front relative to the ego's along the route, lane relative to the ego's: +1 left)
+    #: for the vehicles in the ego's lane and its two neighbours.
+    vehicles: tuple[tuple[VehicleState, float, int], ...]
 
 
 @dataclass(frozen=True)
@@ -116,10 +138,11 @@ class SumoEpisode:
         self._downstream_m = g.ahead_m + 2 * cfg.vehicle_length_m
         self._upstream_m = g.behind_m + 2 * cfg.vehicle_length_m
         self._lanes: dict[str, int] = {}
+        self.route = files.route
         self.stats = EpisodeStats()
         self.spec: EpisodeSpec | None = None
         self.depart_time_s = math.nan
-        self._x_origin = 0.0
+        self._x_start = 0.0
         self._obs: Observation | None = None
 
     # -- episode start -------------------------------------------------------------------------
@@ -147,8 +170,12 @@ class SumoEpisode:
         for _ in range(int(round(t.warmup_s / self.dt))):
             self.runner.step()
         type_key = "policy" if self.driver is EgoDriver.POLICY else self.driver.value
-        lane = spec.ego_lane % f.road.n_lanes
-        self.runner.add_vehicle(EGO_ID, ROUTE_ID, EGO_TYPES[type_key], lane, t.ego_depart_speed_mps)
+        lane = f.entry_lanes[spec.ego_lane % len(f.entry_lanes)]
+        if f.ego_route_id != ROUTE_ID:  # the user's routes file: the ego's route comes from us
+            self.runner.add_route(f.ego_route_id, self.route.edges)
+        self.runner.add_vehicle(
+            EGO_ID, f.ego_route_id, EGO_TYPES[type_key], lane, t.ego_depart_speed_mps
+        )
         for _ in range(int(round(t.max_insert_wait_s / self.dt))):
             self.runner.step()
             if EGO_ID in self.runner.departed_ids():
@@ -171,8 +198,9 @@ class SumoEpisode:
             self.runner.set_speed(EGO_ID, ego.speed_mps)  # held until an action changes it
         elif self.driver is EgoDriver.SUMO_MANUAL:
             self.runner.set_lane_change_mode(EGO_ID, LANE_CHANGE_MODE_TRACI_ONLY)
-        self._x_origin = ego.lane_pos_m - ego.odometer_m
-        return self.observe()
+        obs = self.observe()
+        self._x_start = obs.x_m
+        return obs
 
     # -- observation ---------------------------------------------------------------------------
     def n_lanes(self, edge_id: str) -> int:
@@ -180,28 +208,43 @@ class SumoEpisode:
             self._lanes[edge_id] = self.runner.lane_count(edge_id)
         return self._lanes[edge_id]
 
+    def ego_x(self, ego: EgoState) -> float | None:
+        """The ego's front along its route; None if it is on a lane off the route."""
+        return self.route.route_x(ego.edge_id, ego.lane, ego.lane_pos_m)
+
     def observe(self) -> Observation:
-        """The ego, its sensed neighbours (positions along the ego's heading) and the grid."""
+        """The ego, its sensed neighbours (in route coordinates) and the grid."""
         ego = self.runner.ego(EGO_ID)
         if ego is None:
             raise SumoError("the ego has left the network")
-        a = math.radians(ego.angle_deg)  # SUMO: degrees clockwise from north
-        hx, hy = math.sin(a), math.cos(a)
-        vehicles = tuple(
-            (v, (v.x - ego.x) * hx + (v.y - ego.y) * hy) for v in self.runner.neighbours(EGO_ID)
-        )
-        views = [VehicleView(v.lane, rel, v.length_m, v.speed_mps) for v, rel in vehicles]
+        x = self.ego_x(ego)
+        if x is None:
+            raise SumoError(f"the ego is off its route (lane {ego.edge_id}_{ego.lane})")
+        route = self.route
+        vehicles = []
+        for v in self.runner.neighbours(EGO_ID):
+            d = route.lateral_index(v.edge_id, v.lane, ego.edge_id, ego.lane)
+            vx = route.route_x(v.edge_id, v.lane, v.lane_pos_m)
+            if d is None or vx is None or abs(d) > 1:  # off the route, or outside the 3 rows
+                continue
+            vehicles.append((v, vx - x, d))
+        views = [
+            VehicleView(GRID_EGO_LANE + d, x + rel, v.length_m, v.speed_mps)
+            for v, rel, d in vehicles
+        ]
+        # The builder sees three lanes, the ego in the middle; the road mask alone says which
+        # tiles are off the road (outer lanes, lanes that end or begin within the window).
         grid = build_grid(
-            ego.lane,
-            0.0,
+            GRID_EGO_LANE,
+            x,
             ego.speed_mps,
             views,
-            n_lanes=self.n_lanes(ego.edge_id),
+            n_lanes=GRID_LANES,
             ego_length_m=ego.length_m,
+            road_mask=road_mask(route, x, ego.lane, ego.edge_id, spec=self.cfg.grid),
             spec=self.cfg.grid,
         )
-        x = self._x_origin + ego.odometer_m
-        self._obs = Observation(grid, ego, x, vehicles)
+        self._obs = Observation(grid, ego, x, tuple(vehicles))
         return self._obs
 
     @property
@@ -211,12 +254,14 @@ class SumoEpisode:
         return self._obs
 
     def feasible(self, action: int) -> bool:
-        """An action is feasible if its lane exists and its speed stays in [0, v_max]."""
+        """Feasible: the target lane exists and leads along the route, and the speed stays in
+        [0, v_max]. (On our freeway the lane rule is 0 <= lane < 3; on a junction no change is
+        feasible; see :func:`agent.sumo.network.lane_change_target_ok`.)"""
         o = self.last
-        lane = o.ego.lane + int(LANE_DELTA[action])
+        delta = int(LANE_DELTA[action])
         v = o.ego.speed_mps + float(ACCELERATION_MPS2[action]) * self.cfg.step_s
-        n = self.n_lanes(o.ego.edge_id)
-        return 0 <= lane < n and -1e-9 <= v <= self.cfg.max_speed_mps + 1e-9
+        lane_ok = lane_change_target_ok(self.route, o.ego.edge_id, o.ego.lane, delta)
+        return lane_ok and -1e-9 <= v <= self.cfg.max_speed_mps + 1e-9
 
     def action_mask(self) -> np.ndarray:
         return np.array([self.feasible(a) for a in range(len(Action))], dtype=np.int8)
@@ -236,8 +281,13 @@ class SumoEpisode:
                     EGO_ID, lane0 + int(LANE_DELTA[applied]), LANE_CHANGE_DURATION_S
                 )
         partners: list[str] = []
-        lane_changes, lane = 0, lane0
-        gone = False
+        route = self.route
+        # Lane changes are counted in the route's lateral coordinate: crossing from A_0 onto
+        # B_1 at an on-ramp is no lane change, a SUMO lane index that changes on one edge is.
+        lateral = route.lateral_of(before.ego.edge_id, lane0)
+        lane_changes = 0
+        gone = ""
+        last_x = before.x_m
         for k in range(1, self.substeps + 1):
             if accel:
                 self.runner.set_speed(EGO_ID, v0 + accel * self.cfg.step_s * k / self.substeps)
@@ -246,26 +296,37 @@ class SumoEpisode:
                 b if a == EGO_ID else a for a, b in self.runner.collisions() if EGO_ID in (a, b)
             ]
             ego = self.runner.ego(EGO_ID)
-            if ego is None:
-                gone = True
+            if ego is None:  # arrived at the end of its route (teleports are off)
+                gone = "route_end"
                 break
-            if ego.lane != lane:
+            x = self.ego_x(ego)
+            if x is None:
+                gone = "left_route"
+                break
+            last_x = x
+            lat = route.lateral_of(ego.edge_id, ego.lane)
+            if lat != lateral:
                 lane_changes += 1
-                lane = ego.lane
+                lateral = lat
             if partners:
                 break
         s = self.stats
-        s.steps += 1
         collided = sorted(set(partners))
         if gone:
-            # The ego drove off the end of the network (a short custom net): end, uncounted.
+            # The ego left its route (its end, within this second): the episode ends here; the
+            # unfinished second is not scored, the metres up to the end are counted.
+            end_x = route.length_m if gone == "route_end" else last_x
+            s.distance_m = max(end_x - self._x_start, 0.0)
+            s.lane_changes += lane_changes
+            s.end = gone
             return StepOutcome(0.0, {}, False, True, applied, ())
+        s.steps += 1
         after = self.observe()
         v = after.ego.speed_mps
         gaps = [
             abs(rel) - (veh.length_m if rel > 0 else after.ego.length_m)
-            for veh, rel in after.vehicles
-            if veh.lane == after.ego.lane and self._sensed(rel, veh.length_m)
+            for veh, rel, d in after.vehicles
+            if d == 0 and self._sensed(rel, veh.length_m)
         ]
         steps_left = self.cfg.horizon_steps - s.steps
         terms = step_reward(
@@ -275,7 +336,6 @@ class SumoEpisode:
             speed_mps=np.array([v]),
             prev_speed_mps=np.array([v0]),
             lane_changed=np.array([lane_changes > 0]),
-            steps_left=np.array([float(steps_left)]),
             cfg=self.cfg,
         )
         reward = float(terms.total[0])
@@ -287,8 +347,11 @@ class SumoEpisode:
         )
         s.speed_sum += v
         s.ret += reward
+        s.distance_m = max(after.x_m - self._x_start, 0.0)
         terminated = bool(collided)
-        truncated = not terminated and steps_left <= 0
+        truncated = not terminated and (steps_left <= 0 or after.x_m >= route.length_m)
+        if terminated or truncated:
+            s.end = "collision" if terminated else ("time" if steps_left <= 0 else "route_end")
         named = {k: float(val[0]) for k, val in terms._asdict().items()}
         return StepOutcome(reward, named, terminated, truncated, applied, tuple(collided))
 
@@ -317,7 +380,7 @@ class SumoEpisode:
                     "v": v.speed_mps,
                     "length": v.length_m,
                 }
-                for v, rel in o.vehicles
+                for v, rel, _ in o.vehicles
                 if self._sensed(rel, v.length_m)
             ],
         }

@@ -25,7 +25,11 @@ Definitions (the README section "Using your own network" repeats them):
   carry the lateral coordinate of the lane they lead to. :meth:`Route.lateral_index` is the
   difference of two such coordinates: +1 = one lane left of the ego, -1 = one lane right.
 * **Which lanes exist where**: on a route edge, its passenger lanes; in a junction gap, the lanes of
-  the edge after it; nowhere before x = 0 or from x = ``length_m`` on.
+  the edge after it. The grid extends the first edge's lanes backwards before x = 0 and the last
+  edge's forwards from x = ``length_m`` on: the route's ends are where the ego's view of the
+  network begins and ends, not walls (the ego enters at x = 0 and leaves at the end), and on our
+  own one-edge freeway this keeps the grid exactly what it was. :meth:`Route.lanes_at` is the
+  strict version (empty off the route).
 * **Lane-change feasibility**: a change is feasible when the target lane exists on the ego's edge,
   allows passenger cars and has a connection to the next route edge (any lane of the last edge
   qualifies). A change attempted on a junction's internal lane is infeasible. The bridge applies
@@ -423,8 +427,9 @@ def road_mask(
     Row 0 is the route lane left of the ego's, row 2 the one right of it; tile ``j`` covers route
     x in ``[ego_x - behind + j, ego_x - behind + j + 1)`` (``ego_x`` = the ego's front bumper, as in
     ``build_grid``) and is judged at its centre. False for a lane that does not exist there (a lane
-    drop ahead, a 2-lane stretch, beyond the outermost lane) and for tiles before the route's start
-    or from its end on. With more than 3 lanes only the ego lane and its two neighbours are shown.
+    drop ahead, a 2-lane stretch, beyond the outermost lane). Before the route's start the first
+    edge's lanes continue, after its end the last edge's (see the module docstring). With more
+    than 3 lanes only the ego lane and its two neighbours are shown.
     """
     ego = route.lateral_of(ego_edge, ego_lane_index)
     if ego is None:
@@ -432,13 +437,13 @@ def road_mask(
     rows, tiles = spec.shape
     centres = ego_x - spec.behind_m + (np.arange(tiles) + 0.5) * spec.tile_m
     starts = route._segment_starts
+    # Clipping to the first/last segment extends the route's end lanes beyond its ends.
     seg = np.clip(np.searchsorted(starts, centres, side="right") - 1, 0, len(starts) - 1)
-    inside = (centres >= 0.0) & (centres < route.length_m)
     cols = ego + 1 - np.arange(rows) - route._lateral_min  # table column of each grid row
     known = (cols >= 0) & (cols < route._segment_table.shape[1])
     mask = np.zeros(spec.shape, dtype=bool)
     for r in np.flatnonzero(known):
-        mask[r] = route._segment_table[seg, cols[r]] & inside
+        mask[r] = route._segment_table[seg, cols[r]]
     return mask
 
 

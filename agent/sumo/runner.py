@@ -33,8 +33,20 @@ EGO_VARS = (
     tc.VAR_LANEPOSITION,
     tc.VAR_ROAD_ID,
 )
-#: Variables of the ego's neighbours read through the context subscription.
-CONTEXT_VARS = (tc.VAR_POSITION, tc.VAR_LANE_INDEX, tc.VAR_SPEED, tc.VAR_LENGTH)
+#: Variables of the ego's neighbours read through the context subscription; edge and lane
+#: position place them in the ego's route coordinates (:mod:`agent.sumo.network`).
+CONTEXT_VARS = (
+    tc.VAR_POSITION,
+    tc.VAR_LANE_INDEX,
+    tc.VAR_SPEED,
+    tc.VAR_LENGTH,
+    tc.VAR_ROAD_ID,
+    tc.VAR_LANEPOSITION,
+)
+#: Lane offsets of the context subscription. Two, not one: where lanes are added or dropped
+#: (an on-ramp, a lane drop) SUMO's offset on the next edge is not the route's lateral offset;
+#: the bridge maps every lane to the route's lateral coordinate and keeps only ego +-1.
+CONTEXT_LANES = (-2, -1, 0, 1, 2)
 
 _labels = itertools.count()
 _libsumo_in_use = False
@@ -58,6 +70,8 @@ class VehicleState:
     lane: int
     speed_mps: float
     length_m: float
+    edge_id: str = ""
+    lane_pos_m: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -194,6 +208,13 @@ class SumoRunner:
     def departed_ids(self) -> tuple[str, ...]:
         return tuple(self._call(self.sim.simulation.getDepartedIDList))
 
+    def arrived_ids(self) -> tuple[str, ...]:
+        """Vehicles that reached the end of their route in the last step (and were removed)."""
+        return tuple(self._call(self.sim.simulation.getArrivedIDList))
+
+    def add_route(self, route_id: str, edges: Sequence[str]) -> None:
+        self._call(self.sim.route.add, route_id, list(edges))
+
     def has_vehicle(self, veh_id: str) -> bool:
         return veh_id in self._call(self.sim.vehicle.getIDList)
 
@@ -244,14 +265,17 @@ class SumoRunner:
 
     # -- observation ---------------------------------------------------------------------------
     def subscribe_ego(self, veh_id: str, upstream_m: float, downstream_m: float) -> None:
-        """Ego variables, plus a context subscription: lanes -1..+1, upstream/downstream."""
+        """Ego variables, plus a context subscription: lanes -2..+2, upstream/downstream."""
         v = self.sim.vehicle
         self._call(v.subscribe, veh_id, EGO_VARS)
         reach = max(upstream_m, downstream_m)
         self._call(v.subscribeContext, veh_id, tc.CMD_GET_VEHICLE_VARIABLE, reach, CONTEXT_VARS)
         self._call(
             lambda: v.addSubscriptionFilterLanes(
-                [-1, 0, 1], noOpposite=True, downstreamDist=downstream_m, upstreamDist=upstream_m
+                list(CONTEXT_LANES),
+                noOpposite=True,
+                downstreamDist=downstream_m,
+                upstreamDist=upstream_m,
             )
         )
 
@@ -284,7 +308,16 @@ class SumoRunner:
             d = r[vid]
             x, y = d[tc.VAR_POSITION]
             out.append(
-                VehicleState(vid, x, y, d[tc.VAR_LANE_INDEX], d[tc.VAR_SPEED], d[tc.VAR_LENGTH])
+                VehicleState(
+                    vid,
+                    x,
+                    y,
+                    d[tc.VAR_LANE_INDEX],
+                    d[tc.VAR_SPEED],
+                    d[tc.VAR_LENGTH],
+                    d[tc.VAR_ROAD_ID],
+                    d[tc.VAR_LANEPOSITION],
+                )
             )
         return out
 

@@ -7,6 +7,7 @@ regenerates the committed files and compares them, so they can never go stale.
 
 import subprocess
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -14,6 +15,15 @@ import sumolib
 
 from agent.contract import DrivingConfig
 from agent.sumo.config import EpisodeTiming, RoadConfig, SumoConfig, TrafficConfig
+from agent.sumo.network import (
+    NetworkError,
+    Route,
+    check_routes_file,
+    choose_route,
+    lane_continues,
+    load_network,
+    passenger_lanes,
+)
 
 #: Folder of the committed scenario (plain XML, generated network, vTypes, routes, .sumocfg).
 SCENARIO_DIR = Path(__file__).resolve().parent.parent.parent / "sumo_scenarios"
@@ -23,10 +33,20 @@ DEFAULT_NET = SCENARIO_DIR / "freeway.net.xml"
 ROUTE_ID = "main"
 MANUAL_DIST_ID = "manual"
 EGO_TYPES = {"policy": "ego_policy", "sumo-default": "ego_default", "sumo-manual": "ego_manual"}
-
-
-class NetworkError(ValueError):
-    """A network file we cannot use: missing, unreadable, or without a road of >= 2 lanes."""
+#: Route id of the ego when the traffic comes from the user's ``--routes`` file (added over TraCI,
+#: so the user's file may define any routes of its own, ``main`` included).
+EGO_ROUTE_ID = "freeway_ego_route"
+#: Ids a user's routes file must not define, by element: ours would clash when SUMO loads both.
+#: (Referencing our vTypes, e.g. ``type="slow"``, is fine: then --slow-speed/--sigma apply.)
+_TYPE_IDS = frozenset({MANUAL_DIST_ID, "fast", "slow", *EGO_TYPES.values()})
+RESERVED_IDS = {
+    "vType": _TYPE_IDS,
+    "vTypeDistribution": _TYPE_IDS,
+    "route": frozenset({EGO_ROUTE_ID}),
+    "vehicle": frozenset({"ego"}),
+    "flow": frozenset({"ego"}),
+    "trip": frozenset({"ego"}),
+}
 
 
 @dataclass(frozen=True)
@@ -197,16 +217,28 @@ def vtypes_xml(traffic: TrafficConfig, driving: DrivingConfig | None = None) -> 
     return "\n".join(lines) + "\n"
 
 
-def routes_xml(edge_id: str, n_lanes: int, traffic: TrafficConfig, timing: EpisodeTiming) -> str:
-    """One random flow per lane (Bernoulli per step, seeded by SUMO's --seed) on the road."""
+def routes_xml(
+    edges: str | Sequence[str],
+    lanes: int | Sequence[int],
+    traffic: TrafficConfig,
+    timing: EpisodeTiming,
+) -> str:
+    """One random flow per entry lane (Bernoulli each second, seeded by SUMO's --seed).
+
+    ``edges``: the route (one edge id, or the ego's route on any network); ``lanes``: the entry
+    lanes of its first edge (a count means 0..n-1). On any network this is the demand model
+    Table 3 was calibrated with on our freeway, along the ego's own route.
+    """
+    edge_ids = edges if isinstance(edges, str) else " ".join(edges)
+    entry = range(lanes) if isinstance(lanes, int) else list(lanes)
     p = traffic.flow_veh_per_lane_h / 3600.0
     end = timing.warmup_s + timing.max_insert_wait_s + 60.0 + 30.0
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         "<routes>",
-        f'    <route id="{ROUTE_ID}" edges="{edge_id}"/>',
+        f'    <route id="{ROUTE_ID}" edges="{edge_ids}"/>',
     ]
-    for lane in range(n_lanes if p > 0 else 0):
+    for lane in entry if p > 0 else ():
         lines.append(
             f'    <flow id="m{lane}" type="{MANUAL_DIST_ID}" route="{ROUTE_ID}" begin="0" '
             f'end="{end:g}" probability="{p:.6f}" departLane="{lane}" departPos="base" '
@@ -243,27 +275,77 @@ def sumocfg_xml(net: str, routes: str, additional: str, timing: EpisodeTiming) -
 
 @dataclass(frozen=True)
 class ScenarioFiles:
-    """The files one condition runs on."""
+    """The files one condition runs on, and the ego's route through the network."""
 
     net: Path
     additional: Path
     routes: Path
+    #: ``edge_id``: the route's first edge; ``n_lanes``: its entry lanes; ``length_m``: the route's.
     road: NetworkInfo
+    #: The ego's route and its coordinates (:mod:`agent.sumo.network`).
+    route: Route
+    #: Lanes of the first route edge the ego may enter on (those leading along the route).
+    entry_lanes: tuple[int, ...]
+    #: ``ROUTE_ID`` (defined in our generated routes) or ``EGO_ROUTE_ID`` (added over TraCI).
+    ego_route_id: str = ROUTE_ID
+
+
+def check_user_routes(net, path: Path) -> None:
+    """A user's routes file: readable, known edges only, and none of our ids redefined."""
+    check_routes_file(net, path)
+    for el in ET.parse(path).iter():
+        ident = el.get("id")
+        if ident in RESERVED_IDS.get(el.tag, ()):
+            raise NetworkError(
+                f"{path}: <{el.tag} id={ident!r}> clashes with an id the product defines "
+                f"for the ego or its vTypes; rename it"
+            )
 
 
 def write_variant(
-    out_dir: Path, cfg: SumoConfig, driving: DrivingConfig | None = None
+    out_dir: Path,
+    cfg: SumoConfig,
+    driving: DrivingConfig | None = None,
+    route_edges: Sequence[str] | None = None,
+    routes_file: Path | None = None,
 ) -> ScenarioFiles:
-    """vTypes and routes of one condition for ``cfg.net_file`` (default: our freeway)."""
-    info = inspect_network(cfg.net_file or DEFAULT_NET)
+    """vTypes and routes of one condition for ``cfg.net_file`` (default: our freeway).
+
+    The ego's route is ``route_edges`` (checked) or the network's longest multi-lane route; the
+    traffic is the user's ``routes_file`` as it is, or one Bernoulli flow per entry lane along the
+    ego's route (on our one-edge freeway exactly the committed ``routes.rou.xml``).
+    Raises :class:`NetworkError` naming the problem.
+    """
+    path = Path(cfg.net_file or DEFAULT_NET)
+    net = load_network(path)
+    route = choose_route(net, route_edges)
+    first = net.getEdge(route.edges[0])
+    entry = tuple(i for i in passenger_lanes(first) if lane_continues(route, route.edges[0], i))
+    if not entry:
+        raise NetworkError(f"no lane of route edge {route.edges[0]!r} leads along the route")
+    info = NetworkInfo(
+        path=path, edge_id=route.edges[0], n_lanes=len(entry), length_m=route.length_m
+    )
     out_dir.mkdir(parents=True, exist_ok=True)
     t = cfg.traffic
     stem = f"v{t.slow_speed_mps:g}_g{t.sigma:g}_f{t.fast_fraction:g}"
     add = out_dir / f"vtypes_{stem}.add.xml"
-    rou = out_dir / f"routes_{stem}_{info.edge_id}.rou.xml"
     add.write_text(vtypes_xml(t, driving))
-    rou.write_text(routes_xml(info.edge_id, info.n_lanes, t, cfg.timing))
-    return ScenarioFiles(net=info.path.resolve(), additional=add, routes=rou, road=info)
+    if routes_file is not None:
+        check_user_routes(net, Path(routes_file))
+        rou, ego_route = Path(routes_file).resolve(), EGO_ROUTE_ID
+    else:
+        rou, ego_route = out_dir / f"routes_{stem}_{info.edge_id}.rou.xml", ROUTE_ID
+        rou.write_text(routes_xml(route.edges, entry, t, cfg.timing))
+    return ScenarioFiles(
+        net=path.resolve(),
+        additional=add,
+        routes=rou,
+        road=info,
+        route=route,
+        entry_lanes=entry,
+        ego_route_id=ego_route,
+    )
 
 
 def write_committed(out_dir: Path = SCENARIO_DIR, cfg: SumoConfig | None = None) -> list[Path]:

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from agent.contract import Action, DrivingConfig, crash_step_penalty
+from agent.contract import Action, DrivingConfig, crash_penalty
 
 
 def test_grid_of_a_hand_placed_scene(scene):
@@ -66,8 +66,7 @@ def test_sumo_collision_ends_the_episode_and_crashing_never_pays(scene):
     assert out.terminated and not out.truncated and len(outs) == 5  # (95 - 2) m at 20 m/s: 4.65 s
     assert out.collided_with == ("obstacle",)
     assert scene.episode.stats.collisions == 1
-    charged = cfg.horizon_steps - len(outs) + 1  # the crash step and every undriven one
-    assert out.terms["crash_terminal"] == pytest.approx(-crash_step_penalty(cfg) * charged)
+    assert out.terms["crash_terminal"] == pytest.approx(-crash_penalty(cfg))
     # Crashing costs more than the worst collision-free episode (worst speed term every step).
     worst_driven = -cfg.weights.speed * cfg.desired_speed_mps**2 * cfg.horizon_steps
     assert scene.episode.stats.ret < worst_driven

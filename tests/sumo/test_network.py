@@ -157,12 +157,11 @@ def test_four_lanes_route_positions_and_mask(nets):
     assert route.route_x("B0A0", 0, 5.0) is None  # the opposite carriageway is not on the route
     # Leftmost of 4 lanes at 100 m: no lane to the left; only ego +-1 shown.
     assert np.array_equal(road_mask(route, 100.0, 3, "A0B0"), _mask_from([[], ALL, ALL]))
-    # Lane 1 near the start: tiles before x = 0 are off the road (centre 30 - 75 + j + 0.5 < 0).
-    start = [(45, SPEC.tiles)]
-    assert np.array_equal(road_mask(route, 30.0, 1, "A0B0"), _mask_from([start] * 3))
-    # Rightmost lane near the end: no lane to the right, road ends at 800.1 (675.5 + j < 800.1).
-    end = [(0, 125)]
-    assert np.array_equal(road_mask(route, 750.0, 0, "B0C0"), _mask_from([end, end, []]))
+    # Lane 1 near the start: the first edge's lanes continue behind x = 0 (where the ego enters).
+    assert np.array_equal(road_mask(route, 30.0, 1, "A0B0"), _mask_from([ALL] * 3))
+    assert route.lanes_at(-1.0) == frozenset()  # the strict version
+    # Rightmost lane near the end: no lane to the right; the last edge's lanes continue ahead.
+    assert np.array_equal(road_mask(route, 750.0, 0, "B0C0"), _mask_from([ALL, ALL, []]))
     # Two lanes left of the ego: outside the grid, the builder drops it.
     assert route.lateral_index("B0C0", 3, "A0B0", 1) == 2
     assert lane_change_target_ok(route, "A0B0", 1, +1)
