@@ -32,8 +32,9 @@ lint: setup
 	$(BIN)/ruff check agent service sumo_scenarios tests
 	$(BIN)/ruff format --check agent service sumo_scenarios tests
 
+# The main job: SUMO in-process (libsumo), the shipped SUMO model, SUMO's own drivers beside it.
 demo: setup
-	$(BIN)/freeway table1 --episodes $(EPISODES) --seed $(SEED) --policies rl,keep --out runs/demo
+	$(BIN)/freeway table3 --episodes $(or $(DEMO_EPISODES),10) --seed $(SEED) --out runs/demo
 
 train: setup
 	$(BIN)/freeway train --sim freeway --seed 0 --out models/freeway
@@ -64,6 +65,7 @@ bench: setup
 	$(BIN)/python bench/bench_sim.py
 	$(BIN)/python bench/bench_service.py
 	$(BIN)/python bench/bench_sumo.py
+	$(BIN)/python bench/bench_remote.py
 
 clean:
 	rm -rf runs .pytest_cache

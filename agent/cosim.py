@@ -374,12 +374,12 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if args.episodes < 1:
         parser.error("--episodes must be >= 1")
-    from agent.policy_registry import DEFAULT_MODEL
+    from agent.policy_registry import DEFAULT_SUMO_MODEL
 
     plan = CosimPlan(
         sumo_port=free_port(),
         service_port=free_port(),
-        model=str(Path(args.model).resolve() if args.model else DEFAULT_MODEL),
+        model=str(Path(args.model).resolve() if args.model else DEFAULT_SUMO_MODEL),
         sumocfg=str(REPO / CosimPlan().sumocfg),
         out=args.out,
         episodes=args.episodes,

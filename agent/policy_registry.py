@@ -6,8 +6,11 @@ from agent.checkpoint import CheckpointError
 from agent.cli.common import UsageError
 from agent.policies import KeepPolicy, Policy, QPolicy
 
-#: The model shipped in the repository (trained by ``make train``).
-DEFAULT_MODEL = Path(__file__).resolve().parent.parent / "models" / "freeway" / "model.pt"
+_MODELS = Path(__file__).resolve().parent.parent / "models"
+#: The model shipped for our simulator (trained by ``make train``).
+DEFAULT_MODEL = _MODELS / "freeway" / "model.pt"
+#: The model shipped for SUMO (fine-tuned on SUMO scenarios by ``make train-sumo``).
+DEFAULT_SUMO_MODEL = _MODELS / "sumo" / "model.pt"
 
 #: Policies that run on our simulator.
 FREEWAY_POLICIES = ("rl", "dp", "keep")

@@ -15,7 +15,7 @@ import numpy as np
 from agent.contract import GridSpec
 from agent.cosim import free_port, http_ok
 from agent.policies import QPolicy
-from agent.policy_registry import DEFAULT_MODEL
+from agent.policy_registry import DEFAULT_SUMO_MODEL
 from agent.remote import ServicePolicy
 from agent.sumo.batch import BatchConfig, Condition, Worker, make_tasks
 
@@ -47,7 +47,7 @@ def episodes_s(cfg: BatchConfig) -> tuple[float, int]:
 
 
 def main() -> None:
-    model = Path(sys.argv[1]) if len(sys.argv) > 1 else DEFAULT_MODEL
+    model = Path(sys.argv[1]) if len(sys.argv) > 1 else DEFAULT_SUMO_MODEL
     port = free_port()
     cmd = [sys.executable, "-m", "agent.cli", "serve", "--model", str(model), "--port", str(port)]
     server = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)

@@ -38,7 +38,9 @@ from agent.sumo.table3 import chart, conditions, markdown
 
 def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
     p.add_argument("--net", default=str(DEFAULT_NET), help="SUMO network (.net.xml)")
-    p.add_argument("--model", default=None, help="checkpoint of the rl policy")
+    p.add_argument(
+        "--model", default=None, help="checkpoint of the rl policy (default models/sumo/model.pt)"
+    )
     p.add_argument("--episodes", type=int_at_least(1), default=episodes)
     p.add_argument("--seed", type=int_at_least(0), default=0)
     p.add_argument("--workers", type=int_at_least(1), default=workers, help="processes")
@@ -138,10 +140,10 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
     if "rl" in policies and args.service:
         args.service_info = check_service(args.service, args.api_key).as_dict()
     elif "rl" in policies:
-        from agent.policy_registry import DEFAULT_MODEL, make_policy
+        from agent.policy_registry import DEFAULT_SUMO_MODEL, make_policy
 
         try:
-            make_policy("rl", model or DEFAULT_MODEL)
+            make_policy("rl", model or DEFAULT_SUMO_MODEL)
         except CheckpointError as exc:
             raise UsageError(str(exc)) from None
     mode = SumoMode(args.sumo_mode)

@@ -100,13 +100,13 @@ def make_action_source(policy: str, cfg: BatchConfig):
     """
     if policy in DRIVERS:
         return None
-    from agent.policy_registry import DEFAULT_MODEL, make_policy
+    from agent.policy_registry import DEFAULT_SUMO_MODEL, make_policy
 
     if cfg.service_url is not None:
         from agent.remote import ServicePolicy
 
         return ServicePolicy(cfg.service_url, api_key=cfg.service_api_key, name=policy)
-    return make_policy(policy, cfg.model or DEFAULT_MODEL)
+    return make_policy(policy, cfg.model or DEFAULT_SUMO_MODEL)
 
 
 def conditions_config(cfg: BatchConfig, cond: Condition) -> SumoConfig:
