@@ -173,9 +173,8 @@ class SumoEpisode:
         lane = f.entry_lanes[spec.ego_lane % len(f.entry_lanes)]
         if f.ego_route_id != ROUTE_ID:  # the user's routes file: the ego's route comes from us
             self.runner.add_route(f.ego_route_id, self.route.edges)
-        self.runner.add_vehicle(
-            EGO_ID, f.ego_route_id, EGO_TYPES[type_key], lane, t.ego_depart_speed_mps
-        )
+        speed = min(t.ego_depart_speed_mps, f.entry_speed_limit_mps)
+        self.runner.add_vehicle(EGO_ID, f.ego_route_id, EGO_TYPES[type_key], lane, speed)
         for _ in range(int(round(t.max_insert_wait_s / self.dt))):
             self.runner.step()
             if EGO_ID in self.runner.departed_ids():

@@ -288,6 +288,9 @@ class ScenarioFiles:
     entry_lanes: tuple[int, ...]
     #: ``ROUTE_ID`` (defined in our generated routes) or ``EGO_ROUTE_ID`` (added over TraCI).
     ego_route_id: str = ROUTE_ID
+    #: Speed limit of the first route edge: the ego departs at most this fast (SUMO refuses a
+    #: departure speed above the limit; our freeway's 33.33 m/s leaves the 21 m/s untouched).
+    entry_speed_limit_mps: float = float("inf")
 
 
 def check_user_routes(net, path: Path) -> None:
@@ -345,6 +348,7 @@ def write_variant(
         route=route,
         entry_lanes=entry,
         ego_route_id=ego_route,
+        entry_speed_limit_mps=min(first.getLane(i).getSpeed() for i in entry),
     )
 
 

@@ -7,13 +7,11 @@ must move along the route coordinate by exactly their speed each second, across 
 junction boundary.
 """
 
-import subprocess
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 import pytest
-import sumolib
 
 from agent.contract import GridSpec, build_grid
 from agent.contract.grid import VehicleView
@@ -35,80 +33,6 @@ from agent.sumo.network import (
 
 SPEC = GridSpec()
 TILES = np.arange(SPEC.tiles)
-
-
-def _run(tool: str, *args: str) -> None:
-    subprocess.run([sumolib.checkBinary(tool), *args], check=True, capture_output=True, text=True)
-
-
-def _plain(tmp: Path, name: str, nodes: str, edges: str, cons: str = "") -> Path:
-    """netconvert a plain-XML network (nodes, edges, optional connections) into tmp/name.net.xml."""
-    (tmp / f"{name}.nod.xml").write_text(f"<nodes>{nodes}</nodes>")
-    (tmp / f"{name}.edg.xml").write_text(f"<edges>{edges}</edges>")
-    args = ["-n", str(tmp / f"{name}.nod.xml"), "-e", str(tmp / f"{name}.edg.xml")]
-    if cons:
-        (tmp / f"{name}.con.xml").write_text(f"<connections>{cons}</connections>")
-        args += ["-x", str(tmp / f"{name}.con.xml")]
-    out = tmp / f"{name}.net.xml"
-    _run("netconvert", *args, "-o", str(out))
-    return out
-
-
-def _grid_net(tmp: Path, name: str, lanes: int, junctions: int, length: float) -> Path:
-    """A straight two-way road from netgenerate (turnarounds kept: the route must not use them)."""
-    out = tmp / f"{name}.net.xml"
-    _run(
-        "netgenerate",
-        "--grid",
-        "--grid.x-number",
-        str(junctions),
-        "--grid.y-number",
-        "1",
-        "--grid.x-length",
-        str(length),
-        "-L",
-        str(lanes),
-        "-o",
-        str(out),
-    )
-    return out
-
-
-@pytest.fixture(scope="module")
-def nets(tmp_path_factory) -> dict[str, Path]:
-    tmp = tmp_path_factory.mktemp("nets")
-    return {
-        "four": _grid_net(tmp, "four", 4, 3, 400.0),
-        "two": _grid_net(tmp, "two", 2, 2, 300.0),
-        "one": _grid_net(tmp, "one", 1, 3, 200.0),
-        "curve": _plain(
-            tmp,
-            "curve",
-            '<node id="c0" x="0" y="0"/><node id="c1" x="200" y="0"/>'
-            '<node id="c2" x="300" y="100"/><node id="c3" x="300" y="300"/>',
-            '<edge id="E1" from="c0" to="c1" numLanes="3" speed="30"/>'
-            '<edge id="E2" from="c1" to="c2" numLanes="3" speed="30"'
-            ' shape="200,0 270.71,29.29 300,100"/>'
-            '<edge id="E3" from="c2" to="c3" numLanes="3" speed="30"/>',
-        ),
-        # 3 lanes (A), a 1-lane on-ramp R joins as the new lane 0 of B (4 lanes), which ends
-        # (lane drop) where B meets C (3 lanes).
-        "merge": _plain(
-            tmp,
-            "merge",
-            '<node id="n0" x="0" y="0"/><node id="n1" x="500" y="0"/>'
-            '<node id="r0" x="300" y="-40"/><node id="n2" x="800" y="0"/>'
-            '<node id="n3" x="1200" y="0"/>',
-            '<edge id="A" from="n0" to="n1" numLanes="3" speed="33.33"/>'
-            '<edge id="R" from="r0" to="n1" numLanes="1" speed="25"/>'
-            '<edge id="B" from="n1" to="n2" numLanes="4" speed="33.33"/>'
-            '<edge id="C" from="n2" to="n3" numLanes="3" speed="33.33"/>',
-            '<connection from="A" to="B" fromLane="0" toLane="1"/>'
-            '<connection from="A" to="B" fromLane="1" toLane="2"/>'
-            '<connection from="A" to="B" fromLane="2" toLane="3"/>'
-            '<connection from="R" to="B" fromLane="0" toLane="0"/>',
-        ),
-    }
 
 
 def _length(net, lane_id: str) -> float:
@@ -332,7 +256,7 @@ def test_merge_lane_changes(merge):
 STEP_S = 0.1
 
 
-def _fcd_steps(net_file: Path, routes: Path, tmp: Path, end_s: int) -> dict[str, list]:
+def _fcd_steps(run_tool, net_file: Path, routes: Path, tmp: Path, end_s: int) -> dict[str, list]:
     """Drive the real sumo and collect each vehicle's (lane id, pos, speed) per step."""
     vtypes = tmp / "vtypes.add.xml"
     vtypes.write_text(
@@ -340,7 +264,7 @@ def _fcd_steps(net_file: Path, routes: Path, tmp: Path, end_s: int) -> dict[str,
         '<vType id="slow" maxSpeed="18" speedDev="0" sigma="0"/></additional>'
     )
     fcd = tmp / "fcd.xml"
-    _run(
+    run_tool(
         "sumo",
         "-n",
         str(net_file),
@@ -368,7 +292,7 @@ def _fcd_steps(net_file: Path, routes: Path, tmp: Path, end_s: int) -> dict[str,
 
 
 @pytest.mark.parametrize("name", ["curve", "merge"])
-def test_route_x_follows_sumo(nets, name, tmp_path):
+def test_route_x_follows_sumo(nets, name, tmp_path, sumo_tools):
     """Each step a vehicle's route x grows by new speed x step (Euler), across every boundary.
 
     Short steps, so that cars are seen on the few metres of junction lanes too.
@@ -390,7 +314,7 @@ def test_route_x_follows_sumo(nets, name, tmp_path):
                 ' departLane="0" departSpeed="desired"/></routes>',
             )
         )
-    tracks = _fcd_steps(nets[name], routes, tmp_path, 60)
+    tracks = _fcd_steps(sumo_tools.run, nets[name], routes, tmp_path, 60)
     crossings, checked = set(), 0
     for track in tracks.values():
         prev = None
@@ -447,8 +371,8 @@ def test_bad_network_files(nets, tmp_path):
         load_network(nets["one"])
 
 
-def test_ring_needs_an_explicit_route(tmp_path):
-    ring = _plain(
+def test_ring_needs_an_explicit_route(tmp_path, sumo_tools):
+    ring = sumo_tools.plain(
         tmp_path,
         "ring",
         '<node id="p" x="0" y="0"/><node id="q" x="300" y="0"/><node id="s" x="150" y="200"/>',
