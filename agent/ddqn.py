@@ -1,5 +1,6 @@
 """Double DQN (van Hasselt et al., 2016): replay, the double target, and one learner update."""
 
+from collections import deque
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -16,6 +17,43 @@ class Batch(NamedTuple):
     rewards: torch.Tensor
     next_obs: torch.Tensor
     terminated: torch.Tensor
+    discounts: torch.Tensor  # gamma^n of each n-step transition
+
+
+class NStepTransitions:
+    """Turns the one-step transitions of N parallel envs into n-step ones.
+
+    Each emitted transition carries R = sum_k gamma^k r_k over up to n steps, the state n steps
+    later and the discount gamma^n to bootstrap with; at an episode's end the queue is flushed
+    with shorter horizons (terminated: no bootstrap; truncated: bootstrap from the last state).
+    Fewer bootstraps per unit of time also means less compounding of the max operator's bias.
+    """
+
+    def __init__(self, n: int, gamma: float, num_envs: int):
+        self.n, self.gamma = n, gamma
+        self.queues: list[deque] = [deque() for _ in range(num_envs)]
+
+    def push(self, obs, actions, rewards, next_obs, terminated, done) -> tuple[np.ndarray, ...]:
+        """Feed one vector step; returns (obs, actions, returns, next_obs, terminated, disc)."""
+        out: list[tuple] = []
+        for i, queue in enumerate(self.queues):
+            queue.append((obs[i], actions[i], rewards[i]))
+            if done[i]:
+                while queue:
+                    out.append(self._emit(queue, next_obs[i], float(terminated[i])))
+                    queue.popleft()
+            elif len(queue) == self.n:
+                out.append(self._emit(queue, next_obs[i], 0.0))
+                queue.popleft()
+        if not out:
+            return ()
+        cols = list(zip(*out, strict=True))
+        return tuple(np.asarray(c) for c in cols)
+
+    def _emit(self, queue: deque, last_obs: np.ndarray, terminated: float) -> tuple:
+        ret = sum(self.gamma**k * r for k, (_, _, r) in enumerate(queue))
+        first_obs, first_action, _ = queue[0]
+        return first_obs, first_action, ret, last_obs, terminated, self.gamma ** len(queue)
 
 
 class ReplayBuffer:
@@ -28,15 +66,17 @@ class ReplayBuffer:
         self.actions = np.zeros(capacity, dtype=np.int64)
         self.rewards = np.zeros(capacity, dtype=np.float32)
         self.terminated = np.zeros(capacity, dtype=np.float32)
+        self.discounts = np.zeros(capacity, dtype=np.float32)
         self.pos, self.size = 0, 0
         self.rng = np.random.default_rng(seed)
 
-    def add(self, obs, actions, rewards, next_obs, terminated) -> None:
+    def add(self, obs, actions, rewards, next_obs, terminated, discounts) -> None:
         """Add a batch of transitions; ``terminated`` only, truncation still bootstraps."""
         n = len(actions)
         idx = (self.pos + np.arange(n)) % self.capacity
         self.obs[idx], self.next_obs[idx] = obs, next_obs
         self.actions[idx], self.rewards[idx], self.terminated[idx] = actions, rewards, terminated
+        self.discounts[idx] = discounts
         self.pos = (self.pos + n) % self.capacity
         self.size = min(self.size + n, self.capacity)
 
@@ -48,6 +88,7 @@ class ReplayBuffer:
             torch.from_numpy(self.rewards[idx]),
             torch.from_numpy(self.next_obs[idx]),
             torch.from_numpy(self.terminated[idx]),
+            torch.from_numpy(self.discounts[idx]),
         )
 
 
@@ -75,10 +116,12 @@ def double_dqn_targets(
     rewards: torch.Tensor,
     next_obs: torch.Tensor,
     terminated: torch.Tensor,
-    gamma: float,
+    gamma: float | torch.Tensor,
     rescaled: bool = False,
 ) -> torch.Tensor:
     """y = r + gamma (1 - done) Q_target(s', argmax_a Q_online(s', a)).
+
+    ``gamma`` may be one discount per transition (gamma^n of n-step transitions).
 
     The online net picks the next action and the target net values it; plain DQN would take
     max_a Q_target(s', a), which overestimates. With ``rescaled`` the nets output h(Q) and the
@@ -95,7 +138,9 @@ def double_dqn_targets(
 @dataclass(frozen=True)
 class LearnerConfig:
     learning_rate: float = 3e-4
-    gamma: float = 0.98
+    gamma: float = 0.95
+    #: Transitions span this many steps (n-step returns).
+    n_step: int = 3
     #: The paper synchronises the target net every 1000 updates.
     target_sync_updates: int = 1000
     max_grad_norm: float = 10.0
@@ -142,7 +187,7 @@ class DoubleDQN:
             batch.rewards * scale,
             batch.next_obs,
             batch.terminated,
-            self.cfg.gamma,
+            batch.discounts,
             rescaled,
         )
         q = self.online(batch.obs).gather(1, batch.actions.unsqueeze(1)).squeeze(1)

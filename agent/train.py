@@ -16,7 +16,7 @@ import torch
 from tqdm import tqdm
 
 from agent.checkpoint import load_checkpoint, save_checkpoint
-from agent.ddqn import DoubleDQN, LearnerConfig, ReplayBuffer
+from agent.ddqn import DoubleDQN, LearnerConfig, NStepTransitions, ReplayBuffer
 from agent.evaluate import Condition, run_condition
 from agent.policies import QPolicy
 from agent.results import summarize
@@ -48,7 +48,7 @@ class TrainConfig:
     updates_per_step: int = 4
     eps_start: float = 1.0
     eps_end: float = 0.02
-    eps_fraction: float = 0.4
+    eps_fraction: float = 0.25
     eval_every_steps: int = 100_000
     eval_episodes: int = 100
     seed: int = 0
@@ -136,6 +136,7 @@ def train(
     envs = make_envs(cfg)
     obs = [env.reset(seed=cfg.seed + 1000 * k)[0] for k, env in enumerate(envs)]
     buffer = ReplayBuffer(cfg.buffer_size, obs[0].shape[1], seed=cfg.seed)
+    n_step = [NStepTransitions(cfg.learner.n_step, cfg.learner.gamma, len(o)) for o in obs]
     n_per_step = sum(o.shape[0] for o in obs)
 
     log_path = out / "train_log.csv"
@@ -156,6 +157,7 @@ def train(
             actions = np.where(explore, rng.integers(0, 7, len(greedy)), greedy)
             next_obs, rewards, terminated, truncated, info = env.step(actions)
             real_next = next_obs
+            done = terminated | truncated
             if "_final_obs" in info:
                 done = np.asarray(info["_final_obs"], dtype=bool)
                 real_next = next_obs.copy()
@@ -163,7 +165,9 @@ def train(
                     real_next[i] = info["final_obs"][i]
                 episodes += int(done.sum())
                 recent_returns += [float(r) for r in np.asarray(info["episode"]["r"])[done]]
-            buffer.add(obs[k], actions, rewards, real_next, terminated.astype(np.float32))
+            transitions = n_step[k].push(obs[k], actions, rewards, real_next, terminated, done)
+            if transitions:
+                buffer.add(*transitions)
             obs[k] = next_obs
         env_steps += n_per_step
         bar.update(n_per_step)

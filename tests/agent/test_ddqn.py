@@ -3,7 +3,13 @@
 import numpy as np
 import torch
 
-from agent.ddqn import ReplayBuffer, double_dqn_targets, value_rescale, value_unrescale
+from agent.ddqn import (
+    NStepTransitions,
+    ReplayBuffer,
+    double_dqn_targets,
+    value_rescale,
+    value_unrescale,
+)
 
 
 class FixedQ(torch.nn.Module):
@@ -33,7 +39,7 @@ def test_replay_buffer_wraps_around():
     buf = ReplayBuffer(capacity=5, obs_size=2, seed=0)
     for k in range(3):
         obs = np.full((3, 2), k, dtype=np.float32)
-        buf.add(obs, np.full(3, k), np.full(3, float(k)), obs + 1, np.zeros(3))
+        buf.add(obs, np.full(3, k), np.full(3, float(k)), obs + 1, np.zeros(3), np.full(3, 0.9))
     assert buf.size == 5 and buf.pos == 4
     assert set(buf.actions.tolist()) == {1, 2}  # the first batch was overwritten but one slot
     batch = buf.sample(64)
@@ -55,3 +61,22 @@ def test_value_rescaling_round_trips_and_wraps_the_target():
         rescaled=True,
     )
     assert torch.allclose(y, value_rescale(torch.tensor([19.0])), atol=1e-5)
+
+
+def test_n_step_transitions_by_hand():
+    ns = NStepTransitions(n=3, gamma=0.5, num_envs=1)
+    obs = [np.array([[float(t)]]) for t in range(6)]
+    no, done = np.array([False]), np.array([True])
+    out = [ns.push(obs[t], np.array([t]), np.array([1.0]), obs[t + 1], no, no) for t in range(3)]
+    assert out[0] == () and out[1] == ()
+    o, a, ret, nxt, term, disc = out[2]
+    assert o[0, 0] == 0 and a[0] == 0 and ret[0] == 1 + 0.5 + 0.25 and nxt[0, 0] == 3
+    assert term[0] == 0 and disc[0] == 0.125
+    # A crash at the next step flushes the queue: three transitions, no bootstrap.
+    o, a, ret, nxt, term, disc = ns.push(
+        obs[3], np.array([3]), np.array([-8.0]), obs[4], np.array([True]), done
+    )
+    assert a.tolist() == [1, 2, 3]
+    assert ret.tolist() == [1 + 0.5 - 8 * 0.25, 1 - 8 * 0.5, -8.0]
+    assert term.tolist() == [1, 1, 1] and disc.tolist() == [0.125, 0.25, 0.5]
+    assert ns.queues[0] == type(ns.queues[0])()
