@@ -4,11 +4,13 @@ import itertools
 
 import numpy as np
 import pytest
+import torch
 
 from agent.contract import DrivingConfig
 from agent.dp import DPPolicy, solve
 from agent.evaluate import Condition, run_condition
-from agent.policies import KeepPolicy
+from agent.model import QNetwork
+from agent.policies import KeepPolicy, QPolicy
 from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import TrafficConfig, draw_scenario, episode_rng
 
@@ -40,12 +42,24 @@ def test_dp_equals_exhaustive_search(horizon, interval):
         )
 
 
+class RandomPolicy:
+    name = "random"
+
+    def __init__(self, seed: int):
+        self.rng = np.random.default_rng(seed)
+
+    def act(self, grids):
+        return self.rng.integers(0, 7, len(grids))
+
+
 def test_dp_plan_replays_to_its_value_and_beats_other_policies():
     cond = Condition(1.0)
     dp = DPPolicy()
     dp_records = run_condition(dp, cond, episodes=6, seed=5)
-    keep_records = run_condition(KeepPolicy(), cond, episodes=6, seed=5)
-    for k, (d, kp) in enumerate(zip(dp_records, keep_records, strict=True)):
+    torch.manual_seed(0)
+    others = [KeepPolicy(), QPolicy(QNetwork())] + [RandomPolicy(s) for s in range(5)]
+    other_returns = [[r.ret for r in run_condition(p, cond, episodes=6, seed=5)] for p in others]
+    for k, d in enumerate(dp_records):
         assert d.ret == pytest.approx(dp.values[k], abs=1e-6)
-        assert d.ret >= kp.ret
+        assert all(d.ret >= returns[k] for returns in other_returns)
         assert d.collisions == 0
