@@ -1,12 +1,11 @@
 """``freeway scenario`` and ``freeway table3``: batches of SUMO episodes (paper, Table 3).
 
-Run stand-alone as ``python -m agent.cli.sumo`` too (same exit codes as ``freeway``).
+Part of the ``freeway`` command line (``python -m agent.cli`` runs it too).
 """
 
 import argparse
 import json
 import os
-import sys
 from pathlib import Path
 
 from tqdm import tqdm
@@ -214,20 +213,3 @@ def run_table3(args: argparse.Namespace) -> int:
     chart(summary["rows"], args.out / "table3.png")
     print(table)
     return 0
-
-
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="freeway", description="SUMO batches (Table 3)")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    register(sub)
-    args = parser.parse_args(argv)
-    try:
-        return int(args.func(args) or 0)
-    except UsageError as exc:
-        parser.exit(2, f"freeway {args.command}: error: {exc}\n")
-    except KeyboardInterrupt:
-        parser.exit(130, "interrupted: finished episodes are kept; rerun with --resume\n")
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from agent.cli.sumo import main
+from agent.cli import main
 from agent.contract import Action
 
 TILES = 175

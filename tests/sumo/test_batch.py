@@ -38,7 +38,7 @@ def _scenario_cmd(out: Path, model: Path, *extra: str) -> list[str]:
     return [
         sys.executable,
         "-m",
-        "agent.cli.sumo",
+        "agent.cli",
         "scenario",
         "--policy",
         "rl",
@@ -109,7 +109,7 @@ def test_table3_end_to_end(tmp_path, model_path):
         [
             sys.executable,
             "-m",
-            "agent.cli.sumo",
+            "agent.cli",
             "table3",
             "--episodes",
             "3",

@@ -6,7 +6,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from agent.cli.sumo import main
+from agent.cli import main
 from agent.sumo.config import RoadConfig
 from agent.sumo.scenario import (
     SCENARIO_DIR,
@@ -79,7 +79,7 @@ def test_gui_without_display_exits_2(tmp_path, monkeypatch, capsys):
 
 def test_help_works():
     out = subprocess.run(
-        [sys.executable, "-m", "agent.cli.sumo", "table3", "--help"],
+        [sys.executable, "-m", "agent.cli", "table3", "--help"],
         capture_output=True,
         text=True,
         timeout=60,
