@@ -7,6 +7,7 @@ bridge (:func:`build_grid`, one scene), so both hand the policy exactly the same
 from collections.abc import Sequence
 from typing import NamedTuple
 
+import numba
 import numpy as np
 
 from agent.contract.config import GridSpec
@@ -42,7 +43,8 @@ def build_grids(
     Lanes are SUMO's (0 = rightmost); row 0 of the grid is the lane left of the ego (ego + 1).
     A tile gets the speed of the vehicle covering part of it (where two overlap, the one later in
     the arrays), 0 if it is free road and -1 if there is no road: rows beyond the outermost lanes,
-    and wherever ``road_mask`` (N, 3, 175, True = road) says so, e.g. at a lane drop.
+    and wherever ``road_mask`` (N, 3, 175, True = road) says so, e.g. at a lane drop. The
+    painting is one compiled loop (numba): the builder runs once per step of every environment.
     """
     n = ego_lane.shape[0]
     rows, tiles = spec.shape
@@ -50,36 +52,70 @@ def build_grids(
     lanes_of_rows = ego_lane[:, None] + 1 - np.arange(rows)[None, :]  # (N, rows)
     n_lanes_arr = np.broadcast_to(np.asarray(n_lanes), (n,))
     on_road_row = (lanes_of_rows >= 0) & (lanes_of_rows < n_lanes_arr[:, None])
-
-    # Other vehicles first, then the ego, so the ego's own tiles always show the ego.
-    all_lane = np.concatenate([veh_lane, ego_lane[:, None]], axis=1)
-    all_front = np.concatenate([veh_front_m, ego_front_m[:, None]], axis=1)
-    all_len = np.concatenate([veh_length_m, np.full((n, 1), ego_length_m)], axis=1)
-    all_speed = np.concatenate([veh_speed_mps, ego_speed_mps[:, None]], axis=1)
-    all_valid = np.concatenate([veh_valid, np.ones((n, 1), dtype=bool)], axis=1)
-
-    row = ego_lane[:, None] + 1 - all_lane
-    rel_front = (all_front - ego_front_m[:, None] + spec.behind_m) / spec.tile_m
-    rel_rear = rel_front - all_len / spec.tile_m
-    first = np.floor(rel_rear).astype(np.int64)
-    last = np.ceil(rel_front).astype(np.int64) - 1
-    keep = all_valid & (row >= 0) & (row < rows) & (last >= 0) & (first < tiles)
-    if keep.any():
-        idx_n, idx_m = np.nonzero(keep)
-        first, last = first[idx_n, idx_m], last[idx_n, idx_m]
-        row_k, speed_k = row[idx_n, idx_m], all_speed[idx_n, idx_m].astype(np.float32)
-        width = int((last - first).max()) + 1
-        base = (idx_n * rows + row_k) * tiles
-        flat = grids.reshape(-1)
-        for k in range(width):
-            j = first + k
-            ok = (j <= last) & (j >= 0) & (j < tiles)
-            flat[base[ok] + j[ok]] = speed_k[ok]
-
+    _rasterize(
+        grids,
+        np.ascontiguousarray(ego_lane, dtype=np.int64),
+        np.ascontiguousarray(ego_front_m, dtype=np.float64),
+        np.ascontiguousarray(ego_speed_mps, dtype=np.float64),
+        float(ego_length_m),
+        np.ascontiguousarray(veh_lane, dtype=np.int64),
+        np.ascontiguousarray(veh_front_m, dtype=np.float64),
+        np.ascontiguousarray(veh_length_m, dtype=np.float64),
+        np.ascontiguousarray(veh_speed_mps, dtype=np.float64),
+        np.ascontiguousarray(veh_valid, dtype=np.bool_),
+        float(spec.behind_m),
+        float(spec.tile_m),
+    )
     grids[~on_road_row] = spec.off_road_value
     if road_mask is not None:
         grids[~road_mask] = spec.off_road_value
     return grids
+
+
+@numba.njit(cache=True, nogil=True)
+def _paint(grids, n, row, front, length, speed, ego_front, behind, tile) -> None:
+    """Give the tiles beneath one vehicle its speed: those its [rear, front] overlaps."""
+    tiles = grids.shape[2]
+    rel_front = (front - ego_front + behind) / tile
+    first = int(np.floor(rel_front - length / tile))
+    last = int(np.ceil(rel_front)) - 1
+    for j in range(max(first, 0), min(last, tiles - 1) + 1):
+        grids[n, row, j] = speed
+
+
+@numba.njit(cache=True, nogil=True)
+def _rasterize(
+    grids,
+    ego_lane,
+    ego_front,
+    ego_speed,
+    ego_length,
+    veh_lane,
+    veh_front,
+    veh_length,
+    veh_speed,
+    veh_valid,
+    behind,
+    tile,
+) -> None:
+    """All scenes in one compiled loop: others in array order, then the ego on top."""
+    rows = grids.shape[1]
+    for n in range(grids.shape[0]):
+        for m in range(veh_lane.shape[1]):
+            row = ego_lane[n] + 1 - veh_lane[n, m]
+            if veh_valid[n, m] and 0 <= row < rows:
+                _paint(
+                    grids,
+                    n,
+                    row,
+                    veh_front[n, m],
+                    veh_length[n, m],
+                    veh_speed[n, m],
+                    ego_front[n],
+                    behind,
+                    tile,
+                )
+        _paint(grids, n, 1, ego_front[n], ego_length, ego_speed[n], ego_front[n], behind, tile)
 
 
 def build_grid(

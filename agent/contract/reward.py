@@ -77,7 +77,8 @@ def step_reward(
     Where a collision ends the episode, :func:`crash_penalty` is charged on top.
     """
     w = cfg.weights
-    f = np.where(end_gap_valid, danger(end_gap_m, cfg), 0.0)
+    f = np.zeros(np.shape(end_gap_m))
+    f[end_gap_valid] = danger(np.asarray(end_gap_m)[end_gap_valid], cfg)  # only sensed ones
     crashed = collisions > 0
     return RewardTerms(
         danger=-w.danger * f.sum(axis=-1),

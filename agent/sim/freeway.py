@@ -8,6 +8,7 @@ obstacle cannot pass through the ego between two samples.
 
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
 
 from agent.contract import (
@@ -95,8 +96,10 @@ class FreewayBatch:
         """Load episode ``episodes[k]`` of ``seed`` into slot ``idx[k]``."""
         horizon = self.cfg.horizon_steps * self.cfg.step_s
         scenarios = [draw_scenario(episode_rng(seed, e), self.traffic, horizon) for e in episodes]
-        noise = [episode_rng(seed, e, stream=1) for e in episodes]
-        self.load(idx, scenarios, noise if self.traffic.noise > 0 else None)
+        noise = None
+        if self.traffic.noise > 0:
+            noise = [episode_rng(seed, e, stream=1) for e in episodes]
+        self.load(idx, scenarios, noise)
         return scenarios
 
     # -- state -----------------------------------------------------------------------------
@@ -145,35 +148,20 @@ class FreewayBatch:
 
     # -- dynamics --------------------------------------------------------------------------
     def _collisions(self, x0: np.ndarray, v_e: np.ndarray, a: np.ndarray, new_lane: np.ndarray):
-        """Obstacles whose gap falls to delta0 or below at some instant of the step.
-
-        An obstacle's front is at v_m (t + tau - t_entry) from its entry on, the ego's at
-        x0 + v_e tau + a tau^2 / 2; their difference d(tau) is a parabola, so the smallest |d| on
-        the step is at an end point or the vertex, or 0 where d changes sign. During a lane change
-        the ego occupies both lanes for the whole step.
-        """
-        dt = self.cfg.step_s
-        reach = self.cfg.vehicle_length_m + self.cfg.delta0_m  # front-to-front, gap <= delta0
-        age = self.t[:, None] - self.veh_t0  # at the start of the step; < 0 before entry
-        present = age > -dt
-        tau_s = np.clip(-age, 0.0, dt)  # newcomers exist from their entry instant on
-        base = self.veh_speed * age - x0[:, None]
-        dv = self.veh_speed - v_e[:, None]
-        half_a = 0.5 * a[:, None]
-
-        def d(tau: np.ndarray | float) -> np.ndarray:
-            return base + dv * tau - half_a * tau**2
-
-        d_s, d_e = d(tau_s), d(dt)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            tau_v = np.where(half_a != 0, dv / (2 * half_a), -1.0)
-        inside = (tau_v > tau_s) & (tau_v < dt)
-        d_v = np.where(inside, d(np.clip(tau_v, 0.0, dt)), d_s)
-        crosses = (np.sign(d_s) != np.sign(d_e)) | (np.sign(d_s) != np.sign(d_v))
-        min_abs = np.minimum(np.minimum(np.abs(d_s), np.abs(d_e)), np.abs(d_v))
-        min_abs = np.where(crosses, 0.0, min_abs)
-        in_lane = (self.veh_lane == self.ego_lane[:, None]) | (self.veh_lane == new_lane[:, None])
-        return (present & in_lane & (min_abs <= reach)).sum(axis=1)
+        """Obstacles whose gap falls to delta0 or below at some instant of the step (N,)."""
+        return _count_collisions(
+            self.t,
+            self.veh_t0,
+            self.veh_speed,
+            self.veh_lane,
+            self.ego_lane,
+            new_lane,
+            x0,
+            v_e,
+            a,
+            self.cfg.step_s,
+            self.cfg.vehicle_length_m + self.cfg.delta0_m,
+        )
 
     def step(self, actions: np.ndarray) -> StepResult:
         """Advance every scenario by one decision; the caller reloads finished slots."""
@@ -222,3 +210,38 @@ class FreewayBatch:
         s.speed_sum += self.ego_v
         s.ret += reward
         return StepResult(self.observe(), reward, terminated, truncated, terms, applied)
+
+
+@numba.njit(cache=True, nogil=True)
+def _count_collisions(t, veh_t0, veh_speed, veh_lane, ego_lane, new_lane, x0, v_e, a, dt, reach):
+    """Continuous-time collision count of every scene (compiled: it runs every step).
+
+    An obstacle's front is at v_m (t + tau - t_entry) from its entry on, the ego's at
+    x0 + v_e tau + a tau^2 / 2; their difference d(tau) is a parabola, so the smallest |d| on the
+    step is at an end point or the vertex, or 0 where d changes sign. A gap <= delta0 is a
+    front-to-front distance <= length + delta0 (``reach``). During a lane change the ego occupies
+    both lanes for the whole step.
+    """
+    n, m = veh_lane.shape
+    out = np.zeros(n, dtype=np.int64)
+    for i in range(n):
+        half_a = 0.5 * a[i]
+        for k in range(m):
+            lane = veh_lane[i, k]
+            age = t[i] - veh_t0[i, k]  # at the start of the step; < 0 before entry
+            if age <= -dt or (lane != ego_lane[i] and lane != new_lane[i]):
+                continue
+            tau_s = min(max(-age, 0.0), dt)  # newcomers exist from their entry instant on
+            base = veh_speed[i, k] * age - x0[i]
+            dv = veh_speed[i, k] - v_e[i]
+            d_s = base + dv * tau_s - half_a * tau_s * tau_s
+            d_e = base + dv * dt - half_a * dt * dt
+            d_v = d_s
+            if half_a != 0.0:
+                tau_v = dv / (2.0 * half_a)
+                if tau_s < tau_v < dt:
+                    d_v = base + dv * tau_v - half_a * tau_v * tau_v
+            crosses = np.sign(d_s) != np.sign(d_e) or np.sign(d_s) != np.sign(d_v)
+            if crosses or min(abs(d_s), abs(d_e), abs(d_v)) <= reach:
+                out[i] += 1
+    return out
