@@ -43,6 +43,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="initial exploration rate in [0, 1]",
     )
     p.add_argument("--init", default=None, metavar="PATH", help="start from this checkpoint")
+    p.add_argument(
+        "--lr",
+        type=float_in(0, 1, low_open=True),
+        default=DEFAULTS.learner.learning_rate,
+        help=f"initial learning rate (default {DEFAULTS.learner.learning_rate:g})",
+    )
     p.add_argument("--threads", type=int_at_least(1), default=DEFAULTS.torch_threads)
     p.set_defaults(func=run)
 
@@ -61,6 +67,7 @@ def run(args: argparse.Namespace) -> int:
         updates_per_step=args.updates_per_step,
         eps_start=args.eps_start,
         init_model=args.init,
+        learner=replace(DEFAULTS.learner, learning_rate=args.lr),
     )
     if args.init:
         try:
