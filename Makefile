@@ -36,12 +36,15 @@ lint: setup
 demo: setup
 	$(BIN)/freeway table3 --episodes $(or $(DEMO_EPISODES),10) --seed $(SEED) --out runs/demo
 
+# Two stages: 3M steps with exploration, then 1.6M greedy-ish steps at a lower learning rate.
 train: setup
 	$(BIN)/freeway train --sim freeway --seed 0 --out models/freeway
+	$(BIN)/freeway train --sim freeway --seed 1 --init models/freeway/model.pt --lr 1e-4 \
+		--eps-start 0.02 --steps 1600000 --learning-starts 20000 --out models/freeway/tuned
 
 # The paper trains its SUMO policy on SUMO scenarios: we fine-tune our simulator's model there.
 train-sumo: setup
-	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/model.pt --steps 100000 \
+	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/tuned/model.pt --steps 100000 \
 		--num-envs 4 --updates-per-step 1 --eps-start 0.1 --learning-starts 2000 \
 		--eval-every 20000 --eval-episodes 20 --out models/sumo
 

@@ -17,7 +17,7 @@ services:
       start_period: 5s
   service:
     image: freeway-ddqn:latest
-    command: [freeway, serve, --model, models/freeway/model.pt, --port, '8000']
+    command: [freeway, serve, --model, models/sumo/model.pt, --port, '8000']
     network_mode: service:sumo
     healthcheck:
       test: [CMD, python, -m, agent.cosim, health, http, 'http://127.0.0.1:8000/healthz']

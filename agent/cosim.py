@@ -75,7 +75,7 @@ class CosimPlan:
 
     sumo_port: int = 8813
     service_port: int = 8000
-    model: str = "models/freeway/model.pt"
+    model: str = "models/sumo/model.pt"
     sumocfg: str = "sumo_scenarios/freeway.sumocfg"
     out: str = "runs/cosim"
     policy: str = "rl"

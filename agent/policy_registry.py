@@ -7,8 +7,8 @@ from agent.cli.common import UsageError
 from agent.policies import KeepPolicy, Policy, QPolicy
 
 _MODELS = Path(__file__).resolve().parent.parent / "models"
-#: The model shipped for our simulator (trained by ``make train``).
-DEFAULT_MODEL = _MODELS / "freeway" / "model.pt"
+#: The model shipped for our simulator (both stages of ``make train``).
+DEFAULT_MODEL = _MODELS / "freeway" / "tuned" / "model.pt"
 #: The model shipped for SUMO (fine-tuned on SUMO scenarios by ``make train-sumo``).
 DEFAULT_SUMO_MODEL = _MODELS / "sumo" / "model.pt"
 

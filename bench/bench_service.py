@@ -198,7 +198,7 @@ def model_path(tmp: Path) -> Path:
     from agent.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
     from agent.model import QNetwork
 
-    shipped = ROOT / "models/freeway/model.pt"
+    shipped = ROOT / "models/freeway/tuned/model.pt"
     try:
         load_checkpoint(shipped)
         return shipped

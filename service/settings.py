@@ -8,7 +8,7 @@ from pydantic import Field, SecretStr, field_validator, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 #: Where `freeway train` writes the shipped model; the service's default.
-DEFAULT_MODEL_PATH = Path("models/freeway/model.pt")
+DEFAULT_MODEL_PATH = Path("models/freeway/tuned/model.pt")
 
 
 class Settings(BaseSettings):
