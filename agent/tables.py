@@ -72,13 +72,14 @@ def _label(row: dict) -> str:
     return f"1/{c['entry_interval_s']:g}s{noise}"
 
 
-def _plot_links(rows: list[dict], plots: dict[str, str], cond: dict) -> str:
-    links = [
-        f"[{name.split('-')[0]}]({path})"
-        for name, path in plots.items()
-        if f"-i{cond['entry_interval_s']:g}-n{cond['noise']:g}-" in name
+def _plot_path(plots: dict[str, str], row: dict) -> str:
+    """The space-time plot of this row's first episode (its policy, its condition)."""
+    cond = row["condition"]
+    cell = f"-i{cond['entry_interval_s']:g}-n{cond['noise']:g}-"
+    paths = [
+        p for name, p in plots.items() if name.startswith(f"{row['policy']}-s") and cell in name
     ]
-    return ", ".join(links)
+    return paths[0] if paths else ""
 
 
 def render_table1(rows: list[dict], plots: dict[str, str]) -> str:
@@ -87,7 +88,7 @@ def render_table1(rows: list[dict], plots: dict[str, str]) -> str:
         f"# Table 1: RL vs DP ({n} scenarios per density)",
         "",
         "| density | policy | collisions | lane changes | desired speed (%) | paper: collisions"
-        " / lane changes / desired speed (%) | space-time plots |",
+        " / lane changes / desired speed (%) | episode 0 |",
         "| --- | --- | --- | --- | --- | --- | --- |",
     ]
     for r in rows:
@@ -96,8 +97,8 @@ def render_table1(rows: list[dict], plots: dict[str, str]) -> str:
         paper_txt = " / ".join(map(str, paper)) if paper else "—"
         lines.append(
             f"| 1 veh./{interval:g} s | {r['policy']} | {r['collisions']} | {r['lane_changes']} |"
-            f" {r['desired_speed_pct']:.0f} | {paper_txt} |"
-            f" {_plot_links(rows, plots, r['condition'])} |"
+            f" {r['desired_speed_pct']:.1f} | {paper_txt} |"
+            f" [plot]({_plot_path(plots, r)}) |"
         )
     return "\n".join(lines) + "\n"
 
@@ -121,6 +122,8 @@ def render_table2(rows: list[dict], plots: dict[str, str]) -> str:
             ours = " | ".join(str(c["collisions"]) if c else "—" for c in cells)
             paper = " / ".join(str(TABLE2[interval][noise]) for noise in NOISES)
             lines.append(f"| 1 veh./{interval:g} s | {policy} | {ours} | {paper} |")
+    links = ", ".join(f"[{_label(r)} {r['policy']}]({_plot_path(plots, r)})" for r in rows)
+    lines += ["", f"Space-time plots of episode 0 of each cell: {links}."]
     return "\n".join(lines) + "\n"
 
 
