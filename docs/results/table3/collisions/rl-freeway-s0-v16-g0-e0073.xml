@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+
+<!-- generated on 2026-12-14T03:56:09.369720+00:00 by Eclipse SUMO libsumo 1.28.0
+<libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
+
+    <input>
+        <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
+        <route-files value="/tmp/freeway-sumo-emz8s15e/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-sumo-emz8s15e/vtypes_v16_g0_f0.1.add.xml"/>
+    </input>
+
+    <output>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0073.xml"/>
+    </output>
+
+    <time>
+        <step-length value="0.1"/>
+    </time>
+
+    <processing>
+        <step-method.ballistic value="true"/>
+        <collision.action value="warn"/>
+        <collision.check-junctions value="false"/>
+        <collision.mingap-factor value="1"/>
+        <time-to-teleport value="-1"/>
+    </processing>
+
+    <report>
+        <no-warnings value="true"/>
+        <duration-log.disable value="true"/>
+        <no-step-log value="true"/>
+    </report>
+
+    <random_number>
+        <seed value="310911105"/>
+    </random_number>
+
+</libsumoConfiguration>
+-->
+
+<collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
+    <collision time="90.50" type="collision" lane="road_1" pos="1240.42" collider="ego" victim="m1.3" colliderType="ego_policy" victimType="slow" colliderSpeed="20.60" victimSpeed="16.00" colliderFront="1240.42,-4.80" colliderBack="1235.42,-4.80" victimFront="1247.40,-4.80" victimBack="1242.40,-4.80"/>
+</collisions>
