@@ -66,6 +66,7 @@ class FreewayBatch:
         self.veh_lane = np.zeros((self.n, self.m), dtype=np.int64)
         self.veh_speed = np.zeros((self.n, self.m))
         self.veh_t0 = np.zeros((self.n, self.m))
+        self.veh_length = np.full((self.n, self.m), self.cfg.vehicle_length_m)
         self.ego_lane = np.zeros(self.n, dtype=np.int64)
         self.ego_x = np.zeros(self.n)
         self.ego_v = np.zeros(self.n)
@@ -109,9 +110,12 @@ class FreewayBatch:
         age = t[:, None] - self.veh_t0
         return self.veh_speed * age, age >= 0
 
-    def observe(self) -> np.ndarray:
-        """The (N, 525) tile grids, with sensed positions perturbed when noise is on."""
-        x, exists = self.positions()
+    def observe(self, positions: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+        """The (N, 525) tile grids, with sensed positions perturbed when noise is on.
+
+        :param positions: :meth:`positions` at the current time, if the caller has them already.
+        """
+        x, exists = self.positions() if positions is None else positions
         if self.traffic.noise > 0:
             err = np.zeros_like(x)
             for i, rng in enumerate(self.noise_rngs):
@@ -125,7 +129,7 @@ class FreewayBatch:
             ego_length_m=self.cfg.vehicle_length_m,
             veh_lane=self.veh_lane,
             veh_front_m=x,
-            veh_length_m=np.full(x.shape, self.cfg.vehicle_length_m),
+            veh_length_m=self.veh_length,
             veh_speed_mps=self.veh_speed,
             veh_valid=exists,
             n_lanes=self.traffic.n_lanes,
@@ -181,7 +185,7 @@ class FreewayBatch:
         self.t = self.t + dt
         self.last_action = applied
 
-        x_m, exists = self.positions()
+        x_m, exists = now = self.positions()
         rel = x_m - self.ego_x[:, None]
         gap = np.abs(rel) - cfg.vehicle_length_m
         sensed = (rel - cfg.vehicle_length_m < cfg.grid.ahead_m) & (rel > -cfg.grid.behind_m)
@@ -209,7 +213,7 @@ class FreewayBatch:
         )
         s.speed_sum += self.ego_v
         s.ret += reward
-        return StepResult(self.observe(), reward, terminated, truncated, terms, applied)
+        return StepResult(self.observe(now), reward, terminated, truncated, terms, applied)
 
 
 @numba.njit(cache=True, nogil=True)
