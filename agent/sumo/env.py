@@ -130,26 +130,30 @@ def make_vector_env(num_envs: int, seed: int = 0) -> gym.vector.VectorEnv:
 
 
 def validation_rollouts(policy, episodes: int, seed: int) -> list[dict[str, float]]:
-    """Greedy episodes of ``policy`` in one SUMO of this process (the first condition)."""
-    env = SumoEnv(*TRAIN_CONDITIONS[0])
+    """Greedy episodes of ``policy`` in SUMOs of this process, spread over the four conditions."""
     out = []
-    try:
-        obs, _ = env.reset(seed=seed)
-        for _ in range(episodes):
-            done = False
-            while not done:
-                obs, _, terminated, truncated, _ = env.step(int(policy.act(obs[None])[0]))
-                done = terminated or truncated
-            s = env.episode.stats
-            out.append(
-                {
-                    "ret": s.ret,
-                    "collisions": s.collisions,
-                    "lane_changes": s.lane_changes,
-                    "desired_speed_pct": 100.0 * s.at_desired_speed / max(1, s.steps),
-                }
-            )
-            obs, _ = env.reset()
-    finally:
-        env.close()
+    for k, (slow, sigma) in enumerate(TRAIN_CONDITIONS):
+        share = episodes // len(TRAIN_CONDITIONS) + (k < episodes % len(TRAIN_CONDITIONS))
+        if share == 0:
+            continue
+        env = SumoEnv(slow, sigma)
+        try:
+            obs, _ = env.reset(seed=seed + k)
+            for _ in range(share):
+                done = False
+                while not done:
+                    obs, _, terminated, truncated, _ = env.step(int(policy.act(obs[None])[0]))
+                    done = terminated or truncated
+                s = env.episode.stats
+                out.append(
+                    {
+                        "ret": s.ret,
+                        "collisions": s.collisions,
+                        "lane_changes": s.lane_changes,
+                        "desired_speed_pct": 100.0 * s.at_desired_speed / max(1, s.steps),
+                    }
+                )
+                obs, _ = env.reset()
+        finally:
+            env.close()
     return out
