@@ -116,7 +116,7 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
             info["_final_obs"] = done
             self._load(slots)
             obs = obs.copy()
-            obs[slots] = self.batch.observe()[slots]
+            obs[slots] = self.batch.observe(slots=slots)
         info["action_mask"] = self.batch.action_masks()
         return obs, res.reward, res.terminated, res.truncated, info
 

@@ -29,10 +29,10 @@ def episode_id(policy: str, seed: int, condition: Condition, index: int) -> str:
     return f"{policy}-s{seed}-i{condition.entry_interval_s:g}-n{condition.noise:g}-e{index:04d}"
 
 
-def _snapshot(batch: FreewayBatch, i: int, action: int | None) -> dict:
+def _snapshot(batch: FreewayBatch, positions, i: int, action: int | None) -> dict:
     """One step of a trajectory file: the ego and the vehicles in its sensed area."""
     cfg = batch.cfg
-    x, exists = batch.positions()
+    x, exists = positions
     rel = x[i] - batch.ego_x[i]
     sensed = (
         exists[i] & (rel - cfg.vehicle_length_m < cfg.grid.ahead_m) & (rel > -cfg.grid.behind_m)
@@ -91,14 +91,16 @@ def run_condition(
         while active.any():
             actions = policy.act(obs)
             if tracked.any():
+                now = batch.positions()
                 for k in np.nonzero(active & tracked)[0]:
-                    tracks[k].append(_snapshot(batch, k, int(actions[k])))
+                    tracks[k].append(_snapshot(batch, now, k, int(actions[k])))
             res = batch.step(actions)
             obs = res.obs
             ended_at = active & (res.terminated | res.truncated)
             if tracked.any():
+                now = batch.positions()
                 for k in np.nonzero(ended_at & tracked)[0]:
-                    tracks[k].append(_snapshot(batch, k, None))
+                    tracks[k].append(_snapshot(batch, now, k, None))
             active &= ~ended_at
             # Finished slots keep stepping harmlessly; their records were taken when they ended.
             if ended_at.any():
@@ -124,12 +126,7 @@ def _trajectory_header(record: EpisodeRecord, cfg: DrivingConfig, traffic: Traff
         "episode": record.episode,
         "policy": record.policy,
         "condition": record.condition,
-        "vehicle_length_m": cfg.vehicle_length_m,
-        "delta0_m": cfg.delta0_m,
-        "delta": cfg.delta,
-        "step_s": cfg.step_s,
-        "desired_speed_mps": cfg.desired_speed_mps,
-        "weights": cfg.weights.as_list(),
+        **cfg.trajectory_fields(),
         "n_lanes": traffic.n_lanes,
         "collided": bool(record.collisions),
     }

@@ -207,7 +207,7 @@ def train(
                     learner.online,
                     {
                         "command": command,
-                        "train_config": _jsonable(asdict(cfg)),
+                        "train_config": asdict(cfg),
                         "selected_at": row,
                     },
                 )
@@ -222,14 +222,6 @@ def train(
 def _better(row: dict, best: dict) -> bool:
     """A higher validation mean return: it weighs a crash against a whole scenario of speed."""
     return row["eval_return"] > best["eval_return"]
-
-
-def _jsonable(d):
-    if isinstance(d, dict):
-        return {k: _jsonable(v) for k, v in d.items()}
-    if isinstance(d, tuple | list):
-        return [_jsonable(v) for v in d]
-    return d
 
 
 def plot_learning_curve(rows: list[dict], path: Path) -> None:

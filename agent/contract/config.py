@@ -80,6 +80,17 @@ class DrivingConfig:
     weights: RewardWeights = field(default_factory=RewardWeights)
     grid: GridSpec = field(default_factory=GridSpec)
 
+    def trajectory_fields(self) -> dict:
+        """What every trajectory file's header states about the contract (BRIEF section 3)."""
+        return {
+            "vehicle_length_m": self.vehicle_length_m,
+            "delta0_m": self.delta0_m,
+            "delta": self.delta,
+            "step_s": self.step_s,
+            "desired_speed_mps": self.desired_speed_mps,
+            "weights": self.weights.as_list(),
+        }
+
     def as_dict(self) -> dict:
         return {
             "vehicle_length_m": self.vehicle_length_m,

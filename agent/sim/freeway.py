@@ -73,7 +73,6 @@ class FreewayBatch:
         self.t = np.zeros(self.n)  # seconds since the ego entered
         self.stats = EpisodeStats.zeros(self.n)
         self.noise_rngs: list[np.random.Generator | None] = [None] * self.n
-        self.last_action = np.full(self.n, int(Action.KEEP))
 
     # -- scenarios -------------------------------------------------------------------------
     def load(self, idx: np.ndarray | list[int], scenarios: list[Scenario], noise_rngs=None) -> None:
@@ -88,7 +87,6 @@ class FreewayBatch:
             self.noise_rngs[i] = None if noise_rngs is None else noise_rngs[k]
         self.ego_x[idx] = 0.0
         self.t[idx] = 0.0
-        self.last_action[idx] = int(Action.KEEP)
         mask = np.zeros(self.n, dtype=bool)
         mask[idx] = True
         self.stats.reset(mask)
@@ -110,32 +108,41 @@ class FreewayBatch:
         age = t[:, None] - self.veh_t0
         return self.veh_speed * age, age >= 0
 
-    def observe(self, positions: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
-        """The (N, 525) tile grids, with sensed positions perturbed when noise is on.
+    def observe(
+        self,
+        positions: tuple[np.ndarray, np.ndarray] | None = None,
+        slots: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """The tile grids (N, 525), or of ``slots`` only, noise applied when it is on.
 
         :param positions: :meth:`positions` at the current time, if the caller has them already.
+        :param slots: just these scenes (e.g. the ones an autoreset just reloaded).
         """
         x, exists = self.positions() if positions is None else positions
+        sel = slice(None) if slots is None else np.asarray(slots)
+        x, exists = x[sel], exists[sel]
+        ego_x = self.ego_x[sel]
         if self.traffic.noise > 0:
+            rngs = np.asarray(self.noise_rngs, dtype=object)[sel]
             err = np.zeros_like(x)
-            for i, rng in enumerate(self.noise_rngs):
+            for i, rng in enumerate(rngs):
                 if rng is not None:
                     err[i] = rng.uniform(-self.traffic.noise, self.traffic.noise, size=self.m)
-            x = x + err * (x - self.ego_x[:, None])
+            x = x + err * (x - ego_x[:, None])
         grids = build_grids(
-            ego_lane=self.ego_lane,
-            ego_front_m=self.ego_x,
-            ego_speed_mps=self.ego_v,
+            ego_lane=self.ego_lane[sel],
+            ego_front_m=ego_x,
+            ego_speed_mps=self.ego_v[sel],
             ego_length_m=self.cfg.vehicle_length_m,
-            veh_lane=self.veh_lane,
+            veh_lane=self.veh_lane[sel],
             veh_front_m=x,
-            veh_length_m=self.veh_length,
-            veh_speed_mps=self.veh_speed,
+            veh_length_m=self.veh_length[sel],
+            veh_speed_mps=self.veh_speed[sel],
             veh_valid=exists,
             n_lanes=self.traffic.n_lanes,
             spec=self.cfg.grid,
         )
-        return grids.reshape(self.n, -1)
+        return grids.reshape(len(ego_x), -1)
 
     def feasible(self, actions: np.ndarray) -> np.ndarray:
         """Which chosen actions are feasible: the lane exists and the speed stays in range."""
@@ -183,7 +190,6 @@ class FreewayBatch:
         lane_changed = new_lane != self.ego_lane
         self.ego_lane = new_lane
         self.t = self.t + dt
-        self.last_action = applied
 
         x_m, exists = now = self.positions()
         rel = x_m - self.ego_x[:, None]

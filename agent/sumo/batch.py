@@ -244,17 +244,11 @@ class Worker:
 
 
 def trajectory_header(task: Task, cfg: BatchConfig, spec: EpisodeSpec, ep: SumoEpisode) -> dict:
-    d = cfg.driving
     return {
         "episode": task.episode_id,
         "policy": task.policy,
         "condition": task.condition.as_dict(),
-        "vehicle_length_m": d.vehicle_length_m,
-        "delta0_m": d.delta0_m,
-        "delta": d.delta,
-        "step_s": d.step_s,
-        "desired_speed_mps": d.desired_speed_mps,
-        "weights": d.weights.as_list(),
+        **cfg.driving.trajectory_fields(),
         "n_lanes": ep.files.road.n_lanes,
         "route": ep.route.describe(),
         "sumo_seed": spec.sumo_seed,
