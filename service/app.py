@@ -9,6 +9,7 @@ from threadpoolctl import threadpool_limits
 from agent.policies import QPolicy
 from service.deps import document_api_key
 from service.errors import install_error_handlers
+from service.fastjson import warm_up
 from service.metrics import Metrics, MetricsMiddleware
 from service.routes import act, health, model
 from service.settings import Settings, get_settings
@@ -28,6 +29,7 @@ def create_app(settings: Settings | None = None, policy: QPolicy | None = None) 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         app.state.policy = policy or QPolicy.from_checkpoint(settings.model_path)
+        warm_up()  # the JSON parser compiled (or loaded from numba's cache) before any request
         # A batch of 256 takes 40x longer with OpenBLAS's default threads beside a busy core.
         with threadpool_limits(limits=settings.blas_threads, user_api="blas"):
             yield

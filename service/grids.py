@@ -1,7 +1,9 @@
 """Turning request bodies into checked float32 grids, fast, with messages that name the problem.
 
-The fast path is one ``orjson.loads`` and one ``np.array``; the precise diagnosis (which grid,
-which tile, what is wrong) runs only once a body has already failed a cheap check.
+The fast path parses the usual body (one key, plain numbers) in one pass (``service.fastjson``);
+any other body takes the general path, one ``orjson.loads`` and one ``np.array``, which defines
+what is accepted. The precise diagnosis (which grid, which tile, what is wrong) runs only once a
+body has already failed a cheap check.
 """
 
 import json
@@ -12,6 +14,7 @@ import numpy as np
 import orjson
 
 from agent.contract import GridSpec
+from service.fastjson import read_grids
 
 SPEC = GridSpec()
 ROWS, TILES = SPEC.shape
@@ -59,6 +62,22 @@ def only_numbers(body: bytes) -> bool:
     ``false`` an "a", and the key ("grid" or "grids") neither. Each test is one memchr pass.
     """
     return body.count(b'"') == 2 and b"u" not in body and b"a" not in body
+
+
+def grid_from_body(body: bytes) -> np.ndarray:
+    """``{"grid": ...}`` as float32 (525,): the one-pass parser, else the general path."""
+    fast = read_grids(body, batch=False)
+    if fast is not None:
+        return fast[0]
+    return grid_from_json(field(parse_json(body), "grid"), numbers=only_numbers(body))
+
+
+def grids_from_body(body: bytes, limit: int) -> np.ndarray:
+    """``{"grids": [...]}`` as float32 (N, 525): the one-pass parser, else the general path."""
+    fast = read_grids(body, batch=True, limit=limit)
+    if fast is not None:
+        return fast
+    return grids_from_json(field(parse_json(body), "grids"), limit, numbers=only_numbers(body))
 
 
 def grid_from_json(value: Any, name: str = "grid", *, numbers: bool = False) -> np.ndarray:

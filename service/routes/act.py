@@ -11,15 +11,7 @@ from agent.contract import ACTION_NAMES
 from agent.policies import QPolicy
 from service.deps import REQUIRES_API_KEY, action_call
 from service.errors import ERROR_RESPONSES, NumpyJSONResponse
-from service.grids import (
-    SIZE,
-    field,
-    grid_from_json,
-    grids_from_json,
-    grids_from_octets,
-    only_numbers,
-    parse_json,
-)
+from service.grids import SIZE, grid_from_body, grids_from_body, grids_from_octets
 from service.schemas import ActRequest, ActResponse, BatchActRequest, BatchActResponse
 
 OCTET_STREAM = "application/octet-stream"
@@ -55,19 +47,14 @@ def _body_doc(model: type[BaseModel], binary: bool = False) -> dict[str, Any]:
 )
 async def act(request: Request) -> NumpyJSONResponse:
     call = await action_call(request)
-    body = call.body
-    grid = grid_from_json(field(parse_json(body), "grid"), numbers=only_numbers(body))
+    grid = grid_from_body(call.body)
     q = call.policy.q_values(grid[None])[0]
     action = int(q.argmax())
     return NumpyJSONResponse({"action": action, "name": ACTION_NAMES[action], "q_values": q})
 
 
 def _batch_actions(body: bytes, binary: bool, limit: int, policy: QPolicy) -> np.ndarray:
-    if binary:
-        grids = grids_from_octets(body, limit)
-    else:
-        value = field(parse_json(body), "grids")
-        grids = grids_from_json(value, limit, numbers=only_numbers(body))
+    grids = grids_from_octets(body, limit) if binary else grids_from_body(body, limit)
     return policy.act(grids)
 
 

@@ -1,0 +1,229 @@
+"""The fast path for the common JSON body: one key and grids of plain numbers, parsed in one pass.
+
+``orjson.loads`` makes a Python float of every tile and ``np.array`` reads them back: ~7 ms of a
+batch of 256 grids (134,400 numbers). :func:`read_grids` parses the bytes straight into float32
+instead (~1 ms), accepting only bodies that the general path (``service.grids``) accepts too,
+with the very same values:
+
+- exactly ``{"grids": [GRID, ...]}`` (``{"grid": GRID}``), each grid 3 x 175 or 525 numbers, in
+  strict JSON syntax (whitespace anywhere JSON allows it);
+- every number is what ``float(token)`` (correctly rounded, as orjson and the stdlib parse it)
+  rounded to float32 gives: a decimal significand of at most 18 digits times ``10**q`` with
+  ``|q| <= 22`` is converted in at most two float64 roundings, and a value is only accepted when
+  every float64 within 1e-15 of it rounds to the same float32 and lies within the contract's
+  range (significands below 2**53 are exact, one correctly rounded operation);
+- integer tokens (``5``, ``-0``) become ``float(int(token))``, as the general path makes them.
+
+Anything else (another key, NaN, a long significand, a value out of range, a wrong shape, a
+syntax error) returns ``None``: the general path then parses the body and names the problem.
+Compiled once by numba (cached on disk); :func:`warm_up` compiles it at start-up.
+"""
+
+import numba
+import numpy as np
+
+from agent.contract import GridSpec
+
+SPEC = GridSpec()
+ROWS, TILES = SPEC.shape
+SIZE = SPEC.size
+LOW, HIGH = float(SPEC.off_road_value), float(SPEC.max_value)
+
+_POW10 = np.array([10.0**k for k in range(23)])  # exact in float64 up to 10**22
+_EXACT = 2**53
+_MARGIN = 1e-15  # > 3.4e-16, the largest relative error of two roundings plus float()'s own
+_MAX_DIGITS = 18  # significands below 10**18 fit an int64
+_BAD = -1  # not for the fast path
+
+
+@numba.njit(cache=True, nogil=True)
+def _ws(buf, i):
+    n = len(buf)
+    while i < n:
+        c = buf[i]
+        if c != 32 and c != 10 and c != 13 and c != 9:
+            break
+        i += 1
+    return i
+
+
+@numba.njit(cache=True, nogil=True)
+def _numbers(buf, i, count, out, k, pow10):
+    """``count`` comma-separated numbers into ``out[k:]``, then ``]``: the index after it, or
+    _BAD. One function, no calls: numba's calls between functions cost ~25 ns each."""
+    n = len(buf)
+    for j in range(count):
+        while i < n and (buf[i] == 32 or buf[i] == 10 or buf[i] == 13 or buf[i] == 9):
+            i += 1
+        # -- one JSON number: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
+        negative = False
+        if i < n and buf[i] == 45:  # -
+            negative = True
+            i += 1
+        if i >= n or buf[i] < 48 or buf[i] > 57:
+            return _BAD
+        significand, digits, scale = 0, 0, 0
+        if buf[i] == 48:  # a leading 0 stands alone
+            i += 1
+            if i < n and 48 <= buf[i] <= 57:
+                return _BAD
+        else:
+            while i < n and 48 <= buf[i] <= 57:
+                digits += 1
+                if digits <= _MAX_DIGITS:  # more: rejected below, never wrapped
+                    significand = significand * 10 + (buf[i] - 48)
+                i += 1
+        integer = True
+        if i < n and buf[i] == 46:  # .
+            integer = False
+            i += 1
+            if i >= n or buf[i] < 48 or buf[i] > 57:
+                return _BAD
+            while i < n and 48 <= buf[i] <= 57:
+                if significand or buf[i] != 48:  # the zeros of 0.00x are not significant
+                    digits += 1
+                if digits <= _MAX_DIGITS:
+                    significand = significand * 10 + (buf[i] - 48)
+                    scale -= 1
+                i += 1
+        if i < n and (buf[i] == 101 or buf[i] == 69):  # e E
+            integer = False
+            i += 1
+            exp_negative = False
+            if i < n and (buf[i] == 43 or buf[i] == 45):  # + -
+                exp_negative = buf[i] == 45
+                i += 1
+            if i >= n or buf[i] < 48 or buf[i] > 57:
+                return _BAD
+            exponent = 0
+            while i < n and 48 <= buf[i] <= 57:
+                if exponent < 10000:
+                    exponent = exponent * 10 + (buf[i] - 48)
+                i += 1
+            scale += -exponent if exp_negative else exponent
+        if digits > _MAX_DIGITS:  # leave it to float()
+            return _BAD
+        if significand == 0:
+            out[k + j] = -0.0 if (negative and not integer) else 0.0
+        else:
+            if scale < -22 or scale > 22:
+                return _BAD
+            w = float(significand)
+            value = w * pow10[scale] if scale >= 0 else w / pow10[-scale]
+            if negative:
+                value = -value
+            low, high = value, value  # below 2**53: one correctly rounded operation, exact
+            if significand > _EXACT:
+                low, high = value - abs(value) * _MARGIN, value + abs(value) * _MARGIN
+            if low < LOW or high > HIGH or np.float32(low) != np.float32(high):
+                return _BAD
+            out[k + j] = np.float32(value)
+        # -- its separator
+        while i < n and (buf[i] == 32 or buf[i] == 10 or buf[i] == 13 or buf[i] == 9):
+            i += 1
+        if i >= n:
+            return _BAD
+        if j < count - 1:
+            if buf[i] != 44:  # ,
+                return _BAD
+            i += 1
+    if buf[i] != 93:  # ]
+        return _BAD
+    return i + 1
+
+
+@numba.njit(cache=True, nogil=True)
+def _grid(buf, i, out, k, pow10):
+    """One grid ``[[175], [175], [175]]`` or ``[525]`` after its ``[``."""
+    i = _ws(buf, i)
+    if i >= len(buf):
+        return _BAD
+    if buf[i] != 91:  # [ : flat
+        return _numbers(buf, i, SIZE, out, k, pow10)
+    for r in range(ROWS):
+        i = _ws(buf, i)
+        if i >= len(buf) or buf[i] != 91:
+            return _BAD
+        i = _numbers(buf, i + 1, TILES, out, k + r * TILES, pow10)
+        if i < 0:
+            return _BAD
+        i = _ws(buf, i)
+        if i >= len(buf):
+            return _BAD
+        if buf[i] != (44 if r < ROWS - 1 else 93):  # , between rows, ] after the last
+            return _BAD
+        i += 1
+    return i
+
+
+@numba.njit(cache=True, nogil=True)
+def _document(buf, key, batch, limit, out, pow10):
+    """Grids read into ``out``: their count, or _BAD."""
+    n = len(buf)
+    i = _ws(buf, 0)
+    if i >= n or buf[i] != 123:  # {
+        return _BAD
+    i = _ws(buf, i + 1)
+    if i + len(key) > n:
+        return _BAD
+    for j in range(len(key)):
+        if buf[i + j] != key[j]:
+            return _BAD
+    i = _ws(buf, i + len(key))
+    if i >= n or buf[i] != 58:  # :
+        return _BAD
+    i = _ws(buf, i + 1)
+    if i >= n or buf[i] != 91:  # [
+        return _BAD
+    i += 1
+    grids = 0
+    if not batch:
+        i = _grid(buf, i, out, 0, pow10)
+        grids = 1
+    else:
+        while True:
+            i = _ws(buf, i)
+            if grids >= limit or i >= n or buf[i] != 91 or (grids + 1) * SIZE > len(out):
+                return _BAD
+            i = _grid(buf, i + 1, out, grids * SIZE, pow10)
+            if i < 0:
+                return _BAD
+            grids += 1
+            i = _ws(buf, i)
+            if i >= n:
+                return _BAD
+            if buf[i] == 93:  # ]
+                i += 1
+                break
+            if buf[i] != 44:
+                return _BAD
+            i += 1
+    if i < 0:
+        return _BAD
+    i = _ws(buf, i)
+    if i >= n or buf[i] != 125:  # }
+        return _BAD
+    return grids if _ws(buf, i + 1) == n else _BAD
+
+
+_KEYS = {False: np.frombuffer(b'"grid"', np.uint8), True: np.frombuffer(b'"grids"', np.uint8)}
+
+
+def read_grids(body: bytes, batch: bool, limit: int = 1) -> np.ndarray | None:
+    """(N, 525) float32 from ``{"grids": [...]}`` (``batch``) or ``{"grid": ...}``, or ``None``.
+
+    ``None`` means "not for the fast path", never "invalid": the caller parses it in full.
+    """
+    buf = np.frombuffer(body, np.uint8)
+    # A number takes at least 2 bytes with its separator: room for every grid the body can hold.
+    capacity = min(limit, len(body) // (2 * SIZE) + 1) if batch else 1
+    out = np.empty(capacity * SIZE, np.float32)
+    count = _document(buf, _KEYS[batch], batch, limit, out, _POW10)
+    if count <= 0:
+        return None
+    return out[: count * SIZE].reshape(count, SIZE)
+
+
+def warm_up() -> None:
+    """Compile (or load from numba's cache) before the first request."""
+    read_grids(b'{"grid": [0]}', batch=False)
