@@ -6,15 +6,20 @@ or behind HTTP, and the two give identical episodes (the float32 grids travel as
 
 A service that is unreachable or answers an error is retried briefly (a restart, a dropped
 connection), then :class:`ServiceError` stops the batch: no retry of the episode can fix it.
+
+The client is the standard library's ``http.client`` on one keep-alive connection: a decision
+waits for one round trip, and httpx's layers cost about 0.7 ms of it, more than the service
+itself (``bench/bench_service.py``).
 """
 
+import http.client
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from types import TracebackType
 from typing import Any
+from urllib.parse import urlsplit
 
-import httpx
 import numpy as np
 import orjson
 
@@ -29,6 +34,8 @@ API_KEY_ENV = "FREEWAY_API_KEY"
 OCTET_STREAM = "application/octet-stream"
 #: Answers worth another try: the service is starting, overloaded or restarting behind a proxy.
 RETRY_STATUS = frozenset({429, 502, 503, 504})
+_OCTETS = {"content-type": OCTET_STREAM}
+_JSON = {"content-type": "application/json"}
 SPEC = GridSpec()
 N_ACTIONS = len(ACTION_NAMES)
 
@@ -39,6 +46,60 @@ class ServiceError(UsageError):
     A :class:`UsageError` so that every command turns it into a message and exit code 2 (the
     URL, key or model given does not work), never a traceback.
     """
+
+
+#: What a request can fail with before an answer: refused, reset, timed out, garbled.
+TRANSPORT_ERRORS = (OSError, http.client.HTTPException)
+#: How a server says it closed an idle keep-alive connection (uvicorn: after 5 s).
+_STALE = (http.client.RemoteDisconnected, ConnectionResetError, BrokenPipeError)
+
+
+class Connection:
+    """One keep-alive HTTP/1.1 connection to ``url`` (``http`` or ``https``), reopened as needed.
+
+    A request on a connection that the server closed while idle is repeated at once on a new
+    one (the action routes are pure functions, so repeating is safe); other failures raise
+    :data:`TRANSPORT_ERRORS` and leave the connection closed, to be reopened by the next request.
+    """
+
+    def __init__(self, url: str, headers: Mapping[str, str] | None = None, timeout_s: float = 5.0):
+        parts = urlsplit(url)
+        if parts.scheme not in ("http", "https") or not parts.hostname:
+            raise ServiceError(f"the service URL {url!r} is not http://HOST[:PORT]")
+        kind = (
+            http.client.HTTPSConnection if parts.scheme == "https" else http.client.HTTPConnection
+        )
+        self._conn = kind(parts.hostname, parts.port, timeout=timeout_s)
+        self._prefix = parts.path.rstrip("/")
+        self._headers = dict(headers or {})
+        self._used = False
+
+    def request(
+        self,
+        method: str,
+        path: str,
+        body: bytes | None = None,
+        headers: Mapping[str, str] | None = None,
+    ) -> tuple[int, bytes]:
+        """``(status, body)`` of one exchange."""
+        all_headers = {**self._headers, **(headers or {})}
+        for attempt in (0, 1):
+            reused, self._used = self._used, True
+            try:
+                self._conn.request(method, self._prefix + path, body=body, headers=all_headers)
+                response = self._conn.getresponse()
+                return response.status, response.read()
+            except _STALE:
+                self._conn.close()
+                if not reused or attempt:
+                    raise
+            except BaseException:
+                self._conn.close()  # a half-done exchange leaves the connection unusable
+                raise
+        raise AssertionError("unreachable")
+
+    def close(self) -> None:
+        self._conn.close()
 
 
 @dataclass(frozen=True)
@@ -62,7 +123,6 @@ class ServicePolicy:
     :param timeout_s: per request; a batch of one grid takes well under a millisecond.
     :param retries: further tries after a failed request, ``backoff_s * 2**i`` apart.
     :param binary: float32 bytes (exact, fastest) instead of JSON numbers.
-    :param transport: an ``httpx`` transport (tests: ``httpx.MockTransport``).
     """
 
     def __init__(
@@ -74,7 +134,6 @@ class ServicePolicy:
         backoff_s: float = 0.2,
         name: str = "rl",
         binary: bool = True,
-        transport: httpx.BaseTransport | None = None,
         sleep: Callable[[float], None] = time.sleep,
     ):
         self.name = name
@@ -82,9 +141,7 @@ class ServicePolicy:
         self.retries, self.backoff_s, self.binary = retries, backoff_s, binary
         self._sleep = sleep
         headers = {API_KEY_HEADER: api_key} if api_key else {}
-        self._client = httpx.Client(
-            base_url=self.url, headers=headers, timeout=timeout_s, transport=transport
-        )
+        self._connection = Connection(self.url, headers, timeout_s)
         try:
             self.info = self._check_model()
         except BaseException:
@@ -97,11 +154,11 @@ class ServicePolicy:
         grids = np.asarray(grids, dtype=np.float32).reshape(len(grids), -1)
         if self.binary:
             body = np.ascontiguousarray(grids, dtype="<f4").tobytes()
-            headers = {"content-type": OCTET_STREAM}
+            headers = _OCTETS
         else:
             body = orjson.dumps({"grids": grids}, option=orjson.OPT_SERIALIZE_NUMPY)
-            headers = {"content-type": "application/json"}
-        answer = self._request("POST", "/v1/act/batch", content=body, headers=headers)
+            headers = _JSON
+        answer = self._request("POST", "/v1/act/batch", body, headers)
         actions = np.asarray(answer.get("actions", ()), dtype=np.int64)
         if actions.shape != (len(grids),) or not np.all((actions >= 0) & (actions < N_ACTIONS)):
             raise ServiceError(
@@ -134,26 +191,32 @@ class ServicePolicy:
             provenance=dict(meta.get("provenance") or {}),
         )
 
-    def _request(self, method: str, path: str, **kwargs: Any) -> dict[str, Any]:
+    def _request(
+        self,
+        method: str,
+        path: str,
+        body: bytes | None = None,
+        headers: Mapping[str, str] | None = None,
+    ) -> dict[str, Any]:
         """One request, retried on connection problems and 429/5xx; a JSON object back."""
         problem = ""
         for attempt in range(self.retries + 1):
             if attempt:
                 self._sleep(self.backoff_s * 2 ** (attempt - 1))
             try:
-                response = self._client.request(method, path, **kwargs)
-            except httpx.TransportError as exc:
+                status, content = self._connection.request(method, path, body, headers)
+            except TRANSPORT_ERRORS as exc:
                 problem = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
                 continue
-            if response.status_code in RETRY_STATUS or response.status_code >= 500:
-                problem = _describe(response)
+            if status in RETRY_STATUS or status >= 500:
+                problem = _describe(status, content)
                 continue
-            if response.is_error:  # 4xx: our request or key is wrong; another try won't help
+            if status >= 400:  # 4xx: our request or key is wrong; another try won't help
                 raise ServiceError(
-                    f"the service at {self.url} refused {path}: {_describe(response)}"
+                    f"the service at {self.url} refused {path}: {_describe(status, content)}"
                 )
             try:
-                document = orjson.loads(response.content)
+                document = orjson.loads(content)
             except orjson.JSONDecodeError:
                 document = None
             if not isinstance(document, dict):
@@ -166,7 +229,7 @@ class ServicePolicy:
         )
 
     def close(self) -> None:
-        self._client.close()
+        self._connection.close()
 
     def __enter__(self) -> "ServicePolicy":
         return self
@@ -180,13 +243,13 @@ class ServicePolicy:
         self.close()
 
 
-def _describe(response: httpx.Response) -> str:
+def _describe(status: int, content: bytes) -> str:
     """``HTTP 401: missing or wrong X-API-Key header`` from the service's ``detail``."""
     try:
-        detail = orjson.loads(response.content).get("detail", "")
+        detail = orjson.loads(content).get("detail", "")
     except (orjson.JSONDecodeError, AttributeError):
-        detail = response.text[:200]
-    return f"HTTP {response.status_code}" + (f": {detail}" if detail else "")
+        detail = content[:200].decode("utf-8", "replace")
+    return f"HTTP {status}" + (f": {detail}" if detail else "")
 
 
 def check_service(url: str, api_key: str | None = None) -> ServiceInfo:

@@ -2,13 +2,16 @@
 a service that is gone stops the batch with a message, keeping the finished episodes."""
 
 import json
+import socket
 import subprocess
 import sys
+import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 
-import httpx
 import numpy as np
 import pytest
 
@@ -124,44 +127,102 @@ def test_unreachable_service_is_a_message_and_exit_code_2(tmp_path):
     assert "Traceback" not in done.stderr
 
 
-# -- the client alone, against a stub transport -------------------------------------------
+# -- the client alone, against a stub server on a real socket -----------------------------
 MODEL = {"grid": {"shape": list(SPEC.shape)}, "actions": list(ACTION_NAMES), "checksum": "abc"}
 
 
-def _stub(answers: list[httpx.Response]) -> tuple[httpx.MockTransport, list[httpx.Request]]:
-    seen: list[httpx.Request] = []
-
-    def handle(request: httpx.Request) -> httpx.Response:
-        seen.append(request)
-        if request.url.path == "/v1/model":
-            return httpx.Response(200, json=MODEL)
-        return answers.pop(0)
-
-    return httpx.MockTransport(handle), seen
+@dataclass
+class Seen:
+    path: str
+    headers: dict[str, str]
+    body: bytes
 
 
-def test_client_retries_a_busy_service_then_succeeds():
-    transport, seen = _stub([httpx.Response(503), httpx.Response(200, json={"actions": [3]})])
-    policy = ServicePolicy("http://stub", transport=transport, sleep=lambda s: None)
+class Stub:
+    """A keep-alive HTTP/1.1 server answering ``/v1/model`` with ``model`` and every other
+    request with the next of ``answers`` (status, JSON); it records what it was sent."""
+
+    def __init__(self, answers: list[tuple[int, object]], model: dict = MODEL):
+        self.answers, self.seen = list(answers), []
+        stub = self
+
+        class Handler(BaseHTTPRequestHandler):
+            protocol_version = "HTTP/1.1"
+
+            def log_message(self, *args: object) -> None:
+                pass
+
+            def _answer(self) -> None:
+                body = self.rfile.read(int(self.headers.get("content-length") or 0))
+                headers = {k.lower(): v for k, v in self.headers.items()}
+                stub.seen.append(Seen(self.path, headers, body))
+                status, document = (200, model) if self.path == "/v1/model" else stub.answers.pop(0)
+                content = json.dumps(document).encode()
+                self.send_response(status)
+                self.send_header("content-type", "application/json")
+                self.send_header("content-length", str(len(content)))
+                self.end_headers()
+                self.wfile.write(content)
+
+            do_GET = do_POST = _answer
+
+        self.server = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
+        self.url = f"http://127.0.0.1:{self.server.server_port}"
+        threading.Thread(target=self.server.serve_forever, daemon=True).start()
+
+    def close(self) -> None:
+        self.server.shutdown()
+        self.server.server_close()
+
+
+@pytest.fixture
+def stub() -> Iterator[Callable[..., Stub]]:
+    made: list[Stub] = []
+
+    def make(*args: object, **kwargs: object) -> Stub:
+        made.append(Stub(*args, **kwargs))
+        return made[-1]
+
+    yield make
+    for s in made:
+        s.close()
+
+
+def test_client_retries_a_busy_service_then_succeeds(stub):
+    server = stub([(503, {"detail": "busy"}), (200, {"actions": [3]})])
+    policy = ServicePolicy(server.url, sleep=lambda s: None)
     assert policy.info.checksum == "abc"
     assert policy.act(np.zeros((1, SPEC.size))).tolist() == [3]
-    assert [r.url.path for r in seen] == ["/v1/model", "/v1/act/batch", "/v1/act/batch"]
-    assert seen[-1].headers["content-type"] == "application/octet-stream"
-    assert len(seen[-1].content) == SPEC.size * 4
+    assert [r.path for r in server.seen] == ["/v1/model", "/v1/act/batch", "/v1/act/batch"]
+    assert server.seen[-1].headers["content-type"] == "application/octet-stream"
+    assert len(server.seen[-1].body) == SPEC.size * 4
 
 
-def test_client_does_not_retry_a_refusal():
-    refusal = httpx.Response(401, json={"detail": "missing or wrong X-API-Key header"})
-    transport, seen = _stub([refusal])
-    policy = ServicePolicy("http://stub", api_key="k", transport=transport)
+def test_client_does_not_retry_a_refusal(stub):
+    server = stub([(401, {"detail": "missing or wrong X-API-Key header"})])
+    policy = ServicePolicy(server.url, api_key="k")
     with pytest.raises(ServiceError, match="HTTP 401: missing or wrong X-API-Key"):
         policy.act(np.zeros((1, SPEC.size)))
-    assert len(seen) == 2 and seen[-1].headers["x-api-key"] == "k"
+    assert len(server.seen) == 2 and server.seen[-1].headers["x-api-key"] == "k"
 
 
-def test_client_refuses_a_service_with_other_actions():
-    def handle(request: httpx.Request) -> httpx.Response:
-        return httpx.Response(200, json={**MODEL, "actions": ["keep"]})
-
+def test_client_refuses_a_service_with_other_actions(stub):
+    server = stub([], model={**MODEL, "actions": ["keep"]})
     with pytest.raises(ServiceError, match="has actions"):
-        ServicePolicy("http://stub", transport=httpx.MockTransport(handle))
+        ServicePolicy(server.url)
+
+
+def test_connection_closed_while_idle_is_reopened_at_once(stub):
+    """uvicorn closes idle keep-alive connections after 5 s: no retry, no back-off, no error."""
+    server = stub([(200, {"actions": [1]}), (200, {"actions": [2]})])
+    sleeps: list[float] = []
+    policy = ServicePolicy(server.url, sleep=sleeps.append)
+    assert policy.act(np.zeros((1, SPEC.size))).tolist() == [1]
+    policy._connection._conn.sock.shutdown(socket.SHUT_RDWR)  # as if the server had closed it
+    assert policy.act(np.zeros((1, SPEC.size))).tolist() == [2]
+    assert sleeps == []
+
+
+def test_bad_service_url_is_a_message():
+    with pytest.raises(ServiceError, match="is not http://HOST"):
+        ServicePolicy("127.0.0.1:8000")
