@@ -53,7 +53,7 @@ def extract(pbf: Path, out: Path = EXTRACT) -> Path:
         print(f"warning: {pbf} is not pyrosm 0.25.0's test.osm.pbf (sha256 {digest})")
     osmium = shutil.which("osmium")
     if osmium is None:
-        raise SystemExit("osmium-tool is needed for --pbf: apt-get install osmium-tool")
+        raise FileNotFoundError("osmium-tool is needed for --pbf: apt-get install osmium-tool")
     cmd = [osmium, "tags-filter", str(pbf), OSM_FILTER, "-o", str(out), "--overwrite"]
     subprocess.run(cmd, check=True)
     return out
@@ -77,7 +77,11 @@ def main(argv: list[str] | None = None) -> int:
         if not args.pbf.is_file():
             print(f"error: {args.pbf} not found", file=sys.stderr)
             return 2
-        print(extract(args.pbf))
+        try:
+            print(extract(args.pbf))
+        except FileNotFoundError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
     print(convert())
     return 0
 
