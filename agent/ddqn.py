@@ -8,6 +8,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from agent.contract.feasible import feasible_actions
 from agent.model import QNetwork
 
 
@@ -18,6 +19,10 @@ class Batch(NamedTuple):
     next_obs: torch.Tensor
     terminated: torch.Tensor
     discounts: torch.Tensor  # gamma^n of each n-step transition
+    #: Importance-sampling weights of a prioritised sample (None: uniform, all 1).
+    weights: torch.Tensor | None = None
+    #: Buffer slots of the sample, to update their priorities after the update.
+    indices: np.ndarray | None = None
 
 
 class NStepTransitions:
@@ -81,7 +86,12 @@ class ReplayBuffer:
         self.size = min(self.size + n, self.capacity)
 
     def sample(self, batch_size: int) -> Batch:
-        idx = self.rng.integers(0, self.size, size=batch_size)
+        return self._batch(self.rng.integers(0, self.size, size=batch_size))
+
+    def update_priorities(self, indices: np.ndarray, td_errors: np.ndarray) -> None:
+        """Uniform replay ignores the errors; see :class:`PrioritizedReplayBuffer`."""
+
+    def _batch(self, idx: np.ndarray, weights: torch.Tensor | None = None) -> Batch:
         return Batch(
             torch.from_numpy(self.obs[idx]),
             torch.from_numpy(self.actions[idx]),
@@ -89,7 +99,46 @@ class ReplayBuffer:
             torch.from_numpy(self.next_obs[idx]),
             torch.from_numpy(self.terminated[idx]),
             torch.from_numpy(self.discounts[idx]),
+            weights,
+            idx,
         )
+
+
+class PrioritizedReplayBuffer(ReplayBuffer):
+    """Proportional prioritised replay (Schaul et al., 2016): P(i) ~ (|TD_i| + eps)^alpha.
+
+    Crashes are rare once the policy is decent, yet they are what the policy gets wrong: a
+    uniform sample holds almost none of the transitions whose targets are furthest off.
+    Importance weights (N P(i))^-beta, normalised by their maximum, undo the bias; beta is
+    annealed to 1 by the trainer. Sampling is a cumulative sum and a binary search over the
+    filled part of the buffer: O(capacity) per batch, about a millisecond at 300k, far less
+    than the update itself, and no sum tree to get wrong.
+    """
+
+    def __init__(self, capacity: int, obs_size: int, seed: int = 0, alpha: float = 0.6):
+        super().__init__(capacity, obs_size, seed)
+        self.alpha = alpha
+        self.priorities = np.zeros(capacity, dtype=np.float64)  # already raised to alpha
+        self.max_priority = 1.0
+        self.beta = 0.4
+
+    def add(self, obs, actions, rewards, next_obs, terminated, discounts) -> None:
+        idx = (self.pos + np.arange(len(actions))) % self.capacity
+        super().add(obs, actions, rewards, next_obs, terminated, discounts)
+        self.priorities[idx] = self.max_priority  # new transitions are replayed at least once
+
+    def sample(self, batch_size: int) -> Batch:
+        cum = np.cumsum(self.priorities[: self.size])
+        u = (np.arange(batch_size) + self.rng.random(batch_size)) * (cum[-1] / batch_size)
+        idx = np.minimum(np.searchsorted(cum, u, side="right"), self.size - 1)
+        prob = self.priorities[idx] / cum[-1]
+        w = (self.size * prob) ** -self.beta
+        return self._batch(idx, torch.from_numpy((w / w.max()).astype(np.float32)))
+
+    def update_priorities(self, indices: np.ndarray, td_errors: np.ndarray) -> None:
+        p = (np.abs(td_errors) + 1e-3) ** self.alpha
+        self.priorities[indices] = p
+        self.max_priority = max(self.max_priority, float(p.max()))
 
 
 def value_rescale(x: torch.Tensor, eps: float = 1e-3) -> torch.Tensor:
@@ -118,16 +167,21 @@ def double_dqn_targets(
     terminated: torch.Tensor,
     gamma: float | torch.Tensor,
     rescaled: bool = False,
+    next_feasible: torch.Tensor | None = None,
 ) -> torch.Tensor:
     """y = r + gamma (1 - done) Q_target(s', argmax_a Q_online(s', a)).
 
     ``gamma`` may be one discount per transition (gamma^n of n-step transitions).
+    ``next_feasible`` (B, 7) restricts the argmax to the actions feasible in s', as the policy's.
 
     The online net picks the next action and the target net values it; plain DQN would take
     max_a Q_target(s', a), which overestimates. With ``rescaled`` the nets output h(Q) and the
     target is h(r + gamma (1 - done) h^-1(...)).
     """
-    next_actions = online(next_obs).argmax(dim=1, keepdim=True)
+    next_q = online(next_obs)
+    if next_feasible is not None:
+        next_q = next_q.masked_fill(~next_feasible, -torch.inf)
+    next_actions = next_q.argmax(dim=1, keepdim=True)
     next_values = target(next_obs).gather(1, next_actions).squeeze(1)
     if rescaled:
         next_values = value_unrescale(next_values)
@@ -176,8 +230,11 @@ class DoubleDQN:
         self.target.load_state_dict(net.state_dict())
 
     @torch.no_grad()
-    def greedy(self, obs: np.ndarray) -> np.ndarray:
-        return self.online(torch.from_numpy(obs)).argmax(dim=1).numpy()
+    def greedy(self, obs: np.ndarray, feasible: np.ndarray | None = None) -> np.ndarray:
+        """The best feasible action of each grid (``feasible`` from the grids if not given)."""
+        feasible = feasible_actions(obs) if feasible is None else feasible
+        q = self.online(torch.from_numpy(obs)).masked_fill(~torch.from_numpy(feasible), -torch.inf)
+        return q.argmax(dim=1).numpy()
 
     def update(self, batch: Batch) -> dict[str, float]:
         scale, rescaled = self.cfg.reward_scale, self.cfg.value_rescaling
@@ -189,9 +246,13 @@ class DoubleDQN:
             batch.terminated,
             batch.discounts,
             rescaled,
+            torch.from_numpy(feasible_actions(batch.next_obs.numpy())),
         )
         q = self.online(batch.obs).gather(1, batch.actions.unsqueeze(1)).squeeze(1)
-        loss = F.smooth_l1_loss(q, y)
+        per_sample = F.smooth_l1_loss(q, y, reduction="none")
+        if batch.weights is not None:
+            per_sample = per_sample * batch.weights
+        loss = per_sample.mean()
         self.optimizer.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(self.online.parameters(), self.cfg.max_grad_norm)
@@ -201,4 +262,8 @@ class DoubleDQN:
         if self.updates % self.cfg.target_sync_updates == 0:
             self.target.load_state_dict(self.online.state_dict())
         q_real = value_unrescale(q.detach()) if rescaled else q.detach()
-        return {"loss": float(loss.detach()), "q_mean": float(q_real.mean()) / scale}
+        return {
+            "loss": float(loss.detach()),
+            "q_mean": float(q_real.mean()) / scale,
+            "td_abs": (q.detach() - y).abs().numpy(),
+        }

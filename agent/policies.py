@@ -7,6 +7,7 @@ import numpy as np
 
 from agent.checkpoint import load_checkpoint
 from agent.contract import Action
+from agent.contract.feasible import feasible_actions
 from agent.ddqn import value_unrescale
 from agent.model import NumpyQ, QNetwork
 
@@ -57,4 +58,10 @@ class QPolicy:
         return q / self.reward_scale
 
     def act(self, grids: np.ndarray) -> np.ndarray:
-        return self.raw_q(grids).argmax(axis=1)
+        """The best feasible action (the paper's actions take feasible values only)."""
+        return masked_argmax(self.raw_q(grids), feasible_actions(grids))
+
+
+def masked_argmax(q: np.ndarray, feasible: np.ndarray) -> np.ndarray:
+    """argmax over the feasible actions of each row (keep is always feasible)."""
+    return np.where(feasible, q, -np.inf).argmax(axis=1)

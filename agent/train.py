@@ -16,9 +16,16 @@ import torch
 from tqdm import tqdm
 
 from agent.checkpoint import load_checkpoint, save_checkpoint
-from agent.ddqn import DoubleDQN, LearnerConfig, NStepTransitions, ReplayBuffer
+from agent.contract.feasible import feasible_actions
+from agent.ddqn import (
+    DoubleDQN,
+    LearnerConfig,
+    NStepTransitions,
+    PrioritizedReplayBuffer,
+    ReplayBuffer,
+)
 from agent.evaluate import Condition, run_condition
-from agent.policies import QPolicy
+from agent.policies import QPolicy, masked_argmax
 from agent.results import summarize
 
 #: Validation scenarios come from this seed, which no table uses by default.
@@ -46,6 +53,9 @@ class TrainConfig:
     batch_size: int = 256
     learning_starts: int = 10_000
     updates_per_step: int = 4
+    #: Prioritised replay (alpha 0 = uniform); beta anneals from ``per_beta_start`` to 1.
+    per_alpha: float = 0.0
+    per_beta_start: float = 0.4
     eps_start: float = 1.0
     eps_end: float = 0.02
     eps_fraction: float = 0.25
@@ -82,6 +92,12 @@ def epsilon_at(step: int, cfg: TrainConfig) -> float:
     return cfg.eps_start + frac * (cfg.eps_end - cfg.eps_start)
 
 
+def make_buffer(cfg: TrainConfig, obs_size: int) -> ReplayBuffer:
+    if cfg.per_alpha > 0:
+        return PrioritizedReplayBuffer(cfg.buffer_size, obs_size, cfg.seed, alpha=cfg.per_alpha)
+    return ReplayBuffer(cfg.buffer_size, obs_size, seed=cfg.seed)
+
+
 def make_envs(cfg: TrainConfig) -> list[gym.vector.VectorEnv]:
     """One batched env per trained density; SUMO's is built by agent.sumo when asked for."""
     if cfg.sim == "sumo":
@@ -96,7 +112,11 @@ def make_envs(cfg: TrainConfig) -> list[gym.vector.VectorEnv]:
 
 
 def validate(learner: DoubleDQN, cfg: TrainConfig) -> dict[str, float]:
-    """Greedy policy on held-out scenarios of the first training condition."""
+    """Greedy policy on held-out scenarios of every distinct trained condition.
+
+    Returns and desired-speed shares are means over the conditions, collisions and lane
+    changes totals: selecting on one density alone picked models that crash at the others.
+    """
     policy = QPolicy(learner.online)
     if cfg.sim == "sumo":
         from agent.sumo.env import validation_rollouts
@@ -108,13 +128,15 @@ def validate(learner: DoubleDQN, cfg: TrainConfig) -> dict[str, float]:
             "eval_desired_speed_pct": float(np.mean([r["desired_speed_pct"] for r in rows])),
             "eval_lane_changes": int(sum(r["lane_changes"] for r in rows)),
         }
-    cond = Condition(*cfg.conditions[0])
-    row = summarize(run_condition(policy, cond, cfg.eval_episodes, VALIDATION_SEED))[0]
+    rows = [
+        summarize(run_condition(policy, Condition(*c), cfg.eval_episodes, VALIDATION_SEED))[0]
+        for c in dict.fromkeys(cfg.conditions)
+    ]
     return {
-        "eval_return": row["mean_return"],
-        "eval_collisions": row["collisions"],
-        "eval_desired_speed_pct": row["desired_speed_pct"],
-        "eval_lane_changes": row["lane_changes"],
+        "eval_return": float(np.mean([r["mean_return"] for r in rows])),
+        "eval_collisions": int(sum(r["collisions"] for r in rows)),
+        "eval_desired_speed_pct": float(np.mean([r["desired_speed_pct"] for r in rows])),
+        "eval_lane_changes": int(sum(r["lane_changes"] for r in rows)),
     }
 
 
@@ -135,7 +157,7 @@ def train(
         learner.load_weights(load_checkpoint(cfg.init_model)[0])
     envs = make_envs(cfg)
     obs = [env.reset(seed=cfg.seed + 1000 * k)[0] for k, env in enumerate(envs)]
-    buffer = ReplayBuffer(cfg.buffer_size, obs[0].shape[1], seed=cfg.seed)
+    buffer = make_buffer(cfg, obs[0].shape[1])
     n_step = [NStepTransitions(cfg.learner.n_step, cfg.learner.gamma, len(o)) for o in obs]
     n_per_step = sum(o.shape[0] for o in obs)
 
@@ -152,9 +174,11 @@ def train(
     while env_steps < cfg.total_env_steps:
         eps = epsilon_at(env_steps, cfg)
         for k, env in enumerate(envs):
-            greedy = learner.greedy(obs[k])
+            feasible = feasible_actions(obs[k])
+            greedy = learner.greedy(obs[k], feasible)
             explore = rng.random(len(greedy)) < eps
-            actions = np.where(explore, rng.integers(0, 7, len(greedy)), greedy)
+            uniform_feasible = masked_argmax(rng.random(feasible.shape), feasible)
+            actions = np.where(explore, uniform_feasible, greedy)
             next_obs, rewards, terminated, truncated, info = env.step(actions)
             real_next = next_obs
             done = terminated | truncated
@@ -172,8 +196,14 @@ def train(
         env_steps += n_per_step
         bar.update(n_per_step)
         if buffer.size >= cfg.learning_starts:
+            if isinstance(buffer, PrioritizedReplayBuffer):
+                frac = min(1.0, env_steps / cfg.total_env_steps)
+                buffer.beta = cfg.per_beta_start + frac * (1.0 - cfg.per_beta_start)
             for _ in range(cfg.updates_per_step):
-                losses.append(learner.update(buffer.sample(cfg.batch_size)))
+                batch = buffer.sample(cfg.batch_size)
+                stats = learner.update(batch)
+                buffer.update_priorities(batch.indices, stats.pop("td_abs"))
+                losses.append(stats)
         out_of_time = cfg.max_wall_s > 0 and time.perf_counter() - start > cfg.max_wall_s
         if out_of_time:
             next_eval = env_steps  # one last validation, then stop
@@ -241,7 +271,7 @@ def plot_learning_curve(rows: list[dict], path: Path) -> None:
     axes[0].set(title="mean episode return", xlabel="environment steps")
     axes[0].legend()
     axes[1].plot(steps, [r["eval_collisions"] for r in rows], marker=".", color="tab:red")
-    axes[1].set(title="validation collisions / 100 episodes", xlabel="environment steps")
+    axes[1].set(title="validation collisions (all conditions)", xlabel="environment steps")
     axes[2].plot(steps, [r["eval_desired_speed_pct"] for r in rows], marker=".", color="tab:green")
     axes[2].set(title="validation time at desired speed (%)", xlabel="environment steps")
     for ax in axes:

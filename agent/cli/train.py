@@ -49,8 +49,39 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=DEFAULTS.learner.learning_rate,
         help=f"initial learning rate (default {DEFAULTS.learner.learning_rate:g})",
     )
+    p.add_argument(
+        "--per-alpha",
+        type=float_in(0, 1, high_open=False),
+        default=DEFAULTS.per_alpha,
+        help="prioritised replay exponent in [0, 1]; 0 = uniform replay (default)",
+    )
+    p.add_argument(
+        "--conditions",
+        type=conditions_arg,
+        default=None,
+        metavar="I:N,I:N,...",
+        help="trained traffic: entry interval (s) and noise per share of the envs, "
+        "e.g. 2:0,1:0,1:0.05 (default: the mix in agent/train.py)",
+    )
     p.add_argument("--threads", type=int_at_least(1), default=DEFAULTS.torch_threads)
     p.set_defaults(func=run)
+
+
+def conditions_arg(text: str) -> tuple[tuple[float, float], ...]:
+    """``2:0,1:0.05`` -> ((2.0, 0.0), (1.0, 0.05)); intervals > 0, noise in [0, 1)."""
+    out = []
+    for item in text.split(","):
+        interval, _, noise = item.strip().partition(":")
+        try:
+            pair = (float(interval), float(noise or 0.0))
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{item!r} is not INTERVAL:NOISE") from None
+        if not pair[0] > 0 or not 0 <= pair[1] < 1:
+            raise argparse.ArgumentTypeError(
+                f"{item!r}: the interval must be > 0 s and the noise in [0, 1)"
+            )
+        out.append(pair)
+    return tuple(out)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -67,6 +98,8 @@ def run(args: argparse.Namespace) -> int:
         updates_per_step=args.updates_per_step,
         eps_start=args.eps_start,
         init_model=args.init,
+        per_alpha=args.per_alpha,
+        conditions=args.conditions or DEFAULTS.conditions,
         learner=replace(DEFAULTS.learner, learning_rate=args.lr),
     )
     if args.init:

@@ -119,6 +119,10 @@ def test_same_seed_same_scenarios_for_every_policy(tmp_path, model):
         (["table1", "--policies", "rl,fast"], "--policies: unknown 'fast'"),
         (["train", "--steps", "-1"], "--steps: must be >= 1"),
         (["train", "--sim", "carla"], "--sim: invalid choice"),
+        (["train", "--conditions", "2:0,0:0"], "the interval must be > 0 s"),
+        (["train", "--conditions", "2:1.5"], "the noise in [0, 1)"),
+        (["train", "--conditions", "fast"], "is not INTERVAL:NOISE"),
+        (["train", "--per-alpha", "2"], "--per-alpha"),
     ],
 )
 def test_bad_options_exit_2_with_a_message(argv, message, capsys):

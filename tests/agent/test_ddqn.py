@@ -5,6 +5,7 @@ import torch
 
 from agent.ddqn import (
     NStepTransitions,
+    PrioritizedReplayBuffer,
     ReplayBuffer,
     double_dqn_targets,
     value_rescale,
@@ -80,3 +81,33 @@ def test_n_step_transitions_by_hand():
     assert ret.tolist() == [1 + 0.5 - 8 * 0.25, 1 - 8 * 0.5, -8.0]
     assert term.tolist() == [1, 1, 1] and disc.tolist() == [0.125, 0.25, 0.5]
     assert ns.queues[0] == type(ns.queues[0])()
+
+
+def test_prioritized_replay_samples_in_proportion_and_weights_undo_it():
+    buf = PrioritizedReplayBuffer(capacity=8, obs_size=1, seed=0, alpha=1.0)
+    obs = np.arange(4, dtype=np.float32)[:, None]
+    buf.add(obs, np.arange(4), np.zeros(4), obs, np.zeros(4), np.ones(4))
+    batch = buf.sample(4)
+    assert sorted(batch.indices.tolist()) == [0, 1, 2, 3]  # new transitions: equal priority
+    # |TD| + 1e-3 with alpha 1: slot 3 ten times as likely as each of the others' ~1.
+    buf.update_priorities(np.arange(4), np.array([1.0, 1.0, 1.0, 10.0]) - 1e-3)
+    buf.beta = 1.0
+    batch = buf.sample(13_000)
+    share = np.bincount(batch.indices, minlength=4) / 13_000
+    assert np.allclose(share, [1 / 13, 1 / 13, 1 / 13, 10 / 13], atol=0.01)
+    w = batch.weights.numpy()
+    # beta 1: w ~ 1 / P, normalised by the largest, so the frequent slot weighs a tenth.
+    assert np.allclose(w[batch.indices == 3], 0.1, rtol=1e-5)
+    assert np.allclose(w[batch.indices != 3], 1.0, rtol=1e-5)
+    # The sum of weights times frequency is the same for every slot: the bias is undone.
+    per_slot = np.bincount(batch.indices, weights=w, minlength=4)
+    assert np.allclose(per_slot / per_slot.mean(), 1.0, atol=0.1)
+
+
+def test_uniform_buffer_ignores_priorities():
+    buf = ReplayBuffer(capacity=4, obs_size=1, seed=0)
+    obs = np.zeros((4, 1), dtype=np.float32)
+    buf.add(obs, np.arange(4), np.zeros(4), obs, np.zeros(4), np.ones(4))
+    batch = buf.sample(8)
+    assert batch.weights is None
+    buf.update_priorities(batch.indices, np.ones(8))  # a no-op, so the trainer needs no branch
