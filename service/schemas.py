@@ -46,7 +46,7 @@ class ActRequest(BaseModel):
 
 
 class ActResponse(BaseModel):
-    """The greedy action and the Q-values it was chosen from."""
+    """The best feasible action (``agent.contract.feasible``) and the Q-values of all seven."""
 
     action: int = Field(ge=0, lt=len(ACTION_NAMES), description="index into the action names")
     name: ActionName

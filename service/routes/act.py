@@ -1,4 +1,4 @@
-"""POST /v1/act and /v1/act/batch: grids in, greedy actions out."""
+"""POST /v1/act and /v1/act/batch: grids in, the best feasible actions out (QPolicy.act)."""
 
 from typing import Any
 
@@ -42,14 +42,14 @@ def _body_doc(model: type[BaseModel], binary: bool = False) -> dict[str, Any]:
 @router.post(
     "",
     response_model=ActResponse,
-    summary="The greedy action for one grid, with its Q-values",
+    summary="The best feasible action for one grid, with the Q-values of all seven",
     openapi_extra=_body_doc(ActRequest),
 )
 async def act(request: Request) -> NumpyJSONResponse:
     call = await action_call(request)
-    grid = grid_from_body(call.body)
-    q = call.policy.q_values(grid[None])[0]
-    action = int(q.argmax())
+    grids = grid_from_body(call.body)[None]
+    q = call.policy.q_values(grids)[0]
+    action = int(call.policy.act(grids)[0])  # the best *feasible* action, as in-process
     return NumpyJSONResponse({"action": action, "name": ACTION_NAMES[action], "q_values": q})
 
 

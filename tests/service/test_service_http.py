@@ -50,7 +50,7 @@ def test_act_returns_the_policy_q_values(
             body = r.json()
             expected = policy.q_values(grid[None])[0]
             np.testing.assert_array_equal(np.float32(body["q_values"]), expected)
-            assert body["action"] == int(expected.argmax())
+            assert body["action"] == int(policy.act(grid[None])[0])  # the best feasible one
             assert body["name"] == ACTION_NAMES[body["action"]]
 
 
