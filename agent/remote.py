@@ -7,12 +7,13 @@ or behind HTTP, and the two give identical episodes (the float32 grids travel as
 A service that is unreachable or answers an error is retried briefly (a restart, a dropped
 connection), then :class:`ServiceError` stops the batch: no retry of the episode can fix it.
 
-The client is the standard library's ``http.client`` on one keep-alive connection: a decision
-waits for one round trip, and httpx's layers cost about 0.7 ms of it, more than the service
-itself (``bench/bench_service.py``).
+The client (:class:`Connection`) is one keep-alive socket with httptools parsing the answers:
+a decision waits for one round trip, and httpx's layers would cost about 1 ms of it, more than
+the service itself (``bench/bench_service.py``).
 """
 
-import http.client
+import socket
+import ssl
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -20,6 +21,7 @@ from types import TracebackType
 from typing import Any
 from urllib.parse import urlsplit
 
+import httptools
 import numpy as np
 import orjson
 
@@ -48,31 +50,59 @@ class ServiceError(UsageError):
     """
 
 
+class Disconnected(ConnectionResetError):
+    """The server closed the connection before (all of) its answer."""
+
+
 #: What a request can fail with before an answer: refused, reset, timed out, garbled.
-TRANSPORT_ERRORS = (OSError, http.client.HTTPException)
-#: How a server says it closed an idle keep-alive connection (uvicorn: after 5 s).
-_STALE = (http.client.RemoteDisconnected, ConnectionResetError, BrokenPipeError)
+TRANSPORT_ERRORS = (OSError, httptools.HttpParserError)
+#: How a server shows that it closed an idle keep-alive connection (uvicorn: after 5 s).
+_STALE = (ConnectionResetError, BrokenPipeError)
+
+
+class _Answer:
+    """httptools' callbacks for one response (keep-alive is only known until it completes)."""
+
+    __slots__ = ("body", "complete", "keep_alive", "parser")
+
+    def __init__(self) -> None:
+        self.body: list[bytes] = []
+        self.complete = self.keep_alive = False
+        self.parser = httptools.HttpResponseParser(self)
+
+    def on_headers_complete(self) -> None:
+        self.keep_alive = self.parser.should_keep_alive()
+
+    def on_body(self, body: bytes) -> None:
+        self.body.append(body)
+
+    def on_message_complete(self) -> None:
+        self.complete = True
 
 
 class Connection:
     """One keep-alive HTTP/1.1 connection to ``url`` (``http`` or ``https``), reopened as needed.
 
-    A request on a connection that the server closed while idle is repeated at once on a new
-    one (the action routes are pure functions, so repeating is safe); other failures raise
-    :data:`TRANSPORT_ERRORS` and leave the connection closed, to be reopened by the next request.
+    The request is written in one piece and the answer parsed by httptools (uvicorn's C parser:
+    content-length, chunked, keep-alive): ~0.05 ms of client per round trip, where
+    ``http.client`` takes ~0.3 ms and httpx ~1 ms, more than the service itself
+    (``bench/bench_service.py``). A request on a connection that the server closed while idle is
+    repeated at once on a new one (the action routes are pure functions, so repeating is safe);
+    other failures raise :data:`TRANSPORT_ERRORS` and close the connection, which the next
+    request opens again.
     """
 
     def __init__(self, url: str, headers: Mapping[str, str] | None = None, timeout_s: float = 5.0):
         parts = urlsplit(url)
         if parts.scheme not in ("http", "https") or not parts.hostname:
             raise ServiceError(f"the service URL {url!r} is not http://HOST[:PORT]")
-        kind = (
-            http.client.HTTPSConnection if parts.scheme == "https" else http.client.HTTPConnection
-        )
-        self._conn = kind(parts.hostname, parts.port, timeout=timeout_s)
+        default_port = 443 if parts.scheme == "https" else 80
+        self._address = (parts.hostname, parts.port or default_port)
+        self._tls = ssl.create_default_context() if parts.scheme == "https" else None
+        self._timeout_s = timeout_s
         self._prefix = parts.path.rstrip("/")
-        self._headers = dict(headers or {})
-        self._used = False
+        self._head = _header_lines({"Host": parts.netloc, **(headers or {})})
+        self._sock: socket.socket | None = None
 
     def request(
         self,
@@ -82,24 +112,66 @@ class Connection:
         headers: Mapping[str, str] | None = None,
     ) -> tuple[int, bytes]:
         """``(status, body)`` of one exchange."""
-        all_headers = {**self._headers, **(headers or {})}
+        body = body or b""
+        message = b"".join(
+            (
+                f"{method} {self._prefix}{path} HTTP/1.1\r\n".encode("ascii"),
+                self._head,
+                _header_lines(headers or {}),
+                b"Content-Length: %d\r\n\r\n" % len(body) if body or method == "POST" else b"\r\n",
+                body,
+            )
+        )
         for attempt in (0, 1):
-            reused, self._used = self._used, True
+            reused = self._sock is not None
             try:
-                self._conn.request(method, self._prefix + path, body=body, headers=all_headers)
-                response = self._conn.getresponse()
-                return response.status, response.read()
+                return self._exchange(message)
             except _STALE:
-                self._conn.close()
+                self.close()
                 if not reused or attempt:
                     raise
             except BaseException:
-                self._conn.close()  # a half-done exchange leaves the connection unusable
+                self.close()  # a half-done exchange leaves the connection unusable
                 raise
         raise AssertionError("unreachable")
 
+    def _exchange(self, message: bytes) -> tuple[int, bytes]:
+        if self._sock is None:
+            sock = socket.create_connection(self._address, timeout=self._timeout_s)
+            sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+            if self._tls is not None:
+                sock = self._tls.wrap_socket(sock, server_hostname=self._address[0])
+            self._sock = sock
+        self._sock.sendall(message)
+        answer = _Answer()
+        while not answer.complete:
+            data = self._sock.recv(65536)
+            if not data:
+                raise Disconnected("the server closed the connection before its answer")
+            answer.parser.feed_data(data)
+        if not answer.keep_alive:
+            self.close()
+        return answer.parser.get_status_code(), b"".join(answer.body)
+
     def close(self) -> None:
-        self._conn.close()
+        if self._sock is not None:
+            self._sock.close()
+            self._sock = None
+
+
+def _header_lines(headers: Mapping[str, str]) -> bytes:
+    """``Name: value\\r\\n`` lines; a CR or LF in a value (an API key from the environment, say)
+    would smuggle in headers of its own, and is refused."""
+    lines = []
+    for name, value in headers.items():
+        line = f"{name}: {value}"
+        if any(c in line for c in "\r\n\0") or not name.isascii() or not line.isprintable():
+            raise ServiceError(f"the header {name!r} has a line break or another control in it")
+        try:
+            lines.append(line.encode("latin-1") + b"\r\n")
+        except UnicodeEncodeError:
+            raise ServiceError(f"the header {name!r} is not latin-1 text") from None
+    return b"".join(lines)
 
 
 @dataclass(frozen=True)

@@ -218,11 +218,49 @@ def test_connection_closed_while_idle_is_reopened_at_once(stub):
     sleeps: list[float] = []
     policy = ServicePolicy(server.url, sleep=sleeps.append)
     assert policy.act(np.zeros((1, SPEC.size))).tolist() == [1]
-    policy._connection._conn.sock.shutdown(socket.SHUT_RDWR)  # as if the server had closed it
+    policy._connection._sock.shutdown(socket.SHUT_RDWR)  # as if the server had closed it
     assert policy.act(np.zeros((1, SPEC.size))).tolist() == [2]
     assert sleeps == []
 
 
-def test_bad_service_url_is_a_message():
+def test_bad_service_url_or_key_is_a_message():
     with pytest.raises(ServiceError, match="is not http://HOST"):
         ServicePolicy("127.0.0.1:8000")
+    with pytest.raises(ServiceError, match="X-API-Key.*line break"):
+        ServicePolicy("http://127.0.0.1:1", api_key="k\r\nX-Other: 1")
+
+
+def test_client_reads_chunked_answers_and_a_server_that_closes(stub):
+    """Any HTTP/1.1 server will do: chunked bodies, ``Connection: close`` after each answer."""
+
+    class Chunked(BaseHTTPRequestHandler):
+        protocol_version = "HTTP/1.1"
+
+        def log_message(self, *args: object) -> None:
+            pass
+
+        def do_GET(self) -> None:
+            self._chunks(json.dumps(MODEL).encode())
+
+        def do_POST(self) -> None:
+            self.rfile.read(int(self.headers["content-length"]))
+            self._chunks(b'{"actions": [5]}')
+
+        def _chunks(self, content: bytes) -> None:
+            self.send_response(200)
+            self.send_header("transfer-encoding", "chunked")
+            self.send_header("connection", "close")
+            self.end_headers()
+            for part in (content[:3], content[3:]):
+                self.wfile.write(b"%x\r\n%s\r\n" % (len(part), part))
+            self.wfile.write(b"0\r\n\r\n")
+            self.close_connection = True
+
+    server = ThreadingHTTPServer(("127.0.0.1", 0), Chunked)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        with ServicePolicy(f"http://127.0.0.1:{server.server_port}") as policy:
+            assert [policy.act(np.zeros((1, SPEC.size)))[0] for _ in range(3)] == [5, 5, 5]
+    finally:
+        server.shutdown()
+        server.server_close()
