@@ -1,11 +1,15 @@
 """Our HTTP service against the plainest FastAPI server a user would write, on loopback.
 
 Both servers run as their own uvicorn process with the same uvicorn options and one BLAS thread
-(OpenBLAS's default threads stall 40x beside a busy core; our service limits them itself). The
-client is one keep-alive httpx client; a raw-socket HTTP/1.1 client is timed too, since httpx
-alone costs about as much as the server. Single-grid requests alternate between the servers in
-blocks, so a noisy machine slows both alike; bodies are encoded once, before timing. Prints a
-table, asserts nothing. Usage: ``python bench/bench_service.py [--requests N] [--seconds S]``.
+(OpenBLAS's default threads stall 40x beside a busy core; our service limits them itself). Each
+figure is timed with three keep-alive clients, the same for both servers: the product's own
+(``agent.remote.Connection``: a socket and httptools, what ``freeway scenario --service`` uses),
+httpx (which alone costs more than either server), and a bare socket that trusts the answer's
+content-length (the least a client can add). Single-grid requests alternate between the servers
+in blocks, so a noisy machine slows both alike; bodies are encoded once, before timing. Last,
+what ``--service`` sees per decision (``ServicePolicy.act`` on one grid) and the forward pass
+alone (the ceiling of any batch figure). Prints a table, asserts nothing.
+Usage: ``python bench/bench_service.py [--requests N] [--seconds S]``.
 """
 
 import argparse
@@ -27,6 +31,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))  # run as a script from anywhere
 
 from agent.contract import ACTION_NAMES, GridSpec  # noqa: E402
+from agent.remote import Connection, ServicePolicy  # noqa: E402
 
 SPEC = GridSpec()
 JSON = {"content-type": "application/json"}
@@ -132,10 +137,20 @@ class RawClient:
 
     def __init__(self, url: str):
         parts = urlsplit(url)
+        self.address = (parts.hostname, parts.port)
         self.host = f"{parts.hostname}:{parts.port}"
-        self.sock = socket.create_connection((parts.hostname, parts.port))
+        self.connect()
+
+    def connect(self) -> None:
+        self.sock = socket.create_connection(self.address)
         self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         self.buffer = b""
+
+    def recv(self) -> bytes:
+        data = self.sock.recv(65536)
+        if not data:
+            raise ConnectionError("the server closed the connection")
+        return data
 
     def request(self, path: str, body: bytes, content_type: str) -> bytes:
         head = (
@@ -145,15 +160,21 @@ class RawClient:
         return head.encode() + body
 
     def roundtrip(self, request: bytes) -> bytes:
-        self.sock.sendall(request)
+        try:
+            self.sock.sendall(request)
+            self.buffer += self.recv()
+        except ConnectionError:  # uvicorn closes a keep-alive connection idle for 5 s
+            self.sock.close()
+            self.connect()
+            self.sock.sendall(request)
         while b"\r\n\r\n" not in self.buffer:
-            self.buffer += self.sock.recv(65536)
+            self.buffer += self.recv()
         head, _, rest = self.buffer.partition(b"\r\n\r\n")
         if not head.startswith(b"HTTP/1.1 200"):
             raise RuntimeError(head.split(b"\r\n", 1)[0].decode())
         length = int(head.lower().split(b"content-length:")[1].split(b"\r\n")[0])
         while len(rest) < length:
-            rest += self.sock.recv(65536)
+            rest += self.recv()
         self.buffer = rest[length:]
         return rest[:length]
 
@@ -191,6 +212,32 @@ def httpx_call(client: httpx.Client, url: str, body: bytes, headers: dict) -> Ca
     return lambda: client.post(url, content=body, headers=headers).raise_for_status()
 
 
+def product_call(conn: Connection, path: str, body: bytes, headers: dict) -> Callable[[], object]:
+    def call() -> None:
+        status, _ = conn.request("POST", path, body, headers)
+        if status != 200:
+            raise RuntimeError(f"HTTP {status}")
+
+    return call
+
+
+CLIENTS = ("agent.remote", "httpx", "raw socket")
+
+
+def calls_for(
+    urls: dict[str, str], clients: dict, path: str, body: bytes, headers: dict
+) -> dict[str, dict[str, Callable[[], object]]]:
+    """client -> server -> a call posting ``body`` to ``path``."""
+    out: dict[str, dict[str, Callable[[], object]]] = {c: {} for c in CLIENTS}
+    for n, url in urls.items():
+        conn, client, raw = clients["agent.remote"][n], clients["httpx"], clients["raw socket"][n]
+        out["agent.remote"][n] = product_call(conn, path, body, headers)
+        out["httpx"][n] = httpx_call(client, url + path, body, headers)
+        request = raw.request(path, body, headers["content-type"])
+        out["raw socket"][n] = lambda raw=raw, request=request: raw.roundtrip(request)
+    return out
+
+
 def model_path(tmp: Path) -> Path:
     """The shipped model if it loads, else random weights of the same shape (same speed)."""
     import torch
@@ -208,6 +255,17 @@ def model_path(tmp: Path) -> Path:
     torch.manual_seed(0)
     save_checkpoint(tmp / "model.pt", QNetwork(), {"command": "bench_service (random weights)"})
     return tmp / "model.pt"
+
+
+def forward_rate(model: Path, batch: np.ndarray, seconds: float) -> float:
+    """Grids per second of the policy alone, in this process, one BLAS thread."""
+    from threadpoolctl import threadpool_limits
+
+    from agent.policies import QPolicy
+
+    policy, flat = QPolicy.from_checkpoint(model), batch.reshape(len(batch), -1)
+    with threadpool_limits(limits=1, user_api="blas"):
+        return throughput(lambda: policy.act(flat), len(batch), seconds)
 
 
 def main() -> None:
@@ -229,80 +287,73 @@ def main() -> None:
     single = orjson.dumps({"grid": batch[0].astype(np.float64).tolist()})
     batch_json = orjson.dumps({"grids": batch.astype(np.float64).tolist()})
     batch_octets = batch.astype("<f4").tobytes()
+    latency, rate = {}, {}
     with tempfile.TemporaryDirectory() as tmp:
         model = model_path(Path(tmp))
         servers = {name: start(name, model) for name in ("ours", "plain")}
         urls = {name: url for name, (_, url) in servers.items()}
-        raw = {name: RawClient(url) for name, url in urls.items()}
+        clients = {
+            "agent.remote": {n: Connection(u, timeout_s=30) for n, u in urls.items()},
+            "httpx": httpx.Client(timeout=30),
+            "raw socket": {n: RawClient(u) for n, u in urls.items()},
+        }
         try:
-            with httpx.Client(timeout=30) as client:
-                by_httpx = percentiles(
-                    {n: httpx_call(client, u + "/v1/act", single, JSON) for n, u in urls.items()},
-                    args.requests,
-                )
-                requests = {
-                    n: c.request("/v1/act", single, JSON["content-type"]) for n, c in raw.items()
-                }
-                by_socket = percentiles(
-                    {
-                        n: (lambda c=c, r=r: c.roundtrip(r))
-                        for (n, c), r in zip(raw.items(), requests.values(), strict=True)
-                    },
-                    args.requests,
-                )
-                rate = {
-                    n: throughput(
-                        httpx_call(client, u + "/v1/act/batch", batch_json, JSON),
-                        args.batch,
-                        args.seconds,
-                    )
-                    for n, u in urls.items()
-                }
-                octets = httpx_call(client, urls["ours"] + "/v1/act/batch", batch_octets, OCTETS)
-                octet_rate = throughput(octets, args.batch, args.seconds)
+            for client, calls in calls_for(urls, clients, "/v1/act", single, JSON).items():
+                latency[client] = percentiles(calls, args.requests)
+            for client, calls in calls_for(
+                urls, clients, "/v1/act/batch", batch_json, JSON
+            ).items():
+                for n, call in calls.items():
+                    rate["JSON", client, n] = throughput(call, args.batch, args.seconds)
+            octets = calls_for(
+                {"ours": urls["ours"]}, clients, "/v1/act/batch", batch_octets, OCTETS
+            )
+            for client, calls in octets.items():
+                rate["octets", client, "ours"] = throughput(calls["ours"], args.batch, args.seconds)
+            with ServicePolicy(urls["ours"]) as policy:
+                one = batch[:1].reshape(1, -1)
+                bridge = percentiles({"ours": lambda: policy.act(one)}, args.requests)["ours"]
         finally:
-            for c in raw.values():
+            clients["httpx"].close()
+            for c in (*clients["agent.remote"].values(), *clients["raw socket"].values()):
                 c.close()
             for proc, _ in servers.values():
                 proc.terminate()
                 proc.wait(10)
-    report(args, model, (single, batch_json, batch_octets), by_httpx, by_socket, rate, octet_rate)
+        forward = forward_rate(model, batch, args.seconds)
+    report(args, model, (single, batch_json, batch_octets), latency, rate, bridge, forward)
 
 
-def report(args, model, bodies, by_httpx, by_socket, rate, octet_rate) -> None:
+def report(args, model, bodies, latency, rate, bridge, forward) -> None:
     single, batch_json, batch_octets = bodies
     print(
         f"\nmodel {model.name}; {args.requests} single-grid requests per server and client, "
         f"body {len(single)} B; batch of {args.batch}: JSON {len(batch_json) / 1e3:.0f} kB, "
-        f"octet-stream {len(batch_octets) / 1e3:.0f} kB"
+        f"octet-stream {len(batch_octets) / 1e3:.0f} kB; clients: agent.remote = the product's "
+        "(socket + httptools), httpx, raw socket"
     )
     rows = [("", "ours", "plain", "target")]
-    for client, lat in (("httpx", by_httpx), ("raw socket", by_socket)):
+    for client in CLIENTS:
+        lat = latency[client]
         for i, p in enumerate(("p50", "p99")):
-            target = "<= 1" if (i, client) == (0, "httpx") else ""
-            rows.append(
-                (
-                    f"single grid {p} ms, {client}",
-                    f"{lat['ours'][i]:.3f}",
-                    f"{lat['plain'][i]:.3f}",
-                    target,
-                )
-            )
-    rows.append(
-        (
-            f"batch {args.batch} JSON, grids/s",
-            f"{rate['ours']:,.0f}",
-            f"{rate['plain']:,.0f}",
-            ">= 20,000",
-        )
-    )
-    rows.append(
-        (f"batch {args.batch} octet-stream, grids/s", f"{octet_rate:,.0f}", "n/a", "~200,000")
-    )
+            target = "<= 1" if (i, client) == (0, "agent.remote") else ""
+            ms = [f"{lat[n][i]:.3f}" for n in ("ours", "plain")]
+            rows.append((f"one grid {p} ms, {client}", *ms, target))
+    for client in CLIENTS:
+        target = ">= 20,000" if client == "agent.remote" else ""
+        per_s = [f"{rate['JSON', client, n]:,.0f}" for n in ("ours", "plain")]
+        rows.append((f"batch {args.batch} JSON/s, {client}", *per_s, target))
+    for client in CLIENTS:
+        target = "~200,000" if client == "agent.remote" else ""
+        per_s = f"{rate['octets', client, 'ours']:,.0f}"
+        rows.append((f"batch {args.batch} float32/s, {client}", per_s, "n/a", target))
+    rows.append(("ServicePolicy.act 1 grid p50 ms", f"{bridge[0]:.3f}", "n/a", ""))
+    rows.append(("ServicePolicy.act 1 grid p99 ms", f"{bridge[1]:.3f}", "n/a", ""))
+    rows.append((f"forward pass alone, batch {args.batch}/s", f"{forward:,.0f}", "", ""))
     for i, row in enumerate(rows):
-        print(f"| {row[0]:34} | {row[1]:>10} | {row[2]:>10} | {row[3]:>10} |")
+        print(f"| {row[0]:38} | {row[1]:>10} | {row[2]:>10} | {row[3]:>10} |")
         if i == 0:
-            print(f"|{'-' * 36}|{'-' * 12}|{'-' * 12}|{'-' * 12}|")
+            print(f"|{'-' * 40}|{'-' * 12}|{'-' * 12}|{'-' * 12}|")
 
 
 if __name__ == "__main__":
