@@ -25,29 +25,6 @@ class Batch(NamedTuple):
     indices: np.ndarray | None = None
 
 
-def concat_batches(agent: Batch, demos: Batch) -> Batch:
-    """One batch of the learner's own transitions followed by demonstrations (weights 1)."""
-    ones = torch.ones(len(demos.actions))
-    w = ones.new_ones(len(agent.actions)) if agent.weights is None else agent.weights
-    return Batch(
-        *(torch.cat([a, d]) for a, d in zip(agent[:6], demos[:6], strict=True)),
-        torch.cat([w, ones]),
-        agent.indices,
-    )
-
-
-def large_margin_loss(
-    q: torch.Tensor, expert: torch.Tensor, feasible: torch.Tensor, margin: float
-) -> torch.Tensor:
-    """DQfD's J_E = max_a [Q(s, a) + l(a_E, a)] - Q(s, a_E), l = margin for a != a_E, else 0.
-
-    It is zero once the demonstrated action leads every feasible other by the margin.
-    """
-    penalty = torch.full_like(q, margin).scatter(1, expert[:, None], 0.0)
-    best = (q + penalty).masked_fill(~feasible, -torch.inf).max(dim=1).values
-    return (best - q.gather(1, expert[:, None]).squeeze(1)).mean()
-
-
 class NStepTransitions:
     """Turns the one-step transitions of N parallel envs into n-step ones.
 
@@ -259,10 +236,7 @@ class DoubleDQN:
         q = self.online(torch.from_numpy(obs)).masked_fill(~torch.from_numpy(feasible), -torch.inf)
         return q.argmax(dim=1).numpy()
 
-    def update(
-        self, batch: Batch, n_demos: int = 0, margin: float = 0.0, margin_weight: float = 0.0
-    ) -> dict[str, float]:
-        """One gradient step; the last ``n_demos`` rows of ``batch`` are demonstrations."""
+    def update(self, batch: Batch) -> dict[str, float]:
         scale, rescaled = self.cfg.reward_scale, self.cfg.value_rescaling
         y = double_dqn_targets(
             self.online,
@@ -274,18 +248,11 @@ class DoubleDQN:
             rescaled,
             torch.from_numpy(feasible_actions(batch.next_obs.numpy())),
         )
-        q_all = self.online(batch.obs)
-        q = q_all.gather(1, batch.actions.unsqueeze(1)).squeeze(1)
+        q = self.online(batch.obs).gather(1, batch.actions.unsqueeze(1)).squeeze(1)
         per_sample = F.smooth_l1_loss(q, y, reduction="none")
         if batch.weights is not None:
             per_sample = per_sample * batch.weights
         loss = per_sample.mean()
-        if n_demos:
-            feasible = torch.from_numpy(feasible_actions(batch.obs[-n_demos:].numpy()))
-            demo_loss = large_margin_loss(
-                q_all[-n_demos:], batch.actions[-n_demos:], feasible, margin
-            )
-            loss = loss + margin_weight * demo_loss
         self.optimizer.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(self.online.parameters(), self.cfg.max_grad_norm)
@@ -295,9 +262,8 @@ class DoubleDQN:
         if self.updates % self.cfg.target_sync_updates == 0:
             self.target.load_state_dict(self.online.state_dict())
         q_real = value_unrescale(q.detach()) if rescaled else q.detach()
-        n_own = len(q) - n_demos
         return {
             "loss": float(loss.detach()),
-            "q_mean": float(q_real[:n_own].mean()) / scale,
-            "td_abs": (q.detach() - y)[:n_own].abs().numpy(),
+            "q_mean": float(q_real.mean()) / scale,
+            "td_abs": (q.detach() - y).abs().numpy(),
         }

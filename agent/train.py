@@ -23,9 +23,7 @@ from agent.ddqn import (
     NStepTransitions,
     PrioritizedReplayBuffer,
     ReplayBuffer,
-    concat_batches,
 )
-from agent.demos import DemoConfig, dp_demonstrations
 from agent.evaluate import Condition, run_condition
 from agent.policies import QPolicy, masked_argmax
 from agent.results import summarize
@@ -70,8 +68,6 @@ class TrainConfig:
     #: Start from this checkpoint's weights (fine-tuning, e.g. in SUMO from our simulator's model).
     init_model: str | None = None
     learner: LearnerConfig = field(default_factory=LearnerConfig)
-    #: DP demonstrations in the replay (our simulator only; off by default).
-    demos: DemoConfig = field(default_factory=DemoConfig)
 
 
 LOG_FIELDS = [
@@ -162,17 +158,6 @@ def train(
     envs = make_envs(cfg)
     obs = [env.reset(seed=cfg.seed + 1000 * k)[0] for k, env in enumerate(envs)]
     buffer = make_buffer(cfg, obs[0].shape[1])
-    demos, n_demos = None, 0
-    if cfg.demos.episodes_per_condition and cfg.sim == "freeway":
-        demos = dp_demonstrations(
-            cfg.conditions,
-            cfg.demos.episodes_per_condition,
-            cfg.seed,
-            cfg.learner.n_step,
-            cfg.learner.gamma,
-            progress=progress,
-        )
-        n_demos = int(round(cfg.batch_size * cfg.demos.batch_fraction))
     n_step = [NStepTransitions(cfg.learner.n_step, cfg.learner.gamma, len(o)) for o in obs]
     n_per_step = sum(o.shape[0] for o in obs)
 
@@ -215,9 +200,8 @@ def train(
                 frac = min(1.0, env_steps / cfg.total_env_steps)
                 buffer.beta = cfg.per_beta_start + frac * (1.0 - cfg.per_beta_start)
             for _ in range(cfg.updates_per_step):
-                batch = buffer.sample(cfg.batch_size - n_demos)
-                both = concat_batches(batch, demos.sample(n_demos)) if demos else batch
-                stats = learner.update(both, n_demos, cfg.demos.margin, cfg.demos.loss_weight)
+                batch = buffer.sample(cfg.batch_size)
+                stats = learner.update(batch)
                 buffer.update_priorities(batch.indices, stats.pop("td_abs"))
                 losses.append(stats)
         out_of_time = cfg.max_wall_s > 0 and time.perf_counter() - start > cfg.max_wall_s

@@ -63,18 +63,6 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="trained traffic: entry interval (s) and noise per share of the envs, "
         "e.g. 2:0,1:0,1:0.05 (default: the mix in agent/train.py)",
     )
-    p.add_argument(
-        "--demo-episodes",
-        type=int_at_least(0),
-        default=DEFAULTS.demos.episodes_per_condition,
-        help="DP demonstration episodes per trained condition in the replay (DQfD); 0 = none",
-    )
-    p.add_argument(
-        "--demo-margin",
-        type=float_in(0, 10, high_open=False),
-        default=DEFAULTS.demos.margin,
-        help=f"large-margin loss margin (default {DEFAULTS.demos.margin:g})",
-    )
     p.add_argument("--threads", type=int_at_least(1), default=DEFAULTS.torch_threads)
     p.set_defaults(func=run)
 
@@ -111,9 +99,6 @@ def run(args: argparse.Namespace) -> int:
         eps_start=args.eps_start,
         init_model=args.init,
         per_alpha=args.per_alpha,
-        demos=replace(
-            DEFAULTS.demos, episodes_per_condition=args.demo_episodes, margin=args.demo_margin
-        ),
         conditions=args.conditions or DEFAULTS.conditions,
         learner=replace(DEFAULTS.learner, learning_rate=args.lr),
     )

@@ -8,7 +8,6 @@ import torch
 
 from agent.checkpoint import load_checkpoint, save_checkpoint
 from agent.cli import main
-from agent.demos import DemoConfig
 from agent.model import QNetwork
 from agent.train import TrainConfig, train
 
@@ -103,18 +102,3 @@ def test_init_from_a_bad_checkpoint_exits_2(tmp_path, capsys):
     with pytest.raises(SystemExit) as exc:
         main(["train", "--init", str(tmp_path / "none.pt"), "--out", str(tmp_path)])
     assert exc.value.code == 2 and "--init" in capsys.readouterr().err
-
-
-def test_prioritised_replay_with_dp_demonstrations(tmp_path):
-    cfg = TrainConfig(
-        conditions=((2.0, 0.0),),
-        per_alpha=0.6,
-        demos=DemoConfig(episodes_per_condition=2, batch_fraction=0.25, margin=0.05),
-        **TINY,
-    )
-    result = train(cfg, tmp_path, "test", progress=False)
-    assert [r["env_steps"] for r in result["rows"]] == [1024, 2048]
-    assert all(r["loss"] > 0 for r in result["rows"])
-    _, meta = load_checkpoint(tmp_path / "model.pt")
-    assert meta["train_config"]["demos"]["episodes_per_condition"] == 2
-    assert meta["train_config"]["per_alpha"] == 0.6
