@@ -54,7 +54,7 @@ class TrainConfig:
     learning_starts: int = 10_000
     updates_per_step: int = 4
     #: Prioritised replay (alpha 0 = uniform); beta anneals from ``per_beta_start`` to 1.
-    per_alpha: float = 0.0
+    per_alpha: float = 0.6
     per_beta_start: float = 0.4
     eps_start: float = 1.0
     eps_end: float = 0.02

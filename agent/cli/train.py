@@ -53,7 +53,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--per-alpha",
         type=float_in(0, 1, high_open=False),
         default=DEFAULTS.per_alpha,
-        help="prioritised replay exponent in [0, 1]; 0 = uniform replay (default)",
+        help=f"prioritised replay exponent in [0, 1], 0 = uniform (default {DEFAULTS.per_alpha:g})",
     )
     p.add_argument(
         "--conditions",
