@@ -1,10 +1,12 @@
 """POST /v1/act and /v1/act/batch: grids in, the best feasible actions out (QPolicy.act)."""
 
+from collections.abc import Callable, Coroutine
 from typing import Any
 
 import numpy as np
-from fastapi import APIRouter, Request
+from fastapi import APIRouter, Request, Response
 from fastapi.concurrency import run_in_threadpool
+from fastapi.routing import APIRoute
 from pydantic import BaseModel
 
 from agent.contract import ACTION_NAMES
@@ -18,10 +20,25 @@ OCTET_STREAM = "application/octet-stream"
 #: Bodies above this are decoded and evaluated in a worker thread, keeping the event loop free.
 INLINE_BODY_BYTES = 64 * 1024
 
+
+class RawRoute(APIRoute):
+    """A route whose endpoint takes the bare ``Request`` and returns its own ``Response``.
+
+    FastAPI still documents it (body, answers, key: ``openapi_extra``); ``get_route_handler``,
+    FastAPI's hook for custom request handling, hands the endpoint to Starlette as it is,
+    skipping the dependency solving and response-model plumbing that such an endpoint never
+    uses: ~60 us of a ~300 us single-grid request.
+    """
+
+    def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
+        return self.endpoint
+
+
 router = APIRouter(
     prefix="/v1/act",
     tags=["act"],
     responses=ERROR_RESPONSES,
+    route_class=RawRoute,
 )
 
 
