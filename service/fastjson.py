@@ -2,7 +2,7 @@
 
 ``orjson.loads`` makes a Python float of every tile and ``np.array`` reads them back: ~7 ms of a
 batch of 256 grids (134,400 numbers). :func:`read_grids` parses the bytes straight into float32
-instead (~1 ms), accepting only bodies that the general path (``service.grids``) accepts too,
+instead (~2.5 ms), accepting only bodies that the general path (``service.grids``) accepts too,
 with the very same values:
 
 - exactly ``{"grids": [GRID, ...]}`` (``{"grid": GRID}``), each grid 3 x 175 or 525 numbers, in
