@@ -214,7 +214,8 @@ def read_grids(body: bytes, batch: bool, limit: int = 1) -> np.ndarray | None:
 
     ``None`` means "not for the fast path", never "invalid": the caller parses it in full.
     """
-    buf = np.frombuffer(body, np.uint8)
+    # bytes only: a writable buffer would be another numba signature, compiled on first use
+    buf = np.frombuffer(body if type(body) is bytes else bytes(body), np.uint8)
     # A number takes at least 2 bytes with its separator: room for every grid the body can hold.
     capacity = min(limit, len(body) // (2 * SIZE) + 1) if batch else 1
     out = np.empty(capacity * SIZE, np.float32)
