@@ -52,14 +52,20 @@ class QPolicy:
 
     def q_values(self, grids: np.ndarray) -> np.ndarray:
         """Estimated returns in reward units (undoing the learner's scale and rescaling)."""
-        q = self.raw_q(grids)
-        if self.rescaled:
-            q = value_unrescale(q)
-        return q / self.reward_scale
+        return self._in_reward_units(self.raw_q(grids))
 
     def act(self, grids: np.ndarray) -> np.ndarray:
         """The best feasible action (the paper's actions take feasible values only)."""
         return masked_argmax(self.raw_q(grids), feasible_actions(grids))
+
+    def decide(self, grids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`act` and :meth:`q_values` from one forward pass (the service answers both)."""
+        raw = self.raw_q(grids)
+        return masked_argmax(raw, feasible_actions(grids)), self._in_reward_units(raw)
+
+    def _in_reward_units(self, raw: np.ndarray) -> np.ndarray:
+        q = value_unrescale(raw) if self.rescaled else raw
+        return q / self.reward_scale
 
 
 def masked_argmax(q: np.ndarray, feasible: np.ndarray) -> np.ndarray:

@@ -9,10 +9,11 @@ an argmax over all seven would now and then pick a poorly estimated one and driv
 
 import numpy as np
 
-from agent.contract.actions import ACCELERATION_MPS2, LANE_DELTA
+from agent.contract.actions import ACCELERATION_MPS2, LANE_DELTA, Action
 from agent.contract.config import DrivingConfig
 
 _DEFAULT = DrivingConfig()
+KEEP = int(Action.KEEP)
 #: Speeds in a grid are float32; a speed within this of a limit counts as on it.
 _SPEED_SLACK = 1e-3
 
@@ -40,4 +41,6 @@ def feasible_actions(grids: np.ndarray, cfg: DrivingConfig = _DEFAULT) -> np.nda
     lane_ok = np.ones((len(g), len(LANE_DELTA)), dtype=bool)
     lane_ok[:, LANE_DELTA == 1] = road[:, [0]]
     lane_ok[:, LANE_DELTA == -1] = road[:, [2]]
-    return speed_ok & lane_ok
+    feasible = speed_ok & lane_ok
+    feasible[:, KEEP] = True  # always, even off the speed range: a grid may show any speed
+    return feasible

@@ -65,9 +65,9 @@ def _body_doc(model: type[BaseModel], binary: bool = False) -> dict[str, Any]:
 async def act(request: Request) -> NumpyJSONResponse:
     call = await action_call(request)
     grids = grid_from_body(call.body)[None]
-    q = call.policy.q_values(grids)[0]
-    action = int(call.policy.act(grids)[0])  # the best *feasible* action, as in-process
-    return NumpyJSONResponse({"action": action, "name": ACTION_NAMES[action], "q_values": q})
+    actions, q = call.policy.decide(grids)  # the best *feasible* action, as in-process
+    action = int(actions[0])
+    return NumpyJSONResponse({"action": action, "name": ACTION_NAMES[action], "q_values": q[0]})
 
 
 def _batch_actions(body: bytes, binary: bool, limit: int, policy: QPolicy) -> np.ndarray:

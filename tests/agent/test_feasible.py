@@ -71,3 +71,10 @@ def test_masked_argmax_and_the_double_dqn_target_skip_infeasible_actions():
         next_feasible=torch.from_numpy(feasible),
     )
     assert y.item() == 3.0  # not 9: lane_left is infeasible in s'
+
+
+def test_keep_is_feasible_whatever_speed_a_grid_shows():
+    too_fast = build_grid(1, 100.0, 30.0, [])  # the service accepts speeds up to 60
+    masks = feasible_actions(too_fast[None])
+    assert masks[0, Action.KEEP] and not masks[0, Action.ACCELERATE_1]
+    assert masked_argmax(np.zeros((1, 7)), masks).tolist() == [Action.KEEP]

@@ -153,9 +153,9 @@ def test_body_over_the_limit(make_client: Callable[..., TestClient]) -> None:
 def test_an_unexpected_error_is_still_a_4xx(make_client: Callable[..., TestClient]) -> None:
     client = make_client(raise_server_exceptions=False)
 
-    def broken(_: np.ndarray) -> np.ndarray:
+    def broken(_: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         raise RuntimeError("boom")
 
-    client.app.state.policy.q_values = broken  # type: ignore[attr-defined]
+    client.app.state.policy.decide = broken  # type: ignore[attr-defined]
     r = client.post("/v1/act", json={"grid": ZEROS})
     assert r.status_code == 400 and "RuntimeError: boom" in r.json()["detail"]
