@@ -4,6 +4,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium.utils.env_checker import check_env
 
+from agent.contract.feasible import feasible_actions
 from agent.sumo.env import register
 
 
@@ -27,3 +28,23 @@ def test_sumo_env_check_env_and_two_in_one_process():
     finally:
         a.close()
         b.close()
+
+
+def test_on_our_freeway_the_grid_and_the_bridge_agree_on_feasible_actions():
+    """The policy reads feasibility from the grid, the bridge from SUMO: one rule on our road.
+
+    (On other networks the bridge may also refuse a change into a lane that does not lead along
+    the route, or on a junction, which the grid cannot show; it then applies keep.)
+    """
+    register()
+    env = gym.make("freeway/Sumo-v0")
+    rng = np.random.default_rng(0)
+    try:
+        obs, info = env.reset(seed=3)
+        for _ in range(60):
+            assert np.array_equal(feasible_actions(obs[None])[0], info["action_mask"].astype(bool))
+            obs, _, term, trunc, info = env.step(int(rng.integers(0, 7)))
+            if term or trunc:
+                obs, info = env.reset(seed=int(rng.integers(1000)))
+    finally:
+        env.close()
