@@ -36,6 +36,9 @@ API_KEY_ENV = "FREEWAY_API_KEY"
 OCTET_STREAM = "application/octet-stream"
 #: Answers worth another try: the service is starting, overloaded or restarting behind a proxy.
 RETRY_STATUS = frozenset({429, 502, 503, 504})
+#: The most an answer may be, head and body together: the action routes answer a few bytes per
+#: grid, so a bigger answer is not the service (or a proxy in front of it has gone astray).
+MAX_ANSWER_BYTES = 16 * 1024 * 1024
 _OCTETS = {"content-type": OCTET_STREAM}
 _JSON = {"content-type": "application/json"}
 SPEC = GridSpec()
@@ -89,7 +92,8 @@ class Connection:
     (``bench/bench_service.py``). A request on a connection that the server closed while idle is
     repeated at once on a new one (the action routes are pure functions, so repeating is safe);
     other failures raise :data:`TRANSPORT_ERRORS` and close the connection, which the next
-    request opens again.
+    request opens again. ``timeout_s`` bounds the whole exchange, not each read, and an answer
+    over :data:`MAX_ANSWER_BYTES` is a :class:`ServiceError`.
     """
 
     def __init__(self, url: str, headers: Mapping[str, str] | None = None, timeout_s: float = 5.0):
@@ -97,6 +101,7 @@ class Connection:
         if parts.scheme not in ("http", "https") or not parts.hostname:
             raise ServiceError(f"the service URL {url!r} is not http://HOST[:PORT]")
         default_port = 443 if parts.scheme == "https" else 80
+        self._url = url
         self._address = (parts.hostname, parts.port or default_port)
         self._tls = ssl.create_default_context() if parts.scheme == "https" else None
         self._timeout_s = timeout_s
@@ -136,22 +141,53 @@ class Connection:
         raise AssertionError("unreachable")
 
     def _exchange(self, message: bytes) -> tuple[int, bytes]:
+        """One request and its whole answer within ``timeout_s`` (the socket's timeout alone would
+        let a server that trickles its answer take ``timeout_s`` per byte)."""
+        deadline = time.perf_counter() + self._timeout_s
         if self._sock is None:
-            sock = socket.create_connection(self._address, timeout=self._timeout_s)
-            sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-            if self._tls is not None:
-                sock = self._tls.wrap_socket(sock, server_hostname=self._address[0])
-            self._sock = sock
-        self._sock.sendall(message)
+            self._sock = self._connect()
+        sock = self._sock
         answer = _Answer()
-        while not answer.complete:
-            data = self._sock.recv(65536)
-            if not data:
-                raise Disconnected("the server closed the connection before its answer")
-            answer.parser.feed_data(data)
+        size = 0
+        try:
+            sock.settimeout(self._left_s(deadline))
+            sock.sendall(message)
+            while not answer.complete:
+                sock.settimeout(self._left_s(deadline))
+                data = sock.recv(65536)
+                if not data:
+                    raise Disconnected("the server closed the connection before its answer")
+                size += len(data)
+                if size > MAX_ANSWER_BYTES:
+                    raise ServiceError(
+                        f"the service at {self._url} answered more than "
+                        f"{MAX_ANSWER_BYTES / 2**20:g} MiB: not the freeway service"
+                    )
+                answer.parser.feed_data(data)
+        except TimeoutError:  # each wait is cut at the deadline, so this is the deadline
+            raise TimeoutError(f"no complete answer within {self._timeout_s:g} s") from None
         if not answer.keep_alive:
             self.close()
         return answer.parser.get_status_code(), b"".join(answer.body)
+
+    @staticmethod
+    def _left_s(deadline: float) -> float:
+        """Seconds to ``deadline``; past it, the :class:`TimeoutError` of a socket's timeout."""
+        left_s = deadline - time.perf_counter()
+        if left_s <= 0:
+            raise TimeoutError
+        return left_s
+
+    def _connect(self) -> socket.socket:
+        sock = socket.create_connection(self._address, timeout=self._timeout_s)
+        try:
+            sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+            if self._tls is not None:  # a certificate refused, say: the socket must not leak
+                return self._tls.wrap_socket(sock, server_hostname=self._address[0])
+        except BaseException:
+            sock.close()
+            raise
+        return sock
 
     def close(self) -> None:
         if self._sock is not None:
@@ -231,13 +267,19 @@ class ServicePolicy:
             body = orjson.dumps({"grids": grids}, option=orjson.OPT_SERIALIZE_NUMPY)
             headers = _JSON
         answer = self._request("POST", "/v1/act/batch", body, headers)
-        actions = np.asarray(answer.get("actions", ()), dtype=np.int64)
-        if actions.shape != (len(grids),) or not np.all((actions >= 0) & (actions < N_ACTIONS)):
+        actions = answer.get("actions")
+        # type() is int, as isinstance() would take true and false (1.0 is not an action either).
+        if not isinstance(actions, list) or not all(type(a) is int for a in actions):
+            raise ServiceError(
+                f"the service at {self.url} answered actions that are not a list of integers: "
+                f"{orjson.dumps(actions)[:100].decode('utf-8', 'replace')}"
+            )
+        if len(actions) != len(grids) or not all(0 <= a < N_ACTIONS for a in actions):
             raise ServiceError(
                 f"the service at {self.url} answered {len(actions)} actions for {len(grids)} "
                 f"grids (or an action outside 0..{N_ACTIONS - 1})"
             )
-        return actions
+        return np.array(actions, dtype=np.int64)
 
     def probe(self) -> ServiceInfo:
         """One action on an empty road: fails now, not mid-batch, on a wrong or missing key."""

@@ -2,6 +2,7 @@
 hand-made scenes on the real SUMO."""
 
 import subprocess
+import xml.etree.ElementTree as ET
 from dataclasses import replace
 from pathlib import Path
 from types import SimpleNamespace
@@ -63,10 +64,21 @@ def grid_net(tmp: Path, name: str, lanes: int, junctions: int, length: float) ->
     return out
 
 
+def fcd_tracks(fcd: Path) -> dict[str, list[tuple[str, float, float]]]:
+    """Each vehicle's ``(lane id, pos, speed)`` per step, in order, from sumo's --fcd-output."""
+    tracks: dict[str, list[tuple[str, float, float]]] = {}
+    for step in ET.parse(fcd).getroot():
+        for v in step:
+            tracks.setdefault(v.get("id"), []).append(
+                (v.get("lane"), float(v.get("pos")), float(v.get("speed")))
+            )
+    return tracks
+
+
 @pytest.fixture(scope="session")
 def sumo_tools() -> SimpleNamespace:
-    """The network builders, for tests that make networks of their own."""
-    return SimpleNamespace(run=run_tool, plain=plain_net, grid=grid_net)
+    """The network builders, for tests that make networks of their own, and the fcd reader."""
+    return SimpleNamespace(run=run_tool, plain=plain_net, grid=grid_net, fcd_tracks=fcd_tracks)
 
 
 @pytest.fixture(scope="session")

@@ -256,7 +256,7 @@ def test_merge_lane_changes(merge):
 STEP_S = 0.1
 
 
-def _fcd_steps(run_tool, net_file: Path, routes: Path, tmp: Path, end_s: int) -> dict[str, list]:
+def _fcd_steps(tools, net_file: Path, routes: Path, tmp: Path, end_s: int) -> dict[str, list]:
     """Drive the real sumo and collect each vehicle's (lane id, pos, speed) per step."""
     vtypes = tmp / "vtypes.add.xml"
     vtypes.write_text(
@@ -264,7 +264,7 @@ def _fcd_steps(run_tool, net_file: Path, routes: Path, tmp: Path, end_s: int) ->
         '<vType id="slow" maxSpeed="18" speedDev="0" sigma="0"/></additional>'
     )
     fcd = tmp / "fcd.xml"
-    run_tool(
+    tools.run(
         "sumo",
         "-n",
         str(net_file),
@@ -282,13 +282,7 @@ def _fcd_steps(run_tool, net_file: Path, routes: Path, tmp: Path, end_s: int) ->
         "--step-length",
         str(STEP_S),
     )
-    tracks: dict[str, list] = {}
-    for step in ET.parse(fcd).getroot():
-        for v in step:
-            tracks.setdefault(v.get("id"), []).append(
-                (v.get("lane"), float(v.get("pos")), float(v.get("speed")))
-            )
-    return tracks
+    return tools.fcd_tracks(fcd)
 
 
 @pytest.mark.parametrize("name", ["curve", "merge"])
@@ -314,7 +308,7 @@ def test_route_x_follows_sumo(nets, name, tmp_path, sumo_tools):
                 ' departLane="0" departSpeed="desired"/></routes>',
             )
         )
-    tracks = _fcd_steps(sumo_tools.run, nets[name], routes, tmp_path, 60)
+    tracks = _fcd_steps(sumo_tools, nets[name], routes, tmp_path, 60)
     crossings, checked = set(), 0
     for track in tracks.values():
         prev = None

@@ -3,6 +3,7 @@ a service that is gone stops the batch with a message, keeping the finished epis
 
 import json
 import socket
+import ssl
 import subprocess
 import sys
 import threading
@@ -20,7 +21,7 @@ from agent.cli.common import UsageError
 from agent.contract import ACTION_NAMES, GridSpec
 from agent.cosim import free_port, http_ok
 from agent.policies import QPolicy
-from agent.remote import ServiceError, ServicePolicy
+from agent.remote import Connection, Disconnected, ServiceError, ServicePolicy
 from agent.results import ResultsDir
 from agent.sumo.batch import BatchConfig, Condition, make_tasks, run_batch
 
@@ -140,10 +141,16 @@ class Seen:
 
 class Stub:
     """A keep-alive HTTP/1.1 server answering ``/v1/model`` with ``model`` and every other
-    request with the next of ``answers`` (status, JSON); it records what it was sent."""
+    request with the next of ``answers`` (status, JSON); it records what it was sent.
 
-    def __init__(self, answers: list[tuple[int, object]], model: dict = MODEL):
+    ``hang_up``: after each answer but ``/v1/model``'s, close the connection without saying so
+    (the answer still advertises keep-alive), as uvicorn does to an idle one; ``hung_up`` is set
+    once the socket is closed.
+    """
+
+    def __init__(self, answers: list[tuple[int, object]], model: dict = MODEL, hang_up=False):
         self.answers, self.seen = list(answers), []
+        self.hung_up = threading.Event()
         stub = self
 
         class Handler(BaseHTTPRequestHandler):
@@ -161,12 +168,19 @@ class Stub:
                 self.send_response(status)
                 self.send_header("content-type", "application/json")
                 self.send_header("content-length", str(len(content)))
+                self.send_header("connection", "keep-alive")
                 self.end_headers()
                 self.wfile.write(content)
+                self.close_connection = hang_up and self.path != "/v1/model"
 
             do_GET = do_POST = _answer
 
-        self.server = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
+        class Server(ThreadingHTTPServer):
+            def shutdown_request(self, request: socket.socket) -> None:
+                super().shutdown_request(request)
+                stub.hung_up.set()
+
+        self.server = Server(("127.0.0.1", 0), Handler)
         self.url = f"http://127.0.0.1:{self.server.server_port}"
         threading.Thread(target=self.server.serve_forever, daemon=True).start()
 
@@ -212,15 +226,34 @@ def test_client_refuses_a_service_with_other_actions(stub):
         ServicePolicy(server.url)
 
 
-def test_connection_closed_while_idle_is_reopened_at_once(stub):
-    """uvicorn closes idle keep-alive connections after 5 s: no retry, no back-off, no error."""
-    server = stub([(200, {"actions": [1]}), (200, {"actions": [2]})])
+def test_connection_closed_while_idle_is_reopened_at_once(stub, monkeypatch):
+    """uvicorn closes idle keep-alive connections after 5 s: no retry, no back-off, no error.
+
+    The client learns of it only after writing its next request, which succeeds: the read then
+    finds the end of the stream (:class:`Disconnected`), and the request goes again on a new
+    connection.
+    """
+    server = stub([(200, {"actions": [1]}), (200, {"actions": [2]})], hang_up=True)
     sleeps: list[float] = []
     policy = ServicePolicy(server.url, sleep=sleeps.append)
     assert policy.act(np.zeros((1, SPEC.size))).tolist() == [1]
-    policy._connection._sock.shutdown(socket.SHUT_RDWR)  # as if the server had closed it
+    assert server.hung_up.wait(5), "the stub kept the connection open"
+    assert policy._connection._sock is not None  # the answer said keep-alive: the client kept it
+    failures: list[BaseException] = []
+    exchange = Connection._exchange
+
+    def recorded(self: Connection, message: bytes) -> tuple[int, bytes]:
+        try:
+            return exchange(self, message)
+        except BaseException as exc:
+            failures.append(exc)
+            raise
+
+    monkeypatch.setattr(Connection, "_exchange", recorded)
     assert policy.act(np.zeros((1, SPEC.size))).tolist() == [2]
     assert sleeps == []
+    assert [type(e) for e in failures] == [Disconnected]
+    assert [r.path for r in server.seen] == ["/v1/model", "/v1/act/batch", "/v1/act/batch"]
 
 
 def test_bad_service_url_or_key_is_a_message():
@@ -264,3 +297,96 @@ def test_client_reads_chunked_answers_and_a_server_that_closes(stub):
     finally:
         server.shutdown()
         server.server_close()
+
+
+def test_a_refused_tls_handshake_closes_each_socket(stub, monkeypatch):
+    """A certificate the client refuses fails every try; none of the sockets may be left open."""
+
+    class Refusing:
+        def wrap_socket(self, sock: socket.socket, server_hostname: str) -> socket.socket:
+            raise ssl.SSLCertVerificationError("certificate verify failed: self-signed")
+
+    opened: list[socket.socket] = []
+    create = socket.create_connection
+
+    def recorded(*args: object, **kwargs: object) -> socket.socket:
+        opened.append(create(*args, **kwargs))
+        return opened[-1]
+
+    monkeypatch.setattr(ssl, "create_default_context", Refusing)
+    monkeypatch.setattr(socket, "create_connection", recorded)
+    server = stub([])
+    url = server.url.replace("http://", "https://")
+    with pytest.raises(ServiceError, match="after 4 tries.*SSLCertVerificationError.*self-signed"):
+        ServicePolicy(url, sleep=lambda s: None)
+    assert len(opened) == 4 and [s.fileno() for s in opened] == [-1] * 4
+
+
+def test_an_answer_over_the_size_limit_is_a_service_error(stub, monkeypatch):
+    monkeypatch.setattr("agent.remote.MAX_ANSWER_BYTES", 4096)
+    server = stub([(200, {"actions": [1] * 3000})], hang_up=True)
+    sleeps: list[float] = []
+    policy = ServicePolicy(server.url, sleep=sleeps.append)
+    with pytest.raises(ServiceError, match=f"{server.url} answered more than 0.00390625 MiB"):
+        policy.act(np.zeros((1, SPEC.size)))
+    assert sleeps == [] and len(server.seen) == 2  # not retried: another try gets the same
+    assert policy._connection._sock is None
+
+
+def test_an_answer_trickling_past_the_timeout_is_cut_at_the_deadline():
+    """Each byte comes well within the timeout, the answer as a whole does not."""
+
+    class Trickle(BaseHTTPRequestHandler):
+        protocol_version = "HTTP/1.1"
+
+        def log_message(self, *args: object) -> None:
+            pass
+
+        def do_GET(self) -> None:
+            content = json.dumps(MODEL).encode()
+            self.send_response(200)
+            self.send_header("content-length", str(len(content)))
+            self.end_headers()
+            self.wfile.write(content)
+
+        def do_POST(self) -> None:
+            self.rfile.read(int(self.headers["content-length"]))
+            self.send_response(200)
+            self.send_header("content-length", "1000")
+            self.end_headers()
+            try:
+                for _ in range(1000):
+                    self.wfile.write(b" ")
+                    self.wfile.flush()
+                    time.sleep(0.02)
+            except OSError:  # the client gave up
+                self.close_connection = True
+
+    server = ThreadingHTTPServer(("127.0.0.1", 0), Trickle)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        policy = ServicePolicy(f"http://127.0.0.1:{server.server_port}", timeout_s=0.3, retries=0)
+        start = time.perf_counter()
+        with pytest.raises(ServiceError, match=r"after 1 try \(TimeoutError: .*within 0.3 s\)"):
+            policy.act(np.zeros((1, SPEC.size)))
+        assert time.perf_counter() - start < 1.0
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
+@pytest.mark.parametrize(
+    ("actions", "problem"),
+    [
+        (["keep"], 'not a list of integers: \\["keep"\\]'),
+        ([1.0], "not a list of integers: \\[1.0\\]"),
+        ([True], "not a list of integers: \\[true\\]"),
+        (None, "not a list of integers: null"),
+        ([7], "answered 1 actions for 1 grids \\(or an action outside 0..6\\)"),
+        ([1, 2], "answered 2 actions for 1 grids"),
+    ],
+)
+def test_an_answer_without_valid_actions_is_a_service_error(stub, actions, problem):
+    server = stub([(200, {} if actions is None else {"actions": actions})])
+    with ServicePolicy(server.url) as policy, pytest.raises(ServiceError, match=problem):
+        policy.act(np.zeros((1, SPEC.size)))
