@@ -46,7 +46,7 @@ train: setup
 train-sumo: setup
 	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/tuned/model.pt --steps 100000 \
 		--num-envs 4 --updates-per-step 1 --eps-start 0.1 --learning-starts 2000 \
-		--eval-every 20000 --eval-episodes 40 --out models/sumo
+		--eval-every 20000 --eval-episodes 200 --out models/sumo
 
 tables: setup
 	$(BIN)/freeway table1 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table1

@@ -171,6 +171,39 @@ def train(
     env_steps, episodes, recent_returns, losses = 0, 0, [], []
     next_eval = cfg.eval_every_steps
     bar = tqdm(total=cfg.total_env_steps, unit="step", desc="train", disable=not progress)
+
+    def checkpoint(env_steps: int, eps: float, best: dict | None) -> dict:
+        """Validate, log a row, and keep the weights if they beat the best so far."""
+        wall = time.perf_counter() - start
+        row = {
+            "env_steps": env_steps,
+            "updates": learner.updates,
+            "episodes": episodes,
+            "epsilon": round(eps, 4),
+            "train_return": float(np.mean(recent_returns[-200:])) if recent_returns else "",
+            "loss": float(np.mean([x["loss"] for x in losses[-500:]])) if losses else "",
+            "q_mean": float(np.mean([x["q_mean"] for x in losses[-500:]])) if losses else "",
+            **validate_fn(learner, cfg),
+            "steps_per_s": env_steps / wall if wall > 0 else 0.0,
+            "wall_s": wall,
+        }
+        writer.writerow(row)
+        log_file.flush()
+        rows.append(row)
+        bar.set_postfix(
+            ret=f"{row['eval_return']:.0f}",
+            col=row["eval_collisions"],
+            des=f"{row['eval_desired_speed_pct']:.0f}%",
+        )
+        if best is not None and not _better(row, best):
+            return best
+        meta = {"command": command, "train_config": asdict(cfg), "selected_at": row}
+        save_checkpoint(out / "model.pt", learner.online, meta)
+        return row
+
+    if cfg.init_model:
+        # Fine-tuning must beat where it starts: the initial weights are the first candidate.
+        best = checkpoint(0, cfg.eps_start, best)
     while env_steps < cfg.total_env_steps:
         eps = epsilon_at(env_steps, cfg)
         for k, env in enumerate(envs):
@@ -209,38 +242,7 @@ def train(
             next_eval = env_steps  # one last validation, then stop
         if env_steps >= next_eval or env_steps >= cfg.total_env_steps:
             next_eval += cfg.eval_every_steps
-            wall = time.perf_counter() - start
-            row = {
-                "env_steps": env_steps,
-                "updates": learner.updates,
-                "episodes": episodes,
-                "epsilon": round(eps, 4),
-                "train_return": float(np.mean(recent_returns[-200:])) if recent_returns else "",
-                "loss": float(np.mean([x["loss"] for x in losses[-500:]])) if losses else "",
-                "q_mean": float(np.mean([x["q_mean"] for x in losses[-500:]])) if losses else "",
-                **validate_fn(learner, cfg),
-                "steps_per_s": env_steps / wall,
-                "wall_s": wall,
-            }
-            writer.writerow(row)
-            log_file.flush()
-            rows.append(row)
-            bar.set_postfix(
-                ret=f"{row['eval_return']:.0f}",
-                col=row["eval_collisions"],
-                des=f"{row['eval_desired_speed_pct']:.0f}%",
-            )
-            if best is None or _better(row, best):
-                best = row
-                save_checkpoint(
-                    out / "model.pt",
-                    learner.online,
-                    {
-                        "command": command,
-                        "train_config": asdict(cfg),
-                        "selected_at": row,
-                    },
-                )
+            best = checkpoint(env_steps, eps, best)
             if out_of_time:
                 break
     bar.close()

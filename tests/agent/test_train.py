@@ -102,3 +102,25 @@ def test_init_from_a_bad_checkpoint_exits_2(tmp_path, capsys):
     with pytest.raises(SystemExit) as exc:
         main(["train", "--init", str(tmp_path / "none.pt"), "--out", str(tmp_path)])
     assert exc.value.code == 2 and "--init" in capsys.readouterr().err
+
+
+def test_fine_tuning_keeps_the_initial_weights_unless_beaten(tmp_path):
+    torch.manual_seed(3)
+    init = tmp_path / "init.pt"
+    save_checkpoint(init, QNetwork(), {"command": "test"})
+    scores = iter([0.0, -1.0, -2.0])  # the start validates best, training only worse
+
+    def validate(learner, cfg):
+        return {
+            "eval_return": next(scores),
+            "eval_collisions": 0,
+            "eval_desired_speed_pct": 0.0,
+            "eval_lane_changes": 0,
+        }
+
+    cfg = TrainConfig(init_model=str(init), **TINY)
+    result = train(cfg, tmp_path / "out", "test", validate_fn=validate, progress=False)
+    assert [r["env_steps"] for r in result["rows"]] == [0, 1024, 2048]
+    kept = load_checkpoint(tmp_path / "out" / "model.pt")[1]
+    assert kept["selected_at"]["env_steps"] == 0
+    assert kept["checksum"] == load_checkpoint(init)[1]["checksum"]
