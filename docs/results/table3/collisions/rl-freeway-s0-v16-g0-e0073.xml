@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T03:56:09.369720+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-14T06:50:44.065040+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-sumo-emz8s15e/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-sumo-emz8s15e/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-sumo-er61d8l6/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-sumo-er61d8l6/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
@@ -39,5 +39,5 @@
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="90.50" type="collision" lane="road_1" pos="1240.42" collider="ego" victim="m1.3" colliderType="ego_policy" victimType="slow" colliderSpeed="20.60" victimSpeed="16.00" colliderFront="1240.42,-4.80" colliderBack="1235.42,-4.80" victimFront="1247.40,-4.80" victimBack="1242.40,-4.80"/>
+    <collision time="43.20" type="side" lane="road_1" pos="257.20" collider="ego" victim="m2.6" colliderType="ego_policy" victimType="slow" colliderSpeed="21.00" victimSpeed="16.00" colliderFront="257.20,-4.80" colliderBack="252.20,-4.80" victimFront="262.70,-4.80" victimBack="257.70,-4.80"/>
 </collisions>

@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T03:56:17.171638+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-14T06:50:59.218392+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-sumo-emz8s15e/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-sumo-emz8s15e/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-sumo-kxp05ycq/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-sumo-kxp05ycq/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
@@ -39,5 +39,5 @@
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="42.40" type="collision" lane="road_2" pos="206.96" collider="ego" victim="m2.5" colliderType="ego_policy" victimType="slow" colliderSpeed="17.70" victimSpeed="15.33" colliderFront="206.96,-1.60" colliderBack="201.96,-1.60" victimFront="213.92,-1.60" victimBack="208.92,-1.60"/>
+    <collision time="35.20" type="side" lane="road_1" pos="59.84" collider="m1.8" victim="ego" colliderType="slow" victimType="ego_policy" colliderSpeed="13.68" victimSpeed="17.00" colliderFront="59.84,-4.80" colliderBack="54.84,-4.80" victimFront="64.80,-4.80" victimBack="59.80,-4.80"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T03:56:09.784202+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-14T06:50:59.913003+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-sumo-_053xgth/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-sumo-_053xgth/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-sumo-kxp05ycq/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-sumo-kxp05ycq/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0087.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0097.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1292667742"/>
+        <seed value="1761766562"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="83.10" type="collision" lane="road_1" pos="1095.00" collider="ego" victim="m1.3" colliderType="ego_policy" victimType="fast" colliderSpeed="19.00" victimSpeed="15.11" colliderFront="1095.00,-4.80" colliderBack="1090.00,-4.80" victimFront="1101.95,-4.80" victimBack="1096.95,-4.80"/>
+    <collision time="80.10" type="collision" lane="road_1" pos="1046.39" collider="ego" victim="m2.4" colliderType="ego_policy" victimType="fast" colliderSpeed="17.80" victimSpeed="12.81" colliderFront="1046.39,-4.80" colliderBack="1041.39,-4.80" victimFront="1053.11,-4.80" victimBack="1048.11,-4.80"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T03:56:09.319851+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-14T06:50:40.515444+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-sumo-_053xgth/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-sumo-_053xgth/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-sumo-kxp05ycq/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-sumo-kxp05ycq/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0071.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0007.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="860847126"/>
+        <seed value="831302752"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="52.40" type="collision" lane="road_2" pos="415.56" collider="m2.5" victim="ego" colliderType="fast" victimType="ego_policy" colliderSpeed="16.86" victimSpeed="13.00" colliderFront="415.56,-1.60" colliderBack="410.56,-1.60" victimFront="422.30,-1.60" victimBack="417.30,-1.60"/>
+    <collision time="75.00" type="collision" lane="road_2" pos="943.38" collider="m2.3" victim="ego" colliderType="fast" victimType="ego_policy" colliderSpeed="24.10" victimSpeed="21.00" colliderFront="943.38,-1.60" colliderBack="938.38,-1.60" victimFront="950.10,-1.60" victimBack="945.10,-1.60"/>
 </collisions>

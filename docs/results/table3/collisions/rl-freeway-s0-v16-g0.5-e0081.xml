@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T03:56:15.908358+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-14T06:50:59.113282+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-sumo-emz8s15e/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-sumo-emz8s15e/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-sumo-er61d8l6/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-sumo-er61d8l6/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0037.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0081.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1873931471"/>
+        <seed value="382394455"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="44.70" type="collision" lane="road_0" pos="280.00" collider="ego" victim="m0.5" colliderType="ego_policy" victimType="slow" colliderSpeed="17.00" victimSpeed="15.15" colliderFront="280.00,-8.00" colliderBack="275.00,-8.00" victimFront="286.95,-8.00" victimBack="281.95,-8.00"/>
+    <collision time="86.10" type="side" lane="road_2" pos="858.20" collider="ego" victim="m2.11" colliderType="ego_policy" victimType="slow" colliderSpeed="16.00" victimSpeed="14.95" colliderFront="858.20,-1.60" colliderBack="853.20,-1.60" victimFront="863.17,-1.60" victimBack="858.17,-1.60"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T03:56:01.956602+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-14T06:50:59.985194+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-sumo-_053xgth/routes_v18_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-sumo-_053xgth/vtypes_v18_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-sumo-kxp05ycq/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-sumo-kxp05ycq/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0.5-e0081.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0099.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="382394455"/>
+        <seed value="837314853"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="67.30" type="side" lane="road_1" pos="614.60" collider="ego" victim="m1.6" colliderType="ego_policy" victimType="slow" colliderSpeed="15.00" victimSpeed="13.46" colliderFront="614.60,-4.80" colliderBack="609.60,-4.80" victimFront="617.54,-4.80" victimBack="612.54,-4.80"/>
+    <collision time="47.10" type="side" lane="road_1" pos="352.60" collider="ego" victim="m2.6" colliderType="ego_policy" victimType="slow" colliderSpeed="20.00" victimSpeed="15.92" colliderFront="352.60,-4.80" colliderBack="347.60,-4.80" victimFront="355.84,-4.80" victimBack="350.84,-4.80"/>
 </collisions>

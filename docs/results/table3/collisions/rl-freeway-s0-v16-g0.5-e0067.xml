@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T03:56:01.859823+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-14T06:50:58.406573+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-sumo-_053xgth/routes_v18_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-sumo-_053xgth/vtypes_v18_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-sumo-kxp05ycq/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-sumo-kxp05ycq/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0.5-e0078.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0067.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1898966236"/>
+        <seed value="725603878"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="76.50" type="collision" lane="road_2" pos="915.93" collider="m2.7" victim="ego" colliderType="fast" victimType="ego_policy" colliderSpeed="18.33" victimSpeed="14.00" colliderFront="915.93,-1.60" colliderBack="910.93,-1.60" victimFront="922.60,-1.60" victimBack="917.60,-1.60"/>
+    <collision time="71.10" type="side" lane="road_0" pos="826.37" collider="m1.2" victim="ego" colliderType="slow" victimType="ego_policy" colliderSpeed="15.12" victimSpeed="19.00" colliderFront="826.37,-8.00" colliderBack="821.37,-8.00" victimFront="833.00,-8.00" victimBack="828.00,-8.00"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T03:56:15.505045+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-14T06:50:55.793080+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-sumo-_053xgth/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-sumo-_053xgth/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-sumo-er61d8l6/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-sumo-er61d8l6/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0022.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0018.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="899964214"/>
+        <seed value="307237098"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="67.10" type="side" lane="road_0" pos="699.78" collider="m0.4" victim="ego" colliderType="slow" victimType="ego_policy" colliderSpeed="15.36" victimSpeed="16.00" colliderFront="699.78,-8.00" colliderBack="694.78,-8.00" victimFront="706.20,-8.00" victimBack="701.20,-8.00"/>
+    <collision time="75.50" type="collision" lane="road_2" pos="817.65" collider="m2.2" victim="ego" colliderType="slow" victimType="ego_policy" colliderSpeed="15.17" victimSpeed="14.00" colliderFront="817.65,-1.60" colliderBack="812.65,-1.60" victimFront="824.60,-1.60" victimBack="819.60,-1.60"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T03:56:07.857684+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-14T06:50:55.258808+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-sumo-emz8s15e/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-sumo-emz8s15e/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-sumo-kxp05ycq/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-sumo-kxp05ycq/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0014.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0008.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1085043640"/>
+        <seed value="916834540"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="86.00" type="collision" lane="road_2" pos="944.73" collider="m2.10" victim="ego" colliderType="fast" victimType="ego_policy" colliderSpeed="18.36" victimSpeed="14.00" colliderFront="944.73,-1.60" colliderBack="939.73,-1.60" victimFront="951.60,-1.60" victimBack="946.60,-1.60"/>
+    <collision time="62.10" type="side" lane="road_1" pos="514.88" collider="m1.3" victim="ego" colliderType="slow" victimType="ego_policy" colliderSpeed="14.94" victimSpeed="14.00" colliderFront="514.88,-4.80" colliderBack="509.88,-4.80" victimFront="520.00,-4.80" victimBack="515.00,-4.80"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T03:56:15.253395+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-14T06:50:55.335976+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-sumo-_053xgth/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-sumo-_053xgth/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-sumo-kxp05ycq/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-sumo-kxp05ycq/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0012.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0010.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1392117641"/>
+        <seed value="1159907504"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="43.00" type="collision" lane="road_2" pos="251.40" collider="ego" victim="m2.7" colliderType="ego_policy" victimType="fast" colliderSpeed="17.10" victimSpeed="14.93" colliderFront="251.40,-1.60" colliderBack="246.40,-1.60" victimFront="258.33,-1.60" victimBack="253.33,-1.60"/>
+    <collision time="81.40" type="collision" lane="road_1" pos="887.85" collider="ego" victim="m0.7" colliderType="ego_policy" victimType="fast" colliderSpeed="16.00" victimSpeed="10.33" colliderFront="887.85,-4.80" colliderBack="882.85,-4.80" victimFront="894.82,-4.80" victimBack="889.82,-4.80"/>
 </collisions>

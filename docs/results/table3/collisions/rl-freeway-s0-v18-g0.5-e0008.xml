@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T03:56:17.567987+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-14T06:50:24.977701+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-sumo-emz8s15e/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-sumo-emz8s15e/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-sumo-kxp05ycq/routes_v18_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-sumo-kxp05ycq/vtypes_v18_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0098.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0.5-e0008.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1710241303"/>
+        <seed value="916834540"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="58.70" type="collision" lane="road_1" pos="525.78" collider="ego" victim="m1.5" colliderType="ego_policy" victimType="slow" colliderSpeed="15.80" victimSpeed="14.85" colliderFront="525.78,-4.80" colliderBack="520.78,-4.80" victimFront="532.73,-4.80" victimBack="527.73,-4.80"/>
+    <collision time="56.20" type="collision" lane="road_2" pos="471.50" collider="m0.8" victim="ego" colliderType="fast" victimType="ego_policy" colliderSpeed="21.25" victimSpeed="18.20" colliderFront="471.50,-1.60" colliderBack="466.50,-1.60" victimFront="478.41,-1.60" victimBack="473.41,-1.60"/>
 </collisions>
