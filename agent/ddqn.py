@@ -91,6 +91,9 @@ class ReplayBuffer:
     def update_priorities(self, indices: np.ndarray, td_errors: np.ndarray) -> None:
         """Uniform replay ignores the errors; see :class:`PrioritizedReplayBuffer`."""
 
+    def set_progress(self, fraction: float) -> None:
+        """How far training is (0..1); uniform replay has nothing to anneal."""
+
     def _batch(self, idx: np.ndarray, weights: torch.Tensor | None = None) -> Batch:
         return Batch(
             torch.from_numpy(self.obs[idx]),
@@ -109,18 +112,26 @@ class PrioritizedReplayBuffer(ReplayBuffer):
 
     Crashes are rare once the policy is decent, yet they are what the policy gets wrong: a
     uniform sample holds almost none of the transitions whose targets are furthest off.
-    Importance weights (N P(i))^-beta, normalised by their maximum, undo the bias; beta is
-    annealed to 1 by the trainer. Sampling is a cumulative sum and a binary search over the
-    filled part of the buffer: O(capacity) per batch, about a millisecond at 300k, far less
-    than the update itself, and no sum tree to get wrong.
+    Importance weights (N P(i))^-beta, normalised by their maximum, undo the bias; beta rises
+    from ``beta_start`` to 1 as the trainer reports progress (:meth:`set_progress`). Sampling
+    is a cumulative sum and a binary search over the filled part of the buffer: O(capacity) per
+    batch, about a millisecond at 300k, far less than the update itself, and no sum tree to get
+    wrong.
     """
 
-    def __init__(self, capacity: int, obs_size: int, seed: int = 0, alpha: float = 0.6):
+    def __init__(
+        self,
+        capacity: int,
+        obs_size: int,
+        seed: int = 0,
+        alpha: float = 0.6,
+        beta_start: float = 0.4,
+    ):
         super().__init__(capacity, obs_size, seed)
         self.alpha = alpha
         self.priorities = np.zeros(capacity, dtype=np.float64)  # already raised to alpha
         self.max_priority = 1.0
-        self.beta = 0.4
+        self.beta_start = self.beta = beta_start
 
     def add(self, obs, actions, rewards, next_obs, terminated, discounts) -> None:
         idx = (self.pos + np.arange(len(actions))) % self.capacity
@@ -134,6 +145,9 @@ class PrioritizedReplayBuffer(ReplayBuffer):
         prob = self.priorities[idx] / cum[-1]
         w = (self.size * prob) ** -self.beta
         return self._batch(idx, torch.from_numpy((w / w.max()).astype(np.float32)))
+
+    def set_progress(self, fraction: float) -> None:
+        self.beta = self.beta_start + fraction * (1.0 - self.beta_start)
 
     def update_priorities(self, indices: np.ndarray, td_errors: np.ndarray) -> None:
         p = (np.abs(td_errors) + 1e-3) ** self.alpha

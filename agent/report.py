@@ -1,6 +1,5 @@
 """Refresh the README's Results section from the tables' own ``table.md`` files."""
 
-import json
 import re
 from pathlib import Path
 
@@ -13,9 +12,6 @@ def results_markdown(table_dirs: list[Path], readme: Path) -> str:
     parts = []
     for folder in table_dirs:
         md = (folder / "table.md").read_text()
-        summary = folder / "summary.json"
-        if "Produced by" not in md and summary.is_file():  # every table names its command
-            md += f"\nProduced by `{json.loads(summary.read_text())['command']}`.\n"
         rel = folder.resolve().relative_to(readme.resolve().parent).as_posix()
 
         def fix(match: re.Match, rel: str = rel) -> str:

@@ -94,7 +94,9 @@ def epsilon_at(step: int, cfg: TrainConfig) -> float:
 
 def make_buffer(cfg: TrainConfig, obs_size: int) -> ReplayBuffer:
     if cfg.per_alpha > 0:
-        return PrioritizedReplayBuffer(cfg.buffer_size, obs_size, cfg.seed, alpha=cfg.per_alpha)
+        return PrioritizedReplayBuffer(
+            cfg.buffer_size, obs_size, cfg.seed, alpha=cfg.per_alpha, beta_start=cfg.per_beta_start
+        )
     return ReplayBuffer(cfg.buffer_size, obs_size, seed=cfg.seed)
 
 
@@ -121,22 +123,22 @@ def validate(learner: DoubleDQN, cfg: TrainConfig) -> dict[str, float]:
     if cfg.sim == "sumo":
         from agent.sumo.env import validation_rollouts
 
-        rows = validation_rollouts(policy, cfg.eval_episodes, VALIDATION_SEED)
-        return {
-            "eval_return": float(np.mean([r["ret"] for r in rows])),
-            "eval_collisions": int(sum(r["collisions"] for r in rows)),
-            "eval_desired_speed_pct": float(np.mean([r["desired_speed_pct"] for r in rows])),
-            "eval_lane_changes": int(sum(r["lane_changes"] for r in rows)),
-        }
+        episodes = validation_rollouts(policy, cfg.eval_episodes, VALIDATION_SEED)
+        return _validation_row([{**e, "mean_return": e["ret"]} for e in episodes])
     rows = [
         summarize(run_condition(policy, Condition(*c), cfg.eval_episodes, VALIDATION_SEED))[0]
         for c in dict.fromkeys(cfg.conditions)
     ]
+    return _validation_row(rows)
+
+
+def _validation_row(parts: list[dict]) -> dict[str, float]:
+    """Mean return and desired-speed share, total collisions and lane changes, over ``parts``."""
     return {
-        "eval_return": float(np.mean([r["mean_return"] for r in rows])),
-        "eval_collisions": int(sum(r["collisions"] for r in rows)),
-        "eval_desired_speed_pct": float(np.mean([r["desired_speed_pct"] for r in rows])),
-        "eval_lane_changes": int(sum(r["lane_changes"] for r in rows)),
+        "eval_return": float(np.mean([p["mean_return"] for p in parts])),
+        "eval_collisions": int(sum(p["collisions"] for p in parts)),
+        "eval_desired_speed_pct": float(np.mean([p["desired_speed_pct"] for p in parts])),
+        "eval_lane_changes": int(sum(p["lane_changes"] for p in parts)),
     }
 
 
@@ -229,9 +231,7 @@ def train(
         env_steps += n_per_step
         bar.update(n_per_step)
         if buffer.size >= cfg.learning_starts:
-            if isinstance(buffer, PrioritizedReplayBuffer):
-                frac = min(1.0, env_steps / cfg.total_env_steps)
-                buffer.beta = cfg.per_beta_start + frac * (1.0 - cfg.per_beta_start)
+            buffer.set_progress(min(1.0, env_steps / cfg.total_env_steps))
             for _ in range(cfg.updates_per_step):
                 batch = buffer.sample(cfg.batch_size)
                 stats = learner.update(batch)

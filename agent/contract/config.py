@@ -58,6 +58,17 @@ class GridSpec:
         }
 
 
+#: The contract fields every trajectory file's header repeats.
+TRAJECTORY_FIELDS = (
+    "vehicle_length_m",
+    "delta0_m",
+    "delta",
+    "step_s",
+    "desired_speed_mps",
+    "weights",
+)
+
+
 @dataclass(frozen=True)
 class DrivingConfig:
     """How the ego moves and how the reward measures it (BRIEF section 2)."""
@@ -82,14 +93,8 @@ class DrivingConfig:
 
     def trajectory_fields(self) -> dict:
         """What every trajectory file's header states about the contract (BRIEF section 3)."""
-        return {
-            "vehicle_length_m": self.vehicle_length_m,
-            "delta0_m": self.delta0_m,
-            "delta": self.delta,
-            "step_s": self.step_s,
-            "desired_speed_mps": self.desired_speed_mps,
-            "weights": self.weights.as_list(),
-        }
+        full = self.as_dict()
+        return {key: full[key] for key in TRAJECTORY_FIELDS}
 
     def as_dict(self) -> dict:
         return {

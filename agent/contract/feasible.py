@@ -18,11 +18,15 @@ KEEP = int(Action.KEEP)
 _SPEED_SLACK = 1e-3
 
 
+def _front_tile(cfg: DrivingConfig) -> int:
+    """Index of the first tile ahead of the ego's front (the ego covers the tiles before it)."""
+    return int(round(cfg.grid.behind_m / cfg.grid.tile_m))
+
+
 def ego_speed(grids: np.ndarray, cfg: DrivingConfig = _DEFAULT) -> np.ndarray:
     """The ego's speed (N,): the tile just behind its front, which the ego is painted over."""
     spec = cfg.grid
-    g = np.asarray(grids).reshape(-1, spec.rows, spec.tiles)
-    return g[:, 1, int(round(spec.behind_m / spec.tile_m)) - 1]
+    return np.asarray(grids).reshape(-1, spec.rows, spec.tiles)[:, 1, _front_tile(cfg) - 1]
 
 
 def feasible_actions(grids: np.ndarray, cfg: DrivingConfig = _DEFAULT) -> np.ndarray:
@@ -32,11 +36,11 @@ def feasible_actions(grids: np.ndarray, cfg: DrivingConfig = _DEFAULT) -> np.nda
     """
     spec = cfg.grid
     g = np.asarray(grids).reshape(-1, spec.rows, spec.tiles)
-    front = int(round(spec.behind_m / spec.tile_m))
+    front = _front_tile(cfg)
     rear = max(front - int(np.ceil(cfg.vehicle_length_m / spec.tile_m)), 0)
     beside = g[:, :, rear:front]  # the tiles alongside the ego, each row
     road = ~np.any(beside == spec.off_road_value, axis=2)  # (N, 3): row 0 left, row 2 right
-    v_next = ego_speed(g, cfg)[:, None] + ACCELERATION_MPS2[None, :] * cfg.step_s
+    v_next = g[:, 1, front - 1, None] + ACCELERATION_MPS2[None, :] * cfg.step_s
     speed_ok = (v_next >= -_SPEED_SLACK) & (v_next <= cfg.max_speed_mps + _SPEED_SLACK)
     lane_ok = np.ones((len(g), len(LANE_DELTA)), dtype=bool)
     lane_ok[:, LANE_DELTA == 1] = road[:, [0]]

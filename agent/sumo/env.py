@@ -140,20 +140,23 @@ def validation_rollouts(policy, episodes: int, seed: int) -> list[dict[str, floa
         try:
             obs, _ = env.reset(seed=seed + k)
             for _ in range(share):
-                done = False
-                while not done:
-                    obs, _, terminated, truncated, _ = env.step(int(policy.act(obs[None])[0]))
-                    done = terminated or truncated
-                s = env.episode.stats
-                out.append(
-                    {
-                        "ret": s.ret,
-                        "collisions": s.collisions,
-                        "lane_changes": s.lane_changes,
-                        "desired_speed_pct": 100.0 * s.at_desired_speed / max(1, s.steps),
-                    }
-                )
+                out.append(_greedy_episode(env, policy, obs))
                 obs, _ = env.reset()
         finally:
             env.close()
     return out
+
+
+def _greedy_episode(env: "SumoEnv", policy, obs: np.ndarray) -> dict[str, float]:
+    """Drive one episode from ``obs`` with ``policy``; its return and metrics."""
+    done = False
+    while not done:
+        obs, _, terminated, truncated, _ = env.step(int(policy.act(obs[None])[0]))
+        done = terminated or truncated
+    s = env.episode.stats
+    return {
+        "ret": s.ret,
+        "collisions": s.collisions,
+        "lane_changes": s.lane_changes,
+        "desired_speed_pct": 100.0 * s.at_desired_speed / max(1, s.steps),
+    }

@@ -22,8 +22,8 @@ def _paper(row: dict[str, Any]) -> tuple[float, float, float] | None:
     return by_sigma.get(float(c["sigma"]), {}).get(row["policy"])
 
 
-def markdown(rows: Sequence[dict[str, Any]], seed: int) -> str:
-    """One line per row: ours, then the paper's figures."""
+def markdown(rows: Sequence[dict[str, Any]], seed: int, command: str | None = None) -> str:
+    """One line per row: ours, then the paper's figures (and the ``command`` that ran them)."""
     head = (
         "| policy | slow m/s | sigma | episodes | collisions % | lane changes / ep | "
         "avg speed m/s | paper collisions % | paper lane changes | paper avg speed |\n"
@@ -39,7 +39,8 @@ def markdown(rows: Sequence[dict[str, Any]], seed: int) -> str:
             f"{r['collision_rate_pct']:.1f} | {r['lane_changes_per_episode']:.2f} | "
             f"{r['mean_speed_mps']:.2f} | {paper} |"
         )
-    return f"# Table 3 (SUMO), seed {seed}\n\n" + head + "\n".join(lines) + "\n"
+    table = f"# Table 3 (SUMO), seed {seed}\n\n" + head + "\n".join(lines) + "\n"
+    return table + (f"\nProduced by `{command}`.\n" if command else "")
 
 
 def chart(rows: Sequence[dict[str, Any]], path: Path) -> None:

@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T06:50:40.515444+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-14T07:05:08.334828+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-sumo-kxp05ycq/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-sumo-kxp05ycq/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-sumo-k75ky6xe/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-sumo-k75ky6xe/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
