@@ -7,9 +7,17 @@ from typing import NamedTuple
 import numpy as np
 import torch
 import torch.nn.functional as F
+from torch.optim.swa_utils import AveragedModel, get_ema_multi_avg_fn
 
+from agent.contract import GridSpec
+from agent.contract.actions import Action
 from agent.contract.feasible import feasible_actions
 from agent.model import QNetwork
+
+#: The action that mirrors each action when left and right are swapped.
+MIRRORED_ACTION = torch.tensor(
+    [Action.LANE_RIGHT, Action.LANE_LEFT, *range(Action.ACCELERATE_1, len(Action))]
+)
 
 
 class Batch(NamedTuple):
@@ -172,6 +180,25 @@ def value_unrescale(y, eps: float = 1e-3):
     return xp.sign(y) * (root**2 - 1.0)
 
 
+def mirror_batch(batch: Batch, generator: torch.Generator | None = None) -> Batch:
+    """The batch with a random half of its transitions mirrored: left and right lanes swapped.
+
+    The freeway is symmetric: vehicles enter every lane alike, keep their lane, and the reward
+    does not know left from right. A transition seen with its grid rows reversed and
+    lane_left and lane_right exchanged is therefore one the simulator could have produced, so
+    every sample teaches both sides, and a lane change right into a car is learned from the
+    lane changes left into one.
+    """
+    flip = torch.rand(len(batch.actions), generator=generator) < 0.5
+
+    def grids(obs: torch.Tensor) -> torch.Tensor:
+        rows = obs.view(len(obs), *GridSpec().shape)
+        return torch.where(flip[:, None], rows.flip(1).reshape(len(obs), -1), obs)
+
+    actions = torch.where(flip, MIRRORED_ACTION[batch.actions], batch.actions)
+    return batch._replace(obs=grids(batch.obs), next_obs=grids(batch.next_obs), actions=actions)
+
+
 @torch.no_grad()
 def double_dqn_targets(
     online: QNetwork,
@@ -203,6 +230,22 @@ def double_dqn_targets(
     return value_rescale(y) if rescaled else y
 
 
+@torch.no_grad()
+def action_gaps(
+    target: QNetwork, obs: torch.Tensor, actions: torch.Tensor, feasible: torch.Tensor
+) -> torch.Tensor:
+    """max_b Q_target(s, b) - Q_target(s, a) over the feasible b: how far a is from the best.
+
+    Advantage learning (Bellemare et al., 2016) subtracts alpha times this from the target. The
+    greedy policy is unchanged, but every worse action is pushed further below the best: a
+    lane change worth 0.01 less than keeping the lane is otherwise lost in the network's
+    approximation error, and the policy weaves from lane to lane by chance.
+    """
+    q = target(obs)
+    best = q.masked_fill(~feasible, -torch.inf).max(dim=1).values
+    return best - q.gather(1, actions.unsqueeze(1)).squeeze(1)
+
+
 @dataclass(frozen=True)
 class LearnerConfig:
     learning_rate: float = 3e-4
@@ -218,6 +261,13 @@ class LearnerConfig:
     value_rescaling: bool = True
     #: The learning rate falls linearly to this fraction of itself over the run.
     lr_final_fraction: float = 0.1
+    #: Replay each sampled transition mirrored (left and right swapped) with probability 1/2.
+    mirror: bool = False
+    #: Advantage learning's alpha (:func:`action_gaps`); 0 = the plain Double-DQN target.
+    action_gap: float = 0.0
+    #: The policy that is validated and saved averages the online weights exponentially
+    #: with this decay per update (0 = the online weights themselves).
+    ema_decay: float = 0.0
 
 
 class DoubleDQN:
@@ -237,11 +287,23 @@ class DoubleDQN:
             lambda k: 1.0 - (1.0 - end) * min(1.0, k / total_updates) if total_updates else 1.0,
         )
         self.updates = 0
+        self.generator = torch.Generator().manual_seed(seed)
+        self.averaged = None
+        if cfg.ema_decay > 0:
+            self.averaged = AveragedModel(
+                self.online, multi_avg_fn=get_ema_multi_avg_fn(cfg.ema_decay)
+            )
+
+    @property
+    def policy_net(self) -> QNetwork:
+        """The weights to act with, validate and save: the average if one is kept."""
+        return self.online if self.averaged is None else self.averaged.module
 
     def load_weights(self, net: QNetwork) -> None:
-        """Start both nets from ``net``'s weights."""
-        self.online.load_state_dict(net.state_dict())
-        self.target.load_state_dict(net.state_dict())
+        """Start both nets (and the average) from ``net``'s weights."""
+        for copy in (self.online, self.target, self.averaged and self.averaged.module):
+            if copy is not None:
+                copy.load_state_dict(net.state_dict())
 
     @torch.no_grad()
     def greedy(self, obs: np.ndarray, feasible: np.ndarray | None = None) -> np.ndarray:
@@ -252,6 +314,8 @@ class DoubleDQN:
 
     def update(self, batch: Batch) -> dict[str, float]:
         scale, rescaled = self.cfg.reward_scale, self.cfg.value_rescaling
+        if self.cfg.mirror:
+            batch = mirror_batch(batch, self.generator)
         y = double_dqn_targets(
             self.online,
             self.target,
@@ -262,6 +326,11 @@ class DoubleDQN:
             rescaled,
             torch.from_numpy(feasible_actions(batch.next_obs.numpy())),
         )
+        if self.cfg.action_gap > 0:
+            feasible = torch.from_numpy(feasible_actions(batch.obs.numpy()))
+            y = y - self.cfg.action_gap * action_gaps(
+                self.target, batch.obs, batch.actions, feasible
+            )
         q = self.online(batch.obs).gather(1, batch.actions.unsqueeze(1)).squeeze(1)
         per_sample = F.smooth_l1_loss(q, y, reduction="none")
         if batch.weights is not None:
@@ -272,6 +341,8 @@ class DoubleDQN:
         torch.nn.utils.clip_grad_norm_(self.online.parameters(), self.cfg.max_grad_norm)
         self.optimizer.step()
         self.scheduler.step()
+        if self.averaged is not None:
+            self.averaged.update_parameters(self.online)
         self.updates += 1
         if self.updates % self.cfg.target_sync_updates == 0:
             self.target.load_state_dict(self.online.state_dict())

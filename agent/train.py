@@ -119,7 +119,7 @@ def validate(learner: DoubleDQN, cfg: TrainConfig) -> dict[str, float]:
     Returns and desired-speed shares are means over the conditions, collisions and lane
     changes totals: selecting on one density alone picked models that crash at the others.
     """
-    policy = QPolicy(learner.online)
+    policy = QPolicy(learner.policy_net)
     if cfg.sim == "sumo":
         from agent.sumo.env import validation_rollouts
 
@@ -200,7 +200,7 @@ def train(
         if best is not None and not _better(row, best):
             return best
         meta = {"command": command, "train_config": asdict(cfg), "selected_at": row}
-        save_checkpoint(out / "model.pt", learner.online, meta)
+        save_checkpoint(out / "model.pt", learner.policy_net, meta)
         return row
 
     if cfg.init_model:

@@ -63,6 +63,32 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="trained traffic: entry interval (s) and noise per share of the envs, "
         "e.g. 2:0,1:0,1:0.05 (default: the mix in agent/train.py)",
     )
+    p.add_argument(
+        "--n-step",
+        type=int_at_least(1),
+        default=DEFAULTS.learner.n_step,
+        help=f"steps per transition (n-step returns; default {DEFAULTS.learner.n_step})",
+    )
+    p.add_argument(
+        "--mirror",
+        action=argparse.BooleanOptionalAction,
+        default=DEFAULTS.learner.mirror,
+        help="replay half the samples with left and right swapped (the freeway is symmetric)",
+    )
+    p.add_argument(
+        "--action-gap",
+        type=float_in(0, 1),
+        default=DEFAULTS.learner.action_gap,
+        help="advantage learning's alpha in [0, 1): widen the gap between the best action "
+        f"and the others; 0 = plain Double DQN (default {DEFAULTS.learner.action_gap:g})",
+    )
+    p.add_argument(
+        "--ema-decay",
+        type=float_in(0, 1),
+        default=DEFAULTS.learner.ema_decay,
+        help="validate and save an exponential average of the weights with this decay per "
+        f"update, in [0, 1); 0 = the online weights (default {DEFAULTS.learner.ema_decay:g})",
+    )
     p.add_argument("--threads", type=int_at_least(1), default=DEFAULTS.torch_threads)
     p.set_defaults(func=run)
 
@@ -100,7 +126,14 @@ def run(args: argparse.Namespace) -> int:
         init_model=args.init,
         per_alpha=args.per_alpha,
         conditions=args.conditions or DEFAULTS.conditions,
-        learner=replace(DEFAULTS.learner, learning_rate=args.lr),
+        learner=replace(
+            DEFAULTS.learner,
+            learning_rate=args.lr,
+            n_step=args.n_step,
+            mirror=args.mirror,
+            action_gap=args.action_gap,
+            ema_decay=args.ema_decay,
+        ),
     )
     if args.init:
         try:

@@ -4,10 +4,16 @@ import numpy as np
 import torch
 
 from agent.ddqn import (
+    MIRRORED_ACTION,
+    Batch,
+    DoubleDQN,
+    LearnerConfig,
     NStepTransitions,
     PrioritizedReplayBuffer,
     ReplayBuffer,
+    action_gaps,
     double_dqn_targets,
+    mirror_batch,
     value_rescale,
     value_unrescale,
 )
@@ -111,3 +117,80 @@ def test_uniform_buffer_ignores_priorities():
     batch = buf.sample(8)
     assert batch.weights is None
     buf.update_priorities(batch.indices, np.ones(8))  # a no-op, so the trainer needs no branch
+
+
+def test_mirrored_transitions_are_ones_the_simulator_makes():
+    """Mirror augmentation is only sound if the freeway is symmetric: a scene with every lane
+    reflected, driven with lane_left and lane_right swapped, must give the reflected grids and
+    the same rewards, step after step."""
+    from dataclasses import replace
+
+    from agent.sim.freeway import FreewayBatch
+    from agent.sim.scenario import TrafficConfig, draw_scenario, episode_rng
+
+    traffic = TrafficConfig(entry_interval_s=1.0)
+    scenes = [draw_scenario(episode_rng(5, e), traffic, 60.0) for e in range(32)]
+    top = traffic.n_lanes - 1
+    mirrored = [replace(s, ego_lane=top - s.ego_lane, lanes=top - s.lanes) for s in scenes]
+    sim, twin = FreewayBatch(32, traffic), FreewayBatch(32, traffic)
+    sim.load(range(32), scenes)
+    twin.load(range(32), mirrored)
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        actions = rng.integers(0, 7, size=32)
+        a = sim.step(actions)
+        b = twin.step(MIRRORED_ACTION[actions].numpy())
+        np.testing.assert_array_equal(b.obs.reshape(32, 3, -1), a.obs.reshape(32, 3, -1)[:, ::-1])
+        np.testing.assert_allclose(b.reward, a.reward)
+        np.testing.assert_array_equal(b.terminated, a.terminated)
+
+
+def test_mirror_batch_reflects_a_random_half():
+    obs = torch.arange(64 * 525, dtype=torch.float32).view(64, 525)
+    actions = torch.arange(64) % 7
+    batch = Batch(obs, actions, torch.zeros(64), obs + 1, torch.zeros(64), torch.ones(64))
+    out = mirror_batch(batch, torch.Generator().manual_seed(0))
+    flipped = (out.obs != obs).any(dim=1)
+    assert 16 < int(flipped.sum()) < 48
+    rows = obs.view(64, 3, 175)
+    assert torch.equal(out.obs.view(64, 3, 175)[flipped], rows[flipped].flip(1))
+    assert torch.equal(out.next_obs.view(64, 3, 175)[flipped], (rows + 1)[flipped].flip(1))
+    assert torch.equal(out.obs[~flipped], obs[~flipped])
+    assert torch.equal(out.actions[~flipped], actions[~flipped])
+    swap = {0: 1, 1: 0}
+    assert [int(a) for a in out.actions[flipped]] == [
+        swap.get(int(a), int(a)) for a in actions[flipped]
+    ]
+
+
+def test_averaged_policy_follows_the_online_weights_exponentially():
+    learner = DoubleDQN(LearnerConfig(ema_decay=0.5), seed=0, total_updates=10)
+    rng = np.random.default_rng(0)
+    buf = ReplayBuffer(64, 525, seed=0)
+    buf.add(
+        rng.uniform(0, 20, (64, 525)).astype(np.float32),
+        rng.integers(0, 7, 64),
+        rng.normal(size=64),
+        rng.uniform(0, 20, (64, 525)).astype(np.float32),
+        np.zeros(64),
+        np.full(64, 0.9),
+    )
+    expected = None
+    for _ in range(3):
+        learner.update(buf.sample(32))
+        w = learner.online.layers[0].weight.detach().clone()
+        expected = w if expected is None else 0.5 * expected + 0.5 * w
+    assert torch.allclose(learner.policy_net.layers[0].weight, expected)
+    assert not torch.allclose(learner.policy_net.layers[0].weight, learner.online.layers[0].weight)
+    plain = DoubleDQN(LearnerConfig(), seed=0)
+    assert plain.policy_net is plain.online
+
+
+def test_action_gaps_by_hand_over_feasible_actions_only():
+    target = FixedQ([[1.0, 5.0, 2.0], [3.0, 0.0, 4.0]])
+    obs = torch.tensor([[0.0], [0.0], [1.0]])
+    feasible = torch.tensor([[True, False, True], [True, False, True], [True, True, True]])
+    gaps = action_gaps(target, obs, torch.tensor([0, 2, 1]), feasible)
+    # Row 0: best feasible is 2 (action 1's 5 is infeasible), action 0 has 1 -> gap 1.
+    # Row 1: action 2 is the best -> 0. Row 2: best 4, action 1 has 0 -> 4.
+    assert torch.equal(gaps, torch.tensor([1.0, 0.0, 4.0]))
