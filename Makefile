@@ -37,10 +37,13 @@ demo: setup
 	$(BIN)/freeway table3 --episodes $(or $(DEMO_EPISODES),10) --seed $(SEED) --out runs/demo
 
 # Two stages: 3M steps with exploration, then 1.6M greedy-ish steps at a lower learning rate.
+# Both replay mirrored transitions and learn with advantage learning's widened action gap.
+LEARNER ?= --mirror --action-gap 0.9
 train: setup
-	$(BIN)/freeway train --sim freeway --seed 0 --out models/freeway
+	$(BIN)/freeway train --sim freeway --seed 0 $(LEARNER) --out models/freeway
 	$(BIN)/freeway train --sim freeway --seed 1 --init models/freeway/model.pt --lr 1e-4 \
-		--eps-start 0.02 --steps 1600000 --learning-starts 20000 --out models/freeway/tuned
+		--eps-start 0.02 --steps 1600000 --learning-starts 20000 $(LEARNER) \
+		--out models/freeway/tuned
 
 # The paper trains its SUMO policy on SUMO scenarios: we fine-tune our simulator's model there.
 train-sumo: setup

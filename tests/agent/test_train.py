@@ -8,6 +8,7 @@ import torch
 
 from agent.checkpoint import load_checkpoint, save_checkpoint
 from agent.cli import main
+from agent.ddqn import LearnerConfig
 from agent.model import QNetwork
 from agent.train import TrainConfig, train
 
@@ -39,22 +40,34 @@ def test_training_writes_model_log_and_curve(tmp_path):
             "2048",
             "--eval-episodes",
             "8",
+            "--mirror",
+            "--action-gap",
+            "0.9",
+            "--ema-decay",
+            "0.99",
         ]
     )
     assert code == 0
     net, meta = load_checkpoint(tmp_path / "model.pt")
     assert meta["command"].startswith("freeway train")
     assert meta["train_config"]["total_env_steps"] == 4096
+    learner = meta["train_config"]["learner"]
+    assert (learner["mirror"], learner["action_gap"], learner["ema_decay"]) == (True, 0.9, 0.99)
     rows = list(csv.DictReader((tmp_path / "train_log.csv").open()))
     assert [int(r["env_steps"]) for r in rows] == [2048, 4096]
     assert float(rows[-1]["loss"]) > 0
     assert (tmp_path / "learning_curve.png").stat().st_size > 10_000
 
 
-def test_same_seed_same_training(tmp_path):
+@pytest.mark.parametrize(
+    "learner",
+    [LearnerConfig(), LearnerConfig(mirror=True, action_gap=0.9, ema_decay=0.99)],
+    ids=["plain", "mirror-gap-ema"],
+)
+def test_same_seed_same_training(tmp_path, learner):
     def run(name, seed):
         out = tmp_path / name
-        train(TrainConfig(seed=seed, **TINY), out, "test", progress=False)
+        train(TrainConfig(seed=seed, learner=learner, **TINY), out, "test", progress=False)
         return hashlib.sha256((out / "train_log.csv").read_bytes().split(b"steps_per_s")[0]), (
             load_checkpoint(out / "model.pt")[1]["checksum"]
         )
