@@ -45,11 +45,13 @@ train: setup
 		--eps-start 0.02 --steps 1600000 --learning-starts 20000 $(LEARNER) \
 		--out models/freeway/tuned
 
-# The paper trains its SUMO policy on SUMO scenarios: we fine-tune our simulator's model there.
+# The paper trains its SUMO policy on SUMO scenarios: we fine-tune our simulator's model there,
+# gently (a small learning rate, little exploration): SUMO's drivers are not left-right
+# symmetric, so no mirroring.
 train-sumo: setup
 	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/tuned/model.pt --steps 100000 \
-		--num-envs 4 --updates-per-step 1 --eps-start 0.1 --learning-starts 2000 \
-		--eval-every 20000 --eval-episodes 200 --out models/sumo
+		--num-envs 4 --updates-per-step 1 --eps-start 0.02 --lr 5e-5 --learning-starts 10000 \
+		--action-gap 0.9 --eval-every 20000 --eval-episodes 200 --out models/sumo
 
 tables: setup
 	$(BIN)/freeway table1 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table1

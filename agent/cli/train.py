@@ -44,12 +44,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--init", default=None, metavar="PATH", help="start from this checkpoint")
     p.add_argument(
-        "--lr",
-        type=float_in(0, 1, low_open=True),
-        default=DEFAULTS.learner.learning_rate,
-        help=f"initial learning rate (default {DEFAULTS.learner.learning_rate:g})",
-    )
-    p.add_argument(
         "--per-alpha",
         type=float_in(0, 1, high_open=False),
         default=DEFAULTS.per_alpha,
@@ -63,34 +57,53 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="trained traffic: entry interval (s) and noise per share of the envs, "
         "e.g. 2:0,1:0,1:0.05 (default: the mix in agent/train.py)",
     )
-    p.add_argument(
-        "--n-step",
-        type=int_at_least(1),
-        default=DEFAULTS.learner.n_step,
-        help=f"steps per transition (n-step returns; default {DEFAULTS.learner.n_step})",
+    learner_option(
+        p, "--lr", "learning_rate", float_in(0, 1, low_open=True), "initial learning rate"
     )
-    p.add_argument(
+    learner_option(
+        p, "--n-step", "n_step", int_at_least(1), "steps per transition (n-step returns)"
+    )
+    learner_option(
+        p,
         "--mirror",
+        "mirror",
+        None,
+        "replay half the samples with left and right swapped (the freeway is symmetric)",
         action=argparse.BooleanOptionalAction,
-        default=DEFAULTS.learner.mirror,
-        help="replay half the samples with left and right swapped (the freeway is symmetric)",
     )
-    p.add_argument(
+    learner_option(
+        p,
         "--action-gap",
-        type=float_in(0, 1),
-        default=DEFAULTS.learner.action_gap,
-        help="advantage learning's alpha in [0, 1): widen the gap between the best action "
-        f"and the others; 0 = plain Double DQN (default {DEFAULTS.learner.action_gap:g})",
+        "action_gap",
+        float_in(0, 1),
+        "advantage learning's alpha in [0, 1): widen the gap between the best action and the "
+        "others; 0 = plain Double DQN",
     )
-    p.add_argument(
+    learner_option(
+        p,
         "--ema-decay",
-        type=float_in(0, 1),
-        default=DEFAULTS.learner.ema_decay,
-        help="validate and save an exponential average of the weights with this decay per "
-        f"update, in [0, 1); 0 = the online weights (default {DEFAULTS.learner.ema_decay:g})",
+        "ema_decay",
+        float_in(0, 1),
+        "validate and save an exponential average of the weights with this decay per update, "
+        "in [0, 1); 0 = the online weights",
     )
     p.add_argument("--threads", type=int_at_least(1), default=DEFAULTS.torch_threads)
     p.set_defaults(func=run)
+
+
+#: LearnerConfig fields set from the command line by :func:`learner_option`.
+LEARNER_OPTIONS: list[str] = []
+
+
+def learner_option(p: argparse.ArgumentParser, flag: str, field: str, kind, text: str, **kw):
+    """An option that sets ``LearnerConfig.<field>``; its default is the config's."""
+    default = getattr(DEFAULTS.learner, field)
+    if kind is not None:
+        kw.update(type=kind, metavar=flag[2:].upper())
+    shown = ("on" if default else "off") if isinstance(default, bool) else f"{default:g}"
+    p.add_argument(flag, dest=field, default=default, help=f"{text} (default {shown})", **kw)
+    if field not in LEARNER_OPTIONS:
+        LEARNER_OPTIONS.append(field)
 
 
 def conditions_arg(text: str) -> tuple[tuple[float, float], ...]:
@@ -126,14 +139,7 @@ def run(args: argparse.Namespace) -> int:
         init_model=args.init,
         per_alpha=args.per_alpha,
         conditions=args.conditions or DEFAULTS.conditions,
-        learner=replace(
-            DEFAULTS.learner,
-            learning_rate=args.lr,
-            n_step=args.n_step,
-            mirror=args.mirror,
-            action_gap=args.action_gap,
-            ema_decay=args.ema_decay,
-        ),
+        learner=replace(DEFAULTS.learner, **{f: getattr(args, f) for f in LEARNER_OPTIONS}),
     )
     if args.init:
         try:
