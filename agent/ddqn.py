@@ -261,10 +261,11 @@ class LearnerConfig:
     value_rescaling: bool = True
     #: The learning rate falls linearly to this fraction of itself over the run.
     lr_final_fraction: float = 0.1
-    #: Replay each sampled transition mirrored (left and right swapped) with probability 1/2.
-    mirror: bool = False
+    #: Replay each sampled transition mirrored (left and right swapped) with probability 1/2;
+    #: only where traffic is left-right symmetric, as on our freeway (not in SUMO).
+    mirror: bool = True
     #: Advantage learning's alpha (:func:`action_gaps`); 0 = the plain Double-DQN target.
-    action_gap: float = 0.0
+    action_gap: float = 0.9
     #: The policy that is validated and saved averages the online weights exponentially
     #: with this decay per update (0 = the online weights themselves).
     ema_decay: float = 0.0

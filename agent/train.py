@@ -69,6 +69,16 @@ class TrainConfig:
     init_model: str | None = None
     learner: LearnerConfig = field(default_factory=LearnerConfig)
 
+    def __post_init__(self) -> None:
+        if self.sim == "sumo" and self.learner.mirror:
+            raise ValueError(MIRROR_IN_SUMO)
+
+
+MIRROR_IN_SUMO = (
+    "mirrored replay needs left-right symmetric traffic, and SUMO's drivers keep right and "
+    "overtake on the left"
+)
+
 
 LOG_FIELDS = [
     "env_steps",

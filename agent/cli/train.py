@@ -6,7 +6,7 @@ from dataclasses import replace
 
 from agent.checkpoint import CheckpointError, load_checkpoint
 from agent.cli.common import UsageError, command_line, float_in, int_at_least, writable_dir
-from agent.train import TrainConfig, train
+from agent.train import MIRROR_IN_SUMO, TrainConfig, train
 
 DEFAULTS = TrainConfig()
 
@@ -63,13 +63,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     learner_option(
         p, "--n-step", "n_step", int_at_least(1), "steps per transition (n-step returns)"
     )
-    learner_option(
-        p,
+    p.add_argument(
         "--mirror",
-        "mirror",
-        None,
-        "replay half the samples with left and right swapped (the freeway is symmetric)",
         action=argparse.BooleanOptionalAction,
+        default=None,
+        help="replay half the samples with left and right swapped, as the freeway is symmetric "
+        "(default: on with --sim freeway, off with --sim sumo)",
     )
     learner_option(
         p,
@@ -124,6 +123,8 @@ def conditions_arg(text: str) -> tuple[tuple[float, float], ...]:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.sim == "sumo" and args.mirror:
+        raise UsageError(f"--mirror: {MIRROR_IN_SUMO}")
     cfg = replace(
         DEFAULTS,
         sim=args.sim,
@@ -139,7 +140,11 @@ def run(args: argparse.Namespace) -> int:
         init_model=args.init,
         per_alpha=args.per_alpha,
         conditions=args.conditions or DEFAULTS.conditions,
-        learner=replace(DEFAULTS.learner, **{f: getattr(args, f) for f in LEARNER_OPTIONS}),
+        learner=replace(
+            DEFAULTS.learner,
+            mirror=args.sim == "freeway" if args.mirror is None else args.mirror,
+            **{f: getattr(args, f) for f in LEARNER_OPTIONS},
+        ),
     )
     if args.init:
         try:

@@ -182,7 +182,7 @@ def test_averaged_policy_follows_the_online_weights_exponentially():
         expected = w if expected is None else 0.5 * expected + 0.5 * w
     assert torch.allclose(learner.policy_net.layers[0].weight, expected)
     assert not torch.allclose(learner.policy_net.layers[0].weight, learner.online.layers[0].weight)
-    plain = DoubleDQN(LearnerConfig(), seed=0)
+    plain = DoubleDQN(LearnerConfig(ema_decay=0.0), seed=0)
     assert plain.policy_net is plain.online
 
 

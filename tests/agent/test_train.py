@@ -61,8 +61,11 @@ def test_training_writes_model_log_and_curve(tmp_path):
 
 @pytest.mark.parametrize(
     "learner",
-    [LearnerConfig(), LearnerConfig(mirror=True, action_gap=0.9, ema_decay=0.99)],
-    ids=["plain", "mirror-gap-ema"],
+    [
+        LearnerConfig(mirror=False, action_gap=0.0),
+        LearnerConfig(mirror=True, action_gap=0.9, ema_decay=0.99),
+    ],
+    ids=["plain-double-dqn", "mirror-gap-ema"],
 )
 def test_same_seed_same_training(tmp_path, learner):
     def run(name, seed):
@@ -109,6 +112,13 @@ def test_training_in_sumo_from_a_checkpoint(tmp_path):
     _, meta = load_checkpoint(tmp_path / "sumo" / "model.pt")
     assert meta["train_config"]["sim"] == "sumo"
     assert meta["train_config"]["init_model"] == str(init)
+    assert meta["train_config"]["learner"]["mirror"] is False  # SUMO's traffic is asymmetric
+
+
+def test_mirrored_replay_is_refused_in_sumo():
+    with pytest.raises(ValueError, match="left-right symmetric"):
+        TrainConfig(sim="sumo")
+    assert TrainConfig(sim="sumo", learner=LearnerConfig(mirror=False)).sim == "sumo"
 
 
 def test_init_from_a_bad_checkpoint_exits_2(tmp_path, capsys):
