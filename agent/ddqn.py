@@ -297,7 +297,8 @@ class DoubleDQN:
 
     @property
     def policy_net(self) -> QNetwork:
-        """The weights to act with, validate and save: the average if one is kept."""
+        """The weights to validate and save (exploration acts with the online net): the average
+        if one is kept."""
         return self.online if self.averaged is None else self.averaged.module
 
     def load_weights(self, net: QNetwork) -> None:
