@@ -37,21 +37,19 @@ demo: setup
 	$(BIN)/freeway table3 --episodes $(or $(DEMO_EPISODES),10) --seed $(SEED) --out runs/demo
 
 # Two stages: 3M steps with exploration, then 1.6M greedy-ish steps at a lower learning rate.
-# Both replay mirrored transitions and learn with advantage learning's widened action gap.
-LEARNER ?= --mirror --action-gap 0.9
+# Both with the learner's defaults: mirrored replay and advantage learning (alpha 0.9).
 train: setup
-	$(BIN)/freeway train --sim freeway --seed 0 $(LEARNER) --out models/freeway
+	$(BIN)/freeway train --sim freeway --seed 0 --out models/freeway
 	$(BIN)/freeway train --sim freeway --seed 1 --init models/freeway/model.pt --lr 1e-4 \
-		--eps-start 0.02 --steps 1600000 --learning-starts 20000 $(LEARNER) \
-		--out models/freeway/tuned
+		--eps-start 0.02 --steps 1600000 --learning-starts 20000 --out models/freeway/tuned
 
 # The paper trains its SUMO policy on SUMO scenarios: we fine-tune our simulator's model there,
-# gently (a small learning rate, little exploration): SUMO's drivers are not left-right
-# symmetric, so no mirroring.
+# gently (a small learning rate, little exploration); advantage learning as by default, and no
+# mirroring, which is off in SUMO: its drivers are not left-right symmetric.
 train-sumo: setup
 	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/tuned/model.pt --steps 100000 \
 		--num-envs 4 --updates-per-step 1 --eps-start 0.02 --lr 5e-5 --learning-starts 10000 \
-		--action-gap 0.9 --eval-every 20000 --eval-episodes 200 --out models/sumo
+		--eval-every 20000 --eval-episodes 200 --out models/sumo
 
 tables: setup
 	$(BIN)/freeway table1 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table1

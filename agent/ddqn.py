@@ -9,8 +9,7 @@ import torch
 import torch.nn.functional as F
 from torch.optim.swa_utils import AveragedModel, get_ema_multi_avg_fn
 
-from agent.contract import GridSpec
-from agent.contract.actions import Action
+from agent.contract import Action, GridSpec
 from agent.contract.feasible import feasible_actions
 from agent.model import QNetwork
 
@@ -297,15 +296,16 @@ class DoubleDQN:
 
     @property
     def policy_net(self) -> QNetwork:
-        """The weights to validate and save (exploration acts with the online net): the average
-        if one is kept."""
-        return self.online if self.averaged is None else self.averaged.module
+        """The weights to validate and save (exploration acts with the online net): the
+        average once there is one, the online net before the first update."""
+        if self.averaged is None or self.averaged.n_averaged == 0:
+            return self.online
+        return self.averaged.module
 
     def load_weights(self, net: QNetwork) -> None:
-        """Start both nets (and the average) from ``net``'s weights."""
-        for copy in (self.online, self.target, self.averaged and self.averaged.module):
-            if copy is not None:
-                copy.load_state_dict(net.state_dict())
+        """Start both nets from ``net``'s weights (the average starts at the first update)."""
+        self.online.load_state_dict(net.state_dict())
+        self.target.load_state_dict(net.state_dict())
 
     @torch.no_grad()
     def greedy(self, obs: np.ndarray, feasible: np.ndarray | None = None) -> np.ndarray:

@@ -2,10 +2,11 @@
 
 import argparse
 import json
-from dataclasses import replace
+from dataclasses import fields, replace
 
 from agent.checkpoint import CheckpointError, load_checkpoint
 from agent.cli.common import UsageError, command_line, float_in, int_at_least, writable_dir
+from agent.ddqn import LearnerConfig
 from agent.train import MIRROR_IN_SUMO, TrainConfig, train
 
 DEFAULTS = TrainConfig()
@@ -90,19 +91,18 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-#: LearnerConfig fields set from the command line by :func:`learner_option`.
-LEARNER_OPTIONS: list[str] = []
-
-
-def learner_option(p: argparse.ArgumentParser, flag: str, field: str, kind, text: str, **kw):
-    """An option that sets ``LearnerConfig.<field>``; its default is the config's."""
+def learner_option(p: argparse.ArgumentParser, flag: str, field: str, kind, text: str) -> None:
+    """An option stored under the name of the ``LearnerConfig`` field it sets, whose default
+    is the config's; :func:`run` hands every such field to the config."""
     default = getattr(DEFAULTS.learner, field)
-    if kind is not None:
-        kw.update(type=kind, metavar=flag[2:].upper())
-    shown = ("on" if default else "off") if isinstance(default, bool) else f"{default:g}"
-    p.add_argument(flag, dest=field, default=default, help=f"{text} (default {shown})", **kw)
-    if field not in LEARNER_OPTIONS:
-        LEARNER_OPTIONS.append(field)
+    p.add_argument(
+        flag,
+        dest=field,
+        type=kind,
+        metavar=flag[2:].upper(),
+        default=default,
+        help=f"{text} (default {default:g})",
+    )
 
 
 def conditions_arg(text: str) -> tuple[tuple[float, float], ...]:
@@ -125,6 +125,9 @@ def conditions_arg(text: str) -> tuple[tuple[float, float], ...]:
 def run(args: argparse.Namespace) -> int:
     if args.sim == "sumo" and args.mirror:
         raise UsageError(f"--mirror: {MIRROR_IN_SUMO}")
+    if args.mirror is None:
+        args.mirror = args.sim == "freeway"
+    learner = {f.name: getattr(args, f.name) for f in fields(LearnerConfig) if f.name in args}
     cfg = replace(
         DEFAULTS,
         sim=args.sim,
@@ -140,11 +143,7 @@ def run(args: argparse.Namespace) -> int:
         init_model=args.init,
         per_alpha=args.per_alpha,
         conditions=args.conditions or DEFAULTS.conditions,
-        learner=replace(
-            DEFAULTS.learner,
-            mirror=args.sim == "freeway" if args.mirror is None else args.mirror,
-            **{f: getattr(args, f) for f in LEARNER_OPTIONS},
-        ),
+        learner=replace(DEFAULTS.learner, **learner),
     )
     if args.init:
         try:
