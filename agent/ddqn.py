@@ -30,6 +30,30 @@ class Batch(NamedTuple):
     weights: torch.Tensor | None = None
     #: Buffer slots of the sample, to update their priorities after the update.
     indices: np.ndarray | None = None
+    #: A demonstrator's action in each state, -1 where there is none (:mod:`agent.demos`).
+    expert: torch.Tensor | None = None
+
+
+def join_batches(agent: Batch, demos: Batch) -> Batch:
+    """The agent's sample followed by a demonstration sample, as one batch.
+
+    ``indices`` stay the agent's (its priorities are updated from the first ``len(indices)``
+    errors); the demonstrations get importance weight 1 and the agent's samples no label.
+    """
+
+    def weights(b: Batch) -> torch.Tensor:
+        return torch.ones(len(b.actions)) if b.weights is None else b.weights
+
+    def expert(b: Batch) -> torch.Tensor:
+        return torch.full_like(b.actions, -1) if b.expert is None else b.expert
+
+    fields = ("obs", "actions", "rewards", "next_obs", "terminated", "discounts")
+    return Batch(
+        *(torch.cat([getattr(agent, f), getattr(demos, f)]) for f in fields),
+        weights=torch.cat([weights(agent), weights(demos)]),
+        indices=agent.indices,
+        expert=torch.cat([expert(agent), expert(demos)]),
+    )
 
 
 class NStepTransitions:
@@ -194,8 +218,16 @@ def mirror_batch(batch: Batch, generator: torch.Generator | None = None) -> Batc
         rows = obs.view(len(obs), *GridSpec().shape)
         return torch.where(flip[:, None], rows.flip(1).reshape(len(obs), -1), obs)
 
-    actions = torch.where(flip, MIRRORED_ACTION[batch.actions], batch.actions)
-    return batch._replace(obs=grids(batch.obs), next_obs=grids(batch.next_obs), actions=actions)
+    def mirrored(actions: torch.Tensor) -> torch.Tensor:
+        return torch.where(flip & (actions >= 0), MIRRORED_ACTION[actions.clamp(min=0)], actions)
+
+    expert = None if batch.expert is None else mirrored(batch.expert)
+    return batch._replace(
+        obs=grids(batch.obs),
+        next_obs=grids(batch.next_obs),
+        actions=mirrored(batch.actions),
+        expert=expert,
+    )
 
 
 @torch.no_grad()
@@ -245,6 +277,21 @@ def action_gaps(
     return best - q.gather(1, actions.unsqueeze(1)).squeeze(1)
 
 
+def margin_loss(
+    q: torch.Tensor, expert: torch.Tensor, feasible: torch.Tensor, margin: float
+) -> torch.Tensor:
+    """DQfD's large-margin loss per sample: max_a [Q(s, a) + margin 1(a != a_E)] - Q(s, a_E).
+
+    Zero once the expert's action leads every other feasible one by ``margin``; rows with no
+    expert (-1) give 0.
+    """
+    labelled = expert >= 0
+    a_e = expert.clamp(min=0).unsqueeze(1)
+    bonus = torch.full_like(q, margin).scatter(1, a_e, 0.0)
+    best = (q + bonus).masked_fill(~feasible, -torch.inf).max(dim=1).values
+    return torch.where(labelled, best - q.gather(1, a_e).squeeze(1), torch.zeros_like(best))
+
+
 @dataclass(frozen=True)
 class LearnerConfig:
     learning_rate: float = 3e-4
@@ -268,6 +315,10 @@ class LearnerConfig:
     #: The policy that is validated and saved averages the online weights exponentially
     #: with this decay per update (0 = the online weights themselves).
     ema_decay: float = 0.0
+    #: DQfD's margin (in the nets' rescaled units; the median gap between the two best
+    #: actions of the shipped model is about 0.1) and the weight of its loss (:func:`margin_loss`).
+    demo_margin: float = 0.1
+    demo_weight: float = 1.0
 
 
 class DoubleDQN:
@@ -328,16 +379,21 @@ class DoubleDQN:
             rescaled,
             torch.from_numpy(feasible_actions(batch.next_obs.numpy())),
         )
+        feasible = torch.from_numpy(feasible_actions(batch.obs.numpy()))
         if self.cfg.action_gap > 0:
-            feasible = torch.from_numpy(feasible_actions(batch.obs.numpy()))
             y = y - self.cfg.action_gap * action_gaps(
                 self.target, batch.obs, batch.actions, feasible
             )
-        q = self.online(batch.obs).gather(1, batch.actions.unsqueeze(1)).squeeze(1)
+        q_all = self.online(batch.obs)
+        q = q_all.gather(1, batch.actions.unsqueeze(1)).squeeze(1)
         per_sample = F.smooth_l1_loss(q, y, reduction="none")
         if batch.weights is not None:
             per_sample = per_sample * batch.weights
         loss = per_sample.mean()
+        if batch.expert is not None and self.cfg.demo_weight > 0:
+            margins = margin_loss(q_all, batch.expert, feasible, self.cfg.demo_margin)
+            labelled = int((batch.expert >= 0).sum())
+            loss = loss + self.cfg.demo_weight * margins.sum() / max(1, labelled)
         self.optimizer.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(self.online.parameters(), self.cfg.max_grad_norm)

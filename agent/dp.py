@@ -26,6 +26,26 @@ from agent.sim.scenario import Scenario, TrafficConfig
 class DPSolution:
     value: float  # optimal return of the scenario
     actions: np.ndarray  # (H,) the optimal action at each decision (infeasible ones never chosen)
+    #: (H, lanes, speeds, positions) the optimal action from every lattice state, kept only when
+    #: asked for (about 10 MB a scenario): it labels states off the optimal path too.
+    table: np.ndarray | None = None
+    lattice: "_Lattice | None" = None
+
+    def action_at(self, t: int, lane: int, speed_mps: float, x_m: float) -> int:
+        """The optimal action from the ego's state at decision ``t`` (needs ``table``).
+
+        Every state the simulator can reach from the scenario's start lies on the lattice, so
+        the lookup is exact; a state off it raises rather than answering for a neighbour.
+        """
+        if self.table is None or self.lattice is None:
+            raise ValueError("solve(..., keep_table=True) keeps the table this lookup needs")
+        lat = self.lattice
+        k = speed_mps - lat.v0 - lat.k_min
+        p = 2.0 * (x_m - lat.phase[t])
+        ki, pi = int(round(k)), int(round(p))
+        if abs(k - ki) > 1e-6 or abs(p - pi) > 1e-6 or not 0 <= pi < lat.n_pos:
+            raise ValueError(f"state (t={t}, v={speed_mps}, x={x_m}) is not on the lattice")
+        return int(self.table[t, lane, ki, pi])
 
 
 @dataclass(frozen=True)
@@ -50,9 +70,16 @@ def _lattice(v0: float, cfg: DrivingConfig) -> _Lattice:
 
 
 def solve(
-    scenario: Scenario, traffic: TrafficConfig, cfg: DrivingConfig | None = None
+    scenario: Scenario,
+    traffic: TrafficConfig,
+    cfg: DrivingConfig | None = None,
+    keep_table: bool = False,
 ) -> DPSolution:
-    """Optimal action sequence and value for one scenario (the ego enters at x = 0, t = 0)."""
+    """Optimal action sequence and value for one scenario (the ego enters at x = 0, t = 0).
+
+    ``keep_table`` also returns the optimal action of every lattice state (:meth:`DPSolution.
+    action_at`), for demonstrations that leave the optimal path.
+    """
     cfg = cfg or DrivingConfig()
     if cfg.step_s != 1.0:
         raise ValueError("the lattice DP assumes 1 s decisions")
@@ -61,7 +88,7 @@ def solve(
     lane0 = scenario.ego_lane
     k0 = -lat.k_min
     p_lo, p_hi = _position_bounds(speeds, k0, lat, cfg.horizon_steps)
-    value, actions = _solve(
+    value, actions, table = _solve(
         scenario.lanes.astype(np.int64),
         scenario.speeds_mps.astype(np.float64),
         scenario.entry_times_s.astype(np.float64),
@@ -85,6 +112,8 @@ def solve(
         ACCELERATION_MPS2.astype(np.int64),
         LANE_DELTA.astype(np.int64),
     )
+    if keep_table:
+        return DPSolution(float(value), actions, table, lat)
     return DPSolution(float(value), actions)
 
 
@@ -264,7 +293,7 @@ def _solve(
         p = p + (base[t + 1] - base[t]) + 2 * (k - k0) + a
         k = k + a
         lane = lane + dl_of[act]
-    return total, actions
+    return total, actions, policy
 
 
 class DPPolicy:

@@ -23,7 +23,9 @@ from agent.ddqn import (
     NStepTransitions,
     PrioritizedReplayBuffer,
     ReplayBuffer,
+    join_batches,
 )
+from agent.demos import DemoBuffer, DemoConfig, build_demo_buffer
 from agent.evaluate import Condition, run_condition
 from agent.policies import QPolicy, masked_argmax
 from agent.results import summarize
@@ -68,15 +70,24 @@ class TrainConfig:
     #: Start from this checkpoint's weights (fine-tuning, e.g. in SUMO from our simulator's model).
     init_model: str | None = None
     learner: LearnerConfig = field(default_factory=LearnerConfig)
+    #: Demonstrations of the DP optimum (our simulator only: the DP needs its known futures).
+    demos: DemoConfig = field(default_factory=DemoConfig)
 
     def __post_init__(self) -> None:
         if self.sim == "sumo" and self.learner.mirror:
             raise ValueError(MIRROR_IN_SUMO)
+        if self.sim == "sumo" and self.demos.episodes_per_condition:
+            raise ValueError(DEMOS_IN_SUMO)
 
 
 MIRROR_IN_SUMO = (
     "mirrored replay needs left-right symmetric traffic, and SUMO's drivers keep right and "
     "overtake on the left"
+)
+
+
+DEMOS_IN_SUMO = (
+    "demonstrations come from the DP optimum of our simulator, which needs the traffic's future"
 )
 
 
@@ -164,12 +175,15 @@ def train(
     torch.set_num_threads(cfg.torch_threads)
     rng = np.random.default_rng(cfg.seed)
     total_updates = cfg.total_env_steps // cfg.num_envs * cfg.updates_per_step
+    total_updates += cfg.demos.pretrain_updates
     learner = DoubleDQN(cfg.learner, seed=cfg.seed, total_updates=total_updates)
     if cfg.init_model:
         learner.load_weights(load_checkpoint(cfg.init_model)[0])
     envs = make_envs(cfg)
     obs = [env.reset(seed=cfg.seed + 1000 * k)[0] for k, env in enumerate(envs)]
     buffer = make_buffer(cfg, obs[0].shape[1])
+    demos = make_demos(cfg, obs[0].shape[1], progress)
+    n_demo = round(cfg.batch_size * cfg.demos.batch_fraction) if demos else 0
     n_step = [NStepTransitions(cfg.learner.n_step, cfg.learner.gamma, len(o)) for o in obs]
     n_per_step = sum(o.shape[0] for o in obs)
 
@@ -213,7 +227,12 @@ def train(
         save_checkpoint(out / "model.pt", learner.policy_net, meta)
         return row
 
-    if cfg.init_model:
+    if demos is not None and cfg.demos.pretrain_updates:
+        for _ in tqdm(range(cfg.demos.pretrain_updates), desc="pre-train", disable=not progress):
+            stats = learner.update(demos.sample(cfg.batch_size))
+            stats.pop("td_abs")
+            losses.append(stats)
+    if cfg.init_model or (demos is not None and cfg.demos.pretrain_updates):
         # Fine-tuning must beat where it starts: the initial weights are the first candidate.
         best = checkpoint(0, cfg.eps_start, best)
     while env_steps < cfg.total_env_steps:
@@ -243,9 +262,12 @@ def train(
         if buffer.size >= cfg.learning_starts:
             buffer.set_progress(min(1.0, env_steps / cfg.total_env_steps))
             for _ in range(cfg.updates_per_step):
-                batch = buffer.sample(cfg.batch_size)
+                batch = buffer.sample(cfg.batch_size - n_demo)
+                if demos is not None:
+                    batch = join_batches(batch, demos.sample(n_demo))
                 stats = learner.update(batch)
-                buffer.update_priorities(batch.indices, stats.pop("td_abs"))
+                td_abs = stats.pop("td_abs")
+                buffer.update_priorities(batch.indices, td_abs[: len(batch.indices)])
                 losses.append(stats)
         out_of_time = cfg.max_wall_s > 0 and time.perf_counter() - start > cfg.max_wall_s
         if out_of_time:
@@ -259,6 +281,24 @@ def train(
     log_file.close()
     plot_learning_curve(rows, out / "learning_curve.png")
     return {"best": best, "rows": rows}
+
+
+def make_demos(cfg: TrainConfig, obs_size: int, progress: bool) -> DemoBuffer | None:
+    """The DP's demonstrations on every trained condition, or None when there are none."""
+    per = cfg.demos.episodes_per_condition
+    if not per:
+        return None
+    total = per * len(cfg.conditions)
+    with tqdm(total=total, unit="scenario", desc="DP demos", disable=not progress) as bar:
+        return build_demo_buffer(
+            cfg.conditions,
+            cfg.demos,
+            cfg.learner.n_step,
+            cfg.learner.gamma,
+            cfg.seed,
+            obs_size,
+            on_episodes=bar.update,
+        )
 
 
 def _better(row: dict, best: dict) -> bool:

@@ -7,7 +7,8 @@ from dataclasses import fields, replace
 from agent.checkpoint import CheckpointError, load_checkpoint
 from agent.cli.common import UsageError, command_line, float_in, int_at_least, writable_dir
 from agent.ddqn import LearnerConfig
-from agent.train import MIRROR_IN_SUMO, TrainConfig, train
+from agent.demos import DemoConfig
+from agent.train import DEMOS_IN_SUMO, MIRROR_IN_SUMO, TrainConfig, train
 
 DEFAULTS = TrainConfig()
 
@@ -87,6 +88,47 @@ def register(sub: argparse._SubParsersAction) -> None:
         "validate and save an exponential average of the weights with this decay per update, "
         "in [0, 1); 0 = the online weights",
     )
+    demos = DEFAULTS.demos
+    p.add_argument(
+        "--demo-episodes",
+        type=int_at_least(0),
+        default=demos.episodes_per_condition,
+        help="learn from demonstrations: scenarios driven by the DP optimum per trained "
+        f"condition, 0 = none (default {demos.episodes_per_condition}; --sim freeway only)",
+    )
+    p.add_argument(
+        "--demo-perturb",
+        type=float_in(0, 1),
+        default=demos.perturb,
+        help="probability in [0, 1) that a demonstration step takes a random feasible action, "
+        f"so the DP also shows how to recover (default {demos.perturb:g})",
+    )
+    p.add_argument(
+        "--demo-fraction",
+        type=float_in(0, 1, low_open=True),
+        default=demos.batch_fraction,
+        help=f"share of every batch from the demonstrations (default {demos.batch_fraction:g})",
+    )
+    p.add_argument(
+        "--demo-pretrain",
+        type=int_at_least(0),
+        default=demos.pretrain_updates,
+        help=f"updates on demonstrations alone before acting (default {demos.pretrain_updates})",
+    )
+    learner_option(
+        p,
+        "--demo-margin",
+        "demo_margin",
+        float_in(0, 10, high_open=False),
+        "margin by which the DP's action should lead the others (the nets' rescaled units)",
+    )
+    learner_option(
+        p,
+        "--demo-weight",
+        "demo_weight",
+        float_in(0, 100, high_open=False),
+        "weight of the margin loss",
+    )
     p.add_argument("--threads", type=int_at_least(1), default=DEFAULTS.torch_threads)
     p.set_defaults(func=run)
 
@@ -125,6 +167,8 @@ def conditions_arg(text: str) -> tuple[tuple[float, float], ...]:
 def run(args: argparse.Namespace) -> int:
     if args.sim == "sumo" and args.mirror:
         raise UsageError(f"--mirror: {MIRROR_IN_SUMO}")
+    if args.sim == "sumo" and args.demo_episodes:
+        raise UsageError(f"--demo-episodes: {DEMOS_IN_SUMO}")
     if args.mirror is None:
         args.mirror = args.sim == "freeway"
     learner = {f.name: getattr(args, f.name) for f in fields(LearnerConfig) if f.name in args}
@@ -144,6 +188,12 @@ def run(args: argparse.Namespace) -> int:
         per_alpha=args.per_alpha,
         conditions=args.conditions or DEFAULTS.conditions,
         learner=replace(DEFAULTS.learner, **learner),
+        demos=DemoConfig(
+            episodes_per_condition=args.demo_episodes,
+            perturb=args.demo_perturb,
+            batch_fraction=args.demo_fraction,
+            pretrain_updates=args.demo_pretrain,
+        ),
     )
     if args.init:
         try:

@@ -1,0 +1,154 @@
+"""Demonstrations from the DP optimum, for learning from demonstrations (DQfD).
+
+Our simulator has an exact optimum (:mod:`agent.dp`) that drives faster than the learner and
+never crashes. DQfD (Hester et al., 2018) replays an expert's transitions beside the agent's
+and adds a large-margin loss that keeps the expert's action at least a margin above every
+other: the TD loss still learns values, the margin tells it which action is best where a
+crash or a 0.5 (v - vd)^2 at stake is too rare or too small for TD alone to find out.
+
+The DP knows the traffic's future and the learner sees only the grid; on our freeway that
+matters little, as every vehicle in sight keeps its speed and lane. A demonstration step
+takes a random feasible action with probability ``perturb``: the DP's table then labels the
+state it leads to (every state the ego can reach lies on its lattice), so the demonstrations
+also show how to recover from states the optimum itself never visits.
+"""
+
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from agent.contract import Action, DrivingConfig
+from agent.contract.feasible import feasible_actions
+from agent.ddqn import Batch, NStepTransitions, ReplayBuffer
+from agent.dp import solve
+from agent.policies import masked_argmax
+from agent.sim.freeway import FreewayBatch
+from agent.sim.scenario import TrafficConfig
+
+#: Demonstration scenarios come from this seed (offset by the training seed): no table and no
+#: validation uses it.
+DEMO_SEED = 271_829
+
+
+@dataclass(frozen=True)
+class DemoConfig:
+    #: DP-driven scenarios per trained condition; 0 = no demonstrations.
+    episodes_per_condition: int = 0
+    #: Probability that a demonstration step takes a random feasible action instead.
+    perturb: float = 0.05
+    #: Share of every training batch drawn from the demonstrations.
+    batch_fraction: float = 0.25
+    #: Updates on demonstrations alone before the agent acts (DQfD's pre-training).
+    pretrain_updates: int = 0
+
+
+class DemoBuffer(ReplayBuffer):
+    """Demonstrated transitions and, for each, the expert's action in its first state."""
+
+    def __init__(self, capacity: int, obs_size: int, seed: int = 0):
+        super().__init__(capacity, obs_size, seed)
+        self.expert = np.zeros(capacity, dtype=np.int64)
+
+    def add_demos(self, obs, actions, rewards, next_obs, terminated, discounts, expert) -> None:
+        idx = (self.pos + np.arange(len(actions))) % self.capacity
+        self.expert[idx] = expert
+        self.add(obs, actions, rewards, next_obs, terminated, discounts)
+
+    def _batch(self, idx: np.ndarray, weights: torch.Tensor | None = None) -> Batch:
+        batch = super()._batch(idx, weights)
+        return batch._replace(expert=torch.from_numpy(self.expert[idx]), indices=None)
+
+
+def dp_demonstrations(
+    traffic: TrafficConfig,
+    episodes: range,
+    seed: int,
+    perturb: float,
+    n_step: int,
+    gamma: float,
+    cfg: DrivingConfig | None = None,
+    workers: int = 2,
+) -> tuple[np.ndarray, ...]:
+    """n-step transitions of the (perturbed) DP policy on scenarios ``episodes`` of ``seed``.
+
+    Returns (obs, actions, returns, next_obs, terminated, discounts, expert), the columns of
+    :meth:`DemoBuffer.add_demos`.
+    """
+    cfg = cfg or DrivingConfig()
+    n = len(episodes)
+    batch = FreewayBatch(n, traffic, cfg)
+    scenarios = batch.load_seeded(range(n), seed, list(episodes))
+    with ThreadPoolExecutor(workers) as pool:
+        plans = list(pool.map(lambda sc: solve(sc, traffic, cfg, keep_table=True), scenarios))
+    rng = np.random.default_rng([seed, episodes.start, 7])
+    queues = [NStepTransitions(n_step, gamma, 1) for _ in range(n)]
+    out: list[tuple[np.ndarray, ...]] = []
+    active = np.ones(n, dtype=bool)
+    obs = batch.observe()
+    for t in range(cfg.horizon_steps):
+        expert = np.array(
+            [
+                plans[i].action_at(t, batch.ego_lane[i], batch.ego_v[i], batch.ego_x[i])
+                if active[i]
+                else int(Action.KEEP)
+                for i in range(n)
+            ]
+        )
+        explore = masked_argmax(rng.random((n, len(Action))), feasible_actions(obs))
+        actions = np.where(rng.random(n) < perturb, explore, expert)
+        res = batch.step(actions)
+        done = res.terminated | res.truncated
+        for i in np.nonzero(active)[0]:
+            # The action column carries (taken, expert), so each n-step transition keeps both.
+            pair = np.array([[actions[i], expert[i]]])
+            emitted = queues[i].push(
+                obs[i : i + 1],
+                pair,
+                res.reward[i : i + 1],
+                res.obs[i : i + 1],
+                res.terminated[i : i + 1],
+                done[i : i + 1],
+            )
+            if emitted:
+                out.append(emitted)
+        active &= ~done
+        obs = res.obs
+        if not active.any():
+            break
+    cols = [np.concatenate(c) for c in zip(*out, strict=True)]
+    o, pairs, ret, nxt, term, disc = cols
+    return o, pairs[:, 0], ret, nxt, term, disc, pairs[:, 1]
+
+
+def build_demo_buffer(
+    conditions: tuple[tuple[float, float], ...],
+    demo: DemoConfig,
+    n_step: int,
+    gamma: float,
+    seed: int,
+    obs_size: int,
+    on_episodes: Callable[[int], None] | None = None,
+    chunk: int = 32,
+) -> DemoBuffer:
+    """Demonstrations on ``demo.episodes_per_condition`` scenarios of each trained condition.
+
+    Each entry of ``conditions`` (repeats included, as they weigh the training mix) gets its own
+    scenarios; chunks bound the memory of the DP tables (about 10 MB a scenario).
+    """
+    per = demo.episodes_per_condition
+    capacity = len(conditions) * per * DrivingConfig().horizon_steps
+    buffer = DemoBuffer(capacity, obs_size, seed)
+    for k, (interval, noise) in enumerate(conditions):
+        traffic = TrafficConfig(entry_interval_s=interval, noise=noise)
+        for start in range(0, per, chunk):
+            episodes = range(k * 1_000_000 + start, k * 1_000_000 + min(start + chunk, per))
+            cols = dp_demonstrations(
+                traffic, episodes, DEMO_SEED + seed, demo.perturb, n_step, gamma
+            )
+            buffer.add_demos(*cols)
+            if on_episodes is not None:
+                on_episodes(len(episodes))
+    return buffer

@@ -1,0 +1,146 @@
+"""Learning from the DP's demonstrations: the table's labels, the rollouts, the margin loss."""
+
+import itertools
+
+import numpy as np
+import pytest
+import torch
+
+from agent.cli import main
+from agent.contract import Action, DrivingConfig
+from agent.ddqn import Batch, LearnerConfig, join_batches, margin_loss, mirror_batch
+from agent.demos import DemoConfig, build_demo_buffer, dp_demonstrations
+from agent.dp import solve
+from agent.sim.freeway import FreewayBatch
+from agent.sim.scenario import TrafficConfig, draw_scenario, episode_rng
+from agent.train import TrainConfig
+
+
+def follow_table(sc, traffic, cfg, first: int) -> float:
+    """Return of taking ``first``, then the DP table's action in every state reached."""
+    sol = solve(sc, traffic, cfg, keep_table=True)
+    b = FreewayBatch(1, traffic, cfg)
+    b.load([0], [sc])
+    ret = 0.0
+    for t in range(cfg.horizon_steps):
+        a = first if t == 0 else sol.action_at(t, b.ego_lane[0], b.ego_v[0], b.ego_x[0])
+        res = b.step(np.array([a]))
+        ret += float(res.reward[0])
+        if res.terminated[0] or res.truncated[0]:
+            break
+    return ret
+
+
+def best_after(sc, traffic, cfg, first: int) -> float:
+    """Exhaustive search over every sequence that starts with ``first``."""
+    rest = np.array(list(itertools.product(range(7), repeat=cfg.horizon_steps - 1)))
+    seqs = np.column_stack([np.full(len(rest), first), rest])
+    b = FreewayBatch(len(seqs), traffic, cfg)
+    b.load(range(len(seqs)), [sc] * len(seqs))
+    ret, alive = np.zeros(len(seqs)), np.ones(len(seqs), bool)
+    for k in range(cfg.horizon_steps):
+        res = b.step(seqs[:, k])
+        ret += np.where(alive, res.reward, 0.0)
+        alive &= ~(res.terminated | res.truncated)
+    return float(ret.max())
+
+
+@pytest.mark.parametrize("interval", [1.0, 2.0])
+def test_table_labels_states_off_the_optimal_path_optimally(interval):
+    cfg = DrivingConfig(horizon_steps=4)
+    traffic = TrafficConfig(entry_interval_s=interval)
+    for episode in range(3):
+        sc = draw_scenario(episode_rng(13, episode), traffic, cfg.horizon_steps)
+        ahead = sc.entry_times_s < 0
+        sc.entry_times_s[ahead] = sc.entry_times_s[ahead] / 4  # close traffic: choices matter
+        for first in range(7):
+            assert follow_table(sc, traffic, cfg, first) == pytest.approx(
+                best_after(sc, traffic, cfg, first), abs=1e-9
+            )
+
+
+def test_table_lookup_refuses_states_off_the_lattice_and_solutions_without_a_table():
+    traffic = TrafficConfig()
+    sc = draw_scenario(episode_rng(0, 0), traffic, 60.0)
+    sol = solve(sc, traffic, keep_table=True)
+    assert sol.action_at(0, sc.ego_lane, sc.ego_speed_mps, 0.0) == sol.actions[0]
+    with pytest.raises(ValueError, match="not on the lattice"):
+        sol.action_at(1, sc.ego_lane, sc.ego_speed_mps + 0.3, 10.0)
+    with pytest.raises(ValueError, match="keep_table"):
+        solve(sc, traffic).action_at(0, sc.ego_lane, sc.ego_speed_mps, 0.0)
+
+
+def test_unperturbed_demonstrations_replay_the_dp_plan_and_earn_its_value():
+    traffic = TrafficConfig(entry_interval_s=1.0)
+    episodes = range(0, 6)
+    obs, taken, ret, nxt, term, disc, expert = dp_demonstrations(
+        traffic, episodes, seed=5, perturb=0.0, n_step=1, gamma=0.95
+    )
+    assert np.array_equal(taken, expert)
+    assert len(taken) == 6 * 60 and not term.any()  # the optimum never crashes here
+    scenarios = [draw_scenario(episode_rng(5, e), traffic, 60.0) for e in episodes]
+    values = sum(solve(sc, traffic).value for sc in scenarios)
+    assert ret.sum() == pytest.approx(values, rel=1e-9)
+    assert np.allclose(disc, 0.95)
+
+
+def test_perturbed_demonstrations_label_every_state_with_the_dp_action():
+    obs, taken, ret, nxt, term, disc, expert = dp_demonstrations(
+        TrafficConfig(entry_interval_s=2.0), range(0, 8), seed=3, perturb=0.5, n_step=3, gamma=0.9
+    )
+    assert 0.2 < (taken != expert).mean() < 0.6  # random steps keep the DP's label
+    assert set(np.unique(expert)) <= set(range(7))
+    assert np.all(disc <= 0.9**1 + 1e-6) and np.all(disc >= 0.9**3 - 1e-6)
+
+
+def test_demo_buffer_holds_every_condition_and_samples_labels():
+    conditions = ((2.0, 0.0), (1.0, 0.05))
+    buf = build_demo_buffer(conditions, DemoConfig(episodes_per_condition=3), 3, 0.95, 0, 525)
+    assert 0 < buf.size <= 2 * 3 * 60
+    batch = buf.sample(16)
+    assert batch.expert is not None and batch.indices is None
+    assert bool((batch.expert >= 0).all())
+
+
+def test_margin_loss_by_hand():
+    q = torch.tensor([[1.0, 2.0, 0.0], [3.0, 0.0, 9.0], [5.0, 0.0, 0.0], [0.0, 4.0, 0.0]])
+    feasible = torch.tensor([[True] * 3, [True, True, False], [True] * 3, [True] * 3])
+    expert = torch.tensor([0, 0, 0, -1])
+    loss = margin_loss(q, expert, feasible, margin=0.5)
+    # Row 0: max(1, 2.5, 0.5) - 1. Row 1: action 2 is infeasible: max(3, 0.5) - 3.
+    # Row 2: the expert leads by more than the margin. Row 3: no label.
+    assert torch.allclose(loss, torch.tensor([1.5, 0.0, 0.0, 0.0]))
+
+
+def test_joined_batches_keep_the_agents_indices_and_mark_its_samples_unlabelled():
+    def batch(n, expert=None):
+        z = torch.zeros(n)
+        return Batch(
+            torch.zeros(n, 525),
+            torch.ones(n, dtype=torch.int64),
+            z,
+            torch.zeros(n, 525),
+            z,
+            z + 0.9,
+            None,
+            np.arange(n),
+            expert,
+        )
+
+    joined = join_batches(batch(3), batch(2, torch.tensor([4, 0])))
+    assert joined.expert.tolist() == [-1, -1, -1, 4, 0]
+    assert joined.weights.tolist() == [1.0] * 5
+    assert joined.indices.tolist() == [0, 1, 2]
+    mirrored = mirror_batch(joined, torch.Generator().manual_seed(1))
+    flipped = (mirrored.actions != joined.actions).tolist()  # every action is lane_right
+    assert flipped == [False, True, True, False, True]  # this generator's draw
+    # The flipped demonstration's lane_left becomes lane_right; "no label" stays -1.
+    assert mirrored.expert.tolist() == [-1, -1, -1, 4, int(Action.LANE_RIGHT)]
+
+
+def test_demonstrations_are_refused_in_sumo(capsys):
+    with pytest.raises(ValueError, match="DP optimum"):
+        TrainConfig(sim="sumo", learner=LearnerConfig(mirror=False), demos=DemoConfig(4))
+    with pytest.raises(SystemExit) as exc:
+        main(["train", "--sim", "sumo", "--demo-episodes", "4"])
+    assert exc.value.code == 2 and "--demo-episodes" in capsys.readouterr().err
