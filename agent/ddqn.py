@@ -391,9 +391,10 @@ class DoubleDQN:
             per_sample = per_sample * batch.weights
         loss = per_sample.mean()
         if batch.expert is not None and self.cfg.demo_weight > 0:
+            # A mean over the whole batch: the demonstrations' share of the batch sets how much
+            # the margin weighs, so annealing that share anneals the imitation.
             margins = margin_loss(q_all, batch.expert, feasible, self.cfg.demo_margin)
-            labelled = int((batch.expert >= 0).sum())
-            loss = loss + self.cfg.demo_weight * margins.sum() / max(1, labelled)
+            loss = loss + self.cfg.demo_weight * margins.mean()
         self.optimizer.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(self.online.parameters(), self.cfg.max_grad_norm)

@@ -15,7 +15,7 @@ also show how to recover from states the optimum itself never visits.
 
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import torch
@@ -39,8 +39,14 @@ class DemoConfig:
     episodes_per_condition: int = 0
     #: Probability that a demonstration step takes a random feasible action instead.
     perturb: float = 0.05
-    #: Share of every training batch drawn from the demonstrations.
+    #: Share of every training batch drawn from the demonstrations, at the start and (linearly)
+    #: at the end of the run: imitation first, then the learner's own values.
     batch_fraction: float = 0.25
+    batch_fraction_end: float = 0.25
+    #: The demonstrator plans as if the minimum safe gap delta0 were this much larger (m); the
+    #: rewards stay the true ones. The exact optimum drives within centimetres of a crash, which
+    #: an approximate copy turns into crashes; a little slack makes it a teacher worth copying.
+    safety_margin_m: float = 0.0
     #: Updates on demonstrations alone before the agent acts (DQfD's pre-training).
     pretrain_updates: int = 0
 
@@ -71,8 +77,11 @@ def dp_demonstrations(
     gamma: float,
     cfg: DrivingConfig | None = None,
     workers: int = 2,
+    safety_margin_m: float = 0.0,
 ) -> tuple[np.ndarray, ...]:
     """n-step transitions of the (perturbed) DP policy on scenarios ``episodes`` of ``seed``.
+
+    The DP plans with delta0 raised by ``safety_margin_m``; the simulator and rewards use ``cfg``.
 
     Returns (obs, actions, returns, next_obs, terminated, discounts, expert), the columns of
     :meth:`DemoBuffer.add_demos`.
@@ -81,8 +90,9 @@ def dp_demonstrations(
     n = len(episodes)
     batch = FreewayBatch(n, traffic, cfg)
     scenarios = batch.load_seeded(range(n), seed, list(episodes))
+    plan_cfg = replace(cfg, delta0_m=cfg.delta0_m + safety_margin_m)
     with ThreadPoolExecutor(workers) as pool:
-        plans = list(pool.map(lambda sc: solve(sc, traffic, cfg, keep_table=True), scenarios))
+        plans = list(pool.map(lambda sc: solve(sc, traffic, plan_cfg, keep_table=True), scenarios))
     rng = np.random.default_rng([seed, episodes.start, 7])
     queues = [NStepTransitions(n_step, gamma, 1) for _ in range(n)]
     out: list[tuple[np.ndarray, ...]] = []

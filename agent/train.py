@@ -183,7 +183,7 @@ def train(
     obs = [env.reset(seed=cfg.seed + 1000 * k)[0] for k, env in enumerate(envs)]
     buffer = make_buffer(cfg, obs[0].shape[1])
     demos = make_demos(cfg, obs[0].shape[1], progress)
-    n_demo = round(cfg.batch_size * cfg.demos.batch_fraction) if demos else 0
+
     n_step = [NStepTransitions(cfg.learner.n_step, cfg.learner.gamma, len(o)) for o in obs]
     n_per_step = sum(o.shape[0] for o in obs)
 
@@ -261,9 +261,10 @@ def train(
         bar.update(n_per_step)
         if buffer.size >= cfg.learning_starts:
             buffer.set_progress(min(1.0, env_steps / cfg.total_env_steps))
+            n_demo = demo_share(cfg, env_steps) if demos is not None else 0
             for _ in range(cfg.updates_per_step):
                 batch = buffer.sample(cfg.batch_size - n_demo)
-                if demos is not None:
+                if n_demo:
                     batch = join_batches(batch, demos.sample(n_demo))
                 stats = learner.update(batch)
                 td_abs = stats.pop("td_abs")
@@ -281,6 +282,15 @@ def train(
     log_file.close()
     plot_learning_curve(rows, out / "learning_curve.png")
     return {"best": best, "rows": rows}
+
+
+def demo_share(cfg: TrainConfig, step: int) -> int:
+    """Demonstrations per batch at ``step``: linear from the start's share to the end's."""
+    d = cfg.demos
+    frac = min(1.0, step / cfg.total_env_steps)
+    return round(
+        cfg.batch_size * (d.batch_fraction + frac * (d.batch_fraction_end - d.batch_fraction))
+    )
 
 
 def make_demos(cfg: TrainConfig, obs_size: int, progress: bool) -> DemoBuffer | None:

@@ -110,6 +110,19 @@ def register(sub: argparse._SubParsersAction) -> None:
         help=f"share of every batch from the demonstrations (default {demos.batch_fraction:g})",
     )
     p.add_argument(
+        "--demo-fraction-end",
+        type=float_in(0, 1),
+        default=None,
+        help="share at the end of the run, reached linearly (default: --demo-fraction's)",
+    )
+    p.add_argument(
+        "--demo-safety-margin",
+        type=float_in(0, 20, high_open=False),
+        default=demos.safety_margin_m,
+        help="the DP demonstrator plans as if the minimum safe gap were this many metres larger "
+        f"(default {demos.safety_margin_m:g})",
+    )
+    p.add_argument(
         "--demo-pretrain",
         type=int_at_least(0),
         default=demos.pretrain_updates,
@@ -192,6 +205,10 @@ def run(args: argparse.Namespace) -> int:
             episodes_per_condition=args.demo_episodes,
             perturb=args.demo_perturb,
             batch_fraction=args.demo_fraction,
+            batch_fraction_end=(
+                args.demo_fraction if args.demo_fraction_end is None else args.demo_fraction_end
+            ),
+            safety_margin_m=args.demo_safety_margin,
             pretrain_updates=args.demo_pretrain,
         ),
     )

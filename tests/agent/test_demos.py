@@ -13,7 +13,7 @@ from agent.demos import DemoConfig, build_demo_buffer, dp_demonstrations
 from agent.dp import solve
 from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import TrafficConfig, draw_scenario, episode_rng
-from agent.train import TrainConfig
+from agent.train import TrainConfig, demo_share
 
 
 def follow_table(sc, traffic, cfg, first: int) -> float:
@@ -144,3 +144,35 @@ def test_demonstrations_are_refused_in_sumo(capsys):
     with pytest.raises(SystemExit) as exc:
         main(["train", "--sim", "sumo", "--demo-episodes", "4"])
     assert exc.value.code == 2 and "--demo-episodes" in capsys.readouterr().err
+
+
+def free_tiles_ahead(obs: np.ndarray) -> np.ndarray:
+    """Whole free tiles between the ego's front (tile 75 of the centre row) and the next car."""
+    occupied = obs.reshape(-1, 3, 175)[:, 1, 75:] != 0
+    return np.where(occupied.any(axis=1), occupied.argmax(axis=1), 100)
+
+
+def test_a_safety_margin_keeps_the_demonstrator_further_from_the_car_ahead():
+    def closest(margin: float) -> int:
+        obs, *_ = dp_demonstrations(
+            TrafficConfig(entry_interval_s=1.0),
+            range(0, 16),
+            5,
+            0.0,
+            1,
+            0.95,
+            safety_margin_m=margin,
+        )
+        return int(free_tiles_ahead(obs).min())
+
+    # delta0 = 2 m: the optimum closes to 3 free tiles; planning with 5 m keeps more than 5 m.
+    assert closest(0.0) < 5 <= closest(3.0)
+
+
+def test_the_demonstrations_share_of_a_batch_falls_linearly():
+    cfg = TrainConfig(
+        total_env_steps=1000,
+        batch_size=200,
+        demos=DemoConfig(episodes_per_condition=1, batch_fraction=0.5, batch_fraction_end=0.0),
+    )
+    assert [demo_share(cfg, s) for s in (0, 500, 1000, 2000)] == [100, 50, 0, 0]
