@@ -156,7 +156,13 @@ def build_demo_buffer(
         for start in range(0, per, chunk):
             episodes = range(k * 1_000_000 + start, k * 1_000_000 + min(start + chunk, per))
             cols = dp_demonstrations(
-                traffic, episodes, DEMO_SEED + seed, demo.perturb, n_step, gamma
+                traffic,
+                episodes,
+                DEMO_SEED + seed,
+                demo.perturb,
+                n_step,
+                gamma,
+                safety_margin_m=demo.safety_margin_m,
             )
             buffer.add_demos(*cols)
             if on_episodes is not None:

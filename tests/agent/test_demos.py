@@ -167,6 +167,10 @@ def test_a_safety_margin_keeps_the_demonstrator_further_from_the_car_ahead():
 
     # delta0 = 2 m: the optimum closes to 3 free tiles; planning with 5 m keeps more than 5 m.
     assert closest(0.0) < 5 <= closest(3.0)
+    # The buffer the trainer builds passes the margin on to its demonstrator.
+    demo = DemoConfig(episodes_per_condition=16, perturb=0.0, safety_margin_m=3.0)
+    buf = build_demo_buffer(((1.0, 0.0),), demo, 1, 0.95, 0, 525)
+    assert free_tiles_ahead(buf.obs[: buf.size]).min() >= 5
 
 
 def test_the_demonstrations_share_of_a_batch_falls_linearly():
