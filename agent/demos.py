@@ -24,7 +24,7 @@ from agent.contract import Action, DrivingConfig
 from agent.contract.feasible import feasible_actions
 from agent.ddqn import Batch, NStepTransitions, ReplayBuffer
 from agent.dp import solve
-from agent.policies import masked_argmax
+from agent.policies import Policy, masked_argmax
 from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import TrafficConfig
 
@@ -49,6 +49,10 @@ class DemoConfig:
     safety_margin_m: float = 0.0
     #: Updates on demonstrations alone before the agent acts (DQfD's pre-training).
     pretrain_updates: int = 0
+    #: DAgger rounds after pre-training: the learner drives this many scenarios per condition,
+    #: the DP labels them, and pre-training goes on over all demonstrations.
+    dagger_rounds: int = 0
+    dagger_episodes_per_condition: int = 0
 
 
 class DemoBuffer(ReplayBuffer):
@@ -78,10 +82,14 @@ def dp_demonstrations(
     cfg: DrivingConfig | None = None,
     workers: int = 2,
     safety_margin_m: float = 0.0,
+    driver: Policy | None = None,
 ) -> tuple[np.ndarray, ...]:
     """n-step transitions of the (perturbed) DP policy on scenarios ``episodes`` of ``seed``.
 
     The DP plans with delta0 raised by ``safety_margin_m``; the simulator and rewards use ``cfg``.
+    With a ``driver`` (DAgger, Ross et al., 2011), the driver chooses the actions and the DP
+    only labels the states: the states a learner reaches by its own mistakes, braking a second
+    too late, are the ones the DP's own path never shows it.
 
     Returns (obs, actions, returns, next_obs, terminated, discounts, expert), the columns of
     :meth:`DemoBuffer.add_demos`.
@@ -108,7 +116,8 @@ def dp_demonstrations(
             ]
         )
         explore = masked_argmax(rng.random((n, len(Action))), feasible_actions(obs))
-        actions = np.where(rng.random(n) < perturb, explore, expert)
+        chosen = expert if driver is None else driver.act(obs)
+        actions = np.where(rng.random(n) < perturb, explore, chosen)
         res = batch.step(actions)
         done = res.terminated | res.truncated
         for i in np.nonzero(active)[0]:
@@ -133,28 +142,36 @@ def dp_demonstrations(
     return o, pairs[:, 0], ret, nxt, term, disc, pairs[:, 1]
 
 
-def build_demo_buffer(
+def new_demo_buffer(n_conditions: int, demo: DemoConfig, obs_size: int, seed: int) -> DemoBuffer:
+    """A buffer with room for the demonstrations and every DAgger round's."""
+    per = demo.episodes_per_condition + demo.dagger_rounds * demo.dagger_episodes_per_condition
+    return DemoBuffer(n_conditions * per * DrivingConfig().horizon_steps, obs_size, seed)
+
+
+def add_demonstrations(
+    buffer: DemoBuffer,
     conditions: tuple[tuple[float, float], ...],
     demo: DemoConfig,
     n_step: int,
     gamma: float,
     seed: int,
-    obs_size: int,
+    episodes_per_condition: int,
+    first_episode: int = 0,
+    driver: Policy | None = None,
     on_episodes: Callable[[int], None] | None = None,
     chunk: int = 32,
-) -> DemoBuffer:
-    """Demonstrations on ``demo.episodes_per_condition`` scenarios of each trained condition.
+) -> None:
+    """Demonstrations on ``episodes_per_condition`` scenarios of each trained condition.
 
     Each entry of ``conditions`` (repeats included, as they weigh the training mix) gets its own
-    scenarios; chunks bound the memory of the DP tables (about 10 MB a scenario).
+    scenarios, from ``first_episode`` on; chunks bound the memory of the DP tables (about 10 MB
+    a scenario).
     """
-    per = demo.episodes_per_condition
-    capacity = len(conditions) * per * DrivingConfig().horizon_steps
-    buffer = DemoBuffer(capacity, obs_size, seed)
     for k, (interval, noise) in enumerate(conditions):
         traffic = TrafficConfig(entry_interval_s=interval, noise=noise)
-        for start in range(0, per, chunk):
-            episodes = range(k * 1_000_000 + start, k * 1_000_000 + min(start + chunk, per))
+        first = k * 1_000_000 + first_episode
+        for start in range(first, first + episodes_per_condition, chunk):
+            episodes = range(start, min(start + chunk, first + episodes_per_condition))
             cols = dp_demonstrations(
                 traffic,
                 episodes,
@@ -163,8 +180,8 @@ def build_demo_buffer(
                 n_step,
                 gamma,
                 safety_margin_m=demo.safety_margin_m,
+                driver=driver,
             )
             buffer.add_demos(*cols)
             if on_episodes is not None:
                 on_episodes(len(episodes))
-    return buffer

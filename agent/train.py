@@ -25,7 +25,7 @@ from agent.ddqn import (
     ReplayBuffer,
     join_batches,
 )
-from agent.demos import DemoBuffer, DemoConfig, build_demo_buffer
+from agent.demos import DemoBuffer, DemoConfig, add_demonstrations, new_demo_buffer
 from agent.evaluate import Condition, run_condition
 from agent.policies import QPolicy, masked_argmax
 from agent.results import summarize
@@ -175,7 +175,7 @@ def train(
     torch.set_num_threads(cfg.torch_threads)
     rng = np.random.default_rng(cfg.seed)
     total_updates = cfg.total_env_steps // cfg.num_envs * cfg.updates_per_step
-    total_updates += cfg.demos.pretrain_updates
+    total_updates += cfg.demos.pretrain_updates * (1 + cfg.demos.dagger_rounds)
     learner = DoubleDQN(cfg.learner, seed=cfg.seed, total_updates=total_updates)
     if cfg.init_model:
         learner.load_weights(load_checkpoint(cfg.init_model)[0])
@@ -227,11 +227,24 @@ def train(
         save_checkpoint(out / "model.pt", learner.policy_net, meta)
         return row
 
-    if demos is not None and cfg.demos.pretrain_updates:
-        for _ in tqdm(range(cfg.demos.pretrain_updates), desc="pre-train", disable=not progress):
-            stats = learner.update(demos.sample(cfg.batch_size))
-            stats.pop("td_abs")
-            losses.append(stats)
+    if demos is not None:
+        losses += pretrain(learner, demos, cfg, progress)
+        for r in range(cfg.demos.dagger_rounds):
+            per, first = cfg.demos.dagger_episodes_per_condition, cfg.demos.episodes_per_condition
+            with _demo_bar(cfg, per, f"DAgger {r + 1}", progress) as bar:
+                add_demonstrations(
+                    demos,
+                    cfg.conditions,
+                    cfg.demos,
+                    cfg.learner.n_step,
+                    cfg.learner.gamma,
+                    cfg.seed,
+                    per,
+                    first_episode=first + r * per,
+                    driver=QPolicy(learner.policy_net),
+                    on_episodes=bar.update,
+                )
+            losses += pretrain(learner, demos, cfg, progress)
     if cfg.init_model or (demos is not None and cfg.demos.pretrain_updates):
         # Fine-tuning must beat where it starts: the initial weights are the first candidate.
         best = checkpoint(0, cfg.eps_start, best)
@@ -298,17 +311,34 @@ def make_demos(cfg: TrainConfig, obs_size: int, progress: bool) -> DemoBuffer | 
     per = cfg.demos.episodes_per_condition
     if not per:
         return None
-    total = per * len(cfg.conditions)
-    with tqdm(total=total, unit="scenario", desc="DP demos", disable=not progress) as bar:
-        return build_demo_buffer(
+    demos = new_demo_buffer(len(cfg.conditions), cfg.demos, obs_size, cfg.seed)
+    with _demo_bar(cfg, per, "DP demos", progress) as bar:
+        add_demonstrations(
+            demos,
             cfg.conditions,
             cfg.demos,
             cfg.learner.n_step,
             cfg.learner.gamma,
             cfg.seed,
-            obs_size,
+            per,
             on_episodes=bar.update,
         )
+    return demos
+
+
+def _demo_bar(cfg: TrainConfig, per_condition: int, desc: str, progress: bool) -> tqdm:
+    total = per_condition * len(cfg.conditions)
+    return tqdm(total=total, unit="scenario", desc=desc, disable=not progress)
+
+
+def pretrain(learner: DoubleDQN, demos: DemoBuffer, cfg: TrainConfig, progress: bool) -> list:
+    """DQfD's pre-training: ``pretrain_updates`` updates on demonstrations alone."""
+    stats = []
+    for _ in tqdm(range(cfg.demos.pretrain_updates), desc="pre-train", disable=not progress):
+        row = learner.update(demos.sample(cfg.batch_size))
+        row.pop("td_abs")
+        stats.append(row)
+    return stats
 
 
 def _better(row: dict, best: dict) -> bool:

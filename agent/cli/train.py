@@ -128,6 +128,19 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=demos.pretrain_updates,
         help=f"updates on demonstrations alone before acting (default {demos.pretrain_updates})",
     )
+    p.add_argument(
+        "--dagger-rounds",
+        type=int_at_least(0),
+        default=demos.dagger_rounds,
+        help="after pre-training, rounds in which the learner drives, the DP labels its states "
+        f"and pre-training goes on (default {demos.dagger_rounds})",
+    )
+    p.add_argument(
+        "--dagger-episodes",
+        type=int_at_least(1),
+        default=None,
+        help="scenarios per trained condition in each DAgger round (default: --demo-episodes)",
+    )
     learner_option(
         p,
         "--demo-margin",
@@ -210,6 +223,8 @@ def run(args: argparse.Namespace) -> int:
             ),
             safety_margin_m=args.demo_safety_margin,
             pretrain_updates=args.demo_pretrain,
+            dagger_rounds=args.dagger_rounds,
+            dagger_episodes_per_condition=args.dagger_episodes or args.demo_episodes,
         ),
     )
     if args.init:

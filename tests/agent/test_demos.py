@@ -1,19 +1,22 @@
 """Learning from the DP's demonstrations: the table's labels, the rollouts, the margin loss."""
 
+import csv
 import itertools
 
 import numpy as np
 import pytest
 import torch
 
+from agent.checkpoint import load_checkpoint
 from agent.cli import main
 from agent.contract import Action, DrivingConfig
 from agent.ddqn import Batch, LearnerConfig, join_batches, margin_loss, mirror_batch
-from agent.demos import DemoConfig, build_demo_buffer, dp_demonstrations
+from agent.demos import DemoConfig, add_demonstrations, dp_demonstrations, new_demo_buffer
 from agent.dp import solve
+from agent.policies import KeepPolicy
 from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import TrafficConfig, draw_scenario, episode_rng
-from agent.train import TrainConfig, demo_share
+from agent.train import TrainConfig, demo_share, train
 
 
 def follow_table(sc, traffic, cfg, first: int) -> float:
@@ -95,7 +98,9 @@ def test_perturbed_demonstrations_label_every_state_with_the_dp_action():
 
 def test_demo_buffer_holds_every_condition_and_samples_labels():
     conditions = ((2.0, 0.0), (1.0, 0.05))
-    buf = build_demo_buffer(conditions, DemoConfig(episodes_per_condition=3), 3, 0.95, 0, 525)
+    demo = DemoConfig(episodes_per_condition=3)
+    buf = new_demo_buffer(len(conditions), demo, 525, 0)
+    add_demonstrations(buf, conditions, demo, 3, 0.95, 0, 3)
     assert 0 < buf.size <= 2 * 3 * 60
     batch = buf.sample(16)
     assert batch.expert is not None and batch.indices is None
@@ -169,7 +174,8 @@ def test_a_safety_margin_keeps_the_demonstrator_further_from_the_car_ahead():
     assert closest(0.0) < 5 <= closest(3.0)
     # The buffer the trainer builds passes the margin on to its demonstrator.
     demo = DemoConfig(episodes_per_condition=16, perturb=0.0, safety_margin_m=3.0)
-    buf = build_demo_buffer(((1.0, 0.0),), demo, 1, 0.95, 0, 525)
+    buf = new_demo_buffer(1, demo, 525, 0)
+    add_demonstrations(buf, ((1.0, 0.0),), demo, 1, 0.95, 0, 16)
     assert free_tiles_ahead(buf.obs[: buf.size]).min() >= 5
 
 
@@ -180,3 +186,42 @@ def test_the_demonstrations_share_of_a_batch_falls_linearly():
         demos=DemoConfig(episodes_per_condition=1, batch_fraction=0.5, batch_fraction_end=0.0),
     )
     assert [demo_share(cfg, s) for s in (0, 500, 1000, 2000)] == [100, 50, 0, 0]
+
+
+def test_with_a_driver_the_driver_acts_and_the_dp_labels():
+    obs, taken, ret, nxt, term, disc, expert = dp_demonstrations(
+        TrafficConfig(entry_interval_s=1.0), range(0, 8), 5, 0.0, 1, 0.95, driver=KeepPolicy()
+    )
+    assert (taken == int(Action.KEEP)).all()
+    assert (expert != int(Action.KEEP)).any()  # the DP would have done otherwise somewhere
+
+
+def test_training_with_demonstrations_and_dagger_is_reproducible(tmp_path):
+    demos = DemoConfig(
+        episodes_per_condition=1,
+        pretrain_updates=20,
+        dagger_rounds=1,
+        dagger_episodes_per_condition=1,
+        batch_fraction_end=0.0,
+    )
+    tiny = dict(
+        total_env_steps=1024,
+        num_envs=16,
+        learning_starts=256,
+        eval_every_steps=1024,
+        eval_episodes=4,
+        batch_size=32,
+        buffer_size=4096,
+        conditions=((2.0, 0.0), (1.0, 0.05)),
+        demos=demos,
+    )
+
+    def run(name):
+        out = tmp_path / name
+        train(TrainConfig(seed=1, **tiny), out, "test", progress=False)
+        rows = list(csv.DictReader((out / "train_log.csv").open()))
+        return [r["env_steps"] for r in rows], load_checkpoint(out / "model.pt")[1]["checksum"]
+
+    a, b = run("a"), run("b")
+    assert a[0] == ["0", "1024"]  # the pre-trained weights are the first candidate
+    assert a == b
