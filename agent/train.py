@@ -27,7 +27,7 @@ from agent.ddqn import (
 )
 from agent.demos import DemoBuffer, DemoConfig, add_demonstrations, new_demo_buffer
 from agent.evaluate import Condition, run_condition
-from agent.policies import QPolicy, masked_argmax
+from agent.policies import Policy, QPolicy, masked_argmax
 from agent.results import summarize
 
 #: Validation scenarios come from this seed, which no table uses by default.
@@ -229,21 +229,10 @@ def train(
 
     if demos is not None:
         losses += pretrain(learner, demos, cfg, progress)
+        per, first = cfg.demos.dagger_episodes_per_condition, cfg.demos.episodes_per_condition
         for r in range(cfg.demos.dagger_rounds):
-            per, first = cfg.demos.dagger_episodes_per_condition, cfg.demos.episodes_per_condition
-            with _demo_bar(cfg, per, f"DAgger {r + 1}", progress) as bar:
-                add_demonstrations(
-                    demos,
-                    cfg.conditions,
-                    cfg.demos,
-                    cfg.learner.n_step,
-                    cfg.learner.gamma,
-                    cfg.seed,
-                    per,
-                    first_episode=first + r * per,
-                    driver=QPolicy(learner.policy_net),
-                    on_episodes=bar.update,
-                )
+            driver = QPolicy(learner.policy_net)
+            fill_demos(demos, cfg, per, first + r * per, f"DAgger {r + 1}", progress, driver)
             losses += pretrain(learner, demos, cfg, progress)
     if cfg.init_model or (demos is not None and cfg.demos.pretrain_updates):
         # Fine-tuning must beat where it starts: the initial weights are the first candidate.
@@ -312,7 +301,22 @@ def make_demos(cfg: TrainConfig, obs_size: int, progress: bool) -> DemoBuffer | 
     if not per:
         return None
     demos = new_demo_buffer(len(cfg.conditions), cfg.demos, obs_size, cfg.seed)
-    with _demo_bar(cfg, per, "DP demos", progress) as bar:
+    fill_demos(demos, cfg, per, 0, "DP demos", progress)
+    return demos
+
+
+def fill_demos(
+    demos: DemoBuffer,
+    cfg: TrainConfig,
+    per_condition: int,
+    first_episode: int,
+    desc: str,
+    progress: bool,
+    driver: Policy | None = None,
+) -> None:
+    """Add ``per_condition`` labelled scenarios of every trained condition, with a progress bar."""
+    total = per_condition * len(cfg.conditions)
+    with tqdm(total=total, unit="scenario", desc=desc, disable=not progress) as bar:
         add_demonstrations(
             demos,
             cfg.conditions,
@@ -320,15 +324,11 @@ def make_demos(cfg: TrainConfig, obs_size: int, progress: bool) -> DemoBuffer | 
             cfg.learner.n_step,
             cfg.learner.gamma,
             cfg.seed,
-            per,
+            per_condition,
+            first_episode=first_episode,
+            driver=driver,
             on_episodes=bar.update,
         )
-    return demos
-
-
-def _demo_bar(cfg: TrainConfig, per_condition: int, desc: str, progress: bool) -> tqdm:
-    total = per_condition * len(cfg.conditions)
-    return tqdm(total=total, unit="scenario", desc=desc, disable=not progress)
 
 
 def pretrain(learner: DoubleDQN, demos: DemoBuffer, cfg: TrainConfig, progress: bool) -> list:

@@ -1,65 +1,17 @@
-"""Learning from the DP's demonstrations: the table's labels, the rollouts, the margin loss."""
-
-import csv
-import itertools
+"""Learning from the DP's demonstrations: table lookups, the rollouts, the margin loss."""
 
 import numpy as np
 import pytest
 import torch
 
-from agent.checkpoint import load_checkpoint
 from agent.cli import main
-from agent.contract import Action, DrivingConfig
+from agent.contract import Action
 from agent.ddqn import Batch, LearnerConfig, join_batches, margin_loss, mirror_batch
 from agent.demos import DemoConfig, add_demonstrations, dp_demonstrations, new_demo_buffer
 from agent.dp import solve
 from agent.policies import KeepPolicy
-from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import TrafficConfig, draw_scenario, episode_rng
-from agent.train import TrainConfig, demo_share, train
-
-
-def follow_table(sc, traffic, cfg, first: int) -> float:
-    """Return of taking ``first``, then the DP table's action in every state reached."""
-    sol = solve(sc, traffic, cfg, keep_table=True)
-    b = FreewayBatch(1, traffic, cfg)
-    b.load([0], [sc])
-    ret = 0.0
-    for t in range(cfg.horizon_steps):
-        a = first if t == 0 else sol.action_at(t, b.ego_lane[0], b.ego_v[0], b.ego_x[0])
-        res = b.step(np.array([a]))
-        ret += float(res.reward[0])
-        if res.terminated[0] or res.truncated[0]:
-            break
-    return ret
-
-
-def best_after(sc, traffic, cfg, first: int) -> float:
-    """Exhaustive search over every sequence that starts with ``first``."""
-    rest = np.array(list(itertools.product(range(7), repeat=cfg.horizon_steps - 1)))
-    seqs = np.column_stack([np.full(len(rest), first), rest])
-    b = FreewayBatch(len(seqs), traffic, cfg)
-    b.load(range(len(seqs)), [sc] * len(seqs))
-    ret, alive = np.zeros(len(seqs)), np.ones(len(seqs), bool)
-    for k in range(cfg.horizon_steps):
-        res = b.step(seqs[:, k])
-        ret += np.where(alive, res.reward, 0.0)
-        alive &= ~(res.terminated | res.truncated)
-    return float(ret.max())
-
-
-@pytest.mark.parametrize("interval", [1.0, 2.0])
-def test_table_labels_states_off_the_optimal_path_optimally(interval):
-    cfg = DrivingConfig(horizon_steps=4)
-    traffic = TrafficConfig(entry_interval_s=interval)
-    for episode in range(3):
-        sc = draw_scenario(episode_rng(13, episode), traffic, cfg.horizon_steps)
-        ahead = sc.entry_times_s < 0
-        sc.entry_times_s[ahead] = sc.entry_times_s[ahead] / 4  # close traffic: choices matter
-        for first in range(7):
-            assert follow_table(sc, traffic, cfg, first) == pytest.approx(
-                best_after(sc, traffic, cfg, first), abs=1e-9
-            )
+from agent.train import TrainConfig, demo_share
 
 
 def test_table_lookup_refuses_states_off_the_lattice_and_solutions_without_a_table():
@@ -194,34 +146,3 @@ def test_with_a_driver_the_driver_acts_and_the_dp_labels():
     )
     assert (taken == int(Action.KEEP)).all()
     assert (expert != int(Action.KEEP)).any()  # the DP would have done otherwise somewhere
-
-
-def test_training_with_demonstrations_and_dagger_is_reproducible(tmp_path):
-    demos = DemoConfig(
-        episodes_per_condition=1,
-        pretrain_updates=20,
-        dagger_rounds=1,
-        dagger_episodes_per_condition=1,
-        batch_fraction_end=0.0,
-    )
-    tiny = dict(
-        total_env_steps=1024,
-        num_envs=16,
-        learning_starts=256,
-        eval_every_steps=1024,
-        eval_episodes=4,
-        batch_size=32,
-        buffer_size=4096,
-        conditions=((2.0, 0.0), (1.0, 0.05)),
-        demos=demos,
-    )
-
-    def run(name):
-        out = tmp_path / name
-        train(TrainConfig(seed=1, **tiny), out, "test", progress=False)
-        rows = list(csv.DictReader((out / "train_log.csv").open()))
-        return [r["env_steps"] for r in rows], load_checkpoint(out / "model.pt")[1]["checksum"]
-
-    a, b = run("a"), run("b")
-    assert a[0] == ["0", "1024"]  # the pre-trained weights are the first candidate
-    assert a == b

@@ -15,8 +15,11 @@ from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import TrafficConfig, draw_scenario, episode_rng
 
 
-def exhaustive_best(scenario, traffic, cfg) -> float:
+def exhaustive_best(scenario, traffic, cfg, first: int | None = None) -> float:
+    """The best return over all 7^H action sequences (those that start with ``first``)."""
     seqs = np.array(list(itertools.product(range(7), repeat=cfg.horizon_steps)))
+    if first is not None:
+        seqs = seqs[seqs[:, 0] == first]
     b = FreewayBatch(len(seqs), traffic, cfg)
     b.load(range(len(seqs)), [scenario] * len(seqs))
     ret, alive = np.zeros(len(seqs)), np.ones(len(seqs), bool)
@@ -63,3 +66,32 @@ def test_dp_plan_replays_to_its_value_and_beats_other_policies():
         assert d.ret == pytest.approx(dp.values[k], abs=1e-6)
         assert all(d.ret >= returns[k] for returns in other_returns)
         assert d.collisions == 0
+
+
+def follow_table(sc, traffic, cfg, first: int) -> float:
+    """Return of taking ``first``, then the DP table's action in every state reached."""
+    sol = solve(sc, traffic, cfg, keep_table=True)
+    b = FreewayBatch(1, traffic, cfg)
+    b.load([0], [sc])
+    ret = 0.0
+    for t in range(cfg.horizon_steps):
+        a = first if t == 0 else sol.action_at(t, b.ego_lane[0], b.ego_v[0], b.ego_x[0])
+        res = b.step(np.array([a]))
+        ret += float(res.reward[0])
+        if res.terminated[0] or res.truncated[0]:
+            break
+    return ret
+
+
+@pytest.mark.parametrize("interval", [1.0, 2.0])
+def test_table_labels_states_off_the_optimal_path_optimally(interval):
+    cfg = DrivingConfig(horizon_steps=4)
+    traffic = TrafficConfig(entry_interval_s=interval)
+    for episode in range(3):
+        sc = draw_scenario(episode_rng(13, episode), traffic, cfg.horizon_steps)
+        ahead = sc.entry_times_s < 0
+        sc.entry_times_s[ahead] = sc.entry_times_s[ahead] / 4  # close traffic: choices matter
+        for first in range(7):
+            assert follow_table(sc, traffic, cfg, first) == pytest.approx(
+                exhaustive_best(sc, traffic, cfg, first), abs=1e-9
+            )

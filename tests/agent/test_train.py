@@ -9,6 +9,7 @@ import torch
 from agent.checkpoint import load_checkpoint, save_checkpoint
 from agent.cli import main
 from agent.ddqn import LearnerConfig
+from agent.demos import DemoConfig
 from agent.model import QNetwork
 from agent.train import TrainConfig, train
 
@@ -147,3 +148,24 @@ def test_fine_tuning_keeps_the_initial_weights_unless_beaten(tmp_path):
     kept = load_checkpoint(tmp_path / "out" / "model.pt")[1]
     assert kept["selected_at"]["env_steps"] == 0
     assert kept["checksum"] == load_checkpoint(init)[1]["checksum"]
+
+
+def test_training_with_demonstrations_and_dagger_is_reproducible(tmp_path):
+    demos = DemoConfig(
+        episodes_per_condition=1,
+        pretrain_updates=20,
+        dagger_rounds=1,
+        dagger_episodes_per_condition=1,
+        batch_fraction_end=0.0,
+    )
+    tiny = {**TINY, "total_env_steps": 1024, "conditions": ((2.0, 0.0), (1.0, 0.05))}
+
+    def run(name):
+        out = tmp_path / name
+        train(TrainConfig(seed=1, demos=demos, **tiny), out, "test", progress=False)
+        rows = list(csv.DictReader((out / "train_log.csv").open()))
+        return [r["env_steps"] for r in rows], load_checkpoint(out / "model.pt")[1]["checksum"]
+
+    a, b = run("a"), run("b")
+    assert a[0] == ["0", "1024"]  # the pre-trained weights are the first candidate
+    assert a == b
