@@ -11,6 +11,10 @@ matters little, as every vehicle in sight keeps its speed and lane. A demonstrat
 takes a random feasible action with probability ``perturb``: the DP's table then labels the
 state it leads to (every state the ego can reach lies on its lattice), so the demonstrations
 also show how to recover from states the optimum itself never visits.
+
+Off by default: in the runs measured so far (README, "Learning from the DP's demonstrations"),
+a copy of the DP drove as fast as the DP but crashed in about a third of the scenarios, and no
+run beat the model trained without demonstrations.
 """
 
 from collections.abc import Callable
@@ -44,8 +48,8 @@ class DemoConfig:
     batch_fraction: float = 0.25
     batch_fraction_end: float = 0.25
     #: The demonstrator plans as if the minimum safe gap delta0 were this much larger (m); the
-    #: rewards stay the true ones. The exact optimum drives within centimetres of a crash, which
-    #: an approximate copy turns into crashes; a little slack makes it a teacher worth copying.
+    #: rewards stay the true ones. The exact optimum drives within centimetres of a crash; the
+    #: slack is meant for a copy that is off by a little (2 m did not cut its crashes so far).
     safety_margin_m: float = 0.0
     #: Updates on demonstrations alone before the agent acts (DQfD's pre-training).
     pretrain_updates: int = 0
@@ -53,6 +57,20 @@ class DemoConfig:
     #: the DP labels them, and pre-training goes on over all demonstrations.
     dagger_rounds: int = 0
     dagger_episodes_per_condition: int = 0
+
+    def __post_init__(self) -> None:
+        counts = ("episodes_per_condition", "pretrain_updates", "dagger_rounds")
+        counts += ("dagger_episodes_per_condition",)
+        for name in counts:
+            if getattr(self, name) < 0:
+                raise ValueError(f"{name} must be >= 0, got {getattr(self, name)}")
+        if not 0 <= self.perturb < 1:
+            raise ValueError(f"perturb must be in [0, 1), got {self.perturb}")
+        for name in ("batch_fraction", "batch_fraction_end"):
+            if not 0 <= getattr(self, name) < 1:
+                raise ValueError(f"{name} must be in [0, 1), got {getattr(self, name)}")
+        if self.safety_margin_m < 0:
+            raise ValueError(f"safety_margin_m must be >= 0, got {self.safety_margin_m}")
 
 
 class DemoBuffer(ReplayBuffer):

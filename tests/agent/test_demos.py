@@ -146,3 +146,28 @@ def test_with_a_driver_the_driver_acts_and_the_dp_labels():
     )
     assert (taken == int(Action.KEEP)).all()
     assert (expert != int(Action.KEEP)).any()  # the DP would have done otherwise somewhere
+
+
+@pytest.mark.parametrize(
+    "bad",
+    [
+        {"perturb": 1.0},
+        {"batch_fraction": -0.1},
+        {"batch_fraction_end": 1.0},
+        {"safety_margin_m": -1.0},
+        {"dagger_rounds": -1},
+    ],
+)
+def test_demo_config_refuses_values_out_of_range(bad):
+    with pytest.raises(ValueError, match=next(iter(bad)).split("_")[0]):
+        DemoConfig(**bad)
+
+
+@pytest.mark.parametrize(
+    "flags",
+    [["--demo-perturb", "1"], ["--demo-fraction", "0"], ["--demo-safety-margin", "-2"]],
+)
+def test_bad_demonstration_options_exit_2(flags, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["train", *flags])
+    assert exc.value.code == 2 and flags[0] in capsys.readouterr().err
