@@ -106,10 +106,14 @@ class ReplayBuffer:
         self.pos, self.size = 0, 0
         self.rng = np.random.default_rng(seed)
 
+    def next_slots(self, n: int) -> np.ndarray:
+        """The slots the next ``n`` added transitions will fill."""
+        return (self.pos + np.arange(n)) % self.capacity
+
     def add(self, obs, actions, rewards, next_obs, terminated, discounts) -> None:
         """Add a batch of transitions; ``terminated`` only, truncation still bootstraps."""
         n = len(actions)
-        idx = (self.pos + np.arange(n)) % self.capacity
+        idx = self.next_slots(n)
         self.obs[idx], self.next_obs[idx] = obs, next_obs
         self.actions[idx], self.rewards[idx], self.terminated[idx] = actions, rewards, terminated
         self.discounts[idx] = discounts
@@ -165,7 +169,7 @@ class PrioritizedReplayBuffer(ReplayBuffer):
         self.beta_start = self.beta = beta_start
 
     def add(self, obs, actions, rewards, next_obs, terminated, discounts) -> None:
-        idx = (self.pos + np.arange(len(actions))) % self.capacity
+        idx = self.next_slots(len(actions))
         super().add(obs, actions, rewards, next_obs, terminated, discounts)
         self.priorities[idx] = self.max_priority  # new transitions are replayed at least once
 
@@ -379,7 +383,9 @@ class DoubleDQN:
             rescaled,
             torch.from_numpy(feasible_actions(batch.next_obs.numpy())),
         )
-        feasible = torch.from_numpy(feasible_actions(batch.obs.numpy()))
+        demos = batch.expert is not None and self.cfg.demo_weight > 0
+        if self.cfg.action_gap > 0 or demos:
+            feasible = torch.from_numpy(feasible_actions(batch.obs.numpy()))
         if self.cfg.action_gap > 0:
             y = y - self.cfg.action_gap * action_gaps(
                 self.target, batch.obs, batch.actions, feasible
@@ -390,7 +396,7 @@ class DoubleDQN:
         if batch.weights is not None:
             per_sample = per_sample * batch.weights
         loss = per_sample.mean()
-        if batch.expert is not None and self.cfg.demo_weight > 0:
+        if demos:
             # A mean over the whole batch: the demonstrations' share of the batch sets how much
             # the margin weighs, so annealing that share anneals the imitation.
             margins = margin_loss(q_all, batch.expert, feasible, self.cfg.demo_margin)

@@ -81,8 +81,7 @@ class DemoBuffer(ReplayBuffer):
         self.expert = np.zeros(capacity, dtype=np.int64)
 
     def add_demos(self, obs, actions, rewards, next_obs, terminated, discounts, expert) -> None:
-        idx = (self.pos + np.arange(len(actions))) % self.capacity
-        self.expert[idx] = expert
+        self.expert[self.next_slots(len(actions))] = expert
         self.add(obs, actions, rewards, next_obs, terminated, discounts)
 
     def _batch(self, idx: np.ndarray, weights: torch.Tensor | None = None) -> Batch:
