@@ -9,7 +9,7 @@ from typing import Any
 import torch
 
 from agent.contract import ACTION_NAMES, GridSpec
-from agent.model import QNetwork
+from agent.model import ENCODINGS, QNetwork
 
 FORMAT = "freeway-ddqn/1"
 
@@ -53,6 +53,7 @@ def save_checkpoint(path: Path, net: QNetwork, meta: dict[str, Any]) -> str:
                 "grid": GridSpec().as_dict(),
                 "actions": list(ACTION_NAMES),
                 "checksum": checksum,
+                "input_encoding": net.encoding,
                 "git_commit": git_commit(),
                 **meta,
             },
@@ -90,7 +91,10 @@ def load_checkpoint(path: str | Path) -> tuple[QNetwork, dict[str, Any]]:
         raise CheckpointError(
             f"checkpoint {path} is corrupt: its weights do not match its checksum"
         )
-    net = QNetwork()
+    encoding = meta.get("input_encoding", "scaled")  # older checkpoints are all "scaled"
+    if encoding not in ENCODINGS:
+        raise CheckpointError(f"checkpoint {path} has an unknown input encoding {encoding!r}")
+    net = QNetwork(encoding=encoding)
     try:
         net.load_state_dict(state)
     except RuntimeError as exc:

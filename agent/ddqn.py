@@ -11,7 +11,7 @@ from torch.optim.swa_utils import AveragedModel, get_ema_multi_avg_fn
 
 from agent.contract import Action, GridSpec
 from agent.contract.feasible import feasible_actions
-from agent.model import QNetwork
+from agent.model import Encoding, QNetwork
 
 #: The action that mirrors each action when left and right are swapped.
 MIRRORED_ACTION = torch.tensor(
@@ -323,6 +323,8 @@ class LearnerConfig:
     #: actions of the shipped model is about 0.1) and the weight of its loss (:func:`margin_loss`).
     demo_margin: float = 0.1
     demo_weight: float = 1.0
+    #: How the nets encode a grid (:data:`agent.model.ENCODINGS`).
+    input_encoding: Encoding = "scaled"
 
 
 class DoubleDQN:
@@ -331,8 +333,8 @@ class DoubleDQN:
     def __init__(self, cfg: LearnerConfig, seed: int = 0, total_updates: int = 0):
         torch.manual_seed(seed)
         self.cfg = cfg
-        self.online = QNetwork()
-        self.target = QNetwork()
+        self.online = QNetwork(encoding=cfg.input_encoding)
+        self.target = QNetwork(encoding=cfg.input_encoding)
         self.target.load_state_dict(self.online.state_dict())
         self.target.eval()
         self.optimizer = torch.optim.Adam(self.online.parameters(), lr=cfg.learning_rate)
@@ -359,6 +361,11 @@ class DoubleDQN:
 
     def load_weights(self, net: QNetwork) -> None:
         """Start both nets from ``net``'s weights (the average starts at the first update)."""
+        if net.encoding != self.online.encoding:
+            raise ValueError(
+                f"the initial weights encode grids as {net.encoding!r}, the learner as "
+                f"{self.online.encoding!r}"
+            )
         self.online.load_state_dict(net.state_dict())
         self.target.load_state_dict(net.state_dict())
 

@@ -1,4 +1,18 @@
-"""The Q-network of the paper (hidden layers 256 and 128) and a numpy twin for fast inference."""
+"""The Q-network of the paper (hidden layers 256 and 128) and a numpy twin for fast inference.
+
+The net takes the contract's raw grid and encodes it itself, so every caller passes grids in
+m/s. Two encodings (:data:`ENCODINGS`):
+
+- ``"scaled"``: the grid divided by :data:`INPUT_SCALE`, 525 inputs. A car that moves by a tile
+  changes two inputs by about 0.5, but a speed that changes by 1 m/s changes each of the five
+  tiles under the car by only 0.033, so the net barely tells 20 from 21 m/s, nor a car that
+  closes in at 1 m/s from one that keeps its gap.
+- ``"speed-detail"``: those 525 inputs plus 525 more that resolve the speed on every occupied
+  tile: ``(v - SPEED_CENTRE) / SPEED_DETAIL`` there, 0 on free road and off it. 1 m/s now
+  moves each tile by 0.25, as much as half a tile of position does.
+"""
+
+from typing import Literal
 
 import numpy as np
 import torch
@@ -9,16 +23,41 @@ from agent.contract import ACTION_NAMES, GridSpec
 HIDDEN = (256, 128)
 #: Grids carry speeds in m/s; dividing by this inside the net keeps the contract raw m/s.
 INPUT_SCALE = 30.0
+#: The speed channel of ``"speed-detail"``: the middle of the traffic's speeds and the m/s per
+#: unit of input.
+SPEED_CENTRE = 16.0
+SPEED_DETAIL = 4.0
+Encoding = Literal["scaled", "speed-detail"]
+ENCODINGS: tuple[str, ...] = ("scaled", "speed-detail")
+
+
+def n_features(n_inputs: int, encoding: str) -> int:
+    """How many values the first layer sees for a grid of ``n_inputs`` tiles."""
+    if encoding not in ENCODINGS:
+        raise ValueError(f"input encoding must be one of {', '.join(ENCODINGS)}, got {encoding!r}")
+    return n_inputs * (2 if encoding == "speed-detail" else 1)
+
+
+def speed_channel(grids):
+    """The ``"speed-detail"`` channel: each occupied tile's speed about the centre, else 0."""
+    if isinstance(grids, torch.Tensor):
+        return torch.where(grids > 0, (grids - SPEED_CENTRE) / SPEED_DETAIL, 0.0)
+    return np.where(grids > 0, (grids - SPEED_CENTRE) / SPEED_DETAIL, 0.0).astype(np.float32)
 
 
 class QNetwork(nn.Module):
     """Maps a flat tile grid (525 values) to one Q-value per action."""
 
-    def __init__(self, n_inputs: int = GridSpec().size, n_actions: int = len(ACTION_NAMES)):
+    def __init__(
+        self,
+        n_inputs: int = GridSpec().size,
+        n_actions: int = len(ACTION_NAMES),
+        encoding: Encoding = "scaled",
+    ):
         super().__init__()
-        self.n_inputs, self.n_actions = n_inputs, n_actions
+        self.n_inputs, self.n_actions, self.encoding = n_inputs, n_actions, encoding
         self.layers = nn.Sequential(
-            nn.Linear(n_inputs, HIDDEN[0]),
+            nn.Linear(n_features(n_inputs, encoding), HIDDEN[0]),
             nn.ReLU(),
             nn.Linear(HIDDEN[0], HIDDEN[1]),
             nn.ReLU(),
@@ -26,7 +65,10 @@ class QNetwork(nn.Module):
         )
 
     def forward(self, grids: torch.Tensor) -> torch.Tensor:
-        return self.layers(grids / INPUT_SCALE)
+        x = grids / INPUT_SCALE
+        if self.encoding == "speed-detail":
+            x = torch.cat([x, speed_channel(grids)], dim=-1)
+        return self.layers(x)
 
 
 class NumpyQ:
@@ -36,13 +78,21 @@ class NumpyQ:
         lin = [m for m in net.layers if isinstance(m, nn.Linear)]
         self.weights = [m.weight.detach().numpy().T.astype(np.float32).copy() for m in lin]
         self.biases = [m.bias.detach().numpy().astype(np.float32).copy() for m in lin]
-        self.weights[0] = self.weights[0] / np.float32(INPUT_SCALE)
+        self.detail = None
+        if net.encoding == "speed-detail":  # the speed channel's rows of the first layer
+            self.weights[0], self.detail = np.split(self.weights[0], 2)
+            self.detail = np.ascontiguousarray(self.detail)
+        self.weights[0] = np.ascontiguousarray(self.weights[0] / np.float32(INPUT_SCALE))
 
     def __call__(self, grids: np.ndarray) -> np.ndarray:
-        h = np.asarray(grids, dtype=np.float32)
+        g = np.asarray(grids, dtype=np.float32)
+        h = g @ self.weights[0] + self.biases[0]
+        if self.detail is not None:
+            h += speed_channel(g) @ self.detail
+        np.maximum(h, 0.0, out=h)
         last = len(self.weights) - 1
-        for i, (w, b) in enumerate(zip(self.weights, self.biases, strict=True)):
-            h = h @ w + b
+        for i in range(1, len(self.weights)):
+            h = h @ self.weights[i] + self.biases[i]
             if i < last:
                 np.maximum(h, 0.0, out=h)
         return h

@@ -8,6 +8,7 @@ from agent.checkpoint import CheckpointError, load_checkpoint
 from agent.cli.common import UsageError, command_line, float_in, int_at_least, writable_dir
 from agent.ddqn import LearnerConfig
 from agent.demos import DemoConfig
+from agent.model import ENCODINGS
 from agent.train import DEMOS_IN_SUMO, MIRROR_IN_SUMO, TrainConfig, train
 
 DEFAULTS = TrainConfig()
@@ -155,6 +156,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         float_in(0, 100, high_open=False),
         "weight of the margin loss",
     )
+    p.add_argument(
+        "--input-encoding",
+        choices=ENCODINGS,
+        default=None,
+        help="how the nets encode a grid: scaled, or speed-detail with a channel that resolves "
+        f"each vehicle's speed (default: --init's, else {DEFAULTS.learner.input_encoding})",
+    )
     p.add_argument("--threads", type=int_at_least(1), default=DEFAULTS.torch_threads)
     p.set_defaults(func=run)
 
@@ -197,6 +205,18 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(f"--demo-episodes: {DEMOS_IN_SUMO}")
     if args.mirror is None:
         args.mirror = args.sim == "freeway"
+    init_encoding = None
+    if args.init:
+        try:
+            init_encoding = load_checkpoint(args.init)[0].encoding
+        except CheckpointError as exc:
+            raise UsageError(f"--init: {exc}") from None
+        if args.input_encoding not in (None, init_encoding):
+            raise UsageError(
+                f"--input-encoding {args.input_encoding}: --init {args.init} encodes grids as "
+                f"{init_encoding}"
+            )
+    args.input_encoding = args.input_encoding or init_encoding or DEFAULTS.learner.input_encoding
     learner = {f.name: getattr(args, f.name) for f in fields(LearnerConfig) if f.name in args}
     cfg = replace(
         DEFAULTS,
@@ -227,11 +247,6 @@ def run(args: argparse.Namespace) -> int:
             dagger_episodes_per_condition=args.dagger_episodes or args.demo_episodes,
         ),
     )
-    if args.init:
-        try:
-            load_checkpoint(args.init)
-        except CheckpointError as exc:
-            raise UsageError(f"--init: {exc}") from None
     result = train(cfg, args.out, command_line())
     print(json.dumps({"out": str(args.out), "selected": result["best"]}, indent=2, default=float))
     return 0

@@ -4,17 +4,19 @@ import pytest
 import torch
 
 from agent.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
-from agent.model import NumpyQ, QNetwork
+from agent.model import ENCODINGS, SPEED_DETAIL, NumpyQ, QNetwork, speed_channel
 
 
-def test_round_trip_and_numpy_twin(tmp_path):
+@pytest.mark.parametrize("encoding", ENCODINGS)
+def test_round_trip_and_numpy_twin(tmp_path, encoding):
     torch.manual_seed(0)
-    net = QNetwork()
+    net = QNetwork(encoding=encoding)
     checksum = save_checkpoint(tmp_path / "m.pt", net, {"command": "test"})
     loaded, meta = load_checkpoint(tmp_path / "m.pt")
     assert meta["checksum"] == checksum and meta["command"] == "test"
     assert meta["actions"][0] == "lane_left" and meta["grid"]["tiles"] == 175
-    x = torch.rand(4, 525) * 30
+    assert loaded.encoding == meta["input_encoding"] == encoding
+    x = torch.rand(4, 525) * 30 - 1  # speeds, free road and off-road
     assert torch.allclose(loaded(x), net(x))
     assert abs(NumpyQ(net)(x.numpy()) - net(x).detach().numpy()).max() < 1e-4
 
@@ -41,3 +43,32 @@ def test_missing_corrupt_and_foreign_checkpoints(tmp_path):
     torch.save(blob, tmp_path / "tampered.pt")
     with pytest.raises(CheckpointError, match="corrupt"):
         load_checkpoint(tmp_path / "tampered.pt")
+
+
+def test_checkpoints_from_before_encodings_load_as_scaled(tmp_path):
+    save_checkpoint(tmp_path / "m.pt", QNetwork(), {})
+    blob = torch.load(tmp_path / "m.pt", weights_only=True)
+    del blob["meta"]["input_encoding"]
+    torch.save(blob, tmp_path / "old.pt")
+    assert load_checkpoint(tmp_path / "old.pt")[0].encoding == "scaled"
+    blob["meta"]["input_encoding"] = "polar"
+    torch.save(blob, tmp_path / "polar.pt")
+    with pytest.raises(CheckpointError, match="unknown input encoding 'polar'"):
+        load_checkpoint(tmp_path / "polar.pt")
+    blob["meta"]["input_encoding"] = "speed-detail"  # weights of the other shape
+    torch.save(blob, tmp_path / "shape.pt")
+    with pytest.raises(CheckpointError, match="does not fit the Q-network"):
+        load_checkpoint(tmp_path / "shape.pt")
+
+
+def test_speed_detail_resolves_a_metre_per_second_on_occupied_tiles_only():
+    grid = torch.zeros(1, 525)
+    grid[0, :175] = -1.0  # off-road row
+    grid[0, 245:250] = 20.0  # the ego's tiles
+    faster = grid.clone()
+    faster[0, 245:250] = 21.0
+    detail = speed_channel(faster) - speed_channel(grid)
+    assert torch.allclose(detail[0, 245:250], torch.full((5,), 1 / SPEED_DETAIL))
+    assert detail.abs().sum() == pytest.approx(5 / SPEED_DETAIL)
+    assert (speed_channel(grid)[0, :175] == 0).all()  # off the road: no speed
+    assert (speed_channel(grid.numpy()) == speed_channel(grid).numpy()).all()

@@ -127,6 +127,7 @@ def test_same_seed_same_scenarios_for_every_policy(tmp_path, model):
         (["train", "--ema-decay", "-0.1"], "--ema-decay: must be in [0, 1)"),
         (["train", "--n-step", "0"], "--n-step: must be >= 1"),
         (["train", "--sim", "sumo", "--mirror"], "--mirror: mirrored replay needs left-right"),
+        (["train", "--input-encoding", "polar"], "--input-encoding: invalid choice"),
     ],
 )
 def test_bad_options_exit_2_with_a_message(argv, message, capsys):

@@ -8,7 +8,7 @@ import torch
 
 from agent.checkpoint import load_checkpoint, save_checkpoint
 from agent.cli import main
-from agent.ddqn import LearnerConfig
+from agent.ddqn import DoubleDQN, LearnerConfig
 from agent.demos import DemoConfig
 from agent.model import QNetwork
 from agent.train import TrainConfig, train
@@ -169,3 +169,20 @@ def test_training_with_demonstrations_and_dagger_is_reproducible(tmp_path):
     a, b = run("a"), run("b")
     assert a[0] == ["0", "1024"]  # the pre-trained weights are the first candidate
     assert a == b
+
+
+def test_fine_tuning_takes_the_encoding_of_its_initial_weights(tmp_path, capsys):
+    init = tmp_path / "init.pt"
+    save_checkpoint(init, QNetwork(encoding="speed-detail"), {"command": "test"})
+    tiny = ["--num-envs", "4", "--steps", "64", "--learning-starts", "32"]
+    tiny += ["--eval-every", "64", "--eval-episodes", "1", "--updates-per-step", "1"]
+    code = main(["train", "--init", str(init), "--out", str(tmp_path / "a"), *tiny])
+    assert code == 0
+    net, meta = load_checkpoint(tmp_path / "a" / "model.pt")
+    assert net.encoding == meta["train_config"]["learner"]["input_encoding"] == "speed-detail"
+    with pytest.raises(SystemExit) as exc:
+        main(["train", "--init", str(init), "--input-encoding", "scaled", *tiny])
+    assert exc.value.code == 2
+    assert "encodes grids as speed-detail" in capsys.readouterr().err
+    with pytest.raises(ValueError, match="encode grids as 'speed-detail'"):
+        DoubleDQN(LearnerConfig()).load_weights(QNetwork(encoding="speed-detail"))
