@@ -323,8 +323,9 @@ class LearnerConfig:
     #: actions of the shipped model is about 0.1) and the weight of its loss (:func:`margin_loss`).
     demo_margin: float = 0.1
     demo_weight: float = 1.0
-    #: How the nets encode a grid (:data:`agent.model.ENCODINGS`).
-    input_encoding: Encoding = "scaled"
+    #: How the nets encode a grid (:data:`agent.model.ENCODINGS`); "speed-detail" resolves
+    #: the speeds that "scaled" (the models before it) barely told apart.
+    input_encoding: Encoding = "speed-detail"
 
 
 class DoubleDQN:

@@ -52,7 +52,7 @@ class QNetwork(nn.Module):
         self,
         n_inputs: int = GridSpec().size,
         n_actions: int = len(ACTION_NAMES),
-        encoding: Encoding = "scaled",
+        encoding: Encoding = "speed-detail",
     ):
         super().__init__()
         self.n_inputs, self.n_actions, self.encoding = n_inputs, n_actions, encoding

@@ -46,7 +46,7 @@ def test_missing_corrupt_and_foreign_checkpoints(tmp_path):
 
 
 def test_checkpoints_from_before_encodings_load_as_scaled(tmp_path):
-    save_checkpoint(tmp_path / "m.pt", QNetwork(), {})
+    save_checkpoint(tmp_path / "m.pt", QNetwork(encoding="scaled"), {})
     blob = torch.load(tmp_path / "m.pt", weights_only=True)
     del blob["meta"]["input_encoding"]
     torch.save(blob, tmp_path / "old.pt")
@@ -55,7 +55,7 @@ def test_checkpoints_from_before_encodings_load_as_scaled(tmp_path):
     torch.save(blob, tmp_path / "polar.pt")
     with pytest.raises(CheckpointError, match="unknown input encoding 'polar'"):
         load_checkpoint(tmp_path / "polar.pt")
-    blob["meta"]["input_encoding"] = "speed-detail"  # weights of the other shape
+    blob["meta"]["input_encoding"] = "speed-detail"  # the first layer has half its inputs
     torch.save(blob, tmp_path / "shape.pt")
     with pytest.raises(CheckpointError, match="does not fit the Q-network"):
         load_checkpoint(tmp_path / "shape.pt")

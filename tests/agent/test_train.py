@@ -63,10 +63,10 @@ def test_training_writes_model_log_and_curve(tmp_path):
 @pytest.mark.parametrize(
     "learner",
     [
-        LearnerConfig(mirror=False, action_gap=0.0),
+        LearnerConfig(mirror=False, action_gap=0.0, input_encoding="scaled"),
         LearnerConfig(mirror=True, action_gap=0.9, ema_decay=0.99),
     ],
-    ids=["plain-double-dqn", "mirror-gap-ema"],
+    ids=["plain-double-dqn-scaled", "mirror-gap-ema-speed-detail"],
 )
 def test_same_seed_same_training(tmp_path, learner):
     def run(name, seed):
@@ -185,4 +185,6 @@ def test_fine_tuning_takes_the_encoding_of_its_initial_weights(tmp_path, capsys)
     assert exc.value.code == 2
     assert "encodes grids as speed-detail" in capsys.readouterr().err
     with pytest.raises(ValueError, match="encode grids as 'speed-detail'"):
-        DoubleDQN(LearnerConfig()).load_weights(QNetwork(encoding="speed-detail"))
+        DoubleDQN(LearnerConfig(input_encoding="scaled")).load_weights(
+            QNetwork(encoding="speed-detail")
+        )
