@@ -11,7 +11,7 @@ POLICY ?= rl
 TABLE_EPISODES ?= 100
 RESULTS := docs/results
 
-.PHONY: setup test test-fast demo train train-sumo bench tables scenario serve cosim lint clean
+.PHONY: setup test test-fast demo train train-scaled train-sumo bench tables scenario serve cosim lint clean
 
 $(STAMP): pyproject.toml
 	@command -v $(PY) >/dev/null 2>&1 || { echo "$(PY) not found: install Python 3.11 (apt-get install python3.11 python3.11-venv)"; exit 1; }
@@ -36,18 +36,24 @@ lint: setup
 demo: setup
 	$(BIN)/freeway table3 --episodes $(or $(DEMO_EPISODES),10) --seed $(SEED) --out runs/demo
 
-# Two stages: 3M steps with exploration, then 1.6M greedy-ish steps at a lower learning rate.
-# Both with the learner's defaults: mirrored replay and advantage learning (alpha 0.9).
+# Two stages: 3M steps with exploration, then 0.8M greedy-ish steps at a lower learning rate.
+# Both with the learner's defaults: mirrored replay, advantage learning (alpha 0.9) and the
+# speed-detail encoding (named, as the shipped run's recorded command names it).
 train: setup
-	$(BIN)/freeway train --sim freeway --seed 0 --out models/freeway
-	$(BIN)/freeway train --sim freeway --seed 1 --init models/freeway/model.pt --lr 1e-4 \
-		--eps-start 0.02 --steps 1600000 --learning-starts 20000 --out models/freeway/tuned
+	$(BIN)/freeway train --sim freeway --seed 1 --input-encoding speed-detail --out models/freeway
+	$(BIN)/freeway train --sim freeway --seed 2 --init models/freeway/model.pt --lr 1e-4 \
+		--eps-start 0.02 --steps 800000 --learning-starts 20000 --out models/freeway/tuned
+
+# The scaled-encoding model of our simulator that SUMO's fine-tune starts from: it transferred
+# to SUMO better than the speed-detail one (README). Its second stage kept these weights.
+train-scaled: setup
+	$(BIN)/freeway train --sim freeway --seed 0 --input-encoding scaled --out models/freeway/scaled
 
 # The paper trains its SUMO policy on SUMO scenarios: we fine-tune our simulator's model there,
 # gently (a small learning rate, little exploration); advantage learning as by default, and no
 # mirroring, which is off in SUMO: its drivers are not left-right symmetric.
 train-sumo: setup
-	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/tuned/model.pt --steps 100000 \
+	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/scaled/model.pt --steps 100000 \
 		--num-envs 4 --updates-per-step 1 --eps-start 0.02 --lr 5e-5 --learning-starts 10000 \
 		--eval-every 20000 --eval-episodes 200 --out models/sumo
 

@@ -36,6 +36,7 @@ class QPolicy:
 
     def __init__(self, net: QNetwork, meta: dict | None = None):
         self.meta = meta or {}
+        self.encoding = net.encoding
         self.q = NumpyQ(net)
         learner = self.meta.get("train_config", {}).get("learner", {})
         self.rescaled = bool(learner.get("value_rescaling", False))

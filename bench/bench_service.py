@@ -38,18 +38,24 @@ JSON = {"content-type": "application/json"}
 OCTETS = {"content-type": "application/octet-stream"}
 
 
-def plain_app(seed: int = 0):
-    """What a user writes first: pydantic lists in and out, a numpy MLP 525-256-128-7."""
+def plain_app(encoding: str, seed: int = 0):
+    """What a user writes first: pydantic lists in and out, a numpy MLP of the served net's
+    shape (the grid encoded as the model encodes it, then 256-128-7)."""
     from fastapi import FastAPI
     from pydantic import BaseModel
 
+    from agent.model import INPUT_SCALE, n_features, speed_channel
+
     rng = np.random.default_rng(seed)
-    sizes = (SPEC.size, 256, 128, len(ACTION_NAMES))
+    sizes = (n_features(SPEC.size, encoding), 256, 128, len(ACTION_NAMES))
     pairs = list(zip(sizes, sizes[1:], strict=False))
     weights = [rng.standard_normal(pair).astype(np.float32) * 0.05 for pair in pairs]
     biases = [np.zeros(b, np.float32) for _, b in pairs]
 
-    def mlp(x: np.ndarray) -> np.ndarray:
+    def mlp(grids: np.ndarray) -> np.ndarray:
+        x = grids / INPUT_SCALE
+        if encoding == "speed-detail":
+            x = np.concatenate([x, speed_channel(grids)], axis=-1)
         for i, (w, b) in enumerate(zip(weights, biases, strict=True)):
             x = x @ w + b
             if i < len(weights) - 1:
@@ -90,7 +96,9 @@ def serve(which: str, port: int, model: Path) -> None:
 
         app = create_app(Settings(model_path=model, port=port), QPolicy.from_checkpoint(model))
     else:
-        app = plain_app()
+        from agent.checkpoint import load_checkpoint
+
+        app = plain_app(load_checkpoint(model)[0].encoding)
     uvicorn.run(app, host="127.0.0.1", port=port, access_log=False, log_level="warning")
 
 

@@ -115,6 +115,9 @@ class ModelInfo(BaseModel):
     checksum: str = Field(description="sha256 of the weights (agent.checkpoint.weights_checksum)")
     format: str
     git_commit: str | None = None
+    input_encoding: str = Field(
+        description="how the net encodes a grid before its first layer (agent.model.ENCODINGS)"
+    )
     provenance: dict[str, Any] = Field(
         description="the checkpoint's remaining metadata: training command, seed, steps, ..."
     )

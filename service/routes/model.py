@@ -12,7 +12,7 @@ from service.schemas import GridInfo, Limits, ModelInfo
 router = APIRouter(prefix="/v1/model", tags=["model"])
 
 #: Meta keys shown in their own fields; the rest is training provenance.
-_OWN_FIELDS = {"format", "grid", "actions", "checksum", "git_commit"}
+_OWN_FIELDS = {"format", "grid", "actions", "checksum", "git_commit", "input_encoding"}
 
 
 @router.get("", response_model=ModelInfo, summary="Grid, actions, checksum and provenance")
@@ -24,6 +24,7 @@ async def model_info(policy: PolicyDep, settings: SettingsDep) -> ModelInfo:
         checksum=str(meta.get("checksum", "")),
         format=str(meta.get("format", "")),
         git_commit=meta.get("git_commit"),
+        input_encoding=policy.encoding,
         provenance={k: _json_safe(v) for k, v in meta.items() if k not in _OWN_FIELDS},
         limits=Limits(
             max_batch_grids=settings.max_batch_grids, max_body_bytes=settings.max_body_bytes

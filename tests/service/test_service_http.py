@@ -77,6 +77,7 @@ def test_model_health_and_metrics(
     assert info["checksum"] == policy.meta["checksum"]
     assert info["grid"]["shape"] == [3, 175] and info["actions"] == list(ACTION_NAMES)
     assert info["provenance"] == {"command": "test", "seed": 0}
+    assert info["input_encoding"] == "speed-detail"
     assert http.get("/healthz").json() == {"status": "ok", "model_checksum": info["checksum"]}
     http.post("/v1/act/batch", json={"grids": random_grids(5).tolist()})
     http.post("/v1/act", content=b"not json")
