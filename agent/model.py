@@ -8,8 +8,11 @@ m/s. Two encodings (:data:`ENCODINGS`):
   tiles under the car by only 0.033, so the net barely tells 20 from 21 m/s, nor a car that
   closes in at 1 m/s from one that keeps its gap.
 - ``"speed-detail"``: those 525 inputs plus 525 more that resolve the speed on every occupied
-  tile: ``(v - SPEED_CENTRE) / SPEED_DETAIL`` there, 0 on free road and off it. 1 m/s now
-  moves each tile by 0.25, as much as half a tile of position does.
+  tile: ``(min(v, SPEED_TOP) - SPEED_CENTRE) / SPEED_DETAIL`` there, 0 on free road and off
+  it. 1 m/s now moves each tile by 0.25, as much as half a tile of position does. Above
+  ``SPEED_TOP``, the fastest speed our simulator shows (the ego's cap), the channel saturates
+  rather than extrapolate at that gain (SUMO's fast drivers go 25 m/s); the first channel
+  still carries the speed.
 """
 
 from typing import Literal
@@ -27,6 +30,7 @@ INPUT_SCALE = 30.0
 #: unit of input.
 SPEED_CENTRE = 16.0
 SPEED_DETAIL = 4.0
+SPEED_TOP = 21.0
 Encoding = Literal["scaled", "speed-detail"]
 ENCODINGS: tuple[str, ...] = ("scaled", "speed-detail")
 
@@ -39,10 +43,13 @@ def n_features(n_inputs: int, encoding: str) -> int:
 
 
 def speed_channel(grids):
-    """The ``"speed-detail"`` channel: each occupied tile's speed about the centre, else 0."""
+    """The ``"speed-detail"`` channel: each occupied tile's speed about the centre, capped at
+    ``SPEED_TOP``; 0 on free road and off it."""
     if isinstance(grids, torch.Tensor):
-        return torch.where(grids > 0, (grids - SPEED_CENTRE) / SPEED_DETAIL, 0.0)
-    return np.where(grids > 0, (grids - SPEED_CENTRE) / SPEED_DETAIL, 0.0).astype(np.float32)
+        detail = (grids.clamp(max=SPEED_TOP) - SPEED_CENTRE) / SPEED_DETAIL
+        return torch.where(grids > 0, detail, 0.0)
+    detail = (np.minimum(grids, SPEED_TOP) - SPEED_CENTRE) / SPEED_DETAIL
+    return np.where(grids > 0, detail, 0.0).astype(np.float32)
 
 
 class QNetwork(nn.Module):

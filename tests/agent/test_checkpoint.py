@@ -61,7 +61,7 @@ def test_checkpoints_from_before_encodings_load_as_scaled(tmp_path):
         load_checkpoint(tmp_path / "shape.pt")
 
 
-def test_speed_detail_resolves_a_metre_per_second_on_occupied_tiles_only():
+def test_speed_detail_resolves_a_metre_per_second_on_occupied_tiles_up_to_21():
     grid = torch.zeros(1, 525)
     grid[0, :175] = -1.0  # off-road row
     grid[0, 245:250] = 20.0  # the ego's tiles
@@ -72,3 +72,7 @@ def test_speed_detail_resolves_a_metre_per_second_on_occupied_tiles_only():
     assert detail.abs().sum() == pytest.approx(5 / SPEED_DETAIL)
     assert (speed_channel(grid)[0, :175] == 0).all()  # off the road: no speed
     assert (speed_channel(grid.numpy()) == speed_channel(grid).numpy()).all()
+    beyond = grid.clone()
+    beyond[0, 245:250] = 25.0  # faster than anything our simulator shows: saturated
+    assert torch.equal(speed_channel(beyond), speed_channel(faster))
+    assert (speed_channel(beyond.numpy()) == speed_channel(faster.numpy())).all()
