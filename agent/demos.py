@@ -59,8 +59,12 @@ class DemoConfig:
     dagger_episodes_per_condition: int = 0
 
     def __post_init__(self) -> None:
-        counts = ("episodes_per_condition", "pretrain_updates", "dagger_rounds")
-        counts += ("dagger_episodes_per_condition",)
+        counts = (
+            "episodes_per_condition",
+            "pretrain_updates",
+            "dagger_rounds",
+            "dagger_episodes_per_condition",
+        )
         for name in counts:
             if getattr(self, name) < 0:
                 raise ValueError(f"{name} must be >= 0, got {getattr(self, name)}")

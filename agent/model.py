@@ -15,7 +15,7 @@ m/s. Two encodings (:data:`ENCODINGS`):
   still carries the speed.
 """
 
-from typing import Literal
+from typing import Literal, get_args
 
 import numpy as np
 import torch
@@ -32,7 +32,7 @@ SPEED_CENTRE = 16.0
 SPEED_DETAIL = 4.0
 SPEED_TOP = 21.0
 Encoding = Literal["scaled", "speed-detail"]
-ENCODINGS: tuple[str, ...] = ("scaled", "speed-detail")
+ENCODINGS: tuple[str, ...] = get_args(Encoding)
 
 
 def n_features(n_inputs: int, encoding: str) -> int:
@@ -49,7 +49,17 @@ def speed_channel(grids):
         detail = (grids.clamp(max=SPEED_TOP) - SPEED_CENTRE) / SPEED_DETAIL
         return torch.where(grids > 0, detail, 0.0)
     detail = (np.minimum(grids, SPEED_TOP) - SPEED_CENTRE) / SPEED_DETAIL
-    return np.where(grids > 0, detail, 0.0).astype(np.float32)
+    return np.where(grids > 0, detail, 0.0).astype(np.float32, copy=False)
+
+
+def encode(grids, encoding: str):
+    """What the first layer reads for raw grids (torch or numpy, (N, 525)): see the module."""
+    x = grids / INPUT_SCALE
+    if encoding != "speed-detail":
+        return x
+    if isinstance(grids, torch.Tensor):
+        return torch.cat([x, speed_channel(grids)], dim=-1)
+    return np.concatenate([x, speed_channel(grids)], axis=-1)
 
 
 class QNetwork(nn.Module):
@@ -72,10 +82,7 @@ class QNetwork(nn.Module):
         )
 
     def forward(self, grids: torch.Tensor) -> torch.Tensor:
-        x = grids / INPUT_SCALE
-        if self.encoding == "speed-detail":
-            x = torch.cat([x, speed_channel(grids)], dim=-1)
-        return self.layers(x)
+        return self.layers(encode(grids, self.encoding))
 
 
 class NumpyQ:

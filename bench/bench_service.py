@@ -44,7 +44,7 @@ def plain_app(encoding: str, seed: int = 0):
     from fastapi import FastAPI
     from pydantic import BaseModel
 
-    from agent.model import INPUT_SCALE, n_features, speed_channel
+    from agent.model import encode, n_features
 
     rng = np.random.default_rng(seed)
     sizes = (n_features(SPEC.size, encoding), 256, 128, len(ACTION_NAMES))
@@ -53,9 +53,7 @@ def plain_app(encoding: str, seed: int = 0):
     biases = [np.zeros(b, np.float32) for _, b in pairs]
 
     def mlp(grids: np.ndarray) -> np.ndarray:
-        x = grids / INPUT_SCALE
-        if encoding == "speed-detail":
-            x = np.concatenate([x, speed_channel(grids)], axis=-1)
+        x = encode(grids, encoding)
         for i, (w, b) in enumerate(zip(weights, biases, strict=True)):
             x = x @ w + b
             if i < len(weights) - 1:
