@@ -165,9 +165,11 @@ def record_of(task: Task, episode: SumoEpisode, attempts: int) -> EpisodeRecord:
 class Worker:
     """Runs tasks on one reused SUMO; restarts it when it dies. Lives in a worker process."""
 
-    def __init__(self, cfg: BatchConfig):
+    def __init__(self, cfg: BatchConfig, scratch: Path | None = None):
         self.cfg = cfg
-        self.tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-"))
+        #: Scenario files; under the batch's ``scratch``, which the parent removes even when
+        #: this process is killed before :meth:`close`.
+        self.tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-", dir=scratch))
         self.runner = SumoRunner(cfg.runner)
         self.files: dict[Condition, ScenarioFiles] = {}
         self.sources: dict[str, Any] = {}
@@ -257,8 +259,8 @@ def trajectory_header(task: Task, cfg: BatchConfig, spec: EpisodeSpec, ep: SumoE
     }
 
 
-def _worker_main(conn: Connection, cfg: BatchConfig) -> None:
-    worker = Worker(cfg)
+def _worker_main(conn: Connection, cfg: BatchConfig, scratch: Path) -> None:
+    worker = Worker(cfg, scratch)
     try:
         while True:
             msg = conn.recv()
@@ -318,10 +320,11 @@ def run_batch(
     failures: list[dict] = []
     stop: str | None = None
     t0 = time.perf_counter()
+    scratch = Path(tempfile.mkdtemp(prefix="freeway-batch-"))
 
     def spawn() -> _Slot:
         parent, child = ctx.Pipe()
-        proc = ctx.Process(target=_worker_main, args=(child, cfg), daemon=True)
+        proc = ctx.Process(target=_worker_main, args=(child, cfg, scratch), daemon=True)
         proc.start()
         child.close()
         return _Slot(proc, parent)
@@ -402,6 +405,7 @@ def run_batch(
             s.proc.join(timeout=10)
             if s.proc.is_alive():
                 s.proc.terminate()
+        shutil.rmtree(scratch, ignore_errors=True)
     return BatchResult(new, failures, len(tasks) - len(todo), time.perf_counter() - t0)
 
 

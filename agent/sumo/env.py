@@ -12,6 +12,7 @@ Vectorising: libsumo allows one simulation per process, so either use
 
 import shutil
 import tempfile
+import weakref
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -54,6 +55,8 @@ class SumoEnv(gym.Env):
         self.observation_space = observation_space(self.cfg)
         self.action_space = spaces.Discrete(len(Action))
         self._tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-env-"))
+        # an env that is never closed (gymnasium leaves that to the user) still cleans up
+        self._cleanup = weakref.finalize(self, shutil.rmtree, self._tmp, ignore_errors=True)
         files = write_variant(self._tmp, self.sumo_cfg, self.cfg)
         mode = SumoMode.ATTACH if sumo_port is not None else SumoMode(sumo_mode)
         self.runner = SumoRunner(RunnerConfig(mode=mode, port=sumo_port))
@@ -90,7 +93,7 @@ class SumoEnv(gym.Env):
 
     def close(self) -> None:
         self.runner.close()
-        shutil.rmtree(self._tmp, ignore_errors=True)
+        self._cleanup()
 
 
 def register() -> None:

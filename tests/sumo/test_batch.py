@@ -5,6 +5,7 @@ import os
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -92,14 +93,19 @@ def test_resume_after_kill_gives_the_uninterrupted_numbers(tmp_path, model_path)
 def test_a_dying_worker_is_replaced_and_the_episode_retried(tmp_path, monkeypatch):
     tasks = make_tasks(["sumo-manual"], [COND], 3, seed=1)
     monkeypatch.setenv(CRASH_ENV, tasks[1].episode_id)
-    cfg = BatchConfig(out=tmp_path)
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(scratch))
+    monkeypatch.setenv("TMPDIR", str(scratch))  # and in the spawned workers
+    cfg = BatchConfig(out=tmp_path / "out")
     result = run_batch(tasks, cfg, workers=1)
+    assert list(scratch.iterdir()) == []  # the dead worker's scenario files went too
     assert sorted(r.episode for r in result.records) == sorted(t.episode_id for t in tasks)
     assert [f["episode"] for f in result.failures] == [tasks[1].episode_id]
     assert "worker died" in result.failures[0]["errors"][0]
     retried = next(r for r in result.records if r.episode == tasks[1].episode_id)
     assert retried.extra["attempts"] == 2
-    assert (tmp_path / "failures.jsonl").read_text().count(tasks[1].episode_id) == 1
+    assert (cfg.out / "failures.jsonl").read_text().count(tasks[1].episode_id) == 1
 
 
 @pytest.mark.slow

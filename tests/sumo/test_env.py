@@ -1,5 +1,7 @@
 """``freeway/Sumo-v0`` passes gymnasium's checker and runs several at once in traci mode."""
 
+import gc
+
 import gymnasium as gym
 import numpy as np
 from gymnasium.utils.env_checker import check_env
@@ -48,3 +50,14 @@ def test_on_our_freeway_the_grid_and_the_bridge_agree_on_feasible_actions():
                 obs, info = env.reset(seed=int(rng.integers(1000)))
     finally:
         env.close()
+
+
+def test_an_env_that_is_never_closed_still_removes_its_scenario_files():
+    register()
+    env = gym.make("freeway/Sumo-v0").unwrapped
+    env.reset(seed=0)
+    tmp = env._tmp
+    assert any(tmp.iterdir())
+    del env
+    gc.collect()
+    assert not tmp.exists()
