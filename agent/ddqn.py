@@ -307,6 +307,9 @@ class LearnerConfig:
     max_grad_norm: float = 10.0
     #: Rewards are multiplied by this before learning; a crash costs thousands of units.
     reward_scale: float = 0.01
+    #: The learner charges a crash this many times the contract's ``crash_penalty`` (1 = as
+    #: the contract); validation, checkpoint selection and the tables keep the contract's.
+    crash_weight: float = 1.0
     #: Learn h(Q) (:func:`value_rescale`) rather than Q.
     value_rescaling: bool = True
     #: The learning rate falls linearly to this fraction of itself over the run.

@@ -16,6 +16,7 @@ import torch
 from tqdm import tqdm
 
 from agent.checkpoint import load_checkpoint, save_checkpoint
+from agent.contract import DrivingConfig, crash_penalty
 from agent.contract.feasible import feasible_actions
 from agent.ddqn import (
     DoubleDQN,
@@ -32,6 +33,14 @@ from agent.results import summarize
 
 #: Validation scenarios come from this seed, which no table uses by default.
 VALIDATION_SEED = 999_983
+
+
+def charged_rewards(rewards: np.ndarray, terminated: np.ndarray, crash_weight: float) -> np.ndarray:
+    """The rewards the learner sees: a crash, the only way an episode terminates, charged
+    ``crash_weight`` times the contract's penalty instead of once."""
+    if crash_weight == 1.0:
+        return rewards
+    return rewards - (crash_weight - 1.0) * crash_penalty(DrivingConfig()) * terminated
 
 
 @dataclass(frozen=True)
@@ -255,6 +264,7 @@ def train(
                     real_next[i] = info["final_obs"][i]
                 episodes += int(done.sum())
                 recent_returns += [float(r) for r in np.asarray(info["episode"]["r"])[done]]
+            rewards = charged_rewards(rewards, terminated, cfg.learner.crash_weight)
             transitions = n_step[k].push(obs[k], actions, rewards, real_next, terminated, done)
             if transitions:
                 buffer.add(*transitions)

@@ -83,6 +83,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     learner_option(
         p,
+        "--crash-weight",
+        "crash_weight",
+        float_in(1, 100, high_open=False),
+        "learn as if a crash cost this many times the contract's crash penalty, in [1, 100]; "
+        "validation and selection keep the contract's reward",
+    )
+    learner_option(
+        p,
         "--ema-decay",
         "ema_decay",
         float_in(0, 1),

@@ -3,15 +3,17 @@
 import csv
 import hashlib
 
+import numpy as np
 import pytest
 import torch
 
 from agent.checkpoint import load_checkpoint, save_checkpoint
 from agent.cli import main
+from agent.contract import DrivingConfig, crash_penalty
 from agent.ddqn import DoubleDQN, LearnerConfig
 from agent.demos import DemoConfig
 from agent.model import QNetwork
-from agent.train import TrainConfig, train
+from agent.train import TrainConfig, charged_rewards, train
 
 TINY = dict(
     total_env_steps=2048,
@@ -79,6 +81,21 @@ def test_same_seed_same_training(tmp_path, learner):
     a, b, c = run("a", 1), run("b", 1), run("c", 2)
     assert a[1] == b[1]
     assert a[1] != c[1]
+
+
+def test_crash_weight_charges_crashes_only_and_changes_what_is_learned(tmp_path):
+    rewards, terminated = np.array([-1.0, -2.0, -3.0]), np.array([False, True, False])
+    np.testing.assert_array_equal(charged_rewards(rewards, terminated, 1.0), rewards)
+    heavier = charged_rewards(rewards, terminated, 3.0)
+    np.testing.assert_array_equal(heavier[[0, 2]], rewards[[0, 2]])
+    assert heavier[1] == pytest.approx(-2.0 - 2 * crash_penalty(DrivingConfig()))
+
+    def checksum(name, weight):
+        learner = LearnerConfig(crash_weight=weight)
+        train(TrainConfig(seed=1, learner=learner, **TINY), tmp_path / name, "t", progress=False)
+        return load_checkpoint(tmp_path / name / "model.pt")[1]["checksum"]
+
+    assert checksum("once", 1.0) != checksum("thrice", 3.0)  # the tiny run does crash
 
 
 @pytest.mark.slow
