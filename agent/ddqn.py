@@ -11,7 +11,7 @@ from torch.optim.swa_utils import AveragedModel, get_ema_multi_avg_fn
 
 from agent.contract import Action, GridSpec
 from agent.contract.feasible import feasible_actions
-from agent.model import Encoding, QNetwork
+from agent.model import Encoding, QNetwork, extend_first_layer, extends
 
 #: The action that mirrors each action when left and right are swapped.
 MIRRORED_ACTION = torch.tensor(
@@ -364,7 +364,10 @@ class DoubleDQN:
         return self.averaged.module
 
     def load_weights(self, net: QNetwork) -> None:
-        """Start both nets from ``net``'s weights (the average starts at the first update)."""
+        """Start both nets from ``net``'s weights (the average starts at the first update); a
+        net of a narrower encoding is extended to the learner's (:func:`extend_first_layer`)."""
+        if extends(self.online.encoding, net.encoding):
+            net = extend_first_layer(net, self.online.encoding)
         if net.encoding != self.online.encoding:
             raise ValueError(
                 f"the initial weights encode grids as {net.encoding!r}, the learner as "

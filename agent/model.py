@@ -13,6 +13,14 @@ m/s. Two encodings (:data:`ENCODINGS`):
   ``SPEED_TOP``, the fastest speed our simulator shows (the ego's cap), the channel saturates
   rather than extrapolate at that gain (SUMO's fast drivers go 25 m/s); the first channel
   still carries the speed.
+- ``"speed-relative"``: those 1050 plus 525 with each occupied tile's speed relative to the
+  ego's, ``(v - v_ego) / SPEED_DETAIL`` clipped to +-:data:`RELATIVE_CLIP`, 0 elsewhere and on
+  the ego's own tiles. How fast a gap closes is the quantity a crash turns on, and from the
+  first two channels the net must learn it as a product of two tiles. Above 21 m/s the second
+  channel saturates, so a 25 m/s car behind the ego looked like one keeping its pace; here it
+  closes at +1 per 4 m/s. Its first 1050 inputs are ``"speed-detail"``'s, so a
+  ``"speed-detail"`` net extends to it with the new inputs' weights at zero
+  (:func:`extend_first_layer`), computing the same Q-values until training moves them.
 """
 
 from typing import Literal, get_args
@@ -31,15 +39,32 @@ INPUT_SCALE = 30.0
 SPEED_CENTRE = 16.0
 SPEED_DETAIL = 4.0
 SPEED_TOP = 21.0
-Encoding = Literal["scaled", "speed-detail"]
+#: The relative-speed channel is clipped to this many units (16 m/s either way).
+RELATIVE_CLIP = 4.0
+Encoding = Literal["scaled", "speed-detail", "speed-relative"]
 ENCODINGS: tuple[str, ...] = get_args(Encoding)
+#: The channels of each encoding, in the order the first layer reads them; each encoding
+#: starts with the channels of the one before it.
+CHANNELS: dict[str, tuple[str, ...]] = {
+    "scaled": ("scaled",),
+    "speed-detail": ("scaled", "speed"),
+    "speed-relative": ("scaled", "speed", "relative"),
+}
+#: The flat index of the ego's front tile (middle row; its front is ``behind_m`` into the row).
+_SPEC = GridSpec()
+EGO_TILE = (_SPEC.rows // 2) * _SPEC.tiles + int(_SPEC.behind_m / _SPEC.tile_m) - 1
+
+
+def channels(encoding: str) -> tuple[str, ...]:
+    """The channels of ``encoding``; a clear error for an unknown one."""
+    if encoding not in CHANNELS:
+        raise ValueError(f"input encoding must be one of {', '.join(ENCODINGS)}, got {encoding!r}")
+    return CHANNELS[encoding]
 
 
 def n_features(n_inputs: int, encoding: str) -> int:
     """How many values the first layer sees for a grid of ``n_inputs`` tiles."""
-    if encoding not in ENCODINGS:
-        raise ValueError(f"input encoding must be one of {', '.join(ENCODINGS)}, got {encoding!r}")
-    return n_inputs * (2 if encoding == "speed-detail" else 1)
+    return n_inputs * len(channels(encoding))
 
 
 def speed_channel(grids):
@@ -52,14 +77,28 @@ def speed_channel(grids):
     return np.where(grids > 0, detail, 0.0).astype(np.float32, copy=False)
 
 
+def relative_channel(grids):
+    """The ``"speed-relative"`` channel: each occupied tile's speed minus the ego's (read from
+    its own front tile), per ``SPEED_DETAIL`` and clipped; 0 on free road and off it."""
+    ego = grids[..., EGO_TILE : EGO_TILE + 1]
+    if isinstance(grids, torch.Tensor):
+        rel = ((grids - ego) / SPEED_DETAIL).clamp(-RELATIVE_CLIP, RELATIVE_CLIP)
+        return torch.where(grids > 0, rel, 0.0)
+    rel = np.clip((grids - ego) / SPEED_DETAIL, -RELATIVE_CLIP, RELATIVE_CLIP)
+    return np.where(grids > 0, rel, 0.0).astype(np.float32, copy=False)
+
+
+_CHANNEL_FNS = {"speed": speed_channel, "relative": relative_channel}
+
+
 def encode(grids, encoding: str):
     """What the first layer reads for raw grids (torch or numpy, (N, 525)): see the module."""
-    x = grids / INPUT_SCALE
-    if encoding != "speed-detail":
-        return x
+    parts = [grids / INPUT_SCALE] + [_CHANNEL_FNS[c](grids) for c in channels(encoding)[1:]]
+    if len(parts) == 1:
+        return parts[0]
     if isinstance(grids, torch.Tensor):
-        return torch.cat([x, speed_channel(grids)], dim=-1)
-    return np.concatenate([x, speed_channel(grids)], axis=-1)
+        return torch.cat(parts, dim=-1)
+    return np.concatenate(parts, axis=-1)
 
 
 class QNetwork(nn.Module):
@@ -85,6 +124,29 @@ class QNetwork(nn.Module):
         return self.layers(encode(grids, self.encoding))
 
 
+def extends(wider: str, narrower: str) -> bool:
+    """Whether encoding ``wider`` reads ``narrower``'s channels first, then more."""
+    a, b = channels(wider), channels(narrower)
+    return len(a) > len(b) and a[: len(b)] == b
+
+
+@torch.no_grad()
+def extend_first_layer(net: QNetwork, encoding: Encoding) -> QNetwork:
+    """``net`` as a net of the wider ``encoding``: the same weights, and zero for the new
+    channels' inputs, so it computes the same Q-values; fine-tuning then learns to use them."""
+    if not extends(encoding, net.encoding):
+        raise ValueError(f"a {net.encoding!r} net does not extend to {encoding!r}")
+    wide = QNetwork(net.n_inputs, net.n_actions, encoding)
+    old = net.layers[0].weight
+    wide.layers[0].weight.zero_()
+    wide.layers[0].weight[:, : old.shape[1]] = old
+    wide.layers[0].bias.copy_(net.layers[0].bias)
+    for i in range(1, len(net.layers)):
+        if isinstance(net.layers[i], nn.Linear):
+            wide.layers[i].load_state_dict(net.layers[i].state_dict())
+    return wide
+
+
 class NumpyQ:
     """The same forward pass in numpy: ~10 us for one grid, no torch overhead per call."""
 
@@ -92,17 +154,20 @@ class NumpyQ:
         lin = [m for m in net.layers if isinstance(m, nn.Linear)]
         self.weights = [m.weight.detach().numpy().T.astype(np.float32).copy() for m in lin]
         self.biases = [m.bias.detach().numpy().astype(np.float32).copy() for m in lin]
-        self.detail = None
-        if net.encoding == "speed-detail":  # the speed channel's rows of the first layer
-            self.weights[0], self.detail = np.split(self.weights[0], 2)
-            self.detail = np.ascontiguousarray(self.detail)
-        self.weights[0] = np.ascontiguousarray(self.weights[0] / np.float32(INPUT_SCALE))
+        # the first layer's rows per channel: the scaled one folds its 1/30 into the weights
+        names = channels(net.encoding)
+        first, *extra = np.split(self.weights[0], len(names))
+        self.weights[0] = np.ascontiguousarray(first / np.float32(INPUT_SCALE))
+        self.extra = [
+            (_CHANNEL_FNS[c], np.ascontiguousarray(w))
+            for c, w in zip(names[1:], extra, strict=True)
+        ]
 
     def __call__(self, grids: np.ndarray) -> np.ndarray:
         g = np.asarray(grids, dtype=np.float32)
         h = g @ self.weights[0] + self.biases[0]
-        if self.detail is not None:
-            h += speed_channel(g) @ self.detail
+        for channel, w in self.extra:
+            h += channel(g) @ w
         np.maximum(h, 0.0, out=h)
         last = len(self.weights) - 1
         for i in range(1, len(self.weights)):

@@ -8,7 +8,7 @@ from agent.checkpoint import CheckpointError, load_checkpoint
 from agent.cli.common import UsageError, command_line, float_in, int_at_least, writable_dir
 from agent.ddqn import LearnerConfig
 from agent.demos import DemoConfig
-from agent.model import ENCODINGS
+from agent.model import ENCODINGS, extends
 from agent.train import DEMOS_IN_SUMO, MIRROR_IN_SUMO, TrainConfig, train
 
 DEFAULTS = TrainConfig()
@@ -168,8 +168,10 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--input-encoding",
         choices=ENCODINGS,
         default=None,
-        help="how the nets encode a grid: scaled, or speed-detail with a channel that resolves "
-        f"each vehicle's speed (default: --init's, else {DEFAULTS.learner.input_encoding})",
+        help="how the nets encode a grid: scaled; speed-detail, with a channel that resolves "
+        "each vehicle's speed; speed-relative, with one more for its speed relative to the "
+        "ego's. With --init, a wider encoding than its own starts the new inputs at zero "
+        f"(default: --init's, else {DEFAULTS.learner.input_encoding})",
     )
     p.add_argument("--threads", type=int_at_least(1), default=DEFAULTS.torch_threads)
     p.set_defaults(func=run)
@@ -219,10 +221,11 @@ def run(args: argparse.Namespace) -> int:
             init_encoding = load_checkpoint(args.init)[0].encoding
         except CheckpointError as exc:
             raise UsageError(f"--init: {exc}") from None
-        if args.input_encoding not in (None, init_encoding):
+        wanted = args.input_encoding
+        if wanted not in (None, init_encoding) and not extends(wanted, init_encoding):
             raise UsageError(
-                f"--input-encoding {args.input_encoding}: --init {args.init} encodes grids as "
-                f"{init_encoding}"
+                f"--input-encoding {wanted}: --init {args.init} encodes grids as "
+                f"{init_encoding}, which does not extend to {wanted}"
             )
     args.input_encoding = args.input_encoding or init_encoding or DEFAULTS.learner.input_encoding
     learner = {f.name: getattr(args, f.name) for f in fields(LearnerConfig) if f.name in args}

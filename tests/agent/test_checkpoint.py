@@ -4,7 +4,17 @@ import pytest
 import torch
 
 from agent.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
-from agent.model import ENCODINGS, SPEED_DETAIL, NumpyQ, QNetwork, speed_channel
+from agent.model import (
+    EGO_TILE,
+    ENCODINGS,
+    RELATIVE_CLIP,
+    SPEED_DETAIL,
+    NumpyQ,
+    QNetwork,
+    extend_first_layer,
+    relative_channel,
+    speed_channel,
+)
 
 
 @pytest.mark.parametrize("encoding", ENCODINGS)
@@ -76,3 +86,33 @@ def test_speed_detail_resolves_a_metre_per_second_on_occupied_tiles_up_to_21():
     beyond[0, 245:250] = 25.0  # faster than anything our simulator shows: saturated
     assert torch.equal(speed_channel(beyond), speed_channel(faster))
     assert (speed_channel(beyond.numpy()) == speed_channel(faster.numpy())).all()
+
+
+def test_speed_relative_gives_each_occupied_tile_its_speed_against_the_egos():
+    grid = torch.zeros(1, 525)
+    grid[0, :175] = -1.0  # off-road row
+    grid[0, EGO_TILE - 4 : EGO_TILE + 1] = 21.0  # the ego's tiles
+    grid[0, 175 + 20 : 175 + 25] = 25.0  # a fast car 50 m behind, in the ego's lane
+    grid[0, 350 + 120 : 350 + 125] = 17.0  # a slower one ahead, in the lane to the right
+    grid[0, 350 + 0 : 350 + 5] = 60.0  # beyond the clip
+    rel = relative_channel(grid)
+    assert (rel[0, EGO_TILE - 4 : EGO_TILE + 1] == 0).all()  # the ego against itself
+    assert torch.allclose(rel[0, 195:200], torch.full((5,), 4 / SPEED_DETAIL))
+    assert torch.allclose(rel[0, 470:475], torch.full((5,), -4 / SPEED_DETAIL))
+    assert (rel[0, 350:355] == RELATIVE_CLIP).all()
+    assert (rel[0, :175] == 0).all() and (rel[grid == 0] == 0).all()  # off-road, free road
+    assert (relative_channel(grid.numpy()) == rel.numpy()).all()
+    assert EGO_TILE == 175 + 74  # the middle row; the ego's front at 75 m into the 175 m
+
+
+def test_a_net_extended_to_a_wider_encoding_computes_the_same_q_values():
+    torch.manual_seed(1)
+    narrow = QNetwork(encoding="speed-detail")
+    wide = extend_first_layer(narrow, "speed-relative")
+    grids = torch.rand(16, 525) * 25 * (torch.rand(16, 525) > 0.7)
+    with torch.no_grad():
+        assert torch.allclose(wide(grids), narrow(grids))
+    with pytest.raises(ValueError, match="does not extend"):
+        extend_first_layer(wide, "speed-detail")
+    with pytest.raises(ValueError, match="does not extend"):
+        extend_first_layer(QNetwork(encoding="scaled"), "scaled")

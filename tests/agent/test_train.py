@@ -205,3 +205,22 @@ def test_fine_tuning_takes_the_encoding_of_its_initial_weights(tmp_path, capsys)
         DoubleDQN(LearnerConfig(input_encoding="scaled")).load_weights(
             QNetwork(encoding="speed-detail")
         )
+
+
+def test_fine_tuning_may_widen_the_encoding_and_starts_from_the_same_q_values(tmp_path):
+    torch.manual_seed(0)
+    narrow = QNetwork(encoding="speed-detail")
+    init = tmp_path / "init.pt"
+    save_checkpoint(init, narrow, {"command": "test"})
+    learner = DoubleDQN(LearnerConfig(input_encoding="speed-relative"))
+    learner.load_weights(load_checkpoint(init)[0])
+    grids = torch.rand(32, 525) * 25 * (torch.rand(32, 525) > 0.7)
+    with torch.no_grad():
+        assert torch.allclose(learner.online(grids), narrow(grids))
+        assert torch.allclose(learner.target(grids), narrow(grids))
+    tiny = ["--num-envs", "4", "--steps", "64", "--learning-starts", "32"]
+    tiny += ["--eval-every", "64", "--eval-episodes", "1", "--updates-per-step", "1"]
+    out = tmp_path / "wide"
+    args = ["train", "--init", str(init), "--input-encoding", "speed-relative", "--out", str(out)]
+    assert main([*args, *tiny]) == 0
+    assert load_checkpoint(out / "model.pt")[0].encoding == "speed-relative"
