@@ -11,7 +11,7 @@ POLICY ?= rl
 TABLE_EPISODES ?= 100
 RESULTS := docs/results
 
-.PHONY: setup test test-fast demo train train-scaled train-sumo bench tables scenario serve cosim lint clean
+.PHONY: setup test test-fast demo train train-sumo bench tables scenario serve cosim lint clean
 
 $(STAMP): pyproject.toml
 	@command -v $(PY) >/dev/null 2>&1 || { echo "$(PY) not found: install Python 3.11 (apt-get install python3.11 python3.11-venv)"; exit 1; }
@@ -44,16 +44,11 @@ train: setup
 	$(BIN)/freeway train --sim freeway --seed 2 --init models/freeway/model.pt --lr 1e-4 \
 		--eps-start 0.02 --steps 800000 --learning-starts 20000 --out models/freeway/tuned
 
-# The scaled-encoding model of our simulator that SUMO's fine-tune starts from: it transferred
-# to SUMO better than the speed-detail one (README). Its second stage kept these weights.
-train-scaled: setup
-	$(BIN)/freeway train --sim freeway --seed 0 --input-encoding scaled --out models/freeway/scaled
-
 # The paper trains its SUMO policy on SUMO scenarios: we fine-tune our simulator's model there,
 # gently (a small learning rate, little exploration); advantage learning as by default, and no
 # mirroring, which is off in SUMO: its drivers are not left-right symmetric.
 train-sumo: setup
-	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/scaled/model.pt --steps 100000 \
+	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/tuned/model.pt --steps 300000 \
 		--num-envs 4 --updates-per-step 1 --eps-start 0.02 --lr 5e-5 --learning-starts 10000 \
 		--eval-every 20000 --eval-episodes 200 --out models/sumo
 

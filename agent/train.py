@@ -15,7 +15,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from agent.checkpoint import load_checkpoint, save_checkpoint
+from agent.checkpoint import git_commit, load_checkpoint, save_checkpoint
 from agent.contract import DrivingConfig, crash_penalty
 from agent.contract.feasible import feasible_actions
 from agent.ddqn import (
@@ -203,6 +203,7 @@ def train(
     rows: list[dict] = []
     best: dict | None = None
     start = time.perf_counter()
+    commit = git_commit()  # the code that trains, not whatever HEAD is when a checkpoint lands
     env_steps, episodes, recent_returns, losses = 0, 0, [], []
     next_eval = cfg.eval_every_steps
     bar = tqdm(total=cfg.total_env_steps, unit="step", desc="train", disable=not progress)
@@ -232,7 +233,12 @@ def train(
         )
         if best is not None and not _better(row, best):
             return best
-        meta = {"command": command, "train_config": asdict(cfg), "selected_at": row}
+        meta = {
+            "command": command,
+            "git_commit": commit,
+            "train_config": asdict(cfg),
+            "selected_at": row,
+        }
         save_checkpoint(out / "model.pt", learner.policy_net, meta)
         return row
 

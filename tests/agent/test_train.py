@@ -224,3 +224,13 @@ def test_fine_tuning_may_widen_the_encoding_and_starts_from_the_same_q_values(tm
     args = ["train", "--init", str(init), "--input-encoding", "speed-relative", "--out", str(out)]
     assert main([*args, *tiny]) == 0
     assert load_checkpoint(out / "model.pt")[0].encoding == "speed-relative"
+
+
+def test_a_checkpoint_records_the_commit_its_training_started_at(tmp_path, monkeypatch):
+    import agent.checkpoint
+    import agent.train
+
+    monkeypatch.setattr(agent.train, "git_commit", lambda: "at-start")
+    monkeypatch.setattr(agent.checkpoint, "git_commit", lambda: "committed-meanwhile")
+    train(TrainConfig(**TINY), tmp_path, "test", progress=False)
+    assert load_checkpoint(tmp_path / "model.pt")[1]["git_commit"] == "at-start"

@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+
+<!-- generated on 2026-12-15T10:03:02.587935+00:00 by Eclipse SUMO libsumo 1.28.0
+<libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
+
+    <input>
+        <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
+        <route-files value="/tmp/freeway-batch-85rpoflq/freeway-sumo-4kcbh7wd/routes_v18_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-85rpoflq/freeway-sumo-4kcbh7wd/vtypes_v18_g0.5_f0.1.add.xml"/>
+    </input>
+
+    <output>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0.5-e0088.xml"/>
+    </output>
+
+    <time>
+        <step-length value="0.1"/>
+    </time>
+
+    <processing>
+        <step-method.ballistic value="true"/>
+        <collision.action value="warn"/>
+        <collision.check-junctions value="false"/>
+        <collision.mingap-factor value="1"/>
+        <time-to-teleport value="-1"/>
+    </processing>
+
+    <report>
+        <no-warnings value="true"/>
+        <duration-log.disable value="true"/>
+        <no-step-log value="true"/>
+    </report>
+
+    <random_number>
+        <seed value="1060776595"/>
+    </random_number>
+
+</libsumoConfiguration>
+-->
+
+<collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
+    <collision time="56.70" type="collision" lane="road_2" pos="557.31" collider="ego" victim="m2.5" colliderType="ego_policy" victimType="slow" colliderSpeed="19.60" victimSpeed="16.96" colliderFront="557.31,-1.60" colliderBack="552.31,-1.60" victimFront="564.25,-1.60" victimBack="559.25,-1.60"/>
+</collisions>
