@@ -1,7 +1,7 @@
 """The Q-network of the paper (hidden layers 256 and 128) and a numpy twin for fast inference.
 
 The net takes the contract's raw grid and encodes it itself, so every caller passes grids in
-m/s. Two encodings (:data:`ENCODINGS`):
+m/s. Three encodings (:data:`ENCODINGS`), each reading the channels of the one before it first:
 
 - ``"scaled"``: the grid divided by :data:`INPUT_SCALE`, 525 inputs. A car that moves by a tile
   changes two inputs by about 0.5, but a speed that changes by 1 m/s changes each of the five
