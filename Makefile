@@ -49,6 +49,7 @@ train: setup
 # mirroring, which is off in SUMO: its drivers are not left-right symmetric.
 train-sumo: setup
 	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/tuned/model.pt --steps 300000 \
+		--input-encoding speed-relative \
 		--num-envs 4 --updates-per-step 1 --eps-start 0.02 --lr 5e-5 --learning-starts 10000 \
 		--eval-every 20000 --eval-episodes 200 --out models/sumo
 

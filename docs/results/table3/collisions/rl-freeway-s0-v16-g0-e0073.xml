@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T10:03:15.362570+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-15T10:48:13.443141+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-85rpoflq/freeway-sumo-4kcbh7wd/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-85rpoflq/freeway-sumo-4kcbh7wd/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-o2bs7xnc/freeway-sumo-vinbmi_n/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-o2bs7xnc/freeway-sumo-vinbmi_n/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
@@ -39,5 +39,5 @@
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="43.20" type="side" lane="road_1" pos="259.20" collider="ego" victim="m2.6" colliderType="ego_policy" victimType="slow" colliderSpeed="21.00" victimSpeed="16.00" colliderFront="259.20,-4.80" colliderBack="254.20,-4.80" victimFront="262.70,-4.80" victimBack="257.70,-4.80"/>
+    <collision time="43.20" type="side" lane="road_1" pos="258.20" collider="ego" victim="m2.6" colliderType="ego_policy" victimType="slow" colliderSpeed="21.00" victimSpeed="16.00" colliderFront="258.20,-4.80" colliderBack="253.20,-4.80" victimFront="262.70,-4.80" victimBack="257.70,-4.80"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T10:03:16.382781+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-15T10:47:56.236364+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-85rpoflq/freeway-sumo-w8wuycem/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-85rpoflq/freeway-sumo-w8wuycem/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-o2bs7xnc/freeway-sumo-f_dkzdal/routes_v18_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-o2bs7xnc/freeway-sumo-f_dkzdal/vtypes_v18_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0091.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0-e0046.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="2090325363"/>
+        <seed value="766469984"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="78.20" type="collision" lane="road_2" pos="1014.20" collider="ego" victim="m0.4" colliderType="ego_policy" victimType="fast" colliderSpeed="18.00" victimSpeed="16.00" colliderFront="1014.20,-1.60" colliderBack="1009.20,-1.60" victimFront="1021.18,-1.60" victimBack="1016.18,-1.60"/>
+    <collision time="89.10" type="collision" lane="road_2" pos="1204.31" collider="ego" victim="m2.3" colliderType="ego_policy" victimType="slow" colliderSpeed="20.40" victimSpeed="18.00" colliderFront="1204.31,-1.60" colliderBack="1199.31,-1.60" victimFront="1211.10,-1.60" victimBack="1206.10,-1.60"/>
 </collisions>

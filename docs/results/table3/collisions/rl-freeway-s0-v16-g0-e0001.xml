@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T10:03:25.654914+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-15T10:48:10.752469+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-85rpoflq/freeway-sumo-4kcbh7wd/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-85rpoflq/freeway-sumo-4kcbh7wd/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-o2bs7xnc/freeway-sumo-f_dkzdal/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-o2bs7xnc/freeway-sumo-f_dkzdal/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0010.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0001.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1159907504"/>
+        <seed value="263159158"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="74.60" type="collision" lane="road_0" pos="875.71" collider="ego" victim="m0.2" colliderType="ego_policy" victimType="slow" colliderSpeed="16.60" victimSpeed="14.99" colliderFront="875.71,-8.00" colliderBack="870.71,-8.00" victimFront="882.55,-8.00" victimBack="877.55,-8.00"/>
+    <collision time="67.30" type="collision" lane="road_1" pos="775.79" collider="ego" victim="m2.3" colliderType="ego_policy" victimType="slow" colliderSpeed="16.80" victimSpeed="16.00" colliderFront="775.79,-4.80" colliderBack="770.79,-4.80" victimFront="782.70,-4.80" victimBack="777.70,-4.80"/>
 </collisions>
