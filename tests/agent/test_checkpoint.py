@@ -111,7 +111,7 @@ def test_a_net_extended_to_a_wider_encoding_computes_the_same_q_values():
     wide = extend_first_layer(narrow, "speed-relative")
     grids = torch.rand(16, 525) * 25 * (torch.rand(16, 525) > 0.7)
     with torch.no_grad():
-        assert torch.allclose(wide(grids), narrow(grids))
+        assert torch.allclose(wide(grids), narrow(grids), atol=1e-6)  # float sums differ
     with pytest.raises(ValueError, match="does not extend"):
         extend_first_layer(wide, "speed-detail")
     with pytest.raises(ValueError, match="does not extend"):

@@ -216,8 +216,8 @@ def test_fine_tuning_may_widen_the_encoding_and_starts_from_the_same_q_values(tm
     learner.load_weights(load_checkpoint(init)[0])
     grids = torch.rand(32, 525) * 25 * (torch.rand(32, 525) > 0.7)
     with torch.no_grad():
-        assert torch.allclose(learner.online(grids), narrow(grids))
-        assert torch.allclose(learner.target(grids), narrow(grids))
+        assert torch.allclose(learner.online(grids), narrow(grids), atol=1e-6)
+        assert torch.allclose(learner.target(grids), narrow(grids), atol=1e-6)
     tiny = ["--num-envs", "4", "--steps", "64", "--learning-starts", "32"]
     tiny += ["--eval-every", "64", "--eval-episodes", "1", "--updates-per-step", "1"]
     out = tmp_path / "wide"
