@@ -17,7 +17,8 @@ from agent.cosim import COMPOSE_FILE, REPO, CosimPlan, compose_text, free_port, 
 def test_cosim_runs_three_processes_and_stops_them(tmp_path, model_path):
     out = tmp_path / "cosim"
     cmd = [sys.executable, "-m", "agent.cosim", "--episodes", "1", "--model", str(model_path)]
-    done = subprocess.run([*cmd, "--out", str(out)], capture_output=True, text=True, timeout=120)
+    cmd += ["--health-timeout", "150"]  # a loaded machine once took over 60 s to start one
+    done = subprocess.run([*cmd, "--out", str(out)], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-3000:]
     assert re.search(r"^\| rl \| 18 \| 0 \| 1 \|", done.stdout, re.M), done.stdout
     assert "actions from http://127.0.0.1:" in done.stdout
