@@ -298,6 +298,8 @@ def train(
                 break
     bar.close()
     log_file.close()
+    for env in envs:  # SUMO's envs hold a SUMO and scenario files per subprocess
+        env.close()
     plot_learning_curve(rows, out / "learning_curve.png")
     return {"best": best, "rows": rows}
 

@@ -2,6 +2,7 @@
 
 import csv
 import hashlib
+import tempfile
 
 import numpy as np
 import pytest
@@ -99,7 +100,11 @@ def test_crash_weight_charges_crashes_only_and_changes_what_is_learned(tmp_path)
 
 
 @pytest.mark.slow
-def test_training_in_sumo_from_a_checkpoint(tmp_path):
+def test_training_in_sumo_from_a_checkpoint(tmp_path, monkeypatch):
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(scratch))
+    monkeypatch.setenv("TMPDIR", str(scratch))  # and in the envs' subprocesses
     torch.manual_seed(0)
     init = tmp_path / "init.pt"
     save_checkpoint(init, QNetwork(), {"command": "test"})
@@ -131,6 +136,7 @@ def test_training_in_sumo_from_a_checkpoint(tmp_path):
     assert meta["train_config"]["sim"] == "sumo"
     assert meta["train_config"]["init_model"] == str(init)
     assert meta["train_config"]["learner"]["mirror"] is False  # SUMO's traffic is asymmetric
+    assert not [p.name for p in scratch.iterdir() if p.name.startswith("freeway-")]  # closed
 
 
 def test_mirrored_replay_is_refused_in_sumo():
