@@ -54,7 +54,7 @@ def save_checkpoint(path: Path, net: QNetwork, meta: dict[str, Any]) -> str:
                 "actions": list(ACTION_NAMES),
                 "checksum": checksum,
                 "input_encoding": net.encoding,
-                "git_commit": git_commit(),
+                "git_commit": meta.get("git_commit") or git_commit(),  # training passes its own
                 **meta,
             },
             default=float,

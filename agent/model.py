@@ -30,6 +30,7 @@ import torch
 from torch import nn
 
 from agent.contract import ACTION_NAMES, GridSpec
+from agent.contract.feasible import ego_tile
 
 HIDDEN = (256, 128)
 #: Grids carry speeds in m/s; dividing by this inside the net keeps the contract raw m/s.
@@ -50,9 +51,8 @@ CHANNELS: dict[str, tuple[str, ...]] = {
     "speed-detail": ("scaled", "speed"),
     "speed-relative": ("scaled", "speed", "relative"),
 }
-#: The flat index of the ego's front tile (middle row; its front is ``behind_m`` into the row).
-_SPEC = GridSpec()
-EGO_TILE = (_SPEC.rows // 2) * _SPEC.tiles + int(_SPEC.behind_m / _SPEC.tile_m) - 1
+#: The flat index of the tile that carries the ego's speed, where the grid's contract puts it.
+EGO_TILE = ego_tile()
 
 
 def channels(encoding: str) -> tuple[str, ...]:
@@ -67,25 +67,32 @@ def n_features(n_inputs: int, encoding: str) -> int:
     return n_inputs * len(channels(encoding))
 
 
+def _on_occupied(grids, values):
+    """``values`` on occupied tiles (speed > 0), 0 on free road and off it; float32."""
+    if isinstance(grids, torch.Tensor):
+        return torch.where(grids > 0, values, 0.0)
+    return np.where(grids > 0, values, 0.0).astype(np.float32, copy=False)
+
+
 def speed_channel(grids):
     """The ``"speed-detail"`` channel: each occupied tile's speed about the centre, capped at
     ``SPEED_TOP``; 0 on free road and off it."""
     if isinstance(grids, torch.Tensor):
         detail = (grids.clamp(max=SPEED_TOP) - SPEED_CENTRE) / SPEED_DETAIL
-        return torch.where(grids > 0, detail, 0.0)
-    detail = (np.minimum(grids, SPEED_TOP) - SPEED_CENTRE) / SPEED_DETAIL
-    return np.where(grids > 0, detail, 0.0).astype(np.float32, copy=False)
+    else:
+        detail = (np.minimum(grids, SPEED_TOP) - SPEED_CENTRE) / SPEED_DETAIL
+    return _on_occupied(grids, detail)
 
 
 def relative_channel(grids):
     """The ``"speed-relative"`` channel: each occupied tile's speed minus the ego's (read from
     its own front tile), per ``SPEED_DETAIL`` and clipped; 0 on free road and off it."""
-    ego = grids[..., EGO_TILE : EGO_TILE + 1]
+    rel = (grids - grids[..., EGO_TILE : EGO_TILE + 1]) / SPEED_DETAIL
     if isinstance(grids, torch.Tensor):
-        rel = ((grids - ego) / SPEED_DETAIL).clamp(-RELATIVE_CLIP, RELATIVE_CLIP)
-        return torch.where(grids > 0, rel, 0.0)
-    rel = np.clip((grids - ego) / SPEED_DETAIL, -RELATIVE_CLIP, RELATIVE_CLIP)
-    return np.where(grids > 0, rel, 0.0).astype(np.float32, copy=False)
+        rel = rel.clamp(-RELATIVE_CLIP, RELATIVE_CLIP)
+    else:
+        rel = np.clip(rel, -RELATIVE_CLIP, RELATIVE_CLIP)
+    return _on_occupied(grids, rel)
 
 
 _CHANNEL_FNS = {"speed": speed_channel, "relative": relative_channel}
@@ -137,13 +144,11 @@ def extend_first_layer(net: QNetwork, encoding: Encoding) -> QNetwork:
     if not extends(encoding, net.encoding):
         raise ValueError(f"a {net.encoding!r} net does not extend to {encoding!r}")
     wide = QNetwork(net.n_inputs, net.n_actions, encoding)
-    old = net.layers[0].weight
-    wide.layers[0].weight.zero_()
-    wide.layers[0].weight[:, : old.shape[1]] = old
-    wide.layers[0].bias.copy_(net.layers[0].bias)
-    for i in range(1, len(net.layers)):
-        if isinstance(net.layers[i], nn.Linear):
-            wide.layers[i].load_state_dict(net.layers[i].state_dict())
+    state = net.state_dict()
+    first = state["layers.0.weight"]
+    new_inputs = n_features(net.n_inputs, encoding) - first.shape[1]
+    state["layers.0.weight"] = torch.cat([first, first.new_zeros(len(first), new_inputs)], 1)
+    wide.load_state_dict(state)
     return wide
 
 

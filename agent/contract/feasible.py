@@ -23,10 +23,15 @@ def _front_tile(cfg: DrivingConfig) -> int:
     return int(round(cfg.grid.behind_m / cfg.grid.tile_m))
 
 
+def ego_tile(cfg: DrivingConfig = _DEFAULT) -> int:
+    """Flat index, in a (525,) grid, of the tile that carries the ego's speed: the one just
+    behind its front in the middle row, which the ego is painted over."""
+    return cfg.grid.tiles + _front_tile(cfg) - 1
+
+
 def ego_speed(grids: np.ndarray, cfg: DrivingConfig = _DEFAULT) -> np.ndarray:
-    """The ego's speed (N,): the tile just behind its front, which the ego is painted over."""
-    spec = cfg.grid
-    return np.asarray(grids).reshape(-1, spec.rows, spec.tiles)[:, 1, _front_tile(cfg) - 1]
+    """The ego's speed (N,), read from its own tile (:func:`ego_tile`)."""
+    return np.asarray(grids).reshape(-1, cfg.grid.size)[:, ego_tile(cfg)]
 
 
 def feasible_actions(grids: np.ndarray, cfg: DrivingConfig = _DEFAULT) -> np.ndarray:

@@ -26,6 +26,10 @@ TINY = dict(
     buffer_size=4096,
 )
 
+#: A tiny run on the command line, for the tests of --init.
+TINY_CLI = ["--num-envs", "4", "--steps", "64", "--learning-starts", "32"]
+TINY_CLI += ["--eval-every", "64", "--eval-episodes", "1", "--updates-per-step", "1"]
+
 
 @pytest.mark.slow
 def test_training_writes_model_log_and_curve(tmp_path):
@@ -197,14 +201,12 @@ def test_training_with_demonstrations_and_dagger_is_reproducible(tmp_path):
 def test_fine_tuning_takes_the_encoding_of_its_initial_weights(tmp_path, capsys):
     init = tmp_path / "init.pt"
     save_checkpoint(init, QNetwork(encoding="speed-detail"), {"command": "test"})
-    tiny = ["--num-envs", "4", "--steps", "64", "--learning-starts", "32"]
-    tiny += ["--eval-every", "64", "--eval-episodes", "1", "--updates-per-step", "1"]
-    code = main(["train", "--init", str(init), "--out", str(tmp_path / "a"), *tiny])
+    code = main(["train", "--init", str(init), "--out", str(tmp_path / "a"), *TINY_CLI])
     assert code == 0
     net, meta = load_checkpoint(tmp_path / "a" / "model.pt")
     assert net.encoding == meta["train_config"]["learner"]["input_encoding"] == "speed-detail"
     with pytest.raises(SystemExit) as exc:
-        main(["train", "--init", str(init), "--input-encoding", "scaled", *tiny])
+        main(["train", "--init", str(init), "--input-encoding", "scaled", *TINY_CLI])
     assert exc.value.code == 2
     assert "encodes grids as speed-detail" in capsys.readouterr().err
     with pytest.raises(ValueError, match="encode grids as 'speed-detail'"):
@@ -224,11 +226,9 @@ def test_fine_tuning_may_widen_the_encoding_and_starts_from_the_same_q_values(tm
     with torch.no_grad():
         assert torch.allclose(learner.online(grids), narrow(grids), atol=1e-6)
         assert torch.allclose(learner.target(grids), narrow(grids), atol=1e-6)
-    tiny = ["--num-envs", "4", "--steps", "64", "--learning-starts", "32"]
-    tiny += ["--eval-every", "64", "--eval-episodes", "1", "--updates-per-step", "1"]
     out = tmp_path / "wide"
     args = ["train", "--init", str(init), "--input-encoding", "speed-relative", "--out", str(out)]
-    assert main([*args, *tiny]) == 0
+    assert main([*args, *TINY_CLI]) == 0
     assert load_checkpoint(out / "model.pt")[0].encoding == "speed-relative"
 
 
