@@ -76,6 +76,9 @@ class TrainConfig:
     torch_threads: int = 1
     #: Stop early after this many seconds of wall time (0 = no limit); for equal-time benchmarks.
     max_wall_s: float = 0.0
+    #: Also keep every validated checkpoint as ``checkpoints/step-NNNNNNNN.pt``: validation
+    #: is noisy, so a run's candidates can be compared again on more episodes afterwards.
+    keep_checkpoints: bool = False
     #: Start from this checkpoint's weights (fine-tuning, e.g. in SUMO from our simulator's model).
     init_model: str | None = None
     learner: LearnerConfig = field(default_factory=LearnerConfig)
@@ -231,14 +234,17 @@ def train(
             col=row["eval_collisions"],
             des=f"{row['eval_desired_speed_pct']:.0f}%",
         )
-        if best is not None and not _better(row, best):
-            return best
         meta = {
             "command": command,
             "git_commit": commit,
             "train_config": asdict(cfg),
             "selected_at": row,
         }
+        if cfg.keep_checkpoints:
+            kept = out / "checkpoints" / f"step-{env_steps:08d}.pt"
+            save_checkpoint(kept, learner.policy_net, meta)
+        if best is not None and not _better(row, best):
+            return best
         save_checkpoint(out / "model.pt", learner.policy_net, meta)
         return row
 

@@ -174,6 +174,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         f"(default: --init's, else {DEFAULTS.learner.input_encoding})",
     )
     p.add_argument("--threads", type=int_at_least(1), default=DEFAULTS.torch_threads)
+    p.add_argument(
+        "--keep-checkpoints",
+        action="store_true",
+        help="also keep every validated checkpoint in OUT/checkpoints/, to compare them again "
+        "on more episodes (freeway evaluate / table3 --model)",
+    )
     p.set_defaults(func=run)
 
 
@@ -239,6 +245,7 @@ def run(args: argparse.Namespace) -> int:
         eval_every_steps=args.eval_every,
         eval_episodes=args.eval_episodes,
         torch_threads=args.threads,
+        keep_checkpoints=args.keep_checkpoints,
         updates_per_step=args.updates_per_step,
         eps_start=args.eps_start,
         init_model=args.init,

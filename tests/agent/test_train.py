@@ -240,3 +240,24 @@ def test_a_checkpoint_records_the_commit_its_training_started_at(tmp_path, monke
     monkeypatch.setattr(agent.checkpoint, "git_commit", lambda: "committed-meanwhile")
     train(TrainConfig(**TINY), tmp_path, "test", progress=False)
     assert load_checkpoint(tmp_path / "model.pt")[1]["git_commit"] == "at-start"
+
+
+def test_keep_checkpoints_keeps_every_validated_one_and_model_pt_is_the_best(tmp_path):
+    out = tmp_path / "run"
+    assert (
+        main(["train", "--out", str(out), "--keep-checkpoints", *TINY_CLI, "--steps", "128"]) == 0
+    )
+    kept = sorted((out / "checkpoints").glob("step-*.pt"))
+    with (out / "train_log.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert [p.name for p in kept] == [f"step-{int(r['env_steps']):08d}.pt" for r in rows]
+    best = max(rows, key=lambda r: float(r["eval_return"]))
+    best_meta = load_checkpoint(out / "model.pt")[1]
+    assert best_meta["selected_at"]["env_steps"] == int(best["env_steps"])
+    kept_meta = load_checkpoint(out / "checkpoints" / f"step-{int(best['env_steps']):08d}.pt")[1]
+    assert kept_meta["checksum"] == best_meta["checksum"]
+
+
+def test_without_keep_checkpoints_only_model_pt_is_written(tmp_path):
+    assert main(["train", "--out", str(tmp_path), *TINY_CLI]) == 0
+    assert (tmp_path / "model.pt").exists() and not (tmp_path / "checkpoints").exists()
