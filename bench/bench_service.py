@@ -23,7 +23,7 @@ from collections.abc import Callable
 from pathlib import Path
 from urllib.parse import urlsplit
 
-import httpx
+import httpx2 as httpx  # the maintained httpx (starlette moved to it)
 import numpy as np
 import orjson
 

@@ -1,11 +1,11 @@
-"""The service over a real socket: uvicorn on a free loopback port, httpx as the client."""
+"""The service over a real socket: uvicorn on a free loopback port, httpx2 as the client."""
 
 import threading
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
-import httpx
+import httpx2 as httpx
 import numpy as np
 import pytest
 import uvicorn
