@@ -66,6 +66,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     learner_option(
         p, "--n-step", "n_step", int_at_least(1), "steps per transition (n-step returns)"
     )
+    learner_option(
+        p,
+        "--gamma",
+        "gamma",
+        float_in(0, 1, low_open=True),
+        "discount per 1 s step, in (0, 1): the paper leaves it open; 0.95 weighs about the "
+        "next 20 s",
+    )
     p.add_argument(
         "--mirror",
         action=argparse.BooleanOptionalAction,

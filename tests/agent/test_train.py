@@ -261,3 +261,13 @@ def test_keep_checkpoints_keeps_every_validated_one_and_model_pt_is_the_best(tmp
 def test_without_keep_checkpoints_only_model_pt_is_written(tmp_path):
     assert main(["train", "--out", str(tmp_path), *TINY_CLI]) == 0
     assert (tmp_path / "model.pt").exists() and not (tmp_path / "checkpoints").exists()
+
+
+def test_gamma_reaches_the_learner_and_is_checked(tmp_path, capsys):
+    assert main(["train", "--out", str(tmp_path), "--gamma", "0.97", *TINY_CLI]) == 0
+    assert load_checkpoint(tmp_path / "model.pt")[1]["train_config"]["learner"]["gamma"] == 0.97
+    for bad in ("0", "1", "1.5"):
+        with pytest.raises(SystemExit) as exc:
+            main(["train", "--out", str(tmp_path), "--gamma", bad, *TINY_CLI])
+        assert exc.value.code == 2
+        assert "--gamma" in capsys.readouterr().err
