@@ -93,9 +93,10 @@ def register(sub: argparse._SubParsersAction) -> None:
         p,
         "--crash-weight",
         "crash_weight",
-        float_in(1, 100, high_open=False),
-        "learn as if a crash cost this many times the contract's crash penalty, in [1, 100]; "
-        "validation and selection keep the contract's reward",
+        float_in(0, 100, low_open=True, high_open=False),
+        "learn as if a crash cost this many times the contract's crash penalty, in (0, 100]; "
+        "below 1 the learner trades safety for speed; validation and selection keep the "
+        "contract's reward",
     )
     learner_option(
         p,

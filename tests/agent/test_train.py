@@ -94,6 +94,9 @@ def test_crash_weight_charges_crashes_only_and_changes_what_is_learned(tmp_path)
     heavier = charged_rewards(rewards, terminated, 3.0)
     np.testing.assert_array_equal(heavier[[0, 2]], rewards[[0, 2]])
     assert heavier[1] == pytest.approx(-2.0 - 2 * crash_penalty(DrivingConfig()))
+    lighter = charged_rewards(rewards, terminated, 0.25)
+    np.testing.assert_array_equal(lighter[[0, 2]], rewards[[0, 2]])
+    assert lighter[1] == pytest.approx(-2.0 + 0.75 * crash_penalty(DrivingConfig()))
 
     def checksum(name, weight):
         learner = LearnerConfig(crash_weight=weight)
@@ -263,11 +266,14 @@ def test_without_keep_checkpoints_only_model_pt_is_written(tmp_path):
     assert (tmp_path / "model.pt").exists() and not (tmp_path / "checkpoints").exists()
 
 
-def test_gamma_reaches_the_learner_and_is_checked(tmp_path, capsys):
+def test_gamma_reaches_the_learner_and_learner_options_are_checked(tmp_path, capsys):
     assert main(["train", "--out", str(tmp_path), "--gamma", "0.97", *TINY_CLI]) == 0
     assert load_checkpoint(tmp_path / "model.pt")[1]["train_config"]["learner"]["gamma"] == 0.97
-    for bad in ("0", "1", "1.5"):
+    for flag, bad in (("--gamma", "0"), ("--gamma", "1"), ("--gamma", "1.5")) + (
+        ("--crash-weight", "0"),
+        ("--crash-weight", "101"),
+    ):
         with pytest.raises(SystemExit) as exc:
-            main(["train", "--out", str(tmp_path), "--gamma", bad, *TINY_CLI])
+            main(["train", "--out", str(tmp_path), flag, bad, *TINY_CLI])
         assert exc.value.code == 2
-        assert "--gamma" in capsys.readouterr().err
+        assert flag in capsys.readouterr().err
