@@ -45,6 +45,8 @@ def save_checkpoint(path: Path, net: QNetwork, meta: dict[str, Any]) -> str:
     """Write weights plus provenance; returns the weights' checksum."""
     state = {k: v.detach().cpu().clone() for k, v in net.state_dict().items()}
     checksum = weights_checksum(state)
+    if "git_commit" not in meta:  # training passes the commit it started at
+        meta = {"git_commit": git_commit(), **meta}
     # Plain JSON types only, so that torch.load(weights_only=True) can read the metadata back.
     full_meta = json.loads(
         json.dumps(
@@ -54,7 +56,6 @@ def save_checkpoint(path: Path, net: QNetwork, meta: dict[str, Any]) -> str:
                 "actions": list(ACTION_NAMES),
                 "checksum": checksum,
                 "input_encoding": net.encoding,
-                "git_commit": meta.get("git_commit") or git_commit(),  # training passes its own
                 **meta,
             },
             default=float,

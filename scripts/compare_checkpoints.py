@@ -17,8 +17,10 @@ import subprocess
 import sys
 from pathlib import Path
 
-from agent.paper import TABLE3
-from agent.sumo.table3 import SIGMAS, SLOW_SPEEDS_MPS
+from agent.sumo.table3 import SIGMAS, SLOW_SPEEDS_MPS, paper_figures
+
+#: Table 3's rows in the paper's order: (slow drivers' speed, sigma).
+CONDITIONS = [(v, s) for v in SLOW_SPEEDS_MPS for s in SIGMAS]
 
 
 def run_one(model: Path, out: Path, episodes: int, seed: int, workers: int) -> list[dict]:
@@ -32,18 +34,14 @@ def run_one(model: Path, out: Path, episodes: int, seed: int, workers: int) -> l
 
 
 def line(name: str, rows: list[dict]) -> str:
+    by_condition = {(r["condition"]["slow_speed_mps"], r["condition"]["sigma"]): r for r in rows}
     cells, margins = [], []
-    for v in SLOW_SPEEDS_MPS:
-        for s in SIGMAS:
-            (r,) = [
-                r
-                for r in rows
-                if r["condition"]["slow_speed_mps"] == v and r["condition"]["sigma"] == s
-            ]
-            paper_collisions, _, paper_speed = TABLE3[v][s]["rl"]
-            ok = "" if r["collision_rate_pct"] <= paper_collisions else "!"
-            cells.append(f"{r['collision_rate_pct']:g}{ok} / {r['mean_speed_mps']:.2f}")
-            margins.append(r["mean_speed_mps"] - paper_speed)
+    for key in CONDITIONS:
+        r = by_condition[key]
+        paper_collisions, _, paper_speed = paper_figures(r)
+        ok = "" if r["collision_rate_pct"] <= paper_collisions else "!"
+        cells.append(f"{r['collision_rate_pct']:g}{ok} / {r['mean_speed_mps']:.2f}")
+        margins.append(r["mean_speed_mps"] - paper_speed)
     return f"| {name} | " + " | ".join(cells) + f" | {min(margins):+.2f} |"
 
 
@@ -55,7 +53,7 @@ def main() -> int:
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--out", type=Path, required=True)
     args = p.parse_args()
-    heads = [f"{v:g} m/s, sigma {s:g}" for v in SLOW_SPEEDS_MPS for s in SIGMAS]
+    heads = [f"{v:g} m/s, sigma {s:g}" for v, s in CONDITIONS]
     print(f"Seed {args.seed}, {args.episodes} episodes per row; collisions % / speed m/s")
     print("(! = more collisions than the paper's RL)\n")
     print("| checkpoint | " + " | ".join(heads) + " | worst margin |")

@@ -16,7 +16,8 @@ def conditions(net: str) -> list[Condition]:
     return [Condition(v, s, net) for v in SLOW_SPEEDS_MPS for s in SIGMAS]
 
 
-def _paper(row: dict[str, Any]) -> tuple[float, float, float] | None:
+def paper_figures(row: dict[str, Any]) -> tuple[float, float, float] | None:
+    """The paper's (collisions %, lane changes, average speed) for a summary row, if it has them."""
     c = row["condition"]
     by_sigma = TABLE3.get(float(c["slow_speed_mps"]), {})
     return by_sigma.get(float(c["sigma"]), {}).get(row["policy"])
@@ -32,7 +33,7 @@ def markdown(rows: Sequence[dict[str, Any]], seed: int, command: str | None = No
     lines = []
     for r in rows:
         c = r["condition"]
-        p = _paper(r)
+        p = paper_figures(r)
         paper = " | ".join(f"{x:g}" for x in p) if p else "- | - | -"
         lines.append(
             f"| {r['policy']} | {c['slow_speed_mps']:g} | {c['sigma']:g} | {r['episodes']} | "
@@ -54,7 +55,7 @@ def chart(rows: Sequence[dict[str, Any]], path: Path) -> None:
         f"{r['policy']}\nv{r['condition']['slow_speed_mps']:g} s{r['condition']['sigma']:g}"
         for r in rows
     ]
-    papers = [_paper(r) for r in rows]
+    papers = [paper_figures(r) for r in rows]
     x = range(len(rows))
     fig, axes = plt.subplots(2, 1, figsize=(max(8, len(rows) * 0.9), 7), sharex=True)
     for ax, key, idx, title in (

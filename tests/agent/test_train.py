@@ -269,10 +269,9 @@ def test_without_keep_checkpoints_only_model_pt_is_written(tmp_path):
 def test_gamma_reaches_the_learner_and_learner_options_are_checked(tmp_path, capsys):
     assert main(["train", "--out", str(tmp_path), "--gamma", "0.97", *TINY_CLI]) == 0
     assert load_checkpoint(tmp_path / "model.pt")[1]["train_config"]["learner"]["gamma"] == 0.97
-    for flag, bad in (("--gamma", "0"), ("--gamma", "1"), ("--gamma", "1.5")) + (
-        ("--crash-weight", "0"),
-        ("--crash-weight", "101"),
-    ):
+    bad_values = [("--gamma", "0"), ("--gamma", "1"), ("--gamma", "1.5")]
+    bad_values += [("--crash-weight", "0"), ("--crash-weight", "101")]
+    for flag, bad in bad_values:
         with pytest.raises(SystemExit) as exc:
             main(["train", "--out", str(tmp_path), flag, bad, *TINY_CLI])
         assert exc.value.code == 2
