@@ -45,6 +45,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=DEFAULTS.eps_start,
         help="initial exploration rate in [0, 1]",
     )
+    p.add_argument(
+        "--eps-end",
+        type=float_in(0, 1, high_open=False),
+        default=DEFAULTS.eps_end,
+        help="exploration rate reached after the first quarter of the steps and kept, in [0, 1]"
+        f" (default {DEFAULTS.eps_end:g})",
+    )
     p.add_argument("--init", default=None, metavar="PATH", help="start from this checkpoint")
     p.add_argument(
         "--per-alpha",
@@ -257,6 +264,7 @@ def run(args: argparse.Namespace) -> int:
         keep_checkpoints=args.keep_checkpoints,
         updates_per_step=args.updates_per_step,
         eps_start=args.eps_start,
+        eps_end=args.eps_end,
         init_model=args.init,
         per_alpha=args.per_alpha,
         conditions=args.conditions or DEFAULTS.conditions,

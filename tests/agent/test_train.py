@@ -276,3 +276,16 @@ def test_gamma_reaches_the_learner_and_learner_options_are_checked(tmp_path, cap
             main(["train", "--out", str(tmp_path), flag, bad, *TINY_CLI])
         assert exc.value.code == 2
         assert flag in capsys.readouterr().err
+
+
+def test_eps_end_is_the_rate_kept_after_the_first_quarter(tmp_path, capsys):
+    from agent.train import epsilon_at
+
+    assert main(["train", "--out", str(tmp_path), "--eps-end", "0.1", *TINY_CLI]) == 0
+    saved = load_checkpoint(tmp_path / "model.pt")[1]["train_config"]
+    assert saved["eps_end"] == 0.1
+    cfg = TrainConfig(**{**TINY, "eps_start": 0.5, "eps_end": 0.1, "total_env_steps": 400})
+    assert [epsilon_at(s, cfg) for s in (0, 50, 100, 400)] == pytest.approx([0.5, 0.3, 0.1, 0.1])
+    with pytest.raises(SystemExit) as exc:
+        main(["train", "--out", str(tmp_path), "--eps-end", "1.5", *TINY_CLI])
+    assert exc.value.code == 2 and "--eps-end" in capsys.readouterr().err
