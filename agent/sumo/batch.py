@@ -118,7 +118,11 @@ def conditions_config(cfg: BatchConfig, cond: Condition) -> SumoConfig:
 def run_episode(
     episode: SumoEpisode, spec: EpisodeSpec, source, trajectories: bool
 ) -> tuple[list[dict], list[int | None]]:
-    """Drive one episode to its end; returns the trajectory steps (if asked) and actions."""
+    """Drive one episode to its end; returns the trajectory steps (if asked) and actions.
+
+    As in our simulator's files, step t is the state the decision at t was taken in, with the
+    action applied from it, and a last step (action None) holds the final state.
+    """
     episode.reset(spec)
     steps: list[dict] = []
     actions: list[int | None] = []
@@ -127,11 +131,13 @@ def run_episode(
         if source is not None:
             grid = episode.last.grid.reshape(1, -1)
             action = int(source.act(grid)[0])
+        if trajectories:
+            steps.append(episode.snapshot(episode.applied_action(action)))
         out = episode.step(action)
         actions.append(out.applied)
-        if trajectories:
-            steps.append(episode.snapshot(out.applied))
         if out.terminated or out.truncated:
+            if trajectories:
+                steps.append(episode.snapshot(None))
             return steps, actions
 
 

@@ -266,14 +266,19 @@ class SumoEpisode:
         return np.array([self.feasible(a) for a in range(len(Action))], dtype=np.int8)
 
     # -- one decision step -----------------------------------------------------------------------
+    def applied_action(self, action: int | None) -> int | None:
+        """What :meth:`step` will do with ``action`` now: an infeasible one acts as keep."""
+        if action is None:
+            return None
+        return int(action) if self.feasible(int(action)) else int(Action.KEEP)
+
     def step(self, action: int | None) -> StepOutcome:
         """Apply ``action`` over one second (``None``: SUMO drives the ego) and score it."""
         before = self.last
         v0, lane0 = before.ego.speed_mps, before.ego.lane
-        applied: int | None = None
+        applied = self.applied_action(action)
         accel = 0.0
-        if action is not None:
-            applied = int(action) if self.feasible(int(action)) else int(Action.KEEP)
+        if applied is not None:
             accel = float(ACCELERATION_MPS2[applied])
             if LANE_DELTA[applied]:
                 self.runner.change_lane(
