@@ -48,9 +48,10 @@ train: setup
 # gently (a small learning rate, little exploration); advantage learning as by default, and no
 # mirroring, which is off in SUMO: its drivers are not left-right symmetric.
 train-sumo: setup
-	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/tuned/model.pt --steps 300000 \
+	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/tuned/model.pt --steps 200000 \
 		--input-encoding speed-relative \
-		--num-envs 4 --updates-per-step 1 --eps-start 0.02 --lr 5e-5 --learning-starts 10000 \
+		--num-envs 4 --updates-per-step 1 --eps-start 0.1 --eps-end 0.1 --n-step 1 --gamma 0.97 \
+		--lr 5e-5 --learning-starts 10000 \
 		--eval-every 20000 --eval-episodes 200 --out models/sumo
 
 tables: setup

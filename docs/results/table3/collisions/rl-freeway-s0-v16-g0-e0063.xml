@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T10:47:56.236364+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-15T16:40:25.118535+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-o2bs7xnc/freeway-sumo-f_dkzdal/routes_v18_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-o2bs7xnc/freeway-sumo-f_dkzdal/vtypes_v18_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-7opf2c9_/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-7opf2c9_/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0-e0046.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0063.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="766469984"/>
+        <seed value="2024545950"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="89.10" type="collision" lane="road_2" pos="1204.31" collider="ego" victim="m2.3" colliderType="ego_policy" victimType="slow" colliderSpeed="20.40" victimSpeed="18.00" colliderFront="1204.31,-1.60" colliderBack="1199.31,-1.60" victimFront="1211.10,-1.60" victimBack="1206.10,-1.60"/>
+    <collision time="88.70" type="collision" lane="road_2" pos="1234.91" collider="ego" victim="m2.1" colliderType="ego_policy" victimType="slow" colliderSpeed="17.60" victimSpeed="16.00" colliderFront="1234.91,-1.60" colliderBack="1229.91,-1.60" victimFront="1241.90,-1.60" victimBack="1236.90,-1.60"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T10:48:23.235343+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-15T16:40:16.059251+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-o2bs7xnc/freeway-sumo-vinbmi_n/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-o2bs7xnc/freeway-sumo-vinbmi_n/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-5xud_bo5/routes_v18_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-5xud_bo5/vtypes_v18_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0079.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0.5-e0029.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1783266408"/>
+        <seed value="1542318992"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="89.00" type="collision" lane="road_0" pos="1036.12" collider="m0.7" victim="ego" colliderType="slow" victimType="ego_policy" colliderSpeed="15.57" victimSpeed="15.00" colliderFront="1036.12,-8.00" colliderBack="1031.12,-8.00" victimFront="1043.10,-8.00" victimBack="1038.10,-8.00"/>
+    <collision time="41.30" type="collision" lane="road_1" pos="205.00" collider="ego" victim="m0.3" colliderType="ego_policy" victimType="fast" colliderSpeed="19.00" victimSpeed="15.76" colliderFront="205.00,-4.80" colliderBack="200.00,-4.80" victimFront="211.95,-4.80" victimBack="206.95,-4.80"/>
 </collisions>
