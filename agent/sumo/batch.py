@@ -136,7 +136,9 @@ def run_episode(
         out = episode.step(action)
         actions.append(out.applied)
         if out.terminated or out.truncated:
-            if trajectories:
+            # No final state when the ego left its route within the second (that second is
+            # not scored either, so a file still holds the episode's steps + 1 states).
+            if trajectories and episode.stats.steps == len(steps):
                 steps.append(episode.snapshot(None))
             return steps, actions
 

@@ -42,7 +42,7 @@ ROUTES = {
 def test_batch_runs_through_and_reports_the_route(name, nets, tmp_path, model_path):
     for policy in ("rl", "sumo-default"):
         out = tmp_path / policy
-        assert main(_scenario(nets[name], out, policy, model_path)) == 0
+        assert main(_scenario(nets[name], out, policy, model_path, "--trajectories")) == 0
         summary = json.loads((out / "summary.json").read_text())
         (row,) = summary["rows"]
         assert row["policy"] == policy and row["episodes"] == 2
@@ -55,6 +55,9 @@ def test_batch_runs_through_and_reports_the_route(name, nets, tmp_path, model_pa
             assert r["end"] in ("time", "collision", "route_end")
             assert 0 < r["distance_km"] <= summary["route"]["length_m"] / 1000 + 1e-9
             assert 1 <= r["steps"] <= 60
+            # one state per second driven and the final one, also when the route ends
+            traj = json.loads((out / "trajectories" / f"{r['episode']}.json").read_text())
+            assert [s["t"] for s in traj["steps"]] == [float(t) for t in range(r["steps"] + 1)]
         assert not (out / "failures.jsonl").exists() or not (out / "failures.jsonl").read_text()
 
 
