@@ -47,19 +47,20 @@ def probe(
         recorded = step["ego"]["action"]
         if recorded is None:  # the final state: no decision taken
             continue
-        greedy = ACTION_NAMES[int(policy.act(step_grid(step, n_lanes))[0])]
-        decided += 1
-        matched += greedy == recorded
-        if steps is not None and k not in steps:
-            continue
-        for v in [None, *speeds]:
+        shown = steps is None or k in steps
+        for v in [None, *speeds] if shown else [None]:
             grid = step_grid(step, n_lanes, v)
-            q, ok = policy.q_values(grid)[0], feasible_actions(grid)[0]
-            cells = [f"{x:.1f}" if f else "-" for x, f in zip(q, ok, strict=True)]
-            best = ACTION_NAMES[int(np.where(ok, q, -np.inf).argmax())]
-            speed = f"{step['ego']['v']:g}" if v is None else f"{v:g} (set)"
-            shown = recorded if v is None else ""
-            rows.append(f"| {k} | {speed} | {shown} | {best} | " + " | ".join(cells) + " |")
+            action, q = policy.decide(grid)  # one forward pass: the greedy action and the values
+            greedy = ACTION_NAMES[int(action[0])]
+            if v is None:
+                decided += 1
+                matched += greedy == recorded
+            if shown:
+                ok = feasible_actions(grid)[0]
+                cells = [f"{x:.1f}" if f else "-" for x, f in zip(q[0], ok, strict=True)]
+                speed = f"{step['ego']['v']:g}" if v is None else f"{v:g} (set)"
+                label = recorded if v is None else ""
+                rows.append(f"| {k} | {speed} | {label} | {greedy} | " + " | ".join(cells) + " |")
     return rows, matched, decided
 
 
