@@ -63,17 +63,28 @@ class NStepTransitions:
     later and the discount gamma^n to bootstrap with; at an episode's end the queue is flushed
     with shorter horizons (terminated: no bootstrap; truncated: bootstrap from the last state).
     Fewer bootstraps per unit of time also means less compounding of the max operator's bias.
+
+    With ``cut_at_exploration`` a return stops before the first later action that was
+    exploratory (not the greedy one) and bootstraps from the state it was taken in, as in
+    Watkins's Q(lambda): without the cut, the random actions' rewards are summed into the
+    greedy policy's targets, which undervalues states where a random action is dangerous.
     """
 
-    def __init__(self, n: int, gamma: float, num_envs: int):
-        self.n, self.gamma = n, gamma
+    def __init__(self, n: int, gamma: float, num_envs: int, cut_at_exploration: bool = False):
+        self.n, self.gamma, self.cut = n, gamma, cut_at_exploration
         self.queues: list[deque] = [deque() for _ in range(num_envs)]
 
-    def push(self, obs, actions, rewards, next_obs, terminated, done) -> tuple[np.ndarray, ...]:
-        """Feed one vector step; returns (obs, actions, returns, next_obs, terminated, disc)."""
+    def push(
+        self, obs, actions, rewards, next_obs, terminated, done, explored=None
+    ) -> tuple[np.ndarray, ...]:
+        """Feed one vector step; returns (obs, actions, returns, next_obs, terminated, disc).
+
+        ``explored`` flags the envs whose action was not the greedy one (None: none was).
+        """
+        flags = np.zeros(len(self.queues), dtype=bool) if explored is None else explored
         out: list[tuple] = []
         for i, queue in enumerate(self.queues):
-            queue.append((obs[i], actions[i], rewards[i]))
+            queue.append((obs[i], actions[i], rewards[i], bool(flags[i]) and self.cut))
             if done[i]:
                 while queue:
                     out.append(self._emit(queue, next_obs[i], float(terminated[i])))
@@ -87,9 +98,13 @@ class NStepTransitions:
         return tuple(np.asarray(c) for c in cols)
 
     def _emit(self, queue: deque, last_obs: np.ndarray, terminated: float) -> tuple:
-        ret = sum(self.gamma**k * r for k, (_, _, r) in enumerate(queue))
-        first_obs, first_action, _ = queue[0]
-        return first_obs, first_action, ret, last_obs, terminated, self.gamma ** len(queue)
+        first_obs, first_action, _, _ = queue[0]
+        cut = next((k for k in range(1, len(queue)) if queue[k][3]), None)
+        if cut is not None:  # bootstrap from the state the exploratory action was taken in
+            last_obs, terminated = queue[cut][0], 0.0
+        steps = len(queue) if cut is None else cut
+        ret = sum(self.gamma**k * queue[k][2] for k in range(steps))
+        return first_obs, first_action, ret, last_obs, terminated, self.gamma**steps
 
 
 class ReplayBuffer:
@@ -302,6 +317,9 @@ class LearnerConfig:
     gamma: float = 0.95
     #: Transitions span this many steps (n-step returns).
     n_step: int = 3
+    #: Cut each n-step return before the first later exploratory action
+    #: (:class:`NStepTransitions`).
+    n_step_cut: bool = False
     #: The paper synchronises the target net every 1000 updates.
     target_sync_updates: int = 1000
     max_grad_norm: float = 10.0

@@ -196,7 +196,8 @@ def train(
     buffer = make_buffer(cfg, obs[0].shape[1])
     demos = make_demos(cfg, obs[0].shape[1], progress)
 
-    n_step = [NStepTransitions(cfg.learner.n_step, cfg.learner.gamma, len(o)) for o in obs]
+    lc = cfg.learner
+    n_step = [NStepTransitions(lc.n_step, lc.gamma, len(o), lc.n_step_cut) for o in obs]
     n_per_step = sum(o.shape[0] for o in obs)
 
     log_path = out / "train_log.csv"
@@ -277,7 +278,9 @@ def train(
                 episodes += int(done.sum())
                 recent_returns += [float(r) for r in np.asarray(info["episode"]["r"])[done]]
             rewards = charged_rewards(rewards, terminated, cfg.learner.crash_weight)
-            transitions = n_step[k].push(obs[k], actions, rewards, real_next, terminated, done)
+            transitions = n_step[k].push(
+                obs[k], actions, rewards, real_next, terminated, done, actions != greedy
+            )
             if transitions:
                 buffer.add(*transitions)
             obs[k] = next_obs

@@ -73,6 +73,15 @@ def register(sub: argparse._SubParsersAction) -> None:
     learner_option(
         p, "--n-step", "n_step", int_at_least(1), "steps per transition (n-step returns)"
     )
+    p.add_argument(
+        "--n-step-cut",
+        dest="n_step_cut",
+        action=argparse.BooleanOptionalAction,
+        default=DEFAULTS.learner.n_step_cut,
+        help="end each n-step return before the first later exploratory action and bootstrap "
+        "there, so random actions' rewards stay out of the greedy policy's targets "
+        "(default off)",
+    )
     learner_option(
         p,
         "--gamma",

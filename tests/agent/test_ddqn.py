@@ -89,6 +89,47 @@ def test_n_step_transitions_by_hand():
     assert ns.queues[0] == type(ns.queues[0])()
 
 
+def test_n_step_cut_stops_returns_before_an_exploratory_action():
+    obs = [np.array([[float(t)]]) for t in range(6)]
+    no = np.array([False])
+
+    def run(cut: bool, explored_at: int):
+        ns = NStepTransitions(n=3, gamma=0.5, num_envs=1, cut_at_exploration=cut)
+        out = []
+        for t in range(5):
+            flag = np.array([t == explored_at])
+            out.append(
+                ns.push(obs[t], np.array([t]), np.array([1.0 + t]), obs[t + 1], no, no, flag)
+            )
+        return [o for o in out if o]
+
+    # Step 1's action is exploratory: the transition from step 0 keeps only its own reward
+    # and bootstraps from step 1's state with gamma^1; the one from step 1 is whole (an
+    # exploratory first action is what Q(s, a) is about).
+    (o0, _, r0, n0, _, d0), (o1, _, r1, n1, _, d1), (o2, _, r2, n2, _, d2) = run(True, 1)
+    assert (o0[0, 0], r0[0], n0[0, 0], d0[0]) == (0, 1.0, 1, 0.5)
+    assert (o1[0, 0], r1[0], n1[0, 0], d1[0]) == (1, 2 + 0.5 * 3 + 0.25 * 4, 4, 0.125)
+    assert (o2[0, 0], r2[0], n2[0, 0], d2[0]) == (2, 3 + 0.5 * 4 + 0.25 * 5, 5, 0.125)
+    # Without the cut the same steps give whole three-step returns.
+    (o0, _, r0, n0, _, d0), *_ = run(False, 1)
+    assert (r0[0], n0[0, 0], d0[0]) == (1 + 0.5 * 2 + 0.25 * 3, 3, 0.125)
+    # A cut before a crash: the earlier transition bootstraps (not terminated), the later
+    # ones see the crash.
+    ns = NStepTransitions(n=3, gamma=0.5, num_envs=1, cut_at_exploration=True)
+    ns.push(obs[0], np.array([0]), np.array([1.0]), obs[1], no, no, no)
+    _, a, ret, nxt, term, disc = ns.push(
+        obs[1],
+        np.array([1]),
+        np.array([-8.0]),
+        obs[2],
+        np.array([True]),
+        np.array([True]),
+        np.array([True]),
+    )
+    assert a.tolist() == [0, 1] and ret.tolist() == [1.0, -8.0]
+    assert nxt[:, 0].tolist() == [1, 2] and term.tolist() == [0, 1] and disc.tolist() == [0.5, 0.5]
+
+
 def test_prioritized_replay_samples_in_proportion_and_weights_undo_it():
     buf = PrioritizedReplayBuffer(capacity=8, obs_size=1, seed=0, alpha=1.0)
     obs = np.arange(4, dtype=np.float32)[:, None]

@@ -289,3 +289,10 @@ def test_eps_end_is_the_rate_kept_after_the_first_quarter(tmp_path, capsys):
     with pytest.raises(SystemExit) as exc:
         main(["train", "--out", str(tmp_path), "--eps-end", "1.5", *TINY_CLI])
     assert exc.value.code == 2 and "--eps-end" in capsys.readouterr().err
+
+
+def test_n_step_cut_is_a_learner_setting_saved_with_the_model(tmp_path):
+    assert main(["train", "--out", str(tmp_path), "--n-step-cut", *TINY_CLI]) == 0
+    saved = load_checkpoint(tmp_path / "model.pt")[1]["train_config"]
+    assert saved["learner"]["n_step_cut"] is True
+    assert TrainConfig().learner.n_step_cut is False
