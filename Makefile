@@ -50,7 +50,7 @@ train: setup
 train-sumo: setup
 	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/tuned/model.pt --steps 200000 \
 		--input-encoding speed-relative \
-		--num-envs 4 --updates-per-step 1 --eps-start 0.1 --eps-end 0.1 --n-step 1 --gamma 0.97 \
+		--num-envs 4 --updates-per-step 1 --eps-start 0.1 --eps-end 0.1 --n-step 1 --gamma 0.97 --crash-weight 2 \
 		--lr 5e-5 --learning-starts 10000 \
 		--eval-every 20000 --eval-episodes 200 --out models/sumo
 
