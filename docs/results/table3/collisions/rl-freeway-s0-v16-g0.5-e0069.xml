@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T16:40:25.118535+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-15T18:29:50.743288+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-7opf2c9_/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-7opf2c9_/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-myh5pyyo/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-myh5pyyo/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0063.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0069.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="2024545950"/>
+        <seed value="1843611699"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="88.70" type="collision" lane="road_2" pos="1234.91" collider="ego" victim="m2.1" colliderType="ego_policy" victimType="slow" colliderSpeed="17.60" victimSpeed="16.00" colliderFront="1234.91,-1.60" colliderBack="1229.91,-1.60" victimFront="1241.90,-1.60" victimBack="1236.90,-1.60"/>
+    <collision time="41.50" type="collision" lane="road_2" pos="188.10" collider="ego" victim="m2.4" colliderType="ego_policy" victimType="slow" colliderSpeed="19.00" victimSpeed="15.24" colliderFront="188.10,-1.60" colliderBack="183.10,-1.60" victimFront="194.87,-1.60" victimBack="189.87,-1.60"/>
 </collisions>

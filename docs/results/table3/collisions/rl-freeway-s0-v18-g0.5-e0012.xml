@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T16:40:32.135678+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-15T18:29:16.044265+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-7opf2c9_/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-7opf2c9_/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-myh5pyyo/routes_v18_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-myh5pyyo/vtypes_v18_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0013.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0.5-e0012.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="201834009"/>
+        <seed value="1392117641"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="76.70" type="collision" lane="road_1" pos="966.91" collider="ego" victim="m1.3" colliderType="ego_policy" victimType="slow" colliderSpeed="17.60" victimSpeed="15.25" colliderFront="966.91,-4.80" colliderBack="961.91,-4.80" victimFront="973.73,-4.80" victimBack="968.73,-4.80"/>
+    <collision time="45.00" type="collision" lane="road_0" pos="296.00" collider="ego" victim="m0.4" colliderType="ego_policy" victimType="slow" colliderSpeed="19.00" victimSpeed="16.23" colliderFront="296.00,-8.00" colliderBack="291.00,-8.00" victimFront="302.78,-8.00" victimBack="297.78,-8.00"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T16:40:33.870729+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-15T18:29:51.479862+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-7opf2c9_/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-7opf2c9_/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-myh5pyyo/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-myh5pyyo/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0060.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0080.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="90903775"/>
+        <seed value="1502982644"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="86.10" type="collision" lane="road_1" pos="1140.74" collider="ego" victim="m1.1" colliderType="ego_policy" victimType="slow" colliderSpeed="16.20" victimSpeed="15.42" colliderFront="1140.74,-4.80" colliderBack="1135.74,-4.80" victimFront="1147.68,-4.80" victimBack="1142.68,-4.80"/>
+    <collision time="60.50" type="collision" lane="road_1" pos="601.74" collider="ego" victim="m1.6" colliderType="ego_policy" victimType="slow" colliderSpeed="16.20" victimSpeed="14.99" colliderFront="601.74,-4.80" colliderBack="596.74,-4.80" victimFront="608.65,-4.80" victimBack="603.65,-4.80"/>
 </collisions>

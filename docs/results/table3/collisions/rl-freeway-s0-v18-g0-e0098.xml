@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T16:40:16.059251+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-15T18:29:06.574158+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-5xud_bo5/routes_v18_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-5xud_bo5/vtypes_v18_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-ozvilhd6/routes_v18_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-ozvilhd6/vtypes_v18_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0.5-e0029.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0-e0098.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1542318992"/>
+        <seed value="1710241303"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="41.30" type="collision" lane="road_1" pos="205.00" collider="ego" victim="m0.3" colliderType="ego_policy" victimType="fast" colliderSpeed="19.00" victimSpeed="15.76" colliderFront="205.00,-4.80" colliderBack="200.00,-4.80" victimFront="211.95,-4.80" victimBack="206.95,-4.80"/>
+    <collision time="79.10" type="collision" lane="road_0" pos="986.34" collider="ego" victim="m0.9" colliderType="ego_policy" victimType="slow" colliderSpeed="19.80" victimSpeed="18.00" colliderFront="986.34,-8.00" colliderBack="981.34,-8.00" victimFront="993.30,-8.00" victimBack="988.30,-8.00"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T16:40:24.571946+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-15T18:29:20.014187+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-5xud_bo5/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-5xud_bo5/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-ozvilhd6/routes_v18_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-ozvilhd6/vtypes_v18_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0046.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0.5-e0074.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="766469984"/>
+        <seed value="1142596982"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="66.90" type="collision" lane="road_1" pos="718.11" collider="ego" victim="m1.1" colliderType="ego_policy" victimType="slow" colliderSpeed="16.40" victimSpeed="16.00" colliderFront="718.11,-4.80" colliderBack="713.11,-4.80" victimFront="725.10,-4.80" victimBack="720.10,-4.80"/>
+    <collision time="53.40" type="collision" lane="road_0" pos="437.39" collider="ego" victim="m0.6" colliderType="ego_policy" victimType="slow" colliderSpeed="17.80" victimSpeed="15.41" colliderFront="437.39,-8.00" colliderBack="432.39,-8.00" victimFront="444.32,-8.00" victimBack="439.32,-8.00"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T16:40:35.381127+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-15T18:29:36.740973+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-7opf2c9_/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-7opf2c9_/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-ozvilhd6/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-ozvilhd6/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0099.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0091.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="837314853"/>
+        <seed value="2090325363"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="45.10" type="side" lane="road_1" pos="322.20" collider="ego" victim="m2.6" colliderType="ego_policy" victimType="slow" colliderSpeed="21.00" victimSpeed="15.90" colliderFront="322.20,-4.80" colliderBack="317.20,-4.80" victimFront="324.20,-4.80" victimBack="319.20,-4.80"/>
+    <collision time="79.90" type="collision" lane="road_1" pos="1036.19" collider="ego" victim="m1.8" colliderType="ego_policy" victimType="fast" colliderSpeed="19.20" victimSpeed="12.50" colliderFront="1036.19,-4.80" colliderBack="1031.19,-4.80" victimFront="1042.88,-4.80" victimBack="1037.88,-4.80"/>
 </collisions>

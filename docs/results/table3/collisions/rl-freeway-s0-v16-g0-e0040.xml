@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T16:40:10.345890+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-15T18:29:33.417591+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-7opf2c9_/routes_v18_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-1ytac8lg/freeway-sumo-7opf2c9_/vtypes_v18_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-ozvilhd6/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-ozvilhd6/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0-e0086.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0040.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1080870164"/>
+        <seed value="5544543"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="79.90" type="collision" lane="road_2" pos="1051.19" collider="ego" victim="m2.4" colliderType="ego_policy" victimType="slow" colliderSpeed="19.20" victimSpeed="18.00" colliderFront="1051.19,-1.60" colliderBack="1046.19,-1.60" victimFront="1058.10,-1.60" victimBack="1053.10,-1.60"/>
+    <collision time="86.70" type="collision" lane="road_0" pos="1145.39" collider="ego" victim="m0.2" colliderType="ego_policy" victimType="slow" colliderSpeed="17.20" victimSpeed="16.00" colliderFront="1145.39,-8.00" colliderBack="1140.39,-8.00" victimFront="1152.30,-8.00" victimBack="1147.30,-8.00"/>
 </collisions>

@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+
+<!-- generated on 2026-12-15T18:29:01.736712+00:00 by Eclipse SUMO libsumo 1.28.0
+<libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
+
+    <input>
+        <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
+        <route-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-myh5pyyo/routes_v18_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-myh5pyyo/vtypes_v18_g0_f0.1.add.xml"/>
+    </input>
+
+    <output>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0-e0017.xml"/>
+    </output>
+
+    <time>
+        <step-length value="0.1"/>
+    </time>
+
+    <processing>
+        <step-method.ballistic value="true"/>
+        <collision.action value="warn"/>
+        <collision.check-junctions value="false"/>
+        <collision.mingap-factor value="1"/>
+        <time-to-teleport value="-1"/>
+    </processing>
+
+    <report>
+        <no-warnings value="true"/>
+        <duration-log.disable value="true"/>
+        <no-step-log value="true"/>
+    </report>
+
+    <random_number>
+        <seed value="911106384"/>
+    </random_number>
+
+</libsumoConfiguration>
+-->
+
+<collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
+    <collision time="91.00" type="collision" lane="road_2" pos="1197.03" collider="m1.7" victim="ego" colliderType="fast" victimType="ego_policy" colliderSpeed="23.20" victimSpeed="16.00" colliderFront="1197.03,-1.60" colliderBack="1192.03,-1.60" victimFront="1203.40,-1.60" victimBack="1198.40,-1.60"/>
+</collisions>
