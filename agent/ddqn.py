@@ -56,6 +56,16 @@ def join_batches(agent: Batch, demos: Batch) -> Batch:
     )
 
 
+class _Queued(NamedTuple):
+    """One env's step waiting in :class:`NStepTransitions`' queue."""
+
+    obs: np.ndarray
+    action: int
+    reward: float
+    #: The action was exploratory and the queue cuts returns there.
+    cut: bool
+
+
 class NStepTransitions:
     """Turns the one-step transitions of N parallel envs into n-step ones.
 
@@ -84,7 +94,7 @@ class NStepTransitions:
         flags = np.zeros(len(self.queues), dtype=bool) if explored is None else explored
         out: list[tuple] = []
         for i, queue in enumerate(self.queues):
-            queue.append((obs[i], actions[i], rewards[i], bool(flags[i]) and self.cut))
+            queue.append(_Queued(obs[i], actions[i], rewards[i], bool(flags[i]) and self.cut))
             if done[i]:
                 while queue:
                     out.append(self._emit(queue, next_obs[i], float(terminated[i])))
@@ -98,13 +108,13 @@ class NStepTransitions:
         return tuple(np.asarray(c) for c in cols)
 
     def _emit(self, queue: deque, last_obs: np.ndarray, terminated: float) -> tuple:
-        first_obs, first_action, _, _ = queue[0]
-        cut = next((k for k in range(1, len(queue)) if queue[k][3]), None)
+        cut = next((k for k in range(1, len(queue)) if queue[k].cut), None)
         if cut is not None:  # bootstrap from the state the exploratory action was taken in
-            last_obs, terminated = queue[cut][0], 0.0
+            last_obs, terminated = queue[cut].obs, 0.0
         steps = len(queue) if cut is None else cut
-        ret = sum(self.gamma**k * queue[k][2] for k in range(steps))
-        return first_obs, first_action, ret, last_obs, terminated, self.gamma**steps
+        ret = sum(self.gamma**k * queue[k].reward for k in range(steps))
+        first = queue[0]
+        return first.obs, first.action, ret, last_obs, terminated, self.gamma**steps
 
 
 class ReplayBuffer:

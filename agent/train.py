@@ -196,8 +196,10 @@ def train(
     buffer = make_buffer(cfg, obs[0].shape[1])
     demos = make_demos(cfg, obs[0].shape[1], progress)
 
-    lc = cfg.learner
-    n_step = [NStepTransitions(lc.n_step, lc.gamma, len(o), lc.n_step_cut) for o in obs]
+    n_step = [
+        NStepTransitions(cfg.learner.n_step, cfg.learner.gamma, len(o), cfg.learner.n_step_cut)
+        for o in obs
+    ]
     n_per_step = sum(o.shape[0] for o in obs)
 
     log_path = out / "train_log.csv"
