@@ -5,6 +5,7 @@ interrupted keeps every finished episode and ``--resume`` can skip them.
 """
 
 import json
+import math
 import os
 from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field
@@ -45,6 +46,38 @@ def condition_key(condition: dict[str, Any]) -> str:
     return json.dumps(condition, sort_keys=True)
 
 
+#: The normal quantile of a two-sided 95 % interval.
+Z95 = 1.959963984540054
+
+
+def wilson_interval_pct(k: int, n: int) -> list[float]:
+    """95 % Wilson score interval of the rate k/n, in %.
+
+    With 100 episodes one collision moves a rate by a whole point, so a table's rates are shown
+    with their uncertainty. Wilson's interval, unlike k/n +- 1.96 standard errors, stays inside
+    [0, 100] and is not empty at k = 0 (no collision in 100 episodes still allows 3.7 %).
+    """
+    if n <= 0:
+        raise ValueError(f"a rate needs at least one episode, not {n}")
+    p, z2 = k / n, Z95 * Z95
+    centre = (p + z2 / (2 * n)) / (1 + z2 / n)
+    half = Z95 * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n)
+    low = 0.0 if k == 0 else centre - half  # exact ends, without rounding error
+    high = 1.0 if k == n else centre + half
+    return [100.0 * low, 100.0 * high]
+
+
+def mean_interval(values: list[float]) -> list[float] | None:
+    """95 % interval of a mean (normal approximation); None below two values."""
+    n = len(values)
+    if n < 2:
+        return None
+    mean = sum(values) / n
+    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
+    half = Z95 * sd / math.sqrt(n)
+    return [mean - half, mean + half]
+
+
 def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
     """One summary row per (policy, condition), in order of first appearance."""
     groups: dict[tuple[str, str], list[EpisodeRecord]] = {}
@@ -57,17 +90,20 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
         collisions = sum(r.collisions for r in recs)
         lane_changes = sum(r.lane_changes for r in recs)
         at_desired = sum(r.desired_speed_pct * r.steps / 100.0 for r in recs)
+        crashed = sum(r.collisions > 0 for r in recs)
         rows.append(
             {
                 "policy": policy,
                 "condition": recs[0].condition,
                 "episodes": n,
                 "collisions": collisions,
-                "collision_rate_pct": 100.0 * sum(r.collisions > 0 for r in recs) / n,
+                "collision_rate_pct": 100.0 * crashed / n,
+                "collision_rate_ci95_pct": wilson_interval_pct(crashed, n),
                 "lane_changes": lane_changes,
                 "lane_changes_per_episode": lane_changes / n,
                 "desired_speed_pct": float(100.0 * at_desired / steps) if steps else 0.0,
                 "mean_speed_mps": float(sum(r.mean_speed_mps for r in recs) / n),
+                "mean_speed_ci95_mps": mean_interval([r.mean_speed_mps for r in recs]),
                 "mean_return": float(sum(r.ret for r in recs) / n),
             }
         )
@@ -81,6 +117,29 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
                 }
             )
     return rows
+
+
+def rate_interval_text(row: dict[str, Any]) -> str:
+    """A summary row's collision-rate interval as "lo-hi" (%), for the tables' markdown."""
+    low, high = row["collision_rate_ci95_pct"]
+    return f"{low:.1f}-{high:.1f}"
+
+
+def speed_text(row: dict[str, Any]) -> str:
+    """A summary row's average speed with the half-width of its interval: "20.69 ± 0.05"."""
+    ci = row["mean_speed_ci95_mps"]
+    half = f" ± {(ci[1] - ci[0]) / 2:.2f}" if ci else ""
+    return f"{row['mean_speed_mps']:.2f}{half}"
+
+
+#: The lines under the tables that say what their intervals are.
+RATE_INTERVAL_NOTE = (
+    "In brackets: the 95 % interval (Wilson) of the share of episodes with a collision, in %."
+)
+SPEED_INTERVAL_NOTE = (
+    "After ±: the half-width of the 95 % interval of the average speed (1.96 standard errors"
+    " of the episodes' mean speeds)."
+)
 
 
 class ResultsDir:

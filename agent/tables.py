@@ -14,7 +14,7 @@ from agent.evaluate import Condition, run_condition
 from agent.paper import TABLE1, TABLE2
 from agent.plots import plot_rows, plot_trajectory
 from agent.policies import Policy
-from agent.results import ResultsDir
+from agent.results import RATE_INTERVAL_NOTE, ResultsDir, rate_interval_text
 
 ENTRY_INTERVALS_S = (8.0, 4.0, 2.0, 1.0)
 NOISES = (0.05, 0.10, 0.15)
@@ -87,7 +87,8 @@ def render_table1(rows: list[dict], plots: dict[str, str]) -> str:
     lines = [
         f"# Table 1: RL vs DP ({n} scenarios per density)",
         "",
-        "| density | policy | collisions | lane changes | desired speed (%) | paper: collisions"
+        "| density | policy | collisions (95 % interval) | lane changes | desired speed (%)"
+        " | paper: collisions"
         " / lane changes / desired speed (%) | episode 0 |",
         "| --- | --- | --- | --- | --- | --- | --- |",
     ]
@@ -96,10 +97,12 @@ def render_table1(rows: list[dict], plots: dict[str, str]) -> str:
         paper = TABLE1.get(interval, {}).get(r["policy"])
         paper_txt = " / ".join(map(str, paper)) if paper else "—"
         lines.append(
-            f"| 1 veh./{interval:g} s | {r['policy']} | {r['collisions']} | {r['lane_changes']} |"
+            f"| 1 veh./{interval:g} s | {r['policy']} | {r['collisions']} ({rate_interval_text(r)})"
+            f" | {r['lane_changes']} |"
             f" {r['desired_speed_pct']:.1f} | {paper_txt} |"
             f" [plot]({_plot_path(plots, r)}) |"
         )
+    lines += ["", RATE_INTERVAL_NOTE]
     return "\n".join(lines) + "\n"
 
 
@@ -119,10 +122,13 @@ def render_table2(rows: list[dict], plots: dict[str, str]) -> str:
             cells = [by_cell.get((policy, interval, noise)) for noise in NOISES]
             if not any(cells):
                 continue
-            ours = " | ".join(str(c["collisions"]) if c else "—" for c in cells)
+            ours = " | ".join(
+                f"{c['collisions']} ({rate_interval_text(c)})" if c else "—" for c in cells
+            )
             paper = " / ".join(str(TABLE2[interval][noise]) for noise in NOISES)
             lines.append(f"| 1 veh./{interval:g} s | {policy} | {ours} | {paper} |")
     links = ", ".join(f"[{_label(r)} {r['policy']}]({_plot_path(plots, r)})" for r in rows)
+    lines += ["", RATE_INTERVAL_NOTE]
     lines += ["", f"Space-time plots of episode 0 of each cell: {links}."]
     return "\n".join(lines) + "\n"
 

@@ -5,6 +5,7 @@ from pathlib import Path
 from typing import Any
 
 from agent.paper import TABLE3
+from agent.results import RATE_INTERVAL_NOTE, SPEED_INTERVAL_NOTE, rate_interval_text, speed_text
 from agent.sumo.batch import Condition
 
 SLOW_SPEEDS_MPS = (18.0, 16.0)
@@ -26,8 +27,8 @@ def paper_figures(row: dict[str, Any]) -> tuple[float, float, float] | None:
 def markdown(rows: Sequence[dict[str, Any]], seed: int, command: str | None = None) -> str:
     """One line per row: ours, then the paper's figures (and the ``command`` that ran them)."""
     head = (
-        "| policy | slow m/s | sigma | episodes | collisions % | lane changes / ep | "
-        "avg speed m/s | paper collisions % | paper lane changes | paper avg speed |\n"
+        "| policy | slow m/s | sigma | episodes | collisions % (95 % interval) | lane changes / ep"
+        " | avg speed m/s | paper collisions % | paper lane changes | paper avg speed |\n"
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
     )
     lines = []
@@ -37,10 +38,11 @@ def markdown(rows: Sequence[dict[str, Any]], seed: int, command: str | None = No
         paper = " | ".join(f"{x:g}" for x in p) if p else "- | - | -"
         lines.append(
             f"| {r['policy']} | {c['slow_speed_mps']:g} | {c['sigma']:g} | {r['episodes']} | "
-            f"{r['collision_rate_pct']:.1f} | {r['lane_changes_per_episode']:.2f} | "
-            f"{r['mean_speed_mps']:.2f} | {paper} |"
+            f"{r['collision_rate_pct']:.1f} ({rate_interval_text(r)}) | "
+            f"{r['lane_changes_per_episode']:.2f} | {speed_text(r)} | {paper} |"
         )
     table = f"# Table 3 (SUMO), seed {seed}\n\n" + head + "\n".join(lines) + "\n"
+    table += f"\n{RATE_INTERVAL_NOTE} {SPEED_INTERVAL_NOTE}\n"
     return table + (f"\nProduced by `{command}`.\n" if command else "")
 
 

@@ -1,6 +1,7 @@
 """The command line: outputs in the documented format, and bad input -> exit code 2."""
 
 import json
+import re
 import subprocess
 import sys
 
@@ -68,6 +69,27 @@ def test_evaluate_writes_summary_episodes_and_trajectories(tmp_path, model):
     assert step["t"] == 0.0 and step["ego"]["x"] == 0.0
     assert step["ego"]["action"] in ACTION_NAMES
     assert all({"id", "x", "lane", "v", "length"} <= set(v) for v in step["vehicles"])
+
+
+def test_table1_and_table2_write_their_four_outputs_with_intervals(tmp_path, model):
+    for table, policies, rows in (("table1", "rl,dp", 8), ("table2", "rl", 12)):
+        out = tmp_path / table
+        argv = [table, "--episodes", "2", "--policies", policies, "--model", str(model)]
+        assert main([*argv, "--out", str(out)]) == 0
+        summary = json.loads((out / "summary.json").read_text())
+        assert len(summary["rows"]) == rows and summary["table"] == table
+        for row in summary["rows"]:
+            low, high = row["collision_rate_ci95_pct"]
+            assert 0.0 <= low <= row["collision_rate_pct"] <= high <= 100.0
+        assert len((out / "episodes.jsonl").read_text().splitlines()) == rows * 2
+        assert (out / "chart.png").stat().st_size > 0
+        md = (out / "table.md").read_text()
+        # Two episodes without a collision: the rate can still be up to 65.8 % (Wilson).
+        if any(r["collisions"] == 0 for r in summary["rows"]):
+            assert "0 (0.0-65.8)" in md
+        assert "95 % interval (Wilson)" in md
+        for link in re.findall(r"\]\((plots/[^)]+)\)", md):
+            assert (out / link).is_file()
 
 
 def test_same_seed_same_scenarios_for_every_policy(tmp_path, model):

@@ -135,6 +135,8 @@ def test_table3_end_to_end(tmp_path, model_path):
     assert len(rows) == 12
     assert {r["condition"]["net"] for r in rows} == {"freeway.net.xml"}
     assert all(r["lane_changes"] == 0 for r in rows if r["policy"] == "sumo-manual")
-    assert (out / "table.md").exists() and (out / "table3.png").stat().st_size > 0
+    assert (out / "table3.png").stat().st_size > 0
+    # sumo-manual never crashes; no collision in 3 episodes still allows 56.1 % (Wilson).
+    assert "| sumo-manual | 18 | 0 | 3 | 0.0 (0.0-56.1) | 0.00 |" in (out / "table.md").read_text()
     traj = json.loads(next((out / "trajectories").glob("rl-*.json")).read_text())
     assert traj["header"]["delta"] == "gap" and traj["steps"][0]["ego"]["action"] is not None
