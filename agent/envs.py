@@ -5,6 +5,7 @@ traffic for every policy. Each step returns ``info["action_mask"]`` (feasible ac
 reward's named components.
 """
 
+from dataclasses import replace
 from typing import Any
 
 import gymnasium as gym
@@ -22,8 +23,12 @@ def observation_space(cfg: DrivingConfig) -> spaces.Box:
     return spaces.Box(g.off_road_value, g.max_value, shape=(g.size,), dtype=np.float32)
 
 
-def _configs(entry_interval_s: float, noise: float) -> tuple[TrafficConfig, DrivingConfig]:
-    return TrafficConfig(entry_interval_s=entry_interval_s, noise=noise), DrivingConfig()
+def _configs(
+    entry_interval_s: float, noise: float, delta0_m: float | None
+) -> tuple[TrafficConfig, DrivingConfig]:
+    """The traffic, and the contract with ``delta0_m`` in place of its own where given."""
+    driving = DrivingConfig() if delta0_m is None else replace(DrivingConfig(), delta0_m=delta0_m)
+    return TrafficConfig(entry_interval_s=entry_interval_s, noise=noise), driving
 
 
 class FreewayEnv(gym.Env):
@@ -31,8 +36,10 @@ class FreewayEnv(gym.Env):
 
     metadata = {"render_modes": []}
 
-    def __init__(self, entry_interval_s: float = 2.0, noise: float = 0.0):
-        self.traffic, self.cfg = _configs(entry_interval_s, noise)
+    def __init__(
+        self, entry_interval_s: float = 2.0, noise: float = 0.0, delta0_m: float | None = None
+    ):
+        self.traffic, self.cfg = _configs(entry_interval_s, noise, delta0_m)
         self.observation_space = observation_space(self.cfg)
         self.action_space = spaces.Discrete(len(Action))
         self.batch = FreewayBatch(1, self.traffic, self.cfg)
@@ -73,8 +80,14 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
 
     metadata = {"autoreset_mode": AutoresetMode.SAME_STEP}
 
-    def __init__(self, num_envs: int = 1, entry_interval_s: float = 2.0, noise: float = 0.0):
-        self.traffic, self.cfg = _configs(entry_interval_s, noise)
+    def __init__(
+        self,
+        num_envs: int = 1,
+        entry_interval_s: float = 2.0,
+        noise: float = 0.0,
+        delta0_m: float | None = None,
+    ):
+        self.traffic, self.cfg = _configs(entry_interval_s, noise, delta0_m)
         self.num_envs = num_envs
         self.single_observation_space = observation_space(self.cfg)
         self.single_action_space = spaces.Discrete(len(Action))

@@ -3,6 +3,7 @@
 import csv
 import hashlib
 import tempfile
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -10,7 +11,7 @@ import torch
 
 from agent.checkpoint import load_checkpoint, save_checkpoint
 from agent.cli import main
-from agent.contract import DrivingConfig, crash_penalty
+from agent.contract import Action, DrivingConfig, crash_penalty
 from agent.ddqn import DoubleDQN, LearnerConfig
 from agent.demos import DemoConfig
 from agent.model import QNetwork
@@ -296,3 +297,34 @@ def test_n_step_cut_is_a_learner_setting_saved_with_the_model(tmp_path):
     saved = load_checkpoint(tmp_path / "model.pt")[1]["train_config"]
     assert saved["learner"]["n_step_cut"] is True
     assert TrainConfig().learner.n_step_cut is False
+
+
+def test_crash_margin_widens_the_learners_collisions_only(tmp_path, capsys):
+    """--crash-margin M: the training traffic counts a gap of delta0 + M as a collision;
+    validation (and every table) keeps the contract's delta0."""
+    from agent.sim.freeway import FreewayBatch
+    from agent.train import make_envs
+    from tests.agent.test_simulator import one_vehicle
+
+    # A car 2.5 m ahead at the ego's speed: safe under the contract, a crash with 1 m more.
+    outcomes = []
+    for delta0 in (2.0, 3.0):
+        b = FreewayBatch(1, cfg=replace(DrivingConfig(), delta0_m=delta0))
+        b.load([0], [one_vehicle(1, 15.0, -1.0, ego_speed=15.0)])  # front at 15 m, rear 10 m
+        b.ego_x[0] = 7.5
+        outcomes.append(bool(b.step(np.array([Action.KEEP])).terminated[0]))
+    assert outcomes == [False, True]
+
+    cfg = TrainConfig(learner=LearnerConfig(crash_margin_m=1.0), **TINY)
+    assert {env.unwrapped.cfg.delta0_m for env in make_envs(cfg)} == {3.0}
+    assert {env.unwrapped.cfg.delta0_m for env in make_envs(TrainConfig(**TINY))} == {2.0}
+
+    assert main(["train", "--out", str(tmp_path), "--crash-margin", "1", *TINY_CLI]) == 0
+    saved = load_checkpoint(tmp_path / "model.pt")[1]["train_config"]
+    assert saved["learner"]["crash_margin_m"] == 1.0
+
+    with pytest.raises(ValueError, match="minGap"):
+        TrainConfig(sim="sumo", learner=LearnerConfig(mirror=False, crash_margin_m=1.0))
+    with pytest.raises(SystemExit) as exc:
+        main(["train", "--sim", "sumo", "--crash-margin", "1", "--out", str(tmp_path / "s")])
+    assert exc.value.code == 2 and "--crash-margin" in capsys.readouterr().err
