@@ -339,9 +339,10 @@ class LearnerConfig:
     #: the contract); validation, checkpoint selection and the tables keep the contract's.
     crash_weight: float = 1.0
     #: The learner's traffic counts a gap of delta0 + this many metres as a collision, and its
-    #: danger term is reckoned from that gap too (our simulator only): a policy that keeps
-    #: that much more room leaves a margin for the 1 m tiles and for sensor noise. Validation,
-    #: selection and the tables keep the contract's delta0.
+    #: danger term is reckoned from that gap too: a policy that keeps that much more room
+    #: leaves a margin for the 1 m tiles and for sensor noise. In SUMO it is the ego's minGap,
+    #: SUMO's collision gap when the ego is the follower (manual drivers keep theirs).
+    #: Validation, selection and the tables keep the contract's delta0.
     crash_margin_m: float = 0.0
     #: Learn h(Q) (:func:`value_rescale`) rather than Q.
     value_rescaling: bool = True

@@ -5,7 +5,6 @@ traffic for every policy. Each step returns ``info["action_mask"]`` (feasible ac
 reward's named components.
 """
 
-from dataclasses import replace
 from typing import Any
 
 import gymnasium as gym
@@ -27,8 +26,8 @@ def _configs(
     entry_interval_s: float, noise: float, delta0_m: float | None
 ) -> tuple[TrafficConfig, DrivingConfig]:
     """The traffic, and the contract with ``delta0_m`` in place of its own where given."""
-    driving = DrivingConfig() if delta0_m is None else replace(DrivingConfig(), delta0_m=delta0_m)
-    return TrafficConfig(entry_interval_s=entry_interval_s, noise=noise), driving
+    traffic = TrafficConfig(entry_interval_s=entry_interval_s, noise=noise)
+    return traffic, DrivingConfig().with_delta0(delta0_m)
 
 
 class FreewayEnv(gym.Env):

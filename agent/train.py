@@ -90,19 +90,11 @@ class TrainConfig:
             raise ValueError(MIRROR_IN_SUMO)
         if self.sim == "sumo" and self.demos.episodes_per_condition:
             raise ValueError(DEMOS_IN_SUMO)
-        if self.sim == "sumo" and self.learner.crash_margin_m:
-            raise ValueError(CRASH_MARGIN_IN_SUMO)
 
 
 MIRROR_IN_SUMO = (
     "mirrored replay needs left-right symmetric traffic, and SUMO's drivers keep right and "
     "overtake on the left"
-)
-
-
-CRASH_MARGIN_IN_SUMO = (
-    "SUMO itself detects the collisions (a gap below its minGap, delta0), so a wider margin "
-    "would have to change the drivers' own minGap"
 )
 
 
@@ -143,12 +135,12 @@ def make_buffer(cfg: TrainConfig, obs_size: int) -> ReplayBuffer:
 
 def make_envs(cfg: TrainConfig) -> list[gym.vector.VectorEnv]:
     """One batched env per trained density; SUMO's is built by agent.sumo when asked for."""
+    delta0 = DrivingConfig().delta0_m + cfg.learner.crash_margin_m
     if cfg.sim == "sumo":
         from agent.sumo.env import make_vector_env  # imported late: SUMO only when needed
 
-        return [make_vector_env(cfg.num_envs, seed=cfg.seed)]
+        return [make_vector_env(cfg.num_envs, seed=cfg.seed, delta0_m=delta0)]
     share = max(1, cfg.num_envs // len(cfg.conditions))
-    delta0 = DrivingConfig().delta0_m + cfg.learner.crash_margin_m
     return [
         gym.make_vec(
             "freeway/Freeway-v0",

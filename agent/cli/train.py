@@ -9,7 +9,7 @@ from agent.cli.common import UsageError, command_line, float_in, int_at_least, w
 from agent.ddqn import LearnerConfig
 from agent.demos import DemoConfig
 from agent.model import ENCODINGS, extends
-from agent.train import CRASH_MARGIN_IN_SUMO, DEMOS_IN_SUMO, MIRROR_IN_SUMO, TrainConfig, train
+from agent.train import DEMOS_IN_SUMO, MIRROR_IN_SUMO, TrainConfig, train
 
 DEFAULTS = TrainConfig()
 
@@ -119,9 +119,9 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--crash-margin",
         "crash_margin_m",
         float_in(0, 10, high_open=False),
-        "our simulator only: the learner's traffic counts a gap of delta0 + this many metres as "
-        "a collision and reckons its danger term from it, in [0, 10]; validation and selection "
-        "keep the contract's delta0",
+        "the learner's traffic counts a gap of delta0 + this many metres as a collision (in "
+        "SUMO: the ego's gap to the car ahead, its minGap) and reckons its danger term from it, "
+        "in [0, 10]; validation and selection keep the contract's delta0",
     )
     learner_option(
         p,
@@ -253,8 +253,6 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(f"--mirror: {MIRROR_IN_SUMO}")
     if args.sim == "sumo" and args.demo_episodes:
         raise UsageError(f"--demo-episodes: {DEMOS_IN_SUMO}")
-    if args.sim == "sumo" and args.crash_margin_m:
-        raise UsageError(f"--crash-margin: {CRASH_MARGIN_IN_SUMO}")
     if args.mirror is None:
         args.mirror = args.sim == "freeway"
     init_encoding = None

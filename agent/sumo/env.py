@@ -47,8 +47,11 @@ class SumoEnv(gym.Env):
         net_file: str | Path | None = None,
         sumo_mode: str = "libsumo",
         sumo_port: int | None = None,
+        delta0_m: float | None = None,
     ):
-        self.cfg = DrivingConfig()
+        # delta0_m: the ego's collision gap and the danger term's delta0, if not the
+        # contract's (a training margin; the manual drivers keep their own minGap)
+        self.cfg = DrivingConfig().with_delta0(delta0_m)
         base = SumoConfig()
         traffic = replace(base.traffic, slow_speed_mps=slow_speed_mps, sigma=sigma)
         self.sumo_cfg = replace(base, traffic=traffic, net_file=Path(net_file or DEFAULT_NET))
@@ -113,7 +116,9 @@ TRAIN_CONDITIONS: tuple[tuple[float, float], ...] = (
 )
 
 
-def make_vector_env(num_envs: int, seed: int = 0) -> gym.vector.VectorEnv:
+def make_vector_env(
+    num_envs: int, seed: int = 0, delta0_m: float | None = None
+) -> gym.vector.VectorEnv:
     """``num_envs`` Sumo-v0 envs, one libsumo per subprocess, cycling through the conditions.
 
     Autoreset in the same step and episode statistics in ``info["episode"]``, as
@@ -125,7 +130,8 @@ def make_vector_env(num_envs: int, seed: int = 0) -> gym.vector.VectorEnv:
     from gymnasium.wrappers.vector import RecordEpisodeStatistics
 
     fns = [
-        partial(SumoEnv, slow_speed_mps=slow, sigma=sigma)  # spawn-picklable, unlike gym.make
+        # partial is spawn-picklable, unlike gym.make
+        partial(SumoEnv, slow_speed_mps=slow, sigma=sigma, delta0_m=delta0_m)
         for slow, sigma in (TRAIN_CONDITIONS[k % len(TRAIN_CONDITIONS)] for k in range(num_envs))
     ]
     env = AsyncVectorEnv(fns, autoreset_mode=AutoresetMode.SAME_STEP, context="spawn")

@@ -152,13 +152,14 @@ def _vtype(
     probability: float | None = None,
     color: str = "1,1,0",
     sumo_driven: bool = True,
+    min_gap_m: float | None = None,
 ) -> str:
     """One passenger vType; ``lc=False`` switches off strategic and cooperative changes."""
     attrs = {
         "id": type_id,
         "vClass": "passenger",
         "length": f"{traffic.length_m:g}",
-        "minGap": f"{traffic.min_gap_m:g}",
+        "minGap": f"{traffic.min_gap_m if min_gap_m is None else min_gap_m:g}",
         "accel": f"{traffic.accel_mps2:g}",
         "decel": f"{traffic.decel_mps2:g}",
         "sigma": f"{sigma:g}",
@@ -198,7 +199,10 @@ def vtypes_xml(traffic: TrafficConfig, driving: DrivingConfig | None = None) -> 
         f"        {fast}",
         f"        {slow}",
         "    </vTypeDistribution>",
-        # The bridge sets the policy ego's speed itself; maxSpeed only caps it at v_max.
+        # The bridge sets the policy ego's speed itself; maxSpeed only caps it at v_max. SUMO
+        # flags a collision when a follower's gap falls below the follower's own minGap, so
+        # the policy ego's is delta0: the contract's 2 m, or more where training asks for a
+        # margin (TrainConfig's crash margin).
         "    "
         + _vtype(
             EGO_TYPES["policy"],
@@ -209,6 +213,7 @@ def vtypes_xml(traffic: TrafficConfig, driving: DrivingConfig | None = None) -> 
             None,
             "1,0,0",
             sumo_driven=False,
+            min_gap_m=driving.delta0_m,
         ),
         "    " + _vtype(EGO_TYPES["sumo-default"], traffic, vd, s, True, None, "1,0,1"),
         "    " + _vtype(EGO_TYPES["sumo-manual"], traffic, vd, s, False, None, "1,0.5,0"),

@@ -301,7 +301,8 @@ def test_n_step_cut_is_a_learner_setting_saved_with_the_model(tmp_path):
 
 def test_crash_margin_widens_the_learners_collisions_only(tmp_path, capsys):
     """--crash-margin M: the training traffic counts a gap of delta0 + M as a collision;
-    validation (and every table) keeps the contract's delta0."""
+    validation (and every table) keeps the contract's delta0. SUMO's side:
+    tests/sumo/test_bridge.py::test_a_training_margin_is_the_egos_collision_gap."""
     from agent.sim.freeway import FreewayBatch
     from agent.train import make_envs
     from tests.agent.test_simulator import one_vehicle
@@ -322,9 +323,6 @@ def test_crash_margin_widens_the_learners_collisions_only(tmp_path, capsys):
     assert main(["train", "--out", str(tmp_path), "--crash-margin", "1", *TINY_CLI]) == 0
     saved = load_checkpoint(tmp_path / "model.pt")[1]["train_config"]
     assert saved["learner"]["crash_margin_m"] == 1.0
-
-    with pytest.raises(ValueError, match="minGap"):
-        TrainConfig(sim="sumo", learner=LearnerConfig(mirror=False, crash_margin_m=1.0))
     with pytest.raises(SystemExit) as exc:
-        main(["train", "--sim", "sumo", "--crash-margin", "1", "--out", str(tmp_path / "s")])
+        main(["train", "--crash-margin", "11", "--out", str(tmp_path / "s")])
     assert exc.value.code == 2 and "--crash-margin" in capsys.readouterr().err

@@ -12,6 +12,7 @@ import sumolib
 import torch
 
 from agent.checkpoint import save_checkpoint
+from agent.contract import DrivingConfig
 from agent.model import QNetwork
 from agent.sumo.bridge import EGO_ID, SumoEpisode
 from agent.sumo.config import EgoDriver, RunnerConfig, SumoConfig, SumoMode
@@ -132,10 +133,11 @@ class Scene:
         mode: SumoMode = SumoMode.TRACI,
         net_file: Path | None = None,
         route_edges: tuple[str, ...] | None = None,
+        driving: DrivingConfig | None = None,
     ):
         cfg = SumoConfig(net_file=net_file)
         self.cfg = replace(cfg, traffic=replace(cfg.traffic, flow_veh_per_lane_h=0.0))
-        self.files = write_variant(tmp, self.cfg, route_edges=route_edges)
+        self.files = write_variant(tmp, self.cfg, driving, route_edges=route_edges)
         self.route = self.files.route
         self.runner = SumoRunner(RunnerConfig(mode=mode))
         self.runner.load(
@@ -148,7 +150,7 @@ class Scene:
                 tmp / "collisions.xml",
             )
         )
-        self.episode = SumoEpisode(self.runner, self.files, EgoDriver.POLICY, self.cfg)
+        self.episode = SumoEpisode(self.runner, self.files, EgoDriver.POLICY, self.cfg, driving)
 
     def _route_from(self, edge: str | None) -> str:
         """A route id that starts at ``edge`` and follows the ego's route to its end."""

@@ -77,3 +77,24 @@ def test_unsafe_lane_change_collides(scene):
     scene.start(lane=1, front_m=100.0, speed_mps=20.0)
     out = scene.episode.step(int(Action.LANE_LEFT))  # safety is off: SUMO lets it happen
     assert out.terminated and out.collided_with == ("beside",)
+
+
+@pytest.mark.parametrize(("delta0", "steps"), [(2.0, 5), (3.0, 4)])
+def test_a_training_margin_is_the_egos_collision_gap(tmp_path, delta0, steps):
+    """``freeway train --crash-margin 1`` in SUMO: the ego's minGap, SUMO's collision gap when
+    the ego follows, is delta0 + 1. A stopped car 82.5 m ahead of the ego at 20 m/s: the gap
+    falls below 3 m after 3.975 s (in the fourth step), below 2 m after 4.025 s (the fifth)."""
+    from tests.sumo.conftest import Scene
+
+    scene = Scene(tmp_path, driving=DrivingConfig().with_delta0(delta0))
+    try:
+        scene.place("obstacle", 1, 187.5, 0.0)
+        scene.start(lane=1, front_m=100.0, speed_mps=20.0)
+        outs = [scene.episode.step(int(Action.KEEP))]
+        while not outs[-1].terminated:
+            outs.append(scene.episode.step(int(Action.KEEP)))
+        assert len(outs) == steps and outs[-1].collided_with == ("obstacle",)
+        charged = crash_penalty(DrivingConfig().with_delta0(delta0))
+        assert outs[-1].terms["crash_terminal"] == pytest.approx(-charged)
+    finally:
+        scene.close()
