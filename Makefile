@@ -42,13 +42,14 @@ demo: setup
 train: setup
 	$(BIN)/freeway train --sim freeway --seed 1 --input-encoding speed-detail --out models/freeway
 	$(BIN)/freeway train --sim freeway --seed 2 --init models/freeway/model.pt --lr 1e-4 \
-		--eps-start 0.02 --steps 800000 --learning-starts 20000 --out models/freeway/tuned
+		--eps-start 0.02 --steps 600000 --learning-starts 20000 --crash-margin 1 --out models/freeway/tuned
 
 # The paper trains its SUMO policy on SUMO scenarios: we fine-tune our simulator's model there,
 # gently (a small learning rate, little exploration); advantage learning as by default, and no
-# mirroring, which is off in SUMO: its drivers are not left-right symmetric.
+# mirroring, which is off in SUMO: its drivers are not left-right symmetric. It starts from
+# stage 1's weights, which tuned/ held (checksum 6960a903...) until stage 2's crash margin beat them.
 train-sumo: setup
-	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/tuned/model.pt --steps 200000 \
+	$(BIN)/freeway train --sim sumo --seed 0 --init models/freeway/model.pt --steps 200000 \
 		--input-encoding speed-relative \
 		--num-envs 4 --updates-per-step 1 --eps-start 0.1 --eps-end 0.1 --n-step 1 --gamma 0.97 --crash-weight 2 \
 		--lr 5e-5 --learning-starts 10000 \
