@@ -59,6 +59,8 @@ def wilson_interval_pct(k: int, n: int) -> list[float]:
     """
     if n <= 0:
         raise ValueError(f"a rate needs at least one episode, not {n}")
+    if not 0 <= k <= n:
+        raise ValueError(f"{k} of {n} is not a rate")
     p, z2 = k / n, Z95 * Z95
     centre = (p + z2 / (2 * n)) / (1 + z2 / n)
     half = Z95 * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n)
@@ -68,7 +70,11 @@ def wilson_interval_pct(k: int, n: int) -> list[float]:
 
 
 def mean_interval(values: list[float]) -> list[float] | None:
-    """95 % interval of a mean (normal approximation); None below two values."""
+    """95 % interval of a mean; None below two values.
+
+    The normal approximation (z, not Student's t): right for the tables' 100 episodes a row,
+    about 10 % too narrow at 10 and far too narrow at 3.
+    """
     n = len(values)
     if n < 2:
         return None
@@ -120,14 +126,17 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
 
 
 def rate_interval_text(row: dict[str, Any]) -> str:
-    """A summary row's collision-rate interval as "lo-hi" (%), for the tables' markdown."""
+    """A summary row's collision-rate interval as "lo-hi" (%), for the tables' markdown
+    ("?" for a row from before the intervals)."""
+    if "collision_rate_ci95_pct" not in row:
+        return "?"
     low, high = row["collision_rate_ci95_pct"]
     return f"{low:.1f}-{high:.1f}"
 
 
 def speed_text(row: dict[str, Any]) -> str:
     """A summary row's average speed with the half-width of its interval: "20.69 ± 0.05"."""
-    ci = row["mean_speed_ci95_mps"]
+    ci = row.get("mean_speed_ci95_mps")
     half = f" ± {(ci[1] - ci[0]) / 2:.2f}" if ci else ""
     return f"{row['mean_speed_mps']:.2f}{half}"
 

@@ -35,12 +35,25 @@ from agent.results import summarize
 VALIDATION_SEED = 999_983
 
 
-def charged_rewards(rewards: np.ndarray, terminated: np.ndarray, crash_weight: float) -> np.ndarray:
+def learners_contract(learner: LearnerConfig) -> DrivingConfig:
+    """The contract as the learner's traffic applies it: delta0 widened by its crash margin."""
+    base = DrivingConfig()
+    return base.with_delta0(base.delta0_m + learner.crash_margin_m)
+
+
+def charged_rewards(
+    rewards: np.ndarray,
+    terminated: np.ndarray,
+    crash_weight: float,
+    contract: DrivingConfig | None = None,
+) -> np.ndarray:
     """The rewards the learner sees: a crash, the only way an episode terminates, charged
-    ``crash_weight`` times the contract's penalty instead of once."""
+    ``crash_weight`` times the penalty of ``contract`` (the learner's, which charged it once
+    already; default the contract's own) instead of once."""
     if crash_weight == 1.0:
         return rewards
-    return rewards - (crash_weight - 1.0) * crash_penalty(DrivingConfig()) * terminated
+    penalty = crash_penalty(contract or DrivingConfig())
+    return rewards - (crash_weight - 1.0) * penalty * terminated
 
 
 @dataclass(frozen=True)
@@ -90,11 +103,19 @@ class TrainConfig:
             raise ValueError(MIRROR_IN_SUMO)
         if self.sim == "sumo" and self.demos.episodes_per_condition:
             raise ValueError(DEMOS_IN_SUMO)
+        if self.demos.episodes_per_condition and self.learner.crash_margin_m:
+            raise ValueError(DEMOS_WITH_MARGIN)
 
 
 MIRROR_IN_SUMO = (
     "mirrored replay needs left-right symmetric traffic, and SUMO's drivers keep right and "
     "overtake on the left"
+)
+
+
+DEMOS_WITH_MARGIN = (
+    "the DP plans and rewards its demonstrations with the contract's delta0, not with the "
+    "learner's widened one"
 )
 
 
@@ -135,7 +156,7 @@ def make_buffer(cfg: TrainConfig, obs_size: int) -> ReplayBuffer:
 
 def make_envs(cfg: TrainConfig) -> list[gym.vector.VectorEnv]:
     """One batched env per trained density; SUMO's is built by agent.sumo when asked for."""
-    delta0 = DrivingConfig().delta0_m + cfg.learner.crash_margin_m
+    delta0 = learners_contract(cfg.learner).delta0_m
     if cfg.sim == "sumo":
         from agent.sumo.env import make_vector_env  # imported late: SUMO only when needed
 
@@ -199,6 +220,7 @@ def train(
     if cfg.init_model:
         learner.load_weights(load_checkpoint(cfg.init_model)[0])
     envs = make_envs(cfg)
+    contract = learners_contract(cfg.learner)  # the one whose crash penalty the envs charge
     obs = [env.reset(seed=cfg.seed + 1000 * k)[0] for k, env in enumerate(envs)]
     buffer = make_buffer(cfg, obs[0].shape[1])
     demos = make_demos(cfg, obs[0].shape[1], progress)
@@ -286,7 +308,7 @@ def train(
                     real_next[i] = info["final_obs"][i]
                 episodes += int(done.sum())
                 recent_returns += [float(r) for r in np.asarray(info["episode"]["r"])[done]]
-            rewards = charged_rewards(rewards, terminated, cfg.learner.crash_weight)
+            rewards = charged_rewards(rewards, terminated, cfg.learner.crash_weight, contract)
             transitions = n_step[k].push(
                 obs[k], actions, rewards, real_next, terminated, done, actions != greedy
             )

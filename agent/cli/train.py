@@ -9,7 +9,7 @@ from agent.cli.common import UsageError, command_line, float_in, int_at_least, w
 from agent.ddqn import LearnerConfig
 from agent.demos import DemoConfig
 from agent.model import ENCODINGS, extends
-from agent.train import DEMOS_IN_SUMO, MIRROR_IN_SUMO, TrainConfig, train
+from agent.train import DEMOS_IN_SUMO, DEMOS_WITH_MARGIN, MIRROR_IN_SUMO, TrainConfig, train
 
 DEFAULTS = TrainConfig()
 
@@ -253,6 +253,8 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(f"--mirror: {MIRROR_IN_SUMO}")
     if args.sim == "sumo" and args.demo_episodes:
         raise UsageError(f"--demo-episodes: {DEMOS_IN_SUMO}")
+    if args.demo_episodes and args.crash_margin_m:
+        raise UsageError(f"--demo-episodes with --crash-margin: {DEMOS_WITH_MARGIN}")
     if args.mirror is None:
         args.mirror = args.sim == "freeway"
     init_encoding = None

@@ -17,6 +17,8 @@ How SUMO's collision relates to the contract's ``f(delta) >= 1``: every vehicle'
 delta0 (2 m) and SUMO runs with ``--collision.mingap-factor 1``, so SUMO registers a collision
 exactly when a gap in a lane falls below delta0, i.e. ``f > 1``, checked every 0.1 s. That is
 the only collision count we use; the f term itself still enters the reward (danger penalty).
+A learner that trains with a crash margin gets an ego whose minGap, and the bridge's delta0,
+are 2 + M m (SUMO judges a gap by the follower's minGap; the manual drivers keep 2 m).
 """
 
 import math

@@ -202,7 +202,7 @@ def vtypes_xml(traffic: TrafficConfig, driving: DrivingConfig | None = None) -> 
         # The bridge sets the policy ego's speed itself; maxSpeed only caps it at v_max. SUMO
         # flags a collision when a follower's gap falls below the follower's own minGap, so
         # the policy ego's is delta0: the contract's 2 m, or more where training asks for a
-        # margin (TrainConfig's crash margin).
+        # margin (LearnerConfig.crash_margin_m).
         "    "
         + _vtype(
             EGO_TYPES["policy"],

@@ -84,9 +84,9 @@ def test_table1_and_table2_write_their_four_outputs_with_intervals(tmp_path, mod
         assert len((out / "episodes.jsonl").read_text().splitlines()) == rows * 2
         assert (out / "chart.png").stat().st_size > 0
         md = (out / "table.md").read_text()
-        # Two episodes without a collision: the rate can still be up to 65.8 % (Wilson).
-        if any(r["collisions"] == 0 for r in summary["rows"]):
-            assert "0 (0.0-65.8)" in md
+        if table == "table1":  # the DP never crashes: no collision in 2 still allows 65.8 %
+            assert all(r["collisions"] == 0 for r in summary["rows"] if r["policy"] == "dp")
+            assert md.count("| dp | 0 (0.0-65.8) |") == 4
         assert "95 % interval (Wilson)" in md
         for link in re.findall(r"\]\((plots/[^)]+)\)", md):
             assert (out / link).is_file()

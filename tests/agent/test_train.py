@@ -15,7 +15,7 @@ from agent.contract import Action, DrivingConfig, crash_penalty
 from agent.ddqn import DoubleDQN, LearnerConfig
 from agent.demos import DemoConfig
 from agent.model import QNetwork
-from agent.train import TrainConfig, charged_rewards, train
+from agent.train import TrainConfig, charged_rewards, train, validate
 
 TINY = dict(
     total_env_steps=2048,
@@ -98,6 +98,11 @@ def test_crash_weight_charges_crashes_only_and_changes_what_is_learned(tmp_path)
     lighter = charged_rewards(rewards, terminated, 0.25)
     np.testing.assert_array_equal(lighter[[0, 2]], rewards[[0, 2]])
     assert lighter[1] == pytest.approx(-2.0 + 0.75 * crash_penalty(DrivingConfig()))
+    # With a crash margin the envs charged the widened contract's penalty once: K times that.
+    wide = DrivingConfig().with_delta0(3.0)
+    assert crash_penalty(wide) > crash_penalty(DrivingConfig())
+    margin = charged_rewards(rewards, terminated, 3.0, wide)
+    assert margin[1] == pytest.approx(-2.0 - 2 * crash_penalty(wide))
 
     def checksum(name, weight):
         learner = LearnerConfig(crash_weight=weight)
@@ -317,8 +322,16 @@ def test_crash_margin_widens_the_learners_collisions_only(tmp_path, capsys):
     assert outcomes == [False, True]
 
     cfg = TrainConfig(learner=LearnerConfig(crash_margin_m=1.0), **TINY)
-    assert {env.unwrapped.cfg.delta0_m for env in make_envs(cfg)} == {3.0}
-    assert {env.unwrapped.cfg.delta0_m for env in make_envs(TrainConfig(**TINY))} == {2.0}
+    for config, delta0 in ((cfg, 3.0), (TrainConfig(**TINY), 2.0)):
+        envs = make_envs(config)
+        assert {env.unwrapped.cfg.delta0_m for env in envs} == {delta0}
+        for env in envs:
+            env.close()
+    # Validation drives the contract's traffic whatever the margin: the same row for both.
+    learner = DoubleDQN(cfg.learner, seed=0, total_updates=1)
+    assert validate(learner, cfg) == validate(learner, TrainConfig(**TINY))
+    with pytest.raises(ValueError, match="contract's delta0"):
+        TrainConfig(learner=cfg.learner, demos=DemoConfig(episodes_per_condition=1))
 
     assert main(["train", "--out", str(tmp_path), "--crash-margin", "1", *TINY_CLI]) == 0
     saved = load_checkpoint(tmp_path / "model.pt")[1]["train_config"]

@@ -7,11 +7,14 @@ import xml.etree.ElementTree as ET
 import pytest
 
 from agent.cli import main
-from agent.sumo.config import RoadConfig
+from agent.contract import DrivingConfig
+from agent.sumo.config import RoadConfig, TrafficConfig
 from agent.sumo.scenario import (
+    EGO_TYPES,
     SCENARIO_DIR,
     build_network,
     strip_generated_header,
+    vtypes_xml,
     write_committed,
 )
 
@@ -34,6 +37,15 @@ def test_manual_drivers_make_no_strategic_or_cooperative_changes():
         assert v.get("speedDev") == "0"
     speeds = {v.get("id"): float(v.get("maxSpeed")) for v in manual}
     assert speeds == {"fast": 25.0, "slow": 18.0}
+
+
+def test_a_training_margin_widens_only_the_policy_egos_min_gap():
+    root = ET.fromstring(vtypes_xml(TrafficConfig(), DrivingConfig().with_delta0(3.0)))
+    gaps = {v.get("id"): v.get("minGap") for v in root.iter("vType")}
+    assert gaps.pop(EGO_TYPES["policy"]) == "3"
+    assert set(gaps.values()) == {"2"}  # manual drivers and SUMO's own egos keep 2 m
+    default = ET.fromstring(vtypes_xml(TrafficConfig()))
+    assert {v.get("minGap") for v in default.iter("vType")} == {"2"}
 
 
 def _exit_code(argv, capsys) -> tuple[int, str]:
