@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T18:29:51.912542+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-15T21:16:38.319106+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-ozvilhd6/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-32guwiuy/freeway-sumo-ozvilhd6/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
