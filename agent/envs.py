@@ -5,6 +5,7 @@ traffic for every policy. Each step returns ``info["action_mask"]`` (feasible ac
 reward's named components.
 """
 
+from dataclasses import replace
 from typing import Any
 
 import gymnasium as gym
@@ -23,11 +24,11 @@ def observation_space(cfg: DrivingConfig) -> spaces.Box:
 
 
 def _configs(
-    entry_interval_s: float, noise: float, delta0_m: float | None
+    entry_interval_s: float, noise: float, delta0_m: float
 ) -> tuple[TrafficConfig, DrivingConfig]:
-    """The traffic, and the contract with ``delta0_m`` in place of its own where given."""
+    """The traffic, and the contract with ``delta0_m`` (a learner's crash margin widens it)."""
     traffic = TrafficConfig(entry_interval_s=entry_interval_s, noise=noise)
-    return traffic, DrivingConfig().with_delta0(delta0_m)
+    return traffic, replace(DrivingConfig(), delta0_m=delta0_m)
 
 
 class FreewayEnv(gym.Env):
@@ -36,7 +37,10 @@ class FreewayEnv(gym.Env):
     metadata = {"render_modes": []}
 
     def __init__(
-        self, entry_interval_s: float = 2.0, noise: float = 0.0, delta0_m: float | None = None
+        self,
+        entry_interval_s: float = 2.0,
+        noise: float = 0.0,
+        delta0_m: float = DrivingConfig.delta0_m,
     ):
         self.traffic, self.cfg = _configs(entry_interval_s, noise, delta0_m)
         self.observation_space = observation_space(self.cfg)
@@ -84,7 +88,7 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
         num_envs: int = 1,
         entry_interval_s: float = 2.0,
         noise: float = 0.0,
-        delta0_m: float | None = None,
+        delta0_m: float = DrivingConfig.delta0_m,
     ):
         self.traffic, self.cfg = _configs(entry_interval_s, noise, delta0_m)
         self.num_envs = num_envs

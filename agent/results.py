@@ -10,7 +10,10 @@ import os
 from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from statistics import NormalDist
 from typing import Any
+
+import numpy as np
 
 
 @dataclass
@@ -46,8 +49,8 @@ def condition_key(condition: dict[str, Any]) -> str:
     return json.dumps(condition, sort_keys=True)
 
 
-#: The normal quantile of a two-sided 95 % interval.
-Z95 = 1.959963984540054
+#: The normal quantile of a two-sided 95 % interval (1.96).
+Z95 = NormalDist().inv_cdf(0.975)
 
 
 def wilson_interval_pct(k: int, n: int) -> list[float]:
@@ -75,12 +78,10 @@ def mean_interval(values: list[float]) -> list[float] | None:
     The normal approximation (z, not Student's t): right for the tables' 100 episodes a row,
     about 10 % too narrow at 10 and far too narrow at 3.
     """
-    n = len(values)
-    if n < 2:
+    if len(values) < 2:
         return None
-    mean = sum(values) / n
-    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
-    half = Z95 * sd / math.sqrt(n)
+    x = np.asarray(values, dtype=float)
+    mean, half = float(x.mean()), float(Z95 * x.std(ddof=1) / math.sqrt(len(x)))
     return [mean - half, mean + half]
 
 
@@ -126,17 +127,14 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
 
 
 def rate_interval_text(row: dict[str, Any]) -> str:
-    """A summary row's collision-rate interval as "lo-hi" (%), for the tables' markdown
-    ("?" for a row from before the intervals)."""
-    if "collision_rate_ci95_pct" not in row:
-        return "?"
+    """A summary row's collision-rate interval as "lo-hi" (%), for the tables' markdown."""
     low, high = row["collision_rate_ci95_pct"]
     return f"{low:.1f}-{high:.1f}"
 
 
 def speed_text(row: dict[str, Any]) -> str:
     """A summary row's average speed with the half-width of its interval: "20.69 ± 0.05"."""
-    ci = row.get("mean_speed_ci95_mps")
+    ci = row["mean_speed_ci95_mps"]
     half = f" ± {(ci[1] - ci[0]) / 2:.2f}" if ci else ""
     return f"{row['mean_speed_mps']:.2f}{half}"
 

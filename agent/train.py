@@ -7,7 +7,7 @@ validation scenarios), ``train_log.csv`` and ``learning_curve.png``.
 import csv
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import gymnasium as gym
@@ -38,7 +38,7 @@ VALIDATION_SEED = 999_983
 def learners_contract(learner: LearnerConfig) -> DrivingConfig:
     """The contract as the learner's traffic applies it: delta0 widened by its crash margin."""
     base = DrivingConfig()
-    return base.with_delta0(base.delta0_m + learner.crash_margin_m)
+    return replace(base, delta0_m=base.delta0_m + learner.crash_margin_m)
 
 
 def charged_rewards(

@@ -3,7 +3,7 @@
 The README's "Decisions" section explains each default; change them here, nowhere else.
 """
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 
 @dataclass(frozen=True)
@@ -90,11 +90,6 @@ class DrivingConfig:
     horizon_steps: int = 60
     weights: RewardWeights = field(default_factory=RewardWeights)
     grid: GridSpec = field(default_factory=GridSpec)
-
-    def with_delta0(self, delta0_m: float | None) -> "DrivingConfig":
-        """This contract with another minimum safe gap (None: unchanged), for a learner that
-        trains with a margin (``LearnerConfig.crash_margin_m``); tables keep the contract's."""
-        return self if delta0_m is None else replace(self, delta0_m=delta0_m)
 
     def trajectory_fields(self) -> dict:
         """What every trajectory file's header states about the contract (BRIEF section 3)."""

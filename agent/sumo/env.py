@@ -47,11 +47,11 @@ class SumoEnv(gym.Env):
         net_file: str | Path | None = None,
         sumo_mode: str = "libsumo",
         sumo_port: int | None = None,
-        delta0_m: float | None = None,
+        delta0_m: float = DrivingConfig.delta0_m,
     ):
-        # delta0_m: the ego's collision gap and the danger term's delta0, if not the
-        # contract's (a training margin; the manual drivers keep their own minGap)
-        self.cfg = DrivingConfig().with_delta0(delta0_m)
+        # delta0_m: the ego's collision gap and the danger term's delta0, wider than the
+        # contract's for a training margin (the manual drivers keep their own minGap)
+        self.cfg = replace(DrivingConfig(), delta0_m=delta0_m)
         base = SumoConfig()
         traffic = replace(base.traffic, slow_speed_mps=slow_speed_mps, sigma=sigma)
         self.sumo_cfg = replace(base, traffic=traffic, net_file=Path(net_file or DEFAULT_NET))
@@ -117,7 +117,7 @@ TRAIN_CONDITIONS: tuple[tuple[float, float], ...] = (
 
 
 def make_vector_env(
-    num_envs: int, seed: int = 0, delta0_m: float | None = None
+    num_envs: int, seed: int = 0, delta0_m: float = DrivingConfig.delta0_m
 ) -> gym.vector.VectorEnv:
     """``num_envs`` Sumo-v0 envs, one libsumo per subprocess, cycling through the conditions.
 

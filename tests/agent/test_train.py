@@ -99,7 +99,7 @@ def test_crash_weight_charges_crashes_only_and_changes_what_is_learned(tmp_path)
     np.testing.assert_array_equal(lighter[[0, 2]], rewards[[0, 2]])
     assert lighter[1] == pytest.approx(-2.0 + 0.75 * crash_penalty(DrivingConfig()))
     # With a crash margin the envs charged the widened contract's penalty once: K times that.
-    wide = DrivingConfig().with_delta0(3.0)
+    wide = replace(DrivingConfig(), delta0_m=3.0)
     assert crash_penalty(wide) > crash_penalty(DrivingConfig())
     margin = charged_rewards(rewards, terminated, 3.0, wide)
     assert margin[1] == pytest.approx(-2.0 - 2 * crash_penalty(wide))

@@ -200,11 +200,12 @@ def scene(tmp_path):
 
 @pytest.fixture
 def scene_on(tmp_path):
-    """``scene_on(net_file, route_edges=None)``: a :class:`Scene` on another network."""
+    """``scene_on(net_file, route_edges=None, driving=None)``: a :class:`Scene` on another
+    network (None: our freeway) or with another contract (a training margin's delta0)."""
     scenes = []
 
-    def make(net: Path, route_edges=None) -> Scene:
-        scenes.append(Scene(tmp_path, net_file=net, route_edges=route_edges))
+    def make(net: Path | None, route_edges=None, driving: DrivingConfig | None = None) -> Scene:
+        scenes.append(Scene(tmp_path, net_file=net, route_edges=route_edges, driving=driving))
         return scenes[-1]
 
     yield make

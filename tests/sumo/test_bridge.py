@@ -1,5 +1,7 @@
 """The bridge on hand-placed scenes in the real SUMO: grid, actions, collisions."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -80,21 +82,16 @@ def test_unsafe_lane_change_collides(scene):
 
 
 @pytest.mark.parametrize(("delta0", "steps"), [(2.0, 5), (3.0, 4)])
-def test_a_training_margin_is_the_egos_collision_gap(tmp_path, delta0, steps):
+def test_a_training_margin_is_the_egos_collision_gap(scene_on, delta0, steps):
     """``freeway train --crash-margin 1`` in SUMO: the ego's minGap, SUMO's collision gap when
     the ego follows, is delta0 + 1. A stopped car 82.5 m ahead of the ego at 20 m/s: the gap
     falls below 3 m after 3.975 s (in the fourth step), below 2 m after 4.025 s (the fifth)."""
-    from tests.sumo.conftest import Scene
-
-    scene = Scene(tmp_path, driving=DrivingConfig().with_delta0(delta0))
-    try:
-        scene.place("obstacle", 1, 187.5, 0.0)
-        scene.start(lane=1, front_m=100.0, speed_mps=20.0)
-        outs = [scene.episode.step(int(Action.KEEP))]
-        while not outs[-1].terminated:
-            outs.append(scene.episode.step(int(Action.KEEP)))
-        assert len(outs) == steps and outs[-1].collided_with == ("obstacle",)
-        charged = crash_penalty(DrivingConfig().with_delta0(delta0))
-        assert outs[-1].terms["crash_terminal"] == pytest.approx(-charged)
-    finally:
-        scene.close()
+    contract = replace(DrivingConfig(), delta0_m=delta0)
+    scene = scene_on(None, driving=contract)
+    scene.place("obstacle", 1, 187.5, 0.0)
+    scene.start(lane=1, front_m=100.0, speed_mps=20.0)
+    outs = [scene.episode.step(int(Action.KEEP))]
+    while not outs[-1].terminated:
+        outs.append(scene.episode.step(int(Action.KEEP)))
+    assert len(outs) == steps and outs[-1].collided_with == ("obstacle",)
+    assert outs[-1].terms["crash_terminal"] == pytest.approx(-crash_penalty(contract))

@@ -3,6 +3,7 @@
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
+from dataclasses import replace
 
 import pytest
 
@@ -40,7 +41,7 @@ def test_manual_drivers_make_no_strategic_or_cooperative_changes():
 
 
 def test_a_training_margin_widens_only_the_policy_egos_min_gap():
-    root = ET.fromstring(vtypes_xml(TrafficConfig(), DrivingConfig().with_delta0(3.0)))
+    root = ET.fromstring(vtypes_xml(TrafficConfig(), replace(DrivingConfig(), delta0_m=3.0)))
     gaps = {v.get("id"): v.get("minGap") for v in root.iter("vType")}
     assert gaps.pop(EGO_TYPES["policy"]) == "3"
     assert set(gaps.values()) == {"2"}  # manual drivers and SUMO's own egos keep 2 m
