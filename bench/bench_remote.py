@@ -12,12 +12,12 @@ from pathlib import Path
 
 import numpy as np
 
+from agent.cli.cosim import free_port, http_ok
 from agent.contract import GridSpec
-from agent.cosim import free_port, http_ok
-from agent.policies import QPolicy
-from agent.policy_registry import DEFAULT_SUMO_MODEL
-from agent.remote import ServicePolicy
-from agent.sumo.batch import BatchConfig, Condition, Worker, make_tasks
+from agent.evaluation.batch import BatchConfig, Condition, Worker, make_tasks
+from agent.policy.policies import QPolicy
+from agent.policy.registry import DEFAULT_SUMO_MODEL
+from agent.policy.remote import ServicePolicy
 
 EPISODES = 4
 CALLS = 2000

@@ -3,7 +3,7 @@
 Both servers run as their own uvicorn process with the same uvicorn options and one BLAS thread
 (OpenBLAS's default threads stall 40x beside a busy core; our service limits them itself). Each
 figure is timed with three keep-alive clients, the same for both servers: the product's own
-(``agent.remote.Connection``: a socket and httptools, what ``freeway scenario --service`` uses),
+(``remote.Connection``: a socket and httptools, what ``freeway scenario --service`` uses),
 httpx (which alone costs more than either server), and a bare socket that trusts the answer's
 content-length (the least a client can add). Single-grid requests alternate between the servers
 in blocks, so a noisy machine slows both alike; bodies are encoded once, before timing. Last,
@@ -31,7 +31,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))  # run as a script from anywhere
 
 from agent.contract import ACTION_NAMES, GridSpec  # noqa: E402
-from agent.remote import Connection, ServicePolicy  # noqa: E402
+from agent.policy.remote import Connection, ServicePolicy  # noqa: E402
 
 SPEC = GridSpec()
 JSON = {"content-type": "application/json"}
@@ -44,7 +44,7 @@ def plain_app(encoding: str, seed: int = 0):
     from fastapi import FastAPI
     from pydantic import BaseModel
 
-    from agent.model import encode, n_features
+    from agent.policy.model import encode, n_features
 
     rng = np.random.default_rng(seed)
     sizes = (n_features(SPEC.size, encoding), 256, 128, len(ACTION_NAMES))
@@ -88,13 +88,13 @@ def serve(which: str, port: int, model: Path) -> None:
     import uvicorn
 
     if which == "ours":
-        from agent.policies import QPolicy
+        from agent.policy.policies import QPolicy
         from service.app import create_app
         from service.settings import Settings
 
         app = create_app(Settings(model_path=model, port=port), QPolicy.from_checkpoint(model))
     else:
-        from agent.checkpoint import load_checkpoint
+        from agent.policy.checkpoint import load_checkpoint
 
         app = plain_app(load_checkpoint(model)[0].encoding)
     uvicorn.run(app, host="127.0.0.1", port=port, access_log=False, log_level="warning")
@@ -227,7 +227,7 @@ def product_call(conn: Connection, path: str, body: bytes, headers: dict) -> Cal
     return call
 
 
-CLIENTS = ("agent.remote", "httpx", "raw socket")
+CLIENTS = ("agent.policy.remote", "httpx", "raw socket")
 
 
 def calls_for(
@@ -236,8 +236,12 @@ def calls_for(
     """client -> server -> a call posting ``body`` to ``path``."""
     out: dict[str, dict[str, Callable[[], object]]] = {c: {} for c in CLIENTS}
     for n, url in urls.items():
-        conn, client, raw = clients["agent.remote"][n], clients["httpx"], clients["raw socket"][n]
-        out["agent.remote"][n] = product_call(conn, path, body, headers)
+        conn, client, raw = (
+            clients["agent.policy.remote"][n],
+            clients["httpx"],
+            clients["raw socket"][n],
+        )
+        out["agent.policy.remote"][n] = product_call(conn, path, body, headers)
         out["httpx"][n] = httpx_call(client, url + path, body, headers)
         request = raw.request(path, body, headers["content-type"])
         out["raw socket"][n] = lambda raw=raw, request=request: raw.roundtrip(request)
@@ -248,8 +252,8 @@ def model_path(tmp: Path) -> Path:
     """The shipped model if it loads, else random weights of the same shape (same speed)."""
     import torch
 
-    from agent.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
-    from agent.model import QNetwork
+    from agent.policy.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
+    from agent.policy.model import QNetwork
 
     shipped = ROOT / "models/freeway/tuned/model.pt"
     try:
@@ -267,7 +271,7 @@ def forward_rate(model: Path, batch: np.ndarray, seconds: float) -> float:
     """Grids per second of the policy alone, in this process, one BLAS thread."""
     from threadpoolctl import threadpool_limits
 
-    from agent.policies import QPolicy
+    from agent.policy.policies import QPolicy
 
     policy, flat = QPolicy.from_checkpoint(model), batch.reshape(len(batch), -1)
     with threadpool_limits(limits=1, user_api="blas"):
@@ -299,7 +303,7 @@ def main() -> None:
         servers = {name: start(name, model) for name in ("ours", "plain")}
         urls = {name: url for name, (_, url) in servers.items()}
         clients = {
-            "agent.remote": {n: Connection(u, timeout_s=30) for n, u in urls.items()},
+            "agent.policy.remote": {n: Connection(u, timeout_s=30) for n, u in urls.items()},
             "httpx": httpx.Client(timeout=30),
             "raw socket": {n: RawClient(u) for n, u in urls.items()},
         }
@@ -321,7 +325,7 @@ def main() -> None:
                 bridge = percentiles({"ours": lambda: policy.act(one)}, args.requests)["ours"]
         finally:
             clients["httpx"].close()
-            for c in (*clients["agent.remote"].values(), *clients["raw socket"].values()):
+            for c in (*clients["agent.policy.remote"].values(), *clients["raw socket"].values()):
                 c.close()
             for proc, _ in servers.values():
                 proc.terminate()
@@ -335,22 +339,22 @@ def report(args, model, bodies, latency, rate, bridge, forward) -> None:
     print(
         f"\nmodel {model.name}; {args.requests} single-grid requests per server and client, "
         f"body {len(single)} B; batch of {args.batch}: JSON {len(batch_json) / 1e3:.0f} kB, "
-        f"octet-stream {len(batch_octets) / 1e3:.0f} kB; clients: agent.remote = the product's "
+        f"octet-stream {len(batch_octets) / 1e3:.0f} kB; clients: remote = the product's "
         "(socket + httptools), httpx, raw socket"
     )
     rows = [("", "ours", "plain", "target")]
     for client in CLIENTS:
         lat = latency[client]
         for i, p in enumerate(("p50", "p99")):
-            target = "<= 1" if (i, client) == (0, "agent.remote") else ""
+            target = "<= 1" if (i, client) == (0, "agent.policy.remote") else ""
             ms = [f"{lat[n][i]:.3f}" for n in ("ours", "plain")]
             rows.append((f"one grid {p} ms, {client}", *ms, target))
     for client in CLIENTS:
-        target = ">= 20,000" if client == "agent.remote" else ""
+        target = ">= 20,000" if client == "agent.policy.remote" else ""
         per_s = [f"{rate['JSON', client, n]:,.0f}" for n in ("ours", "plain")]
         rows.append((f"batch {args.batch} JSON/s, {client}", *per_s, target))
     for client in CLIENTS:
-        target = "~200,000" if client == "agent.remote" else ""
+        target = "~200,000" if client == "agent.policy.remote" else ""
         per_s = f"{rate['octets', client, 'ours']:,.0f}"
         rows.append((f"batch {args.batch} float32/s, {client}", per_s, "n/a", target))
     rows.append(("ServicePolicy.act 1 grid p50 ms", f"{bridge[0]:.3f}", "n/a", ""))

@@ -19,8 +19,8 @@ import gymnasium as gym
 import numpy as np
 
 import agent  # noqa: F401
-from agent.evaluate import Condition, run_condition
-from agent.results import summarize
+from agent.evaluation.evaluate import Condition, run_condition
+from agent.evaluation.results import summarize
 from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import TrafficConfig
 
@@ -58,7 +58,7 @@ def highway_env_steps_per_s() -> float | None:
 
 
 def dp_seconds(interval: float, n: int = 8) -> float:
-    from agent.dp import solve
+    from agent.sim.dp import solve
 
     traffic = TrafficConfig(entry_interval_s=interval)
     batch = FreewayBatch(n, traffic)
@@ -82,8 +82,8 @@ class SB3Policy:
 
 def equal_time_training(seconds: float) -> dict[str, dict]:
     """Our trainer and SB3's DQN, each given ``seconds`` of wall time on our env."""
-    from agent.policies import QPolicy
-    from agent.train import TrainConfig, train
+    from agent.learn.train import TrainConfig, train
+    from agent.policy.policies import QPolicy
 
     out: dict[str, dict] = {}
     cond = Condition(2.0)

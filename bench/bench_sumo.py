@@ -10,8 +10,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from agent.policies import KeepPolicy
-from agent.sumo.batch import run_episode
+from agent.evaluation.batch import run_episode
+from agent.policy.policies import KeepPolicy
 from agent.sumo.bridge import SumoEpisode, episode_spec
 from agent.sumo.config import EgoDriver, SumoConfig
 from agent.sumo.runner import SumoRunner, sumo_args

@@ -17,7 +17,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from agent.sumo.table3 import SIGMAS, SLOW_SPEEDS_MPS, paper_figures
+from agent.evaluation.table3 import SIGMAS, SLOW_SPEEDS_MPS, paper_figures
 
 #: Table 3's rows in the paper's order: (slow drivers' speed, sigma).
 CONDITIONS = [(v, s) for v in SLOW_SPEEDS_MPS for s in SIGMAS]

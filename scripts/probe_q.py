@@ -25,8 +25,8 @@ import numpy as np
 from agent.contract import ACTION_NAMES
 from agent.contract.feasible import feasible_actions
 from agent.contract.grid import VehicleView, build_grid
-from agent.policies import QPolicy
-from agent.policy_registry import DEFAULT_MODEL, DEFAULT_SUMO_MODEL
+from agent.policy.policies import QPolicy
+from agent.policy.registry import DEFAULT_MODEL, DEFAULT_SUMO_MODEL
 
 
 def step_grid(step: dict, n_lanes: int, ego_speed_mps: float | None = None) -> np.ndarray:

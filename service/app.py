@@ -6,7 +6,7 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 from threadpoolctl import threadpool_limits
 
-from agent.policies import QPolicy
+from agent.policy.policies import QPolicy
 from service.deps import document_api_key
 from service.errors import install_error_handlers
 from service.fastjson import warm_up

@@ -11,7 +11,7 @@ from typing import Annotated
 
 from fastapi import Depends, FastAPI, HTTPException, Request
 
-from agent.policies import QPolicy
+from agent.policy.policies import QPolicy
 from service.grids import InputError
 from service.metrics import Metrics
 from service.settings import Settings

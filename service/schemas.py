@@ -112,11 +112,13 @@ class ModelInfo(BaseModel):
 
     grid: GridInfo
     actions: list[ActionName]
-    checksum: str = Field(description="sha256 of the weights (agent.checkpoint.weights_checksum)")
+    checksum: str = Field(
+        description="sha256 of the weights (agent.policy.checkpoint.weights_checksum)"
+    )
     format: str
     git_commit: str | None = None
     input_encoding: str = Field(
-        description="how the net encodes a grid before its first layer (agent.model.ENCODINGS)"
+        description="how the net encodes a grid before its first layer (model.ENCODINGS)"
     )
     provenance: dict[str, Any] = Field(
         description="the checkpoint's remaining metadata: training command, seed, steps, ..."

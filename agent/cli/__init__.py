@@ -4,7 +4,8 @@ import argparse
 import importlib
 import sys
 
-from agent.cli.common import UsageError, set_argv
+from agent.cli.common import set_argv
+from agent.contract.errors import UsageError
 
 #: Modules under agent.cli that each add one or more subcommands.
 COMMANDS = ("train", "evaluate", "tables", "plot", "report", "sumo", "serve")

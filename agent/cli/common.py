@@ -8,10 +8,6 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 
-class UsageError(Exception):
-    """Bad input found after parsing (a corrupt checkpoint, an unusable network): exit code 2."""
-
-
 def int_at_least(low: int) -> Callable[[str], int]:
     def parse(text: str) -> int:
         try:

@@ -6,9 +6,9 @@ import json
 from tqdm import tqdm
 
 from agent.cli.common import command_line, float_in, int_at_least, writable_dir
-from agent.evaluate import Condition, run_condition
-from agent.policy_registry import DEFAULT_MODEL, FREEWAY_POLICIES, make_policy
-from agent.results import ResultsDir
+from agent.evaluation.evaluate import Condition, run_condition
+from agent.evaluation.results import ResultsDir
+from agent.policy.registry import DEFAULT_MODEL, FREEWAY_POLICIES, make_policy
 
 
 def register(sub: argparse._SubParsersAction) -> None:

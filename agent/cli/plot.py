@@ -4,8 +4,9 @@ import argparse
 import json
 from pathlib import Path
 
-from agent.cli.common import UsageError, existing_file
-from agent.plots import plot_trajectory
+from agent.cli.common import existing_file
+from agent.contract.errors import UsageError
+from agent.evaluation.plots import plot_trajectory
 
 
 def register(sub: argparse._SubParsersAction) -> None:

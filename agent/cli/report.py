@@ -3,8 +3,8 @@
 import argparse
 from pathlib import Path
 
-from agent.cli.common import UsageError
-from agent.report import update_readme
+from agent.contract.errors import UsageError
+from agent.evaluation.report import update_readme
 
 
 def register(sub: argparse._SubParsersAction) -> None:

@@ -2,7 +2,8 @@
 
 import argparse
 
-from agent.cli.common import UsageError, int_at_least
+from agent.cli.common import int_at_least
+from agent.contract.errors import UsageError
 from service.settings import Settings
 
 DEFAULTS = Settings.model_fields
@@ -39,8 +40,8 @@ def run(args: argparse.Namespace) -> int:
     import uvicorn
     from pydantic import ValidationError
 
-    from agent.checkpoint import CheckpointError
-    from agent.policies import QPolicy
+    from agent.policy.checkpoint import CheckpointError
+    from agent.policy.policies import QPolicy
     from service.app import create_app
 
     given = {"model_path": args.model, "host": args.host, "port": args.port}

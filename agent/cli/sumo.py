@@ -10,16 +10,15 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from agent.checkpoint import CheckpointError
 from agent.cli.common import (
-    UsageError,
     choice_list,
     command_line,
     float_in,
     int_at_least,
     writable_dir,
 )
-from agent.sumo.batch import (
+from agent.contract.errors import UsageError
+from agent.evaluation.batch import (
     SUMO_POLICIES,
     BatchConfig,
     Condition,
@@ -28,11 +27,12 @@ from agent.sumo.batch import (
     run_batch,
     write_summary,
 )
+from agent.evaluation.table3 import chart, conditions, markdown
+from agent.policy.checkpoint import CheckpointError
 from agent.sumo.config import RunnerConfig, SumoMode
 from agent.sumo.network import choose_route, load_network, parse_route_option
 from agent.sumo.runner import display_available
 from agent.sumo.scenario import DEFAULT_NET, NetworkError, check_user_routes
-from agent.sumo.table3 import chart, conditions, markdown
 
 
 def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
@@ -133,13 +133,13 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
     model = Path(args.model) if args.model else None
     args.service_info = None
     if args.service:
-        from agent.remote import API_KEY_ENV, check_service
+        from agent.policy.remote import API_KEY_ENV, check_service
 
         args.api_key = args.api_key or os.environ.get(API_KEY_ENV)
     if "rl" in policies and args.service:
         args.service_info = check_service(args.service, args.api_key).as_dict()
     elif "rl" in policies:
-        from agent.policy_registry import DEFAULT_SUMO_MODEL, make_policy
+        from agent.policy.registry import DEFAULT_SUMO_MODEL, make_policy
 
         try:
             make_policy("rl", model or DEFAULT_SUMO_MODEL)
@@ -180,7 +180,7 @@ def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: st
 
         result = run_batch(tasks, cfg, workers=args.workers, resume=args.resume, on_episode=tick)
         done_before = result.skipped
-    from agent.results import ResultsDir
+    from agent.evaluation.results import ResultsDir
 
     extra = {
         "sumo_mode": cfg.runner.mode.value,

@@ -3,8 +3,8 @@
 import argparse
 
 from agent.cli.common import choice_list, command_line, int_at_least, writable_dir
-from agent.policy_registry import DEFAULT_MODEL, FREEWAY_POLICIES, make_policy
-from agent.tables import TABLE1_SPEC, TABLE2_SPEC, TableSpec, run_table
+from agent.evaluation.tables import TABLE1_SPEC, TABLE2_SPEC, TableSpec, run_table
+from agent.policy.registry import DEFAULT_MODEL, FREEWAY_POLICIES, make_policy
 
 
 def register(sub: argparse._SubParsersAction) -> None:

@@ -4,12 +4,13 @@ import argparse
 import json
 from dataclasses import fields, replace
 
-from agent.checkpoint import CheckpointError, load_checkpoint
-from agent.cli.common import UsageError, command_line, float_in, int_at_least, writable_dir
-from agent.ddqn import LearnerConfig
-from agent.demos import DemoConfig
-from agent.model import ENCODINGS, extends
-from agent.train import DEMOS_IN_SUMO, DEMOS_WITH_MARGIN, MIRROR_IN_SUMO, TrainConfig, train
+from agent.cli.common import command_line, float_in, int_at_least, writable_dir
+from agent.contract.errors import UsageError
+from agent.learn.ddqn import LearnerConfig
+from agent.learn.demos import DemoConfig
+from agent.learn.train import DEMOS_IN_SUMO, DEMOS_WITH_MARGIN, MIRROR_IN_SUMO, TrainConfig, train
+from agent.policy.checkpoint import CheckpointError, load_checkpoint
+from agent.policy.model import ENCODINGS, extends
 
 DEFAULTS = TrainConfig()
 

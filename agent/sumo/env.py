@@ -22,7 +22,7 @@ import numpy as np
 from gymnasium import spaces
 
 from agent.contract import Action, DrivingConfig
-from agent.envs import observation_space
+from agent.sim.env import observation_space
 from agent.sumo.bridge import SumoEpisode, episode_spec
 from agent.sumo.config import EgoDriver, RunnerConfig, SumoConfig, SumoMode
 from agent.sumo.runner import SumoRunner
@@ -122,7 +122,7 @@ def make_vector_env(
     """``num_envs`` Sumo-v0 envs, one libsumo per subprocess, cycling through the conditions.
 
     Autoreset in the same step and episode statistics in ``info["episode"]``, as
-    :class:`agent.envs.FreewayVectorEnv` gives them, so the trainer drives either unchanged.
+    :class:`agent.sim.env.FreewayVectorEnv` gives them, so the trainer drives either unchanged.
     """
     from functools import partial
 

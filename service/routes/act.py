@@ -10,7 +10,7 @@ from fastapi.routing import APIRoute
 from pydantic import BaseModel
 
 from agent.contract import ACTION_NAMES
-from agent.policies import QPolicy
+from agent.policy.policies import QPolicy
 from service.deps import REQUIRES_API_KEY, action_call
 from service.errors import ERROR_RESPONSES, NumpyJSONResponse
 from service.grids import SIZE, grid_from_body, grids_from_body, grids_from_octets

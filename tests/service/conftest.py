@@ -8,10 +8,10 @@ import pytest
 import torch
 from fastapi.testclient import TestClient
 
-from agent.checkpoint import save_checkpoint
 from agent.contract import GridSpec
-from agent.model import QNetwork
-from agent.policies import QPolicy
+from agent.policy.checkpoint import save_checkpoint
+from agent.policy.model import QNetwork
+from agent.policy.policies import QPolicy
 from service.app import create_app
 from service.settings import Settings
 

@@ -7,8 +7,8 @@ import torch
 from hypothesis import HealthCheck, settings
 from schemathesis.checks import not_a_server_error
 
-from agent.model import QNetwork
-from agent.policies import QPolicy
+from agent.policy.model import QNetwork
+from agent.policy.policies import QPolicy
 from service.app import create_app
 from service.settings import Settings
 

@@ -11,7 +11,7 @@ import pytest
 import uvicorn
 
 from agent.contract import ACTION_NAMES
-from agent.policies import QPolicy
+from agent.policy.policies import QPolicy
 from service.app import create_app
 from service.settings import Settings
 

@@ -1,0 +1,400 @@
+"""``make cosim``: SUMO, the policy service and the bridge as three processes, then the table.
+
+Why one module holds both this runner and ``docker-compose.yml``: the three command lines and
+their health checks are defined once (:meth:`CosimPlan.processes`); ``make cosim`` runs them
+here, and ``python -m agent.cli.cosim compose`` writes the compose file from them, which a test
+compares with the committed file, so the two cannot drift.
+
+- SUMO: ``sumo -c sumo_scenarios/freeway.sumocfg --remote-port P --num-clients 1``; the bridge
+  attaches (``--sumo-port P``) and reloads it with each episode's own arguments
+  (:func:`agent.sumo.runner.sumo_args`), so the configuration only has to let SUMO start.
+  Healthy once its port listens: a probe that connected would take SUMO's one client slot.
+- The service: ``freeway serve --port Q`` on loopback; healthy once ``/healthz`` answers.
+- The bridge: ``freeway scenario --sumo-port P --service http://127.0.0.1:Q``; it ends SUMO when
+  it closes the TraCI connection; the service is stopped here.
+
+Usage: ``python -m agent.cli.cosim [--episodes N] [--seed S] [--model PATH] [--out DIR]``;
+``python -m agent.cli.cosim health listen PORT | http URL`` (the health checks, also in compose);
+``python -m agent.cli.cosim compose [--out FILE]``.
+"""
+
+import argparse
+import ctypes
+import json
+import signal
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+REPO = Path(__file__).resolve().parents[2]
+COMPOSE_FILE = REPO / "docker-compose.yml"
+#: The image every compose service runs (built from the repository's ``Dockerfile``).
+IMAGE = "freeway-ddqn:latest"
+#: Programs named in the plan; resolved by :func:`resolve` here and found on PATH in the image.
+SUMO, FREEWAY = "sumo", "freeway"
+
+
+@dataclass(frozen=True)
+class Health:
+    """A health check: a TCP port that listens, or an HTTP URL that answers 200."""
+
+    kind: Literal["listen", "http"]
+    target: str
+
+    def argv(self) -> list[str]:
+        """The same check as a command (compose's ``healthcheck.test``)."""
+        return ["python", "-m", "agent.cli.cosim", "health", self.kind, self.target]
+
+    def ok(self) -> bool:
+        return port_in_use(int(self.target)) if self.kind == "listen" else http_ok(self.target)
+
+
+@dataclass(frozen=True)
+class ProcessSpec:
+    """One of the three processes: its command (a program name first) and its health check."""
+
+    name: str
+    argv: tuple[str, ...]
+    health: Health | None = None
+    port: int | None = None
+    #: Seconds between SIGINT and SIGKILL when stopping it.
+    stop_grace_s: float = 5.0
+
+
+@dataclass(frozen=True)
+class CosimPlan:
+    """The parameters of a co-simulation run; defaults are the compose file's (inside the image,
+    working directory = repository root)."""
+
+    sumo_port: int = 8813
+    service_port: int = 8000
+    model: str = "models/sumo/model.pt"
+    sumocfg: str = "sumo_scenarios/freeway.sumocfg"
+    out: str = "runs/cosim"
+    policy: str = "rl"
+    episodes: int = 2
+    seed: int = 0
+    extra: tuple[str, ...] = field(default=())
+
+    @property
+    def service_url(self) -> str:
+        return f"http://127.0.0.1:{self.service_port}"
+
+    def processes(self) -> list[ProcessSpec]:
+        """SUMO, the service and the bridge, in start order."""
+        sumo = ProcessSpec(
+            "sumo",
+            (SUMO, "-c", self.sumocfg, "--remote-port", str(self.sumo_port), "--num-clients", "1"),
+            Health("listen", str(self.sumo_port)),
+            self.sumo_port,
+            # It ends when the bridge disconnects; one still waiting for a client ignores
+            # SIGINT and SIGTERM (it sits in accept), so it is killed after a second.
+            stop_grace_s=1.0,
+        )
+        service = ProcessSpec(
+            "service",
+            (FREEWAY, "serve", "--model", self.model, "--port", str(self.service_port)),
+            Health("http", f"{self.service_url}/healthz"),
+            self.service_port,
+        )
+        bridge = ProcessSpec(
+            "bridge",
+            (
+                FREEWAY,
+                "scenario",
+                "--policy",
+                self.policy,
+                "--sumo-port",
+                str(self.sumo_port),
+                "--service",
+                self.service_url,
+                "--episodes",
+                str(self.episodes),
+                "--seed",
+                str(self.seed),
+                "--out",
+                self.out,
+                *self.extra,
+            ),
+        )
+        return [sumo, service, bridge]
+
+
+# -- health checks ---------------------------------------------------------------------------
+def port_in_use(port: int) -> bool:
+    """A local TCP socket on ``port`` listens or is connected (Linux ``/proc/net/tcp*``).
+
+    Connected counts too: SUMO with ``--num-clients 1`` may stop listening once the bridge is in.
+    """
+    hex_port = f"{port:04X}"
+    for table in ("/proc/net/tcp", "/proc/net/tcp6"):
+        try:
+            lines = Path(table).read_text().splitlines()[1:]
+        except OSError:
+            continue
+        for line in lines:
+            cols = line.split()
+            if cols[1].rsplit(":", 1)[1] == hex_port and cols[3] in ("0A", "01"):
+                return True
+    return False
+
+
+def http_ok(url: str, timeout_s: float = 2.0) -> bool:
+    opener = urllib.request.build_opener(urllib.request.ProxyHandler({}))  # loopback: no proxy
+    try:
+        with opener.open(url, timeout=timeout_s) as response:
+            return response.status == 200
+    except (urllib.error.URLError, OSError, ValueError):
+        return False
+
+
+def free_port() -> int:
+    """A TCP port free on loopback right now (the OS picks it)."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+# -- running the three processes -------------------------------------------------------------
+class CosimError(RuntimeError):
+    """A process did not start or become healthy; the message says which and why."""
+
+
+def resolve(argv: Sequence[str]) -> list[str]:
+    """Plan program names to what runs here: SUMO's binary, and ``freeway`` of this Python."""
+    head, rest = argv[0], list(argv[1:])
+    if head == SUMO:
+        import sumolib
+
+        return [sumolib.checkBinary("sumo"), *rest]
+    if head == FREEWAY:
+        return [sys.executable, "-m", "agent.cli", *rest]
+    return [head, *rest]
+
+
+def _die_with_parent() -> None:
+    """Linux: the child gets SIGTERM if this process dies, even by SIGKILL (no orphans)."""
+    try:
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except OSError:
+        pass
+
+
+class Processes:
+    """Started processes, stopped in reverse order on exit, whatever happened."""
+
+    def __init__(self, log_dir: Path):
+        self.log_dir = log_dir
+        self.running: list[tuple[ProcessSpec, subprocess.Popen]] = []
+
+    def start(self, spec: ProcessSpec, show_stderr: bool = False) -> subprocess.Popen:
+        """Output goes to ``LOG_DIR/NAME.log``; ``show_stderr``: errors and progress bar here."""
+        out = self.log_path(spec).open("wb")
+        proc = subprocess.Popen(
+            resolve(spec.argv),
+            cwd=REPO,
+            stdout=out,
+            stderr=None if show_stderr else subprocess.STDOUT,
+            stdin=subprocess.DEVNULL,
+            start_new_session=True,  # Ctrl-C reaches us only; we stop the children in order
+            preexec_fn=_die_with_parent if sys.platform == "linux" else None,
+        )
+        out.close()
+        self.running.append((spec, proc))
+        return proc
+
+    def log_path(self, spec: ProcessSpec) -> Path:
+        return self.log_dir / f"{spec.name}.log"
+
+    def wait_healthy(self, spec: ProcessSpec, proc: subprocess.Popen, timeout_s: float) -> None:
+        assert spec.health is not None
+        deadline = time.monotonic() + timeout_s
+        while not spec.health.ok():
+            if proc.poll() is not None:
+                raise CosimError(
+                    f"{spec.name} exited with code {proc.returncode} before it was healthy:\n"
+                    + self.tail(spec)
+                )
+            if time.monotonic() > deadline:
+                raise CosimError(
+                    f"{spec.name} was not healthy after {timeout_s:g} s:\n" + self.tail(spec)
+                )
+            time.sleep(0.1)
+
+    def tail(self, spec: ProcessSpec, lines: int = 15) -> str:
+        try:
+            text = self.log_path(spec).read_text(errors="replace")
+        except OSError:
+            return ""
+        return "\n".join(f"  {spec.name}| {line}" for line in text.splitlines()[-lines:])
+
+    def stop_all(self) -> None:
+        """Last started first, each with SIGINT (the bridge keeps its finished episodes and
+        closes SUMO, uvicorn shuts down cleanly), then SIGKILL after its grace."""
+        for spec, proc in reversed(self.running):
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGINT)
+            try:
+                proc.wait(timeout=spec.stop_grace_s)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+        self.running.clear()
+
+    def __enter__(self) -> "Processes":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.stop_all()
+
+
+def run(plan: CosimPlan, health_timeout_s: float = 60.0) -> int:
+    """Start SUMO and the service, wait until both are healthy, run the bridge; print the table.
+
+    Returns the bridge's exit code; the three processes are stopped on every way out.
+    """
+    out = Path(plan.out) if Path(plan.out).is_absolute() else REPO / plan.out
+    log_dir = out / "logs"
+    log_dir.mkdir(parents=True, exist_ok=True)
+    sumo, service, bridge = plan.processes()
+    with Processes(log_dir) as procs:
+        for spec in (sumo, service):
+            t0 = time.perf_counter()
+            proc = procs.start(spec)
+            procs.wait_healthy(spec, proc, health_timeout_s)
+            print(
+                f"cosim: {spec.name} (pid {proc.pid}, port {spec.port}) healthy after "
+                f"{time.perf_counter() - t0:.1f} s; log {procs.log_path(spec)}",
+                flush=True,
+            )
+        code = procs.start(bridge, show_stderr=True).wait()
+        if code != 0:
+            print(f"cosim: the bridge exited with code {code}", file=sys.stderr)
+            return code
+    print_table(out)
+    return 0
+
+
+def print_table(out: Path) -> None:
+    from agent.evaluation.table3 import markdown
+
+    summary: dict[str, Any] = json.loads((out / "summary.json").read_text())
+    print(markdown(summary["rows"], summary["seed"]), end="")
+    service = summary.get("service") or {}
+    print(f"\nactions from {service.get('url')} (model {service.get('model_checksum', '')[:12]})")
+
+
+# -- docker-compose.yml ----------------------------------------------------------------------
+def compose_spec(plan: CosimPlan | None = None) -> dict[str, Any]:
+    """The compose file as a dict: the plan's three processes, one image, one network namespace.
+
+    The service and the bridge share SUMO's network namespace (``network_mode: service:sumo``),
+    like containers of one pod: the bridge's TraCI attach connects to localhost, and the
+    service keeps its loopback address, so it needs no API key and publishes no port.
+    """
+    plan = plan or CosimPlan()
+    services: dict[str, Any] = {}
+    specs = plan.processes()
+    for spec in specs:
+        entry: dict[str, Any] = {"image": IMAGE, "command": list(spec.argv)}
+        if spec.name == "sumo":
+            entry["build"] = "."
+            entry["expose"] = [str(s.port) for s in specs if s.port is not None]
+        else:
+            entry["network_mode"] = "service:sumo"
+        if spec.health is not None:
+            entry["healthcheck"] = {
+                "test": ["CMD", *spec.health.argv()],
+                "interval": "2s",
+                "timeout": "5s",
+                "retries": 30,
+                "start_period": "5s",
+            }
+        services[spec.name] = entry
+    services["service"]["depends_on"] = {"sumo": {"condition": "service_started"}}
+    services["bridge"]["depends_on"] = {
+        "sumo": {"condition": "service_healthy"},
+        "service": {"condition": "service_healthy"},
+    }
+    services["bridge"]["volumes"] = ["./runs:/app/runs"]
+    services["bridge"]["restart"] = "no"
+    return {"name": "freeway-cosim", "services": services}
+
+
+COMPOSE_HEADER = """\
+# SUMO, the policy service and the bridge as three containers (what `make cosim` runs).
+# Generated by `python -m agent.cli.cosim compose` from agent/cosim.py; a test compares the two.
+# Run: docker compose up --build --abort-on-container-exit --exit-code-from bridge
+# Results: ./runs/cosim (summary.json, episodes.jsonl).
+"""
+
+
+def compose_text(plan: CosimPlan | None = None) -> str:
+    import yaml
+
+    return COMPOSE_HEADER + yaml.safe_dump(
+        compose_spec(plan), sort_keys=False, width=100, default_flow_style=None
+    )
+
+
+# -- command line ----------------------------------------------------------------------------
+def _interrupt(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python -m agent.cli.cosim",
+        description="SUMO, the policy service and the bridge as three processes",
+    )
+    parser.add_argument("--episodes", type=int, default=2)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--model", default=None, help="checkpoint (default: the shipped model)")
+    parser.add_argument("--out", default="runs/cosim")
+    parser.add_argument("--health-timeout", type=float, default=60.0, help="seconds")
+    sub = parser.add_subparsers(dest="command")
+    h = sub.add_parser("health", help="exit 0 when healthy (the compose health checks)")
+    h.add_argument("kind", choices=["listen", "http"])
+    h.add_argument("target", help="port (listen) or URL (http)")
+    c = sub.add_parser("compose", help="write docker-compose.yml from the plan")
+    c.add_argument("--out", dest="compose_out", default=str(COMPOSE_FILE))
+    args = parser.parse_args(argv)
+
+    if args.command == "health":
+        return 0 if Health(args.kind, args.target).ok() else 1
+    if args.command == "compose":
+        Path(args.compose_out).write_text(compose_text())
+        return 0
+    if args.episodes < 1:
+        parser.error("--episodes must be >= 1")
+    from agent.policy.registry import DEFAULT_SUMO_MODEL
+
+    plan = CosimPlan(
+        sumo_port=free_port(),
+        service_port=free_port(),
+        model=str(Path(args.model).resolve() if args.model else DEFAULT_SUMO_MODEL),
+        sumocfg=str(REPO / CosimPlan().sumocfg),
+        out=args.out,
+        episodes=args.episodes,
+        seed=args.seed,
+    )
+    signal.signal(signal.SIGTERM, _interrupt)  # `kill` and `docker stop` clean up like Ctrl-C
+    try:
+        return run(plan, args.health_timeout)
+    except CosimError as exc:
+        print(f"cosim: error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("cosim: interrupted; all three processes stopped", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""The evaluation wing: rollouts, results with intervals, the paper's tables, plots and reports."""

@@ -1,0 +1,154 @@
+"""Reproductions of the paper's Tables 1 and 2 on our simulator.
+
+Each writes, into its output folder, ``summary.json``, ``episodes.jsonl``, ``table.md`` (ours
+beside the paper's), a PNG chart and one space-time plot per condition.
+"""
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from tqdm import tqdm
+
+from agent.evaluation.evaluate import Condition, run_condition
+from agent.evaluation.paper import TABLE1, TABLE2
+from agent.evaluation.plots import plot_rows, plot_trajectory
+from agent.evaluation.results import RATE_INTERVAL_NOTE, ResultsDir, rate_interval_text
+from agent.policy.policies import Policy
+
+ENTRY_INTERVALS_S = (8.0, 4.0, 2.0, 1.0)
+NOISES = (0.05, 0.10, 0.15)
+
+
+@dataclass(frozen=True)
+class TableSpec:
+    name: str
+    conditions: tuple[Condition, ...]
+    default_policies: tuple[str, ...]
+    render: Callable[[list[dict], dict[str, str]], str]
+    chart_metrics: tuple[tuple[str, str], ...]
+
+
+def run_table(
+    spec: TableSpec,
+    policies: Sequence[Policy],
+    episodes: int,
+    seed: int,
+    out: Path,
+    command: str,
+) -> dict:
+    """Every condition x policy on the same scenarios; outputs as described in the module doc."""
+    results = ResultsDir(out)
+    results.start_fresh()
+    total = len(spec.conditions) * len(policies) * episodes
+    with tqdm(total=total, desc=spec.name, unit="ep") as bar:
+        for cond in spec.conditions:
+            for policy in policies:
+                bar.set_postfix_str(f"{policy.name} {cond.as_dict()}")
+                run_condition(
+                    policy,
+                    cond,
+                    episodes,
+                    seed,
+                    results=results,
+                    trajectories=1,
+                    on_episodes=bar.update,
+                )
+    summary = results.write_summary(seed, command, {"table": spec.name})
+    plots = {}
+    for traj in sorted((out / "trajectories").glob("*.json")):
+        png = plot_trajectory(traj, out / "plots" / f"{traj.stem}.png")
+        plots[traj.stem] = str(png.relative_to(out))
+    chart = plot_rows(summary["rows"], _label, list(spec.chart_metrics), out / "chart.png")
+    md = spec.render(summary["rows"], plots)
+    md += f"\n![chart]({chart.name})\n\nProduced by `{command}` (seed {seed}).\n"
+    (out / "table.md").write_text(md)
+    return summary
+
+
+def _label(row: dict) -> str:
+    c = row["condition"]
+    noise = f" ±{100 * c['noise']:g}%" if c["noise"] else ""
+    return f"1/{c['entry_interval_s']:g}s{noise}"
+
+
+def _plot_path(plots: dict[str, str], row: dict) -> str:
+    """The space-time plot of this row's first episode (its policy, its condition)."""
+    cond = row["condition"]
+    cell = f"-i{cond['entry_interval_s']:g}-n{cond['noise']:g}-"
+    paths = [
+        p for name, p in plots.items() if name.startswith(f"{row['policy']}-s") and cell in name
+    ]
+    return paths[0] if paths else ""
+
+
+def render_table1(rows: list[dict], plots: dict[str, str]) -> str:
+    n = rows[0]["episodes"] if rows else 0
+    lines = [
+        f"# Table 1: RL vs DP ({n} scenarios per density)",
+        "",
+        "| density | policy | collisions (95 % interval) | lane changes | desired speed (%)"
+        " | paper: collisions"
+        " / lane changes / desired speed (%) | episode 0 |",
+        "| --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for r in rows:
+        interval = r["condition"]["entry_interval_s"]
+        paper = TABLE1.get(interval, {}).get(r["policy"])
+        paper_txt = " / ".join(map(str, paper)) if paper else "—"
+        lines.append(
+            f"| 1 veh./{interval:g} s | {r['policy']} | {r['collisions']} ({rate_interval_text(r)})"
+            f" | {r['lane_changes']} |"
+            f" {r['desired_speed_pct']:.1f} | {paper_txt} |"
+            f" [plot]({_plot_path(plots, r)}) |"
+        )
+    lines += ["", RATE_INTERVAL_NOTE]
+    return "\n".join(lines) + "\n"
+
+
+def render_table2(rows: list[dict], plots: dict[str, str]) -> str:
+    n = rows[0]["episodes"] if rows else 0
+    lines = [
+        f"# Table 2: collisions under position errors ({n} scenarios per cell)",
+        "",
+        "| density | policy | ±5 % | ±10 % | ±15 % | paper (±5 / ±10 / ±15 %) |",
+        "| --- | --- | --- | --- | --- | --- |",
+    ]
+    by_cell = {
+        (r["policy"], r["condition"]["entry_interval_s"], r["condition"]["noise"]): r for r in rows
+    }
+    for policy in dict.fromkeys(r["policy"] for r in rows):
+        for interval in ENTRY_INTERVALS_S:
+            cells = [by_cell.get((policy, interval, noise)) for noise in NOISES]
+            if not any(cells):
+                continue
+            ours = " | ".join(
+                f"{c['collisions']} ({rate_interval_text(c)})" if c else "—" for c in cells
+            )
+            paper = " / ".join(str(TABLE2[interval][noise]) for noise in NOISES)
+            lines.append(f"| 1 veh./{interval:g} s | {policy} | {ours} | {paper} |")
+    links = ", ".join(f"[{_label(r)} {r['policy']}]({_plot_path(plots, r)})" for r in rows)
+    lines += ["", RATE_INTERVAL_NOTE]
+    lines += ["", f"Space-time plots of episode 0 of each cell: {links}."]
+    return "\n".join(lines) + "\n"
+
+
+TABLE1_SPEC = TableSpec(
+    name="table1",
+    conditions=tuple(Condition(i) for i in ENTRY_INTERVALS_S),
+    default_policies=("rl", "dp"),
+    render=render_table1,
+    chart_metrics=(
+        ("collisions", "collisions"),
+        ("lane_changes", "lane changes"),
+        ("desired_speed_pct", "time at desired speed (%)"),
+    ),
+)
+
+TABLE2_SPEC = TableSpec(
+    name="table2",
+    conditions=tuple(Condition(i, n) for i in ENTRY_INTERVALS_S for n in NOISES),
+    default_policies=("rl",),
+    render=render_table2,
+    chart_metrics=(("collisions", "collisions"),),
+)

@@ -1,0 +1,74 @@
+"""Policies: anything that maps a batch of tile grids (N, 525) to actions (N,)."""
+
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+
+from agent.contract import Action
+from agent.contract.feasible import feasible_actions
+from agent.learn.ddqn import value_unrescale
+from agent.policy.checkpoint import load_checkpoint
+from agent.policy.model import NumpyQ, QNetwork
+
+
+class Policy(Protocol):
+    name: str
+
+    def act(self, grids: np.ndarray) -> np.ndarray:
+        """Actions (N,) for grids (N, 525)."""
+        ...
+
+
+class KeepPolicy:
+    """Keeps speed and lane: the ego drives like a manual vehicle of our simulator."""
+
+    name = "keep"
+
+    def act(self, grids: np.ndarray) -> np.ndarray:
+        return np.full(len(grids), int(Action.KEEP), dtype=np.int64)
+
+
+class QPolicy:
+    """Greedy policy of a trained Q-network (numpy forward pass)."""
+
+    name = "rl"
+
+    def __init__(self, net: QNetwork, meta: dict | None = None):
+        self.meta = meta or {}
+        self.encoding = net.encoding
+        self.q = NumpyQ(net)
+        learner = self.meta.get("train_config", {}).get("learner", {})
+        self.rescaled = bool(learner.get("value_rescaling", False))
+        self.reward_scale = float(learner.get("reward_scale", 1.0))
+
+    @classmethod
+    def from_checkpoint(cls, path: str | Path) -> "QPolicy":
+        net, meta = load_checkpoint(path)
+        return cls(net, meta)
+
+    def raw_q(self, grids: np.ndarray) -> np.ndarray:
+        """The network's outputs; their argmax is the action."""
+        return self.q(np.asarray(grids, dtype=np.float32).reshape(len(grids), -1))
+
+    def q_values(self, grids: np.ndarray) -> np.ndarray:
+        """Estimated returns in reward units (undoing the learner's scale and rescaling)."""
+        return self._in_reward_units(self.raw_q(grids))
+
+    def act(self, grids: np.ndarray) -> np.ndarray:
+        """The best feasible action (the paper's actions take feasible values only)."""
+        return masked_argmax(self.raw_q(grids), feasible_actions(grids))
+
+    def decide(self, grids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`act` and :meth:`q_values` from one forward pass (the service answers both)."""
+        raw = self.raw_q(grids)
+        return masked_argmax(raw, feasible_actions(grids)), self._in_reward_units(raw)
+
+    def _in_reward_units(self, raw: np.ndarray) -> np.ndarray:
+        q = value_unrescale(raw) if self.rescaled else raw
+        return q / self.reward_scale
+
+
+def masked_argmax(q: np.ndarray, feasible: np.ndarray) -> np.ndarray:
+    """argmax over the feasible actions of each row (keep is always feasible)."""
+    return np.where(feasible, q, -np.inf).argmax(axis=1)

@@ -1,0 +1,372 @@
+"""A policy whose actions come from the HTTP service (``freeway serve``): ``--service URL``.
+
+Why a client policy rather than a special case in the bridge: the bridge only needs the
+:class:`Policy` protocol, so the same episode code runs with the model in-process
+or behind HTTP, and the two give identical episodes (the float32 grids travel as raw bytes).
+
+A service that is unreachable or answers an error is retried briefly (a restart, a dropped
+connection), then :class:`ServiceError` stops the batch: no retry of the episode can fix it.
+
+The client (:class:`Connection`) is one keep-alive socket with httptools parsing the answers:
+a decision waits for one round trip, and httpx's layers would cost about 1 ms of it, more than
+the service itself (``bench/bench_service.py``).
+"""
+
+import socket
+import ssl
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from types import TracebackType
+from typing import Any
+from urllib.parse import urlsplit
+
+import httptools
+import numpy as np
+import orjson
+
+from agent.contract import ACTION_NAMES, GridSpec
+from agent.contract.errors import UsageError
+
+#: Header the service reads the key from (``service.deps.API_KEY_HEADER``; not imported so that
+#: the bridge's workers do not pay for importing FastAPI).
+API_KEY_HEADER = "X-API-Key"
+#: Environment variable of the key, shared with the service's own setting.
+API_KEY_ENV = "FREEWAY_API_KEY"
+OCTET_STREAM = "application/octet-stream"
+#: Answers worth another try: the service is starting, overloaded or restarting behind a proxy.
+RETRY_STATUS = frozenset({429, 502, 503, 504})
+#: The most an answer may be, head and body together: the action routes answer a few bytes per
+#: grid, so a bigger answer is not the service (or a proxy in front of it has gone astray).
+MAX_ANSWER_BYTES = 16 * 1024 * 1024
+_OCTETS = {"content-type": OCTET_STREAM}
+_JSON = {"content-type": "application/json"}
+SPEC = GridSpec()
+N_ACTIONS = len(ACTION_NAMES)
+
+
+class ServiceError(UsageError):
+    """The service is unreachable, refused us, or serves another contract.
+
+    A :class:`UsageError` so that every command turns it into a message and exit code 2 (the
+    URL, key or model given does not work), never a traceback.
+    """
+
+
+class Disconnected(ConnectionResetError):
+    """The server closed the connection before (all of) its answer."""
+
+
+#: What a request can fail with before an answer: refused, reset, timed out, garbled.
+TRANSPORT_ERRORS = (OSError, httptools.HttpParserError)
+#: How a server shows that it closed an idle keep-alive connection (uvicorn: after 5 s).
+_STALE = (ConnectionResetError, BrokenPipeError)
+
+
+class _Answer:
+    """httptools' callbacks for one response (keep-alive is only known until it completes)."""
+
+    __slots__ = ("body", "complete", "keep_alive", "parser")
+
+    def __init__(self) -> None:
+        self.body: list[bytes] = []
+        self.complete = self.keep_alive = False
+        self.parser = httptools.HttpResponseParser(self)
+
+    def on_headers_complete(self) -> None:
+        self.keep_alive = self.parser.should_keep_alive()
+
+    def on_body(self, body: bytes) -> None:
+        self.body.append(body)
+
+    def on_message_complete(self) -> None:
+        self.complete = True
+
+
+class Connection:
+    """One keep-alive HTTP/1.1 connection to ``url`` (``http`` or ``https``), reopened as needed.
+
+    The request is written in one piece and the answer parsed by httptools (uvicorn's C parser:
+    content-length, chunked, keep-alive): ~0.05 ms of client per round trip, where
+    ``http.client`` takes ~0.3 ms and httpx ~1 ms, more than the service itself
+    (``bench/bench_service.py``). A request on a connection that the server closed while idle is
+    repeated at once on a new one (the action routes are pure functions, so repeating is safe);
+    other failures raise :data:`TRANSPORT_ERRORS` and close the connection, which the next
+    request opens again. ``timeout_s`` bounds the whole exchange, not each read, and an answer
+    over :data:`MAX_ANSWER_BYTES` is a :class:`ServiceError`.
+    """
+
+    def __init__(self, url: str, headers: Mapping[str, str] | None = None, timeout_s: float = 5.0):
+        parts = urlsplit(url)
+        if parts.scheme not in ("http", "https") or not parts.hostname:
+            raise ServiceError(f"the service URL {url!r} is not http://HOST[:PORT]")
+        default_port = 443 if parts.scheme == "https" else 80
+        self._url = url
+        self._address = (parts.hostname, parts.port or default_port)
+        self._tls = ssl.create_default_context() if parts.scheme == "https" else None
+        self._timeout_s = timeout_s
+        self._prefix = parts.path.rstrip("/")
+        self._head = _header_lines({"Host": parts.netloc, **(headers or {})})
+        self._sock: socket.socket | None = None
+
+    def request(
+        self,
+        method: str,
+        path: str,
+        body: bytes | None = None,
+        headers: Mapping[str, str] | None = None,
+    ) -> tuple[int, bytes]:
+        """``(status, body)`` of one exchange."""
+        body = body or b""
+        message = b"".join(
+            (
+                f"{method} {self._prefix}{path} HTTP/1.1\r\n".encode("ascii"),
+                self._head,
+                _header_lines(headers or {}),
+                b"Content-Length: %d\r\n\r\n" % len(body) if body or method == "POST" else b"\r\n",
+                body,
+            )
+        )
+        for attempt in (0, 1):
+            reused = self._sock is not None
+            try:
+                return self._exchange(message)
+            except _STALE:
+                self.close()
+                if not reused or attempt:
+                    raise
+            except BaseException:
+                self.close()  # a half-done exchange leaves the connection unusable
+                raise
+        raise AssertionError("unreachable")
+
+    def _exchange(self, message: bytes) -> tuple[int, bytes]:
+        """One request and its whole answer within ``timeout_s`` (the socket's timeout alone would
+        let a server that trickles its answer take ``timeout_s`` per byte)."""
+        deadline = time.perf_counter() + self._timeout_s
+        if self._sock is None:
+            self._sock = self._connect()
+        sock = self._sock
+        answer = _Answer()
+        size = 0
+        try:
+            sock.settimeout(self._left_s(deadline))
+            sock.sendall(message)
+            while not answer.complete:
+                sock.settimeout(self._left_s(deadline))
+                data = sock.recv(65536)
+                if not data:
+                    raise Disconnected("the server closed the connection before its answer")
+                size += len(data)
+                if size > MAX_ANSWER_BYTES:
+                    raise ServiceError(
+                        f"the service at {self._url} answered more than "
+                        f"{MAX_ANSWER_BYTES / 2**20:g} MiB: not the freeway service"
+                    )
+                answer.parser.feed_data(data)
+        except TimeoutError:  # each wait is cut at the deadline, so this is the deadline
+            raise TimeoutError(f"no complete answer within {self._timeout_s:g} s") from None
+        if not answer.keep_alive:
+            self.close()
+        return answer.parser.get_status_code(), b"".join(answer.body)
+
+    @staticmethod
+    def _left_s(deadline: float) -> float:
+        """Seconds to ``deadline``; past it, the :class:`TimeoutError` of a socket's timeout."""
+        left_s = deadline - time.perf_counter()
+        if left_s <= 0:
+            raise TimeoutError
+        return left_s
+
+    def _connect(self) -> socket.socket:
+        sock = socket.create_connection(self._address, timeout=self._timeout_s)
+        try:
+            sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+            if self._tls is not None:  # a certificate refused, say: the socket must not leak
+                return self._tls.wrap_socket(sock, server_hostname=self._address[0])
+        except BaseException:
+            sock.close()
+            raise
+        return sock
+
+    def close(self) -> None:
+        if self._sock is not None:
+            self._sock.close()
+            self._sock = None
+
+
+def _header_lines(headers: Mapping[str, str]) -> bytes:
+    """``Name: value\\r\\n`` lines; a CR or LF in a value (an API key from the environment, say)
+    would smuggle in headers of its own, and is refused."""
+    lines = []
+    for name, value in headers.items():
+        line = f"{name}: {value}"
+        if any(c in line for c in "\r\n\0") or not name.isascii() or not line.isprintable():
+            raise ServiceError(f"the header {name!r} has a line break or another control in it")
+        try:
+            lines.append(line.encode("latin-1") + b"\r\n")
+        except UnicodeEncodeError:
+            raise ServiceError(f"the header {name!r} is not latin-1 text") from None
+    return b"".join(lines)
+
+
+@dataclass(frozen=True)
+class ServiceInfo:
+    """What ``GET /v1/model`` says is served; kept for provenance (summary, logs)."""
+
+    url: str
+    checksum: str
+    git_commit: str | None
+    provenance: dict[str, Any]
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"url": self.url, "model_checksum": self.checksum, "git_commit": self.git_commit}
+
+
+class ServicePolicy:
+    """A Policy over ``POST /v1/act/batch`` on one keep-alive connection.
+
+    :param url: base URL of the service, e.g. ``http://127.0.0.1:8000``.
+    :param api_key: sent as ``X-API-Key`` (the service's ``FREEWAY_API_KEY``), if any.
+    :param timeout_s: per request; a batch of one grid takes well under a millisecond.
+    :param retries: further tries after a failed request, ``backoff_s * 2**i`` apart.
+    :param binary: float32 bytes (exact, fastest) instead of JSON numbers.
+    """
+
+    def __init__(
+        self,
+        url: str,
+        api_key: str | None = None,
+        timeout_s: float = 5.0,
+        retries: int = 3,
+        backoff_s: float = 0.2,
+        name: str = "rl",
+        binary: bool = True,
+        sleep: Callable[[float], None] = time.sleep,
+    ):
+        self.name = name
+        self.url = url.rstrip("/")
+        self.retries, self.backoff_s, self.binary = retries, backoff_s, binary
+        self._sleep = sleep
+        headers = {API_KEY_HEADER: api_key} if api_key else {}
+        self._connection = Connection(self.url, headers, timeout_s)
+        try:
+            self.info = self._check_model()
+        except BaseException:
+            self.close()
+            raise
+
+    # -- the Policy protocol -------------------------------------------------------------------
+    def act(self, grids: np.ndarray) -> np.ndarray:
+        """Actions (N,) for grids (N, 525), as the service's model chooses them."""
+        grids = np.asarray(grids, dtype=np.float32).reshape(len(grids), -1)
+        if self.binary:
+            body = np.ascontiguousarray(grids, dtype="<f4").tobytes()
+            headers = _OCTETS
+        else:
+            body = orjson.dumps({"grids": grids}, option=orjson.OPT_SERIALIZE_NUMPY)
+            headers = _JSON
+        answer = self._request("POST", "/v1/act/batch", body, headers)
+        actions = answer.get("actions")
+        # type() is int, as isinstance() would take true and false (1.0 is not an action either).
+        if not isinstance(actions, list) or not all(type(a) is int for a in actions):
+            raise ServiceError(
+                f"the service at {self.url} answered actions that are not a list of integers: "
+                f"{orjson.dumps(actions)[:100].decode('utf-8', 'replace')}"
+            )
+        if len(actions) != len(grids) or not all(0 <= a < N_ACTIONS for a in actions):
+            raise ServiceError(
+                f"the service at {self.url} answered {len(actions)} actions for {len(grids)} "
+                f"grids (or an action outside 0..{N_ACTIONS - 1})"
+            )
+        return np.array(actions, dtype=np.int64)
+
+    def probe(self) -> ServiceInfo:
+        """One action on an empty road: fails now, not mid-batch, on a wrong or missing key."""
+        self.act(np.zeros((1, SPEC.size), dtype=np.float32))
+        return self.info
+
+    # -- plumbing ------------------------------------------------------------------------------
+    def _check_model(self) -> ServiceInfo:
+        """The service must speak our contract: same grid shape, same actions in the same order."""
+        meta = self._request("GET", "/v1/model")
+        shape = tuple(meta.get("grid", {}).get("shape", ()))
+        if shape != SPEC.shape:
+            raise ServiceError(f"the service at {self.url} expects grids {shape}, not {SPEC.shape}")
+        actions = tuple(meta.get("actions", ()))
+        if actions != tuple(ACTION_NAMES):
+            raise ServiceError(
+                f"the service at {self.url} has actions {list(actions)}, not {list(ACTION_NAMES)}"
+            )
+        return ServiceInfo(
+            url=self.url,
+            checksum=str(meta.get("checksum", "")),
+            git_commit=meta.get("git_commit"),
+            provenance=dict(meta.get("provenance") or {}),
+        )
+
+    def _request(
+        self,
+        method: str,
+        path: str,
+        body: bytes | None = None,
+        headers: Mapping[str, str] | None = None,
+    ) -> dict[str, Any]:
+        """One request, retried on connection problems and 429/5xx; a JSON object back."""
+        problem = ""
+        for attempt in range(self.retries + 1):
+            if attempt:
+                self._sleep(self.backoff_s * 2 ** (attempt - 1))
+            try:
+                status, content = self._connection.request(method, path, body, headers)
+            except TRANSPORT_ERRORS as exc:
+                problem = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+                continue
+            if status in RETRY_STATUS or status >= 500:
+                problem = _describe(status, content)
+                continue
+            if status >= 400:  # 4xx: our request or key is wrong; another try won't help
+                raise ServiceError(
+                    f"the service at {self.url} refused {path}: {_describe(status, content)}"
+                )
+            try:
+                document = orjson.loads(content)
+            except orjson.JSONDecodeError:
+                document = None
+            if not isinstance(document, dict):
+                raise ServiceError(f"the service at {self.url} answered {path} with non-JSON")
+            return document
+        tries = self.retries + 1
+        raise ServiceError(
+            f"the service at {self.url} did not answer {path} after {tries} "
+            f"{'try' if tries == 1 else 'tries'} ({problem})"
+        )
+
+    def close(self) -> None:
+        self._connection.close()
+
+    def __enter__(self) -> "ServicePolicy":
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        self.close()
+
+
+def _describe(status: int, content: bytes) -> str:
+    """``HTTP 401: missing or wrong X-API-Key header`` from the service's ``detail``."""
+    try:
+        detail = orjson.loads(content).get("detail", "")
+    except (orjson.JSONDecodeError, AttributeError):
+        detail = content[:200].decode("utf-8", "replace")
+    return f"HTTP {status}" + (f": {detail}" if detail else "")
+
+
+def check_service(url: str, api_key: str | None = None) -> ServiceInfo:
+    """Fail fast, before SUMO starts: the service answers, speaks our contract, takes the key."""
+    with ServicePolicy(url, api_key=api_key) as policy:
+        return policy.probe()

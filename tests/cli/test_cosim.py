@@ -1,0 +1,80 @@
+"""``make cosim``: three real processes end to end; docker-compose.yml is the same plan."""
+
+import os
+import re
+import socket
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from agent.cli.cosim import COMPOSE_FILE, REPO, CosimPlan, compose_text, free_port, port_in_use
+
+
+@pytest.mark.slow  # ~15 s idle, over 20 s beside a training run: three processes start
+def test_cosim_runs_three_processes_and_stops_them(tmp_path, model_path):
+    out = tmp_path / "cosim"
+    cmd = [sys.executable, "-m", "agent.cli.cosim", "--episodes", "1", "--model", str(model_path)]
+    cmd += ["--health-timeout", "150"]  # a loaded machine once took over 60 s to start one
+    done = subprocess.run([*cmd, "--out", str(out)], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert re.search(r"^\| rl \| 18 \| 0 \| 1 \|", done.stdout, re.M), done.stdout
+    assert "actions from http://127.0.0.1:" in done.stdout
+    pids = [int(p) for p in re.findall(r"\(pid (\d+),", done.stdout)]
+    assert len(pids) == 2  # SUMO and the service; the bridge ran in the foreground
+    for pid in pids:
+        assert not Path(f"/proc/{pid}").exists() or _zombie(pid), f"process {pid} outlived cosim"
+    assert {p.name for p in (out / "logs").iterdir()} == {"sumo.log", "service.log", "bridge.log"}
+
+
+def _zombie(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().split()[2] == "Z"
+    except OSError:
+        return True
+
+
+def test_cosim_fails_clearly_when_the_service_cannot_start(tmp_path):
+    bad = tmp_path / "missing.pt"
+    cmd = [sys.executable, "-m", "agent.cli.cosim", "--model", str(bad), "--out", str(tmp_path)]
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    assert done.returncode == 1
+    assert "cosim: error: service exited with code 2 before it was healthy" in done.stderr
+    assert "does not exist" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_compose_file_is_the_plan_make_cosim_runs():
+    committed = yaml.safe_load(COMPOSE_FILE.read_text())
+    assert committed == yaml.safe_load(compose_text()), "rerun: python -m agent.cli.cosim compose"
+    services = committed["services"]
+    plan = CosimPlan()
+    assert list(services) == [p.name for p in plan.processes()]
+    for spec in plan.processes():
+        assert services[spec.name]["command"] == list(spec.argv)
+        if spec.health is not None:
+            assert services[spec.name]["healthcheck"]["test"][1:] == spec.health.argv()
+    # The ports: SUMO's in its command, the bridge's --sumo-port and the health check agree.
+    bridge = services["bridge"]["command"]
+    assert bridge[bridge.index("--sumo-port") + 1] == str(plan.sumo_port)
+    assert bridge[bridge.index("--service") + 1] == f"http://127.0.0.1:{plan.service_port}"
+    assert services["service"]["command"][-2:] == ["--port", str(plan.service_port)]
+    assert services["sumo"]["expose"] == [str(plan.sumo_port), str(plan.service_port)]
+    # What the commands read exists in the repository and is copied into the image.
+    dockerfile = (REPO / "Dockerfile").read_text()
+    for path in (plan.sumocfg, plan.model):
+        assert f"COPY {Path(path).parts[0]} " in dockerfile
+    assert (REPO / plan.sumocfg).is_file()
+    assert "$(BIN)/python -m agent.cli.cosim" in (REPO / "Makefile").read_text()
+
+
+def test_listen_check_sees_a_listening_port_without_connecting():
+    port = free_port()
+    assert not port_in_use(port)
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", port))
+        s.listen()
+        assert port_in_use(port)
+    health = [sys.executable, "-m", "agent.cli.cosim", "health", "http", f"http://127.0.0.1:{port}"]
+    assert subprocess.run(health, env={**os.environ, "PYTHONPATH": str(REPO)}).returncode == 1

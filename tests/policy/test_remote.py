@@ -1,0 +1,392 @@
+"""The bridge over HTTP: the service's actions give the in-process policy's episodes exactly;
+a service that is gone stops the batch with a message, keeping the finished episodes."""
+
+import json
+import socket
+import ssl
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from agent.cli import main as freeway
+from agent.cli.cosim import free_port, http_ok
+from agent.contract import ACTION_NAMES, GridSpec
+from agent.contract.errors import UsageError
+from agent.evaluation.batch import BatchConfig, Condition, make_tasks, run_batch
+from agent.evaluation.results import ResultsDir
+from agent.policy.policies import QPolicy
+from agent.policy.remote import Connection, Disconnected, ServiceError, ServicePolicy
+
+SPEC = GridSpec()
+
+
+def start_service(model: Path) -> tuple[subprocess.Popen, str]:
+    """``freeway serve`` on a free loopback port, as its own process, once healthy."""
+    port = free_port()
+    cmd = [sys.executable, "-m", "agent.cli", "serve", "--model", str(model), "--port", str(port)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    url = f"http://127.0.0.1:{port}"
+    deadline = time.monotonic() + 30
+    while not http_ok(f"{url}/healthz"):
+        if proc.poll() is not None or time.monotonic() > deadline:
+            proc.kill()
+            pytest.fail(f"freeway serve did not start: {proc.communicate()[1].decode()[-2000:]}")
+        time.sleep(0.1)
+    return proc, url
+
+
+def stop(proc: subprocess.Popen) -> None:
+    proc.terminate()
+    try:
+        proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+
+
+@pytest.fixture(scope="module")
+def service(model_path) -> Iterator[str]:
+    proc, url = start_service(model_path)
+    yield url
+    stop(proc)
+
+
+def _scenario(out: Path, *source: str) -> list[str]:
+    return [
+        "scenario",
+        "--episodes",
+        "2",
+        "--seed",
+        "4",
+        "--trajectories",
+        "--out",
+        str(out),
+        *source,
+    ]
+
+
+def _episodes(out: Path) -> tuple[list[dict], dict[str, list]]:
+    records = [r.to_json() for r in ResultsDir(out).load_episodes()]
+    actions = {}
+    for r in records:
+        steps = json.loads((out / "trajectories" / f"{r['episode']}.json").read_text())["steps"]
+        actions[r["episode"]] = [s["ego"]["action"] for s in steps]
+    return records, actions
+
+
+def test_service_gives_the_in_process_episodes(tmp_path, model_path, service):
+    assert freeway(_scenario(tmp_path / "local", "--model", str(model_path))) == 0
+    assert freeway(_scenario(tmp_path / "http", "--service", service)) == 0
+    local, http = _episodes(tmp_path / "local"), _episodes(tmp_path / "http")
+    assert len(local[0]) == 2 and local == http
+    assert any(len(set(a)) > 1 for a in local[1].values()), "the policy never changed its action"
+    summary = json.loads((tmp_path / "http" / "summary.json").read_text())
+    assert summary["service"]["url"] == service
+    assert len(summary["service"]["model_checksum"]) == 64
+
+
+def test_json_and_binary_bodies_agree_with_the_model(model_path, service):
+    grids = np.random.default_rng(0).uniform(-1, 60, (32, SPEC.size)).astype(np.float32)
+    expected = QPolicy.from_checkpoint(model_path).act(grids)
+    for binary in (True, False):
+        with ServicePolicy(service, binary=binary) as policy:
+            assert np.array_equal(policy.act(grids), expected)
+
+
+def test_service_gone_midway_stops_the_batch_keeping_finished_episodes(tmp_path, model_path):
+    proc, url = start_service(model_path)
+    cfg = BatchConfig(out=tmp_path, service_url=url)
+    tasks = make_tasks(["rl"], [Condition(18.0, 0.0)], 3, seed=4)
+
+    def kill_service(record) -> None:
+        if proc.poll() is None:
+            stop(proc)
+
+    try:
+        with pytest.raises(UsageError, match="did not answer") as info:
+            run_batch(tasks, cfg, on_episode=kill_service)
+    finally:
+        stop(proc)
+    assert "1 finished episodes are kept" in str(info.value)
+    assert len(ResultsDir(tmp_path).load_episodes()) == 1  # --resume runs the other two
+
+
+def test_unreachable_service_is_a_message_and_exit_code_2(tmp_path):
+    url = f"http://127.0.0.1:{free_port()}"
+    cmd = [sys.executable, "-m", "agent.cli", "scenario", "--service", url, "--episodes", "1"]
+    done = subprocess.run([*cmd, "--out", str(tmp_path)], capture_output=True, text=True)
+    assert done.returncode == 2
+    assert f"the service at {url} did not answer /v1/model after 4 tries" in done.stderr
+    assert "Traceback" not in done.stderr
+
+
+# -- the client alone, against a stub server on a real socket -----------------------------
+MODEL = {"grid": {"shape": list(SPEC.shape)}, "actions": list(ACTION_NAMES), "checksum": "abc"}
+
+
+@dataclass
+class Seen:
+    path: str
+    headers: dict[str, str]
+    body: bytes
+
+
+class Stub:
+    """A keep-alive HTTP/1.1 server answering ``/v1/model`` with ``model`` and every other
+    request with the next of ``answers`` (status, JSON); it records what it was sent.
+
+    ``hang_up``: after each answer but ``/v1/model``'s, close the connection without saying so
+    (the answer still advertises keep-alive), as uvicorn does to an idle one; ``hung_up`` is set
+    once the socket is closed.
+    """
+
+    def __init__(self, answers: list[tuple[int, object]], model: dict = MODEL, hang_up=False):
+        self.answers, self.seen = list(answers), []
+        self.hung_up = threading.Event()
+        stub = self
+
+        class Handler(BaseHTTPRequestHandler):
+            protocol_version = "HTTP/1.1"
+
+            def log_message(self, *args: object) -> None:
+                pass
+
+            def _answer(self) -> None:
+                body = self.rfile.read(int(self.headers.get("content-length") or 0))
+                headers = {k.lower(): v for k, v in self.headers.items()}
+                stub.seen.append(Seen(self.path, headers, body))
+                status, document = (200, model) if self.path == "/v1/model" else stub.answers.pop(0)
+                content = json.dumps(document).encode()
+                self.send_response(status)
+                self.send_header("content-type", "application/json")
+                self.send_header("content-length", str(len(content)))
+                self.send_header("connection", "keep-alive")
+                self.end_headers()
+                self.wfile.write(content)
+                self.close_connection = hang_up and self.path != "/v1/model"
+
+            do_GET = do_POST = _answer
+
+        class Server(ThreadingHTTPServer):
+            def shutdown_request(self, request: socket.socket) -> None:
+                super().shutdown_request(request)
+                stub.hung_up.set()
+
+        self.server = Server(("127.0.0.1", 0), Handler)
+        self.url = f"http://127.0.0.1:{self.server.server_port}"
+        threading.Thread(target=self.server.serve_forever, daemon=True).start()
+
+    def close(self) -> None:
+        self.server.shutdown()
+        self.server.server_close()
+
+
+@pytest.fixture
+def stub() -> Iterator[Callable[..., Stub]]:
+    made: list[Stub] = []
+
+    def make(*args: object, **kwargs: object) -> Stub:
+        made.append(Stub(*args, **kwargs))
+        return made[-1]
+
+    yield make
+    for s in made:
+        s.close()
+
+
+def test_client_retries_a_busy_service_then_succeeds(stub):
+    server = stub([(503, {"detail": "busy"}), (200, {"actions": [3]})])
+    policy = ServicePolicy(server.url, sleep=lambda s: None)
+    assert policy.info.checksum == "abc"
+    assert policy.act(np.zeros((1, SPEC.size))).tolist() == [3]
+    assert [r.path for r in server.seen] == ["/v1/model", "/v1/act/batch", "/v1/act/batch"]
+    assert server.seen[-1].headers["content-type"] == "application/octet-stream"
+    assert len(server.seen[-1].body) == SPEC.size * 4
+
+
+def test_client_does_not_retry_a_refusal(stub):
+    server = stub([(401, {"detail": "missing or wrong X-API-Key header"})])
+    policy = ServicePolicy(server.url, api_key="k")
+    with pytest.raises(ServiceError, match="HTTP 401: missing or wrong X-API-Key"):
+        policy.act(np.zeros((1, SPEC.size)))
+    assert len(server.seen) == 2 and server.seen[-1].headers["x-api-key"] == "k"
+
+
+def test_client_refuses_a_service_with_other_actions(stub):
+    server = stub([], model={**MODEL, "actions": ["keep"]})
+    with pytest.raises(ServiceError, match="has actions"):
+        ServicePolicy(server.url)
+
+
+def test_connection_closed_while_idle_is_reopened_at_once(stub, monkeypatch):
+    """uvicorn closes idle keep-alive connections after 5 s: no retry, no back-off, no error.
+
+    The client learns of it only after writing its next request, which succeeds: the read then
+    finds the end of the stream (:class:`Disconnected`), and the request goes again on a new
+    connection.
+    """
+    server = stub([(200, {"actions": [1]}), (200, {"actions": [2]})], hang_up=True)
+    sleeps: list[float] = []
+    policy = ServicePolicy(server.url, sleep=sleeps.append)
+    assert policy.act(np.zeros((1, SPEC.size))).tolist() == [1]
+    assert server.hung_up.wait(5), "the stub kept the connection open"
+    assert policy._connection._sock is not None  # the answer said keep-alive: the client kept it
+    failures: list[BaseException] = []
+    exchange = Connection._exchange
+
+    def recorded(self: Connection, message: bytes) -> tuple[int, bytes]:
+        try:
+            return exchange(self, message)
+        except BaseException as exc:
+            failures.append(exc)
+            raise
+
+    monkeypatch.setattr(Connection, "_exchange", recorded)
+    assert policy.act(np.zeros((1, SPEC.size))).tolist() == [2]
+    assert sleeps == []
+    assert [type(e) for e in failures] == [Disconnected]
+    assert [r.path for r in server.seen] == ["/v1/model", "/v1/act/batch", "/v1/act/batch"]
+
+
+def test_bad_service_url_or_key_is_a_message():
+    with pytest.raises(ServiceError, match="is not http://HOST"):
+        ServicePolicy("127.0.0.1:8000")
+    with pytest.raises(ServiceError, match="X-API-Key.*line break"):
+        ServicePolicy("http://127.0.0.1:1", api_key="k\r\nX-Other: 1")
+
+
+def test_client_reads_chunked_answers_and_a_server_that_closes(stub):
+    """Any HTTP/1.1 server will do: chunked bodies, ``Connection: close`` after each answer."""
+
+    class Chunked(BaseHTTPRequestHandler):
+        protocol_version = "HTTP/1.1"
+
+        def log_message(self, *args: object) -> None:
+            pass
+
+        def do_GET(self) -> None:
+            self._chunks(json.dumps(MODEL).encode())
+
+        def do_POST(self) -> None:
+            self.rfile.read(int(self.headers["content-length"]))
+            self._chunks(b'{"actions": [5]}')
+
+        def _chunks(self, content: bytes) -> None:
+            self.send_response(200)
+            self.send_header("transfer-encoding", "chunked")
+            self.send_header("connection", "close")
+            self.end_headers()
+            for part in (content[:3], content[3:]):
+                self.wfile.write(b"%x\r\n%s\r\n" % (len(part), part))
+            self.wfile.write(b"0\r\n\r\n")
+            self.close_connection = True
+
+    server = ThreadingHTTPServer(("127.0.0.1", 0), Chunked)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        with ServicePolicy(f"http://127.0.0.1:{server.server_port}") as policy:
+            assert [policy.act(np.zeros((1, SPEC.size)))[0] for _ in range(3)] == [5, 5, 5]
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
+def test_a_refused_tls_handshake_closes_each_socket(stub, monkeypatch):
+    """A certificate the client refuses fails every try; none of the sockets may be left open."""
+
+    class Refusing:
+        def wrap_socket(self, sock: socket.socket, server_hostname: str) -> socket.socket:
+            raise ssl.SSLCertVerificationError("certificate verify failed: self-signed")
+
+    opened: list[socket.socket] = []
+    create = socket.create_connection
+
+    def recorded(*args: object, **kwargs: object) -> socket.socket:
+        opened.append(create(*args, **kwargs))
+        return opened[-1]
+
+    monkeypatch.setattr(ssl, "create_default_context", Refusing)
+    monkeypatch.setattr(socket, "create_connection", recorded)
+    server = stub([])
+    url = server.url.replace("http://", "https://")
+    with pytest.raises(ServiceError, match="after 4 tries.*SSLCertVerificationError.*self-signed"):
+        ServicePolicy(url, sleep=lambda s: None)
+    assert len(opened) == 4 and [s.fileno() for s in opened] == [-1] * 4
+
+
+def test_an_answer_over_the_size_limit_is_a_service_error(stub, monkeypatch):
+    monkeypatch.setattr("agent.policy.remote.MAX_ANSWER_BYTES", 4096)
+    server = stub([(200, {"actions": [1] * 3000})], hang_up=True)
+    sleeps: list[float] = []
+    policy = ServicePolicy(server.url, sleep=sleeps.append)
+    with pytest.raises(ServiceError, match=f"{server.url} answered more than 0.00390625 MiB"):
+        policy.act(np.zeros((1, SPEC.size)))
+    assert sleeps == [] and len(server.seen) == 2  # not retried: another try gets the same
+    assert policy._connection._sock is None
+
+
+def test_an_answer_trickling_past_the_timeout_is_cut_at_the_deadline():
+    """Each byte comes well within the timeout, the answer as a whole does not."""
+
+    class Trickle(BaseHTTPRequestHandler):
+        protocol_version = "HTTP/1.1"
+
+        def log_message(self, *args: object) -> None:
+            pass
+
+        def do_GET(self) -> None:
+            content = json.dumps(MODEL).encode()
+            self.send_response(200)
+            self.send_header("content-length", str(len(content)))
+            self.end_headers()
+            self.wfile.write(content)
+
+        def do_POST(self) -> None:
+            self.rfile.read(int(self.headers["content-length"]))
+            self.send_response(200)
+            self.send_header("content-length", "1000")
+            self.end_headers()
+            try:
+                for _ in range(1000):
+                    self.wfile.write(b" ")
+                    self.wfile.flush()
+                    time.sleep(0.02)
+            except OSError:  # the client gave up
+                self.close_connection = True
+
+    server = ThreadingHTTPServer(("127.0.0.1", 0), Trickle)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        policy = ServicePolicy(f"http://127.0.0.1:{server.server_port}", timeout_s=0.3, retries=0)
+        start = time.perf_counter()
+        with pytest.raises(ServiceError, match=r"after 1 try \(TimeoutError: .*within 0.3 s\)"):
+            policy.act(np.zeros((1, SPEC.size)))
+        assert time.perf_counter() - start < 1.0
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
+@pytest.mark.parametrize(
+    ("actions", "problem"),
+    [
+        (["keep"], 'not a list of integers: \\["keep"\\]'),
+        ([1.0], "not a list of integers: \\[1.0\\]"),
+        ([True], "not a list of integers: \\[true\\]"),
+        (None, "not a list of integers: null"),
+        ([7], "answered 1 actions for 1 grids \\(or an action outside 0..6\\)"),
+        ([1, 2], "answered 2 actions for 1 grids"),
+    ],
+)
+def test_an_answer_without_valid_actions_is_a_service_error(stub, actions, problem):
+    server = stub([(200, {} if actions is None else {"actions": actions})])
+    with ServicePolicy(server.url) as policy, pytest.raises(ServiceError, match=problem):
+        policy.act(np.zeros((1, SPEC.size)))
