@@ -11,7 +11,14 @@ from torch.optim.swa_utils import AveragedModel, get_ema_multi_avg_fn
 
 from agent.contract import Action, GridSpec
 from agent.contract.feasible import feasible_actions
-from agent.policy.model import Encoding, QNetwork, extend_first_layer, extends
+from agent.policy.model import (
+    Encoding,
+    QNetwork,
+    extend_first_layer,
+    extends,
+    value_rescale,
+    value_unrescale,
+)
 
 #: The action that mirrors each action when left and right are swapped.
 MIRRORED_ACTION = torch.tensor(
@@ -213,23 +220,6 @@ class PrioritizedReplayBuffer(ReplayBuffer):
         p = (np.abs(td_errors) + 1e-3) ** self.alpha
         self.priorities[indices] = p
         self.max_priority = max(self.max_priority, float(p.max()))
-
-
-def value_rescale(x: torch.Tensor, eps: float = 1e-3) -> torch.Tensor:
-    """h(x) = sign(x)(sqrt(|x| + 1) - 1) + eps x (Pohlen et al., 2018).
-
-    A crash costs thousands of times a second at the wrong speed; learning h(Q) instead of Q
-    compresses that range so the small differences between good actions stay resolvable,
-    without clipping rewards (which would let crashing pay).
-    """
-    return torch.sign(x) * (torch.sqrt(torch.abs(x) + 1.0) - 1.0) + eps * x
-
-
-def value_unrescale(y, eps: float = 1e-3):
-    """The inverse of :func:`value_rescale`, for tensors and numpy arrays alike."""
-    xp = torch if isinstance(y, torch.Tensor) else np
-    root = (xp.sqrt(1.0 + 4.0 * eps * (xp.abs(y) + 1.0 + eps)) - 1.0) / (2.0 * eps)
-    return xp.sign(y) * (root**2 - 1.0)
 
 
 def mirror_batch(batch: Batch, generator: torch.Generator | None = None) -> Batch:

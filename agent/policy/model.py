@@ -180,3 +180,20 @@ class NumpyQ:
             if i < last:
                 np.maximum(h, 0.0, out=h)
         return h
+
+
+def value_rescale(x: torch.Tensor, eps: float = 1e-3) -> torch.Tensor:
+    """h(x) = sign(x)(sqrt(|x| + 1) - 1) + eps x (Pohlen et al., 2018).
+
+    A crash costs thousands of times a second at the wrong speed; learning h(Q) instead of Q
+    compresses that range so the small differences between good actions stay resolvable,
+    without clipping rewards (which would let crashing pay).
+    """
+    return torch.sign(x) * (torch.sqrt(torch.abs(x) + 1.0) - 1.0) + eps * x
+
+
+def value_unrescale(y, eps: float = 1e-3):
+    """The inverse of :func:`value_rescale`, for tensors and numpy arrays alike."""
+    xp = torch if isinstance(y, torch.Tensor) else np
+    root = (xp.sqrt(1.0 + 4.0 * eps * (xp.abs(y) + 1.0 + eps)) - 1.0) / (2.0 * eps)
+    return xp.sign(y) * (root**2 - 1.0)

@@ -7,9 +7,8 @@ import numpy as np
 
 from agent.contract import Action
 from agent.contract.feasible import feasible_actions
-from agent.learn.ddqn import value_unrescale
 from agent.policy.checkpoint import load_checkpoint
-from agent.policy.model import NumpyQ, QNetwork
+from agent.policy.model import NumpyQ, QNetwork, value_unrescale
 
 
 class Policy(Protocol):

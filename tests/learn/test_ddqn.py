@@ -14,9 +14,8 @@ from agent.learn.ddqn import (
     action_gaps,
     double_dqn_targets,
     mirror_batch,
-    value_rescale,
-    value_unrescale,
 )
+from agent.policy.model import value_rescale, value_unrescale
 
 
 class FixedQ(torch.nn.Module):
