@@ -68,7 +68,7 @@ serve: setup
 	$(BIN)/freeway serve
 
 cosim: setup
-	$(BIN)/python -m agent.cli.cosim --episodes $(or $(COSIM_EPISODES),2) --seed $(SEED)
+	$(BIN)/freeway cosim --episodes $(or $(COSIM_EPISODES),2) --seed $(SEED)
 
 bench: setup
 	$(BIN)/pip install --quiet -e '.[dev,bench]'

@@ -1,11 +1,28 @@
 """freeway-ddqn: the policy, its simulators, learning and evaluation.
 
 Importing the package registers the gymnasium environments ``freeway/Freeway-v0`` and
-``freeway/Sumo-v0`` (SUMO itself is only started when a Sumo-v0 env is made).
+``freeway/Sumo-v0`` by name only: their modules (and SUMO) load when an env is made.
 """
 
-from agent.sim.env import register as _register
-from agent.sumo.env import register as _register_sumo
+import gymnasium as gym
 
-_register()
-_register_sumo()
+#: Environment id -> (entry point, vector entry point or None).
+ENVIRONMENTS = {
+    "freeway/Freeway-v0": ("agent.sim.env:FreewayEnv", "agent.sim.env:FreewayVectorEnv"),
+    "freeway/Sumo-v0": ("agent.sumo.env:SumoEnv", None),
+}
+
+
+def register() -> None:
+    """Register our environments with gymnasium (idempotent)."""
+    for env_id, (entry, vector_entry) in ENVIRONMENTS.items():
+        if env_id not in gym.registry:
+            gym.register(
+                id=env_id,
+                entry_point=entry,
+                vector_entry_point=vector_entry,
+                max_episode_steps=None,
+            )
+
+
+register()

@@ -14,7 +14,8 @@ import numpy as np
 
 from agent.cli.cosim import free_port, http_ok
 from agent.contract import GridSpec
-from agent.evaluation.batch import BatchConfig, Condition, Worker, make_tasks
+from agent.evaluation.batch import BatchConfig, Worker, make_tasks
+from agent.evaluation.conditions import SumoCondition
 from agent.policy.policies import QPolicy
 from agent.policy.registry import DEFAULT_SUMO_MODEL
 from agent.policy.remote import ServicePolicy
@@ -36,7 +37,7 @@ def episodes_s(cfg: BatchConfig) -> tuple[float, int]:
     """Wall time of EPISODES whole episodes (warm-up included) and their number of decisions."""
     worker = Worker(cfg)
     try:
-        tasks = make_tasks(["rl"], [Condition(18.0, 0.0)], EPISODES, seed=7)
+        tasks = make_tasks(["rl"], [SumoCondition(18.0, 0.0)], EPISODES, seed=7)
         worker.run(tasks[0], 1)  # warm: SUMO started, policy built
         t0, steps = time.perf_counter(), 0
         for task in tasks:

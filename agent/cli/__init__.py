@@ -8,7 +8,7 @@ from agent.cli.common import set_argv
 from agent.contract.errors import UsageError
 
 #: Modules under agent.cli that each add one or more subcommands.
-COMMANDS = ("train", "evaluate", "tables", "plot", "report", "sumo", "serve")
+COMMANDS = ("train", "evaluate", "tables", "plot", "report", "sumo", "serve", "cosim")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -6,7 +6,8 @@ import json
 from tqdm import tqdm
 
 from agent.cli.common import command_line, float_in, int_at_least, writable_dir
-from agent.evaluation.evaluate import Condition, run_condition
+from agent.evaluation.conditions import FreewayCondition
+from agent.evaluation.evaluate import run_condition
 from agent.evaluation.results import ResultsDir
 from agent.policy.registry import DEFAULT_MODEL, FREEWAY_POLICIES, make_policy
 
@@ -40,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
     policy = make_policy(args.policy, args.model)
     results = ResultsDir(args.out)
     results.start_fresh()
-    cond = Condition(args.entry_interval, args.noise)
+    cond = FreewayCondition(args.entry_interval, args.noise)
     with tqdm(total=args.episodes, desc=f"{args.policy} {cond.as_dict()}", unit="ep") as bar:
         run_condition(
             policy,

@@ -21,12 +21,12 @@ from agent.contract.errors import UsageError
 from agent.evaluation.batch import (
     SUMO_POLICIES,
     BatchConfig,
-    Condition,
     Task,
     make_tasks,
     run_batch,
     write_summary,
 )
+from agent.evaluation.conditions import SumoCondition
 from agent.evaluation.table3 import chart, conditions, markdown
 from agent.policy.checkpoint import CheckpointError
 from agent.sumo.config import RunnerConfig, SumoMode
@@ -197,7 +197,7 @@ def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: st
 
 def run_scenario(args: argparse.Namespace) -> int:
     cfg, net = batch_config(args, [args.policy])
-    cond = Condition(args.slow_speed, args.sigma, net)
+    cond = SumoCondition(args.slow_speed, args.sigma, net)
     tasks = make_tasks([args.policy], [cond], args.episodes, args.seed)
     summary = _run(args, tasks, cfg, f"{args.policy} v{args.slow_speed:g} s{args.sigma:g}")
     print(json.dumps(summary["rows"], indent=2))

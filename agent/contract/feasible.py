@@ -1,10 +1,12 @@
-"""Which of the 7 actions are feasible, read from the tile grid alone.
+"""Which of the 7 actions are feasible: one rule, readable from the grid or from a state.
 
-The paper's actions take "feasible values only". Whoever holds a grid -- the trainer, the
-in-process policy, the HTTP service -- can tell from it which actions are, because the grid shows
-the ego's speed (its own tiles) and where there is no road (-1). Choosing the best *feasible*
-action matters: an infeasible one acts as keep, but its Q-value is learned from few samples, so
-an argmax over all seven would now and then pick a poorly estimated one and drive into trouble.
+The paper's actions take "feasible values only": the target lane must exist beside the ego and
+the new speed must stay in [0, v_max]; keep is always feasible. :func:`feasible_mask` is that
+rule. :func:`feasible_actions` reads its inputs from the tile grid (what the policy and the
+service hold), our simulator passes its state, and SUMO's bridge passes what the route says of
+the neighbouring lanes (stricter: a lane must also lead along the route). An infeasible action
+acts as keep; policies choose the best *feasible* action, since the Q-values of infeasible ones
+are learned from few samples.
 """
 
 import numpy as np
@@ -14,8 +16,25 @@ from agent.contract.config import DrivingConfig
 
 _DEFAULT = DrivingConfig()
 KEEP = int(Action.KEEP)
-#: Speeds in a grid are float32; a speed within this of a limit counts as on it.
-_SPEED_SLACK = 1e-3
+#: Speeds in a grid are float32 and SUMO's are sums of set-points: a speed within this of a
+#: limit counts as on it.
+SPEED_SLACK_MPS = 1e-3
+
+
+def feasible_mask(
+    speed_mps: np.ndarray,
+    left_ok: np.ndarray,
+    right_ok: np.ndarray,
+    cfg: DrivingConfig = _DEFAULT,
+) -> np.ndarray:
+    """(N, 7) bool: the rule itself, for N egos' speeds and whether each may go left / right."""
+    speed = np.asarray(speed_mps, dtype=np.float64).reshape(-1)
+    v_next = speed[:, None] + ACCELERATION_MPS2[None, :] * cfg.step_s
+    feasible = (v_next >= -SPEED_SLACK_MPS) & (v_next <= cfg.max_speed_mps + SPEED_SLACK_MPS)
+    feasible[:, LANE_DELTA == 1] &= np.asarray(left_ok, dtype=bool).reshape(-1, 1)
+    feasible[:, LANE_DELTA == -1] &= np.asarray(right_ok, dtype=bool).reshape(-1, 1)
+    feasible[:, KEEP] = True  # always, even off the speed range: a grid may show any speed
+    return feasible
 
 
 def _front_tile(cfg: DrivingConfig) -> int:
@@ -35,7 +54,7 @@ def ego_speed(grids: np.ndarray, cfg: DrivingConfig = _DEFAULT) -> np.ndarray:
 
 
 def feasible_actions(grids: np.ndarray, cfg: DrivingConfig = _DEFAULT) -> np.ndarray:
-    """(N, 7) bool: the target lane has road alongside the ego, the new speed is in range.
+    """(N, 7) bool from the grids alone: a lane exists where no tile alongside the ego is -1.
 
     :param grids: (N, 525) or (N, 3, 175) tile grids of the contract.
     """
@@ -45,11 +64,4 @@ def feasible_actions(grids: np.ndarray, cfg: DrivingConfig = _DEFAULT) -> np.nda
     rear = max(front - int(np.ceil(cfg.vehicle_length_m / spec.tile_m)), 0)
     beside = g[:, :, rear:front]  # the tiles alongside the ego, each row
     road = ~np.any(beside == spec.off_road_value, axis=2)  # (N, 3): row 0 left, row 2 right
-    v_next = g[:, 1, front - 1, None] + ACCELERATION_MPS2[None, :] * cfg.step_s
-    speed_ok = (v_next >= -_SPEED_SLACK) & (v_next <= cfg.max_speed_mps + _SPEED_SLACK)
-    lane_ok = np.ones((len(g), len(LANE_DELTA)), dtype=bool)
-    lane_ok[:, LANE_DELTA == 1] = road[:, [0]]
-    lane_ok[:, LANE_DELTA == -1] = road[:, [2]]
-    feasible = speed_ok & lane_ok
-    feasible[:, KEEP] = True  # always, even off the speed range: a grid may show any speed
-    return feasible
+    return feasible_mask(g[:, 1, front - 1], road[:, 0], road[:, 2], cfg)

@@ -11,7 +11,6 @@ exactly the finished episodes.
 
 import json
 import multiprocessing as mp
-import os
 import shutil
 import tempfile
 import time
@@ -24,46 +23,38 @@ from typing import Any
 
 from agent.contract import DrivingConfig
 from agent.contract.errors import UsageError
-from agent.evaluation.results import EpisodeRecord, ResultsDir, condition_key, summarize
-from agent.sumo.bridge import EpisodeSpec, SumoEpisode, episode_spec
+from agent.evaluation.conditions import SUMO_DRIVERS, SumoCondition, single_env, sumo_driver
+from agent.evaluation.results import (
+    EpisodeRecord,
+    ResultsDir,
+    condition_key,
+    episode_record,
+    trajectory_file,
+)
+from agent.evaluation.rollout import rollout
+from agent.policy.policies import KeepPolicy, Policy
+from agent.sumo.bridge import SumoEpisode
 from agent.sumo.config import EgoDriver, RunnerConfig, SumoConfig
+from agent.sumo.env import SumoEnv
 from agent.sumo.runner import SumoError, SumoRunner
-from agent.sumo.scenario import DEFAULT_NET, ScenarioFiles, inspect_network, write_variant
+from agent.sumo.scenario import DEFAULT_NET, ScenarioFiles, write_variant
 
-#: Policies of the SUMO commands and who drives the ego for each.
-SUMO_POLICIES = ("rl", "sumo-default", "sumo-manual")
-#: Test hook: a worker dies on the first try of the episode with this id (tests the retry path).
-CRASH_ENV = "FREEWAY_SUMO_CRASH_EPISODE"
-DRIVERS = {"sumo-default": EgoDriver.SUMO_DEFAULT, "sumo-manual": EgoDriver.SUMO_MANUAL}
-
-
-@dataclass(frozen=True)
-class Condition:
-    """One cell of Table 3: the slow drivers' desired speed, sigma, and the network."""
-
-    slow_speed_mps: float
-    sigma: float
-    net: str = DEFAULT_NET.name
-
-    def as_dict(self) -> dict[str, Any]:
-        return {"slow_speed_mps": self.slow_speed_mps, "sigma": self.sigma, "net": self.net}
+#: Policies of the SUMO commands.
+SUMO_POLICIES = ("rl", *SUMO_DRIVERS)
 
 
 @dataclass(frozen=True)
 class Task:
+    """One episode of a batch: a policy on episode ``index`` of ``seed`` under ``condition``."""
+
     policy: str
-    condition: Condition
+    condition: SumoCondition
     index: int
     seed: int
 
     @property
     def episode_id(self) -> str:
-        c = self.condition
-        stem = c.net.removesuffix(".xml").removesuffix(".net")
-        return (
-            f"{self.policy}-{stem}-s{self.seed}-v{c.slow_speed_mps:g}-g{c.sigma:g}"
-            f"-e{self.index:04d}"
-        )
+        return self.condition.episode_id(self.policy, self.seed, self.index)
 
     def key(self) -> tuple[str, str, str]:
         return (self.policy, condition_key(self.condition.as_dict()), self.episode_id)
@@ -92,14 +83,11 @@ class BatchConfig:
     routes_file: Path | None = None
 
 
-def make_action_source(policy: str, cfg: BatchConfig):
-    """The action source of a policy: a Policy or ``None`` (SUMO drives).
-
-    An HTTP client policy only has to implement ``act(grids (N, 525)) -> (N,)``; plug it in
-    here when ``cfg.service_url`` is set.
-    """
-    if policy in DRIVERS:
-        return None
+def make_action_source(policy: str, cfg: BatchConfig) -> Policy:
+    """The policy that acts: the model in-process or over HTTP (``cfg.service_url``); for
+    SUMO's own drivers keep, which their env ignores."""
+    if policy in SUMO_DRIVERS:
+        return KeepPolicy(name=policy)
     from agent.policy.registry import DEFAULT_SUMO_MODEL, make_policy
 
     if cfg.service_url is not None:
@@ -109,65 +97,9 @@ def make_action_source(policy: str, cfg: BatchConfig):
     return make_policy(policy, cfg.model or DEFAULT_SUMO_MODEL)
 
 
-def conditions_config(cfg: BatchConfig, cond: Condition) -> SumoConfig:
+def conditions_config(cfg: BatchConfig, cond: SumoCondition) -> SumoConfig:
     traffic = replace(cfg.sumo.traffic, slow_speed_mps=cond.slow_speed_mps, sigma=cond.sigma)
     return replace(cfg.sumo, traffic=traffic, net_file=cfg.net_file)
-
-
-# -- one episode -----------------------------------------------------------------------------
-def run_episode(
-    episode: SumoEpisode, spec: EpisodeSpec, source, trajectories: bool
-) -> tuple[list[dict], list[int | None]]:
-    """Drive one episode to its end; returns the trajectory steps (if asked) and actions.
-
-    As in our simulator's files, step t is the state the decision at t was taken in, with the
-    action applied from it, and a last step (action None) holds the final state.
-    """
-    episode.reset(spec)
-    steps: list[dict] = []
-    actions: list[int | None] = []
-    while True:
-        action = None
-        if source is not None:
-            grid = episode.last.grid.reshape(1, -1)
-            action = int(source.act(grid)[0])
-        if trajectories:
-            steps.append(episode.snapshot(episode.applied_action(action)))
-        out = episode.step(action)
-        actions.append(out.applied)
-        if out.terminated or out.truncated:
-            # No final state when the ego left its route within the second (that second is
-            # not scored either, so a file still holds the episode's steps + 1 states).
-            if trajectories and episode.stats.steps == len(steps):
-                steps.append(episode.snapshot(None))
-            return steps, actions
-
-
-def record_of(task: Task, episode: SumoEpisode, attempts: int) -> EpisodeRecord:
-    s = episode.stats
-    n = max(s.steps, 1)
-    assert episode.spec is not None
-    return EpisodeRecord(
-        episode=task.episode_id,
-        seed=task.seed,
-        policy=task.policy,
-        condition=task.condition.as_dict(),
-        steps=s.steps,
-        collisions=s.collisions,
-        lane_changes=s.lane_changes,
-        desired_speed_pct=100.0 * s.at_desired_speed / n,
-        mean_speed_mps=s.speed_sum / n,
-        ret=s.ret,
-        extra={
-            "sumo_seed": episode.spec.sumo_seed,
-            "ego_lane0": episode.spec.ego_lane,
-            "ego_depart_s": episode.depart_time_s,
-            "collided_with": s.collided_with,
-            "attempts": attempts,
-            "end": s.end,
-            **s.per_km(),
-        },
-    )
 
 
 class Worker:
@@ -179,11 +111,11 @@ class Worker:
         #: this process is killed before :meth:`close`.
         self.tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-", dir=scratch))
         self.runner = SumoRunner(cfg.runner)
-        self.files: dict[Condition, ScenarioFiles] = {}
+        self.files: dict[SumoCondition, ScenarioFiles] = {}
         self.sources: dict[str, Any] = {}
         self._last_collision_file: Path | None = None
 
-    def _files(self, cond: Condition) -> ScenarioFiles:
+    def _files(self, cond: SumoCondition) -> ScenarioFiles:
         if cond not in self.files:
             self.files[cond] = write_variant(
                 self.tmp,
@@ -194,15 +126,13 @@ class Worker:
             )
         return self.files[cond]
 
-    def _source(self, policy: str):
+    def _source(self, policy: str) -> Policy:
         if policy not in self.sources:
             self.sources[policy] = make_action_source(policy, self.cfg)
         return self.sources[policy]
 
     def run(self, task: Task, attempt: int) -> dict[str, Any]:
         """One task, retried here after a SUMO death; a dict the parent can pickle."""
-        if attempt == 1 and os.environ.get(CRASH_ENV) == task.episode_id:
-            os._exit(3)  # test hook: this worker "dies with its SUMO" on the first try
         failures: list[str] = []
         while True:
             try:
@@ -217,27 +147,26 @@ class Worker:
 
     def _run_once(self, task: Task, attempt: int, failures: list[str]) -> dict[str, Any]:
         cond = task.condition
-        files = self._files(cond)
-        coll_dir = self.cfg.out / "collisions"
         episode = SumoEpisode(
             self.runner,
-            files,
-            DRIVERS.get(task.policy, EgoDriver.POLICY),
+            self._files(cond),
+            EgoDriver(sumo_driver(task.policy)),
             conditions_config(self.cfg, cond),
             self.cfg.driving,
-            collision_dir=coll_dir,
+            collision_dir=self.cfg.out / "collisions",
         )
-        spec = episode_spec(task.episode_id, task.seed, task.index, files.road.n_lanes)
-        steps, _ = run_episode(episode, spec, self._source(task.policy), self.cfg.trajectories)
+        env = SumoEnv(
+            episode=episode,
+            record_trajectories=task.index + 1 if self.cfg.trajectories else 0,
+            episode_id=lambda seed, index: cond.episode_id(task.policy, seed, index),
+        )
+        (end,) = rollout(single_env(env), self._source(task.policy), 1, task.seed, task.index)
         self._prune_collision_file()
         self._last_collision_file = episode.collision_file(task.episode_id)
-        record = record_of(task, episode, attempt)
+        record = episode_record(end, task.policy, task.seed, cond, {"attempts": attempt})
         trajectory = None
-        if self.cfg.trajectories:
-            trajectory = {
-                "header": trajectory_header(task, self.cfg, spec, episode),
-                "steps": steps,
-            }
+        if end.trajectory is not None:
+            trajectory = trajectory_file(record, end.trajectory, self.cfg.driving)
         return {"task": task, "record": record, "trajectory": trajectory, "failures": failures}
 
     def _prune_collision_file(self) -> None:
@@ -251,20 +180,6 @@ class Worker:
         self.runner.close()
         self._prune_collision_file()
         shutil.rmtree(self.tmp, ignore_errors=True)
-
-
-def trajectory_header(task: Task, cfg: BatchConfig, spec: EpisodeSpec, ep: SumoEpisode) -> dict:
-    return {
-        "episode": task.episode_id,
-        "policy": task.policy,
-        "condition": task.condition.as_dict(),
-        **cfg.driving.trajectory_fields(),
-        "n_lanes": ep.files.road.n_lanes,
-        "route": ep.route.describe(),
-        "sumo_seed": spec.sumo_seed,
-        "sumo_step_s": ep.dt,
-        "ego_depart_s": ep.depart_time_s,
-    }
 
 
 def _worker_main(conn: Connection, cfg: BatchConfig, scratch: Path) -> None:
@@ -417,16 +332,6 @@ def run_batch(
     return BatchResult(new, failures, len(tasks) - len(todo), time.perf_counter() - t0)
 
 
-def ordered_records(results: ResultsDir, tasks: Sequence[Task]) -> list[EpisodeRecord]:
-    """Finished episodes in task order (not arrival order), once each: resumable summaries."""
-    order = {t.key(): i for i, t in enumerate(tasks)}
-    by_key: dict[tuple[str, str, str], EpisodeRecord] = {}
-    for r in results.load_episodes():
-        by_key.setdefault((r.policy, condition_key(r.condition), r.episode), r)
-    keyed = [(order[k], r) for k, r in by_key.items() if k in order]
-    return [r for _, r in sorted(keyed, key=lambda kr: kr[0])]
-
-
 def write_summary(
     results: ResultsDir,
     tasks: Sequence[Task],
@@ -434,23 +339,11 @@ def write_summary(
     command: str,
     extra: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
-    """``summary.json`` as BRIEF section 3 describes, rows in task order."""
-    summary: dict[str, Any] = {
-        "rows": summarize(ordered_records(results, tasks)),
-        "seed": seed,
-        "command": command,
-    }
-    summary.update(extra or {})
-    (results.out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-    return summary
+    """``summary.json`` of the batch's finished episodes, rows in task order."""
+    return results.write_summary(seed, command, extra, order=[t.key() for t in tasks])
 
 
 def make_tasks(
-    policies: Sequence[str], conditions: Sequence[Condition], episodes: int, seed: int
+    policies: Sequence[str], conditions: Sequence[SumoCondition], episodes: int, seed: int
 ) -> list[Task]:
     return [Task(p, c, i, seed) for c in conditions for p in policies for i in range(episodes)]
-
-
-def validate_net(path: Path) -> None:
-    """Raise :class:`agent.sumo.scenario.NetworkError` for a net we cannot run on."""
-    inspect_network(path)

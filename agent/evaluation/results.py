@@ -7,13 +7,18 @@ interrupted keeps every finished episode and ``--resume`` can skip them.
 import json
 import math
 import os
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from statistics import NormalDist
 from typing import Any
 
 import numpy as np
+
+from agent.contract import DrivingConfig
+from agent.contract.stats import METRICS
+from agent.evaluation.conditions import Condition
+from agent.evaluation.rollout import EpisodeEnd
 
 
 @dataclass
@@ -47,6 +52,50 @@ class EpisodeRecord:
 
 def condition_key(condition: dict[str, Any]) -> str:
     return json.dumps(condition, sort_keys=True)
+
+
+def record_key(record: EpisodeRecord) -> tuple[str, str, str]:
+    """What makes an episode unique in an output folder (``--resume`` skips finished keys)."""
+    return (record.policy, condition_key(record.condition), record.episode)
+
+
+#: Keys of an env's ``info["episode"]`` that are not the record's own (gymnasium's r and l).
+_ENV_ONLY = ("r", "l")
+
+
+def episode_record(
+    end: EpisodeEnd,
+    policy: str,
+    seed: int,
+    condition: Condition,
+    extra: dict[str, Any] | None = None,
+) -> EpisodeRecord:
+    """The record of a finished episode: the contract's metrics, then what its env adds."""
+    m = end.metrics
+    extras = {k: v for k, v in m.items() if k not in METRICS and k not in _ENV_ONLY}
+    return EpisodeRecord(
+        episode=condition.episode_id(policy, seed, end.index),
+        seed=seed,
+        policy=policy,
+        condition=condition.as_dict(),
+        **{k: m[k] for k in METRICS},
+        extra={**extras, **(extra or {})},
+    )
+
+
+def trajectory_file(
+    record: EpisodeRecord, trajectory: dict[str, Any], cfg: DrivingConfig
+) -> dict[str, Any]:
+    """A trajectory file (BRIEF section 3): the episode, the contract, the env's header, steps."""
+    header = {
+        "episode": record.episode,
+        "policy": record.policy,
+        "condition": record.condition,
+        **cfg.trajectory_fields(),
+        **trajectory["header"],
+        "collided": bool(record.collisions),
+    }
+    return {"header": header, "steps": trajectory["steps"]}
 
 
 #: The normal quantile of a two-sided 95 % interval (1.96).
@@ -170,7 +219,11 @@ class ResultsDir:
         return records
 
     def done_keys(self) -> set[tuple[str, str, str]]:
-        return {(r.policy, condition_key(r.condition), r.episode) for r in self.load_episodes()}
+        return {record_key(r) for r in self.load_episodes()}
+
+    def write_trajectory(self, record: EpisodeRecord, trajectory: dict, cfg: DrivingConfig) -> None:
+        path = self.trajectory_path(record.episode)
+        path.write_text(json.dumps(trajectory_file(record, trajectory, cfg)))
 
     def start_fresh(self) -> None:
         self.episodes_path.write_text("")
@@ -182,8 +235,26 @@ class ResultsDir:
             fh.flush()
             os.fsync(fh.fileno())
 
-    def write_summary(self, seed: int, command: str, extra: dict[str, Any] | None = None) -> dict:
-        summary = {"rows": summarize(self.load_episodes()), "seed": seed, "command": command}
+    def write_summary(
+        self,
+        seed: int,
+        command: str,
+        extra: dict[str, Any] | None = None,
+        order: Sequence[tuple[str, str, str]] | None = None,
+    ) -> dict:
+        """``summary.json`` from the finished episodes; with ``order`` (episode keys), only
+        those, once each and in that order, whatever order they finished in (a resumed batch
+        summarises as an uninterrupted one)."""
+        records = self.load_episodes()
+        if order is not None:
+            rank = {key: i for i, key in enumerate(order)}
+            by_key: dict[tuple[str, str, str], EpisodeRecord] = {}
+            for r in records:
+                by_key.setdefault(record_key(r), r)
+            records = sorted(
+                (r for k, r in by_key.items() if k in rank), key=lambda r: rank[record_key(r)]
+            )
+        summary = {"rows": summarize(records), "seed": seed, "command": command}
         summary.update(extra or {})
         (self.out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
         return summary

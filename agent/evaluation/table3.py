@@ -4,7 +4,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from agent.evaluation.batch import Condition
+from agent.evaluation.conditions import SumoCondition
 from agent.evaluation.paper import TABLE3
 from agent.evaluation.results import (
     RATE_INTERVAL_NOTE,
@@ -17,9 +17,9 @@ SLOW_SPEEDS_MPS = (18.0, 16.0)
 SIGMAS = (0.0, 0.5)
 
 
-def conditions(net: str) -> list[Condition]:
+def conditions(net: str) -> list[SumoCondition]:
     """The paper's order: slow 18 then 16, sigma 0 then 0.5."""
-    return [Condition(v, s, net) for v in SLOW_SPEEDS_MPS for s in SIGMAS]
+    return [SumoCondition(v, s, net) for v in SLOW_SPEEDS_MPS for s in SIGMAS]
 
 
 def paper_figures(row: dict[str, Any]) -> tuple[float, float, float] | None:

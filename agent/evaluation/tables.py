@@ -10,7 +10,8 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from agent.evaluation.evaluate import Condition, run_condition
+from agent.evaluation.conditions import FreewayCondition
+from agent.evaluation.evaluate import run_condition
 from agent.evaluation.paper import TABLE1, TABLE2
 from agent.evaluation.plots import plot_rows, plot_trajectory
 from agent.evaluation.results import RATE_INTERVAL_NOTE, ResultsDir, rate_interval_text
@@ -23,7 +24,7 @@ NOISES = (0.05, 0.10, 0.15)
 @dataclass(frozen=True)
 class TableSpec:
     name: str
-    conditions: tuple[Condition, ...]
+    conditions: tuple[FreewayCondition, ...]
     default_policies: tuple[str, ...]
     render: Callable[[list[dict], dict[str, str]], str]
     chart_metrics: tuple[tuple[str, str], ...]
@@ -135,7 +136,7 @@ def render_table2(rows: list[dict], plots: dict[str, str]) -> str:
 
 TABLE1_SPEC = TableSpec(
     name="table1",
-    conditions=tuple(Condition(i) for i in ENTRY_INTERVALS_S),
+    conditions=tuple(FreewayCondition(i) for i in ENTRY_INTERVALS_S),
     default_policies=("rl", "dp"),
     render=render_table1,
     chart_metrics=(
@@ -147,7 +148,7 @@ TABLE1_SPEC = TableSpec(
 
 TABLE2_SPEC = TableSpec(
     name="table2",
-    conditions=tuple(Condition(i, n) for i in ENTRY_INTERVALS_S for n in NOISES),
+    conditions=tuple(FreewayCondition(i, n) for i in ENTRY_INTERVALS_S for n in NOISES),
     default_policies=("rl",),
     render=render_table2,
     chart_metrics=(("collisions", "collisions"),),

@@ -20,9 +20,11 @@ class Policy(Protocol):
 
 
 class KeepPolicy:
-    """Keeps speed and lane: the ego drives like a manual vehicle of our simulator."""
+    """Keeps speed and lane: the ego drives like a manual vehicle of our simulator. (SUMO's own
+    drivers act through it too: their env ignores the actions.)"""
 
-    name = "keep"
+    def __init__(self, name: str = "keep"):
+        self.name = name
 
     def act(self, grids: np.ndarray) -> np.ndarray:
         return np.full(len(grids), int(Action.KEEP), dtype=np.int64)

@@ -299,24 +299,40 @@ def _solve(
 class DPPolicy:
     """Replays the DP optimum of each scenario: it knows the traffic's future, the learner does not.
 
-    Scenarios are solved in threads (the compiled recursion releases the GIL).
+    The rollout hands it each slot's scenario when an episode starts there (:meth:`start`, from
+    the env's ``info["scenario"]``); scenarios are solved in threads (the compiled recursion
+    releases the GIL).
     """
 
     name = "dp"
 
-    def __init__(self, workers: int | None = None):
+    def __init__(
+        self,
+        workers: int | None = None,
+        traffic: TrafficConfig | None = None,
+        cfg: DrivingConfig | None = None,
+    ):
         self.workers = workers or min(2, os.cpu_count() or 1)
-        self.plans = np.zeros((0, 0), dtype=np.int64)
-        self.t = 0
+        self.traffic = traffic or TrafficConfig()
+        self.cfg = cfg or DrivingConfig()
+        self.plans = np.zeros((0, self.cfg.horizon_steps), dtype=np.int64)
+        self.values = np.zeros(0)
+        self.t = np.zeros(0, dtype=np.int64)
 
-    def begin(self, scenarios: list[Scenario], traffic: TrafficConfig, cfg: DrivingConfig) -> None:
+    def start(self, slots: np.ndarray, info: dict) -> None:
+        """Plan the episodes that start in ``slots`` (a mask) from their ``info["scenario"]``."""
+        n = len(slots)
+        if len(self.t) != n:
+            self.plans = np.zeros((n, self.cfg.horizon_steps), dtype=np.int64)
+            self.values, self.t = np.zeros(n), np.zeros(n, dtype=np.int64)
+        idx = np.nonzero(slots)[0]
+        scenarios = [info["scenario"][i] for i in idx]
         with ThreadPoolExecutor(self.workers) as pool:
-            sols = list(pool.map(lambda sc: solve(sc, traffic, cfg), scenarios))
-        self.plans = np.stack([s.actions for s in sols])
-        self.values = np.array([s.value for s in sols])
-        self.t = 0
+            sols = list(pool.map(lambda sc: solve(sc, self.traffic, self.cfg), scenarios))
+        for i, sol in zip(idx, sols, strict=True):
+            self.plans[i], self.values[i], self.t[i] = sol.actions, sol.value, 0
 
     def act(self, grids: np.ndarray) -> np.ndarray:
-        step = min(self.t, self.plans.shape[1] - 1)
+        step = np.minimum(self.t, self.plans.shape[1] - 1)
         self.t += 1
-        return self.plans[:, step]
+        return self.plans[np.arange(len(step)), step]

@@ -1,8 +1,10 @@
 """Gymnasium faces of our simulator: ``freeway/Freeway-v0`` and its natively batched vector env.
 
-Episode k after ``reset(seed=S)`` replays scenario k of seed S, so the same seed gives the same
-traffic for every policy. Each step returns ``info["action_mask"]`` (feasible actions) and the
-reward's named components.
+Episode k after ``reset(seed=S)`` replays scenario k of seed S (``options={"episode": k0}``
+starts the count at k0), so the same seed gives the same traffic for every policy. Every step
+returns ``info["action_mask"]`` (the contract's feasible actions) and the reward's named terms;
+the step an episode ends returns its metrics in ``info["episode"]`` (see
+:mod:`agent.contract.stats`) and, when recorded, its trajectory in ``info["trajectory"]``.
 """
 
 from dataclasses import replace
@@ -13,14 +15,10 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.vector import AutoresetMode
 
-from agent.contract import Action, DrivingConfig
+from agent.contract import ACTION_NAMES, Action, DrivingConfig
+from agent.contract.spaces import observation_space
 from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import TrafficConfig
-
-
-def observation_space(cfg: DrivingConfig) -> spaces.Box:
-    g = cfg.grid
-    return spaces.Box(g.off_road_value, g.max_value, shape=(g.size,), dtype=np.float32)
 
 
 def _configs(
@@ -31,8 +29,152 @@ def _configs(
     return traffic, replace(DrivingConfig(), delta0_m=delta0_m)
 
 
+def snapshot(batch: FreewayBatch, i: int) -> dict[str, Any]:
+    """Scene ``i`` now, as one step of a trajectory file: the ego and its sensed vehicles."""
+    cfg = batch.cfg
+    x, exists = batch.positions()
+    rel = x[i] - batch.ego_x[i]
+    sensed = (
+        exists[i] & (rel - cfg.vehicle_length_m < cfg.grid.ahead_m) & (rel > -cfg.grid.behind_m)
+    )
+    return {
+        "t": float(batch.t[i]),
+        "ego": {
+            "x": float(batch.ego_x[i]),
+            "lane": int(batch.ego_lane[i]),
+            "v": float(batch.ego_v[i]),
+            "action": None,
+        },
+        "vehicles": [
+            {
+                "id": f"m{j}",
+                "x": float(x[i, j]),
+                "lane": int(batch.veh_lane[i, j]),
+                "v": float(batch.veh_speed[i, j]),
+                "length": cfg.vehicle_length_m,
+            }
+            for j in np.nonzero(sensed)[0]
+        ],
+    }
+
+
+class FreewayVectorEnv(gym.vector.VectorEnv):
+    """N scenarios stepped together in numpy; finished ones restart in the same step.
+
+    Autoreset is ``SAME_STEP``: the observation of a finished env is already the first of its next
+    episode, and the last one is in ``info["final_obs"]`` (with ``info["_final_obs"]`` the mask).
+    Slots that (re)start an episode are named in ``info["episode_index"]`` and carry their
+    ``info["scenario"]`` (the DP, which knows the future, plans from it).
+
+    :param record_trajectories: record the trajectory of every episode whose index is below this.
+    """
+
+    metadata = {"autoreset_mode": AutoresetMode.SAME_STEP}
+
+    def __init__(
+        self,
+        num_envs: int = 1,
+        entry_interval_s: float = 2.0,
+        noise: float = 0.0,
+        delta0_m: float = DrivingConfig.delta0_m,
+        record_trajectories: int = 0,
+    ):
+        self.traffic, self.cfg = _configs(entry_interval_s, noise, delta0_m)
+        self.num_envs = num_envs
+        self.single_observation_space = observation_space(self.cfg)
+        self.single_action_space = spaces.Discrete(len(Action))
+        self.observation_space = gym.vector.utils.batch_space(
+            self.single_observation_space, num_envs
+        )
+        self.action_space = gym.vector.utils.batch_space(self.single_action_space, num_envs)
+        self.batch = FreewayBatch(num_envs, self.traffic, self.cfg)
+        self.record_trajectories = record_trajectories
+        self._seed = 0
+        self._next_episode = 0
+        self._tracks: dict[int, list[dict]] = {}
+
+    def _load(self, slots: np.ndarray, info: dict[str, Any]) -> None:
+        """Start the next episodes in ``slots``; name them (and their scenarios) in ``info``."""
+        episodes = np.arange(self._next_episode, self._next_episode + len(slots))
+        self._next_episode += len(slots)
+        scenarios = self.batch.load_seeded(slots, self._seed, episodes)
+        index = np.full(self.num_envs, -1, dtype=np.int64)
+        index[slots] = episodes
+        started = index >= 0
+        scenario = np.full(self.num_envs, None, dtype=object)
+        for slot, sc in zip(slots, scenarios, strict=True):
+            scenario[slot] = sc
+        info.update(
+            episode_index=index, _episode_index=started, scenario=scenario, _scenario=started
+        )
+        for slot, episode in zip(slots, episodes, strict=True):
+            if episode < self.record_trajectories:
+                self._tracks[int(slot)] = [snapshot(self.batch, int(slot))]
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        if seed is not None:
+            self._seed = int(seed)
+        self._next_episode = int((options or {}).get("episode", 0))
+        self._tracks = {}
+        info: dict[str, Any] = {}
+        self._load(np.arange(self.num_envs), info)
+        info["action_mask"] = self.batch.action_masks()
+        return self.batch.observe(), info
+
+    def action_masks(self) -> np.ndarray:
+        """(N, 7) feasible actions now (the contract's rule), for maskable learners."""
+        return self.batch.action_masks()
+
+    def step(self, actions):
+        tracked = list(self._tracks)
+        res = self.batch.step(np.asarray(actions))
+        done = res.terminated | res.truncated
+        obs = res.obs
+        info: dict[str, Any] = {"applied_action": res.applied, "reward_terms": res.terms._asdict()}
+        for slot in tracked:
+            track = self._tracks[slot]
+            track[-1]["ego"]["action"] = ACTION_NAMES[int(res.applied[slot])]
+            track.append(snapshot(self.batch, slot))
+        if done.any():
+            slots = np.nonzero(done)[0]
+            info["episode"] = self._episode_info(done)
+            info["_episode"] = done
+            finished = [int(i) for i in slots if int(i) in self._tracks]
+            if finished:
+                trajectory = np.full(self.num_envs, None, dtype=object)
+                header = {"n_lanes": self.traffic.n_lanes}
+                for i in finished:
+                    trajectory[i] = {"header": header, "steps": self._tracks.pop(i)}
+                info["trajectory"] = trajectory
+                info["_trajectory"] = np.array([t is not None for t in trajectory])
+            info["final_obs"] = obs.copy()
+            info["_final_obs"] = done
+            self._load(slots, info)
+            obs = obs.copy()
+            obs[slots] = self.batch.observe(slots=slots)
+        info["action_mask"] = self.batch.action_masks()
+        return obs, res.reward, res.terminated, res.truncated, info
+
+    def _episode_info(self, done: np.ndarray) -> dict[str, np.ndarray]:
+        """Every slot's metrics (valid where ``done``): return ``r`` and length ``l`` as
+        gymnasium's RecordEpisodeStatistics names them, and the contract's metrics."""
+        s = self.batch.stats
+        steps = np.maximum(s.steps, 1)
+        return {
+            "r": s.ret.copy(),
+            "l": s.steps.copy(),
+            "steps": s.steps.astype(np.int64),
+            "collisions": s.collisions.astype(np.int64),
+            "lane_changes": s.lane_changes.astype(np.int64),
+            "desired_speed_pct": 100.0 * s.at_desired_speed / steps,
+            "mean_speed_mps": s.speed_sum / steps,
+            "ret": s.ret.copy(),
+            "_r": done,
+        }
+
+
 class FreewayEnv(gym.Env):
-    """One scenario at a time of our simulator (a batch of one)."""
+    """One scenario at a time of our simulator (a batch of one, reset by the caller)."""
 
     metadata = {"render_modes": []}
 
@@ -54,95 +196,23 @@ class FreewayEnv(gym.Env):
             self._seed, self._episode = seed, 0
         elif self._episode == 0 and self._seed == 0:
             self._seed = int(self.np_random.integers(2**31))
+        self._episode = int((options or {}).get("episode", self._episode))
         self.batch.load_seeded([0], self._seed, [self._episode])
         self._episode += 1
-        return self.batch.observe()[0], {"action_mask": self.batch.action_masks()[0]}
+        return self.batch.observe()[0], {"action_mask": self.action_masks()}
+
+    def action_masks(self) -> np.ndarray:
+        """The 7 actions' feasibility now (the contract's rule)."""
+        return self.batch.action_masks()[0]
 
     def step(self, action):
         res = self.batch.step(np.array([int(action)]))
         info: dict[str, Any] = {
-            "action_mask": self.batch.action_masks()[0],
+            "action_mask": self.action_masks(),
             "applied_action": int(res.applied[0]),
             "reward_terms": {k: float(v[0]) for k, v in res.terms._asdict().items()},
         }
-        return (
-            res.obs[0],
-            float(res.reward[0]),
-            bool(res.terminated[0]),
-            bool(res.truncated[0]),
-            info,
-        )
-
-
-class FreewayVectorEnv(gym.vector.VectorEnv):
-    """N scenarios stepped together in numpy; finished ones restart in the same step.
-
-    Autoreset is ``SAME_STEP``: the observation of a finished env is already the first of its next
-    episode, and the last one is in ``info["final_obs"]`` (with ``info["_final_obs"]`` the mask).
-    """
-
-    metadata = {"autoreset_mode": AutoresetMode.SAME_STEP}
-
-    def __init__(
-        self,
-        num_envs: int = 1,
-        entry_interval_s: float = 2.0,
-        noise: float = 0.0,
-        delta0_m: float = DrivingConfig.delta0_m,
-    ):
-        self.traffic, self.cfg = _configs(entry_interval_s, noise, delta0_m)
-        self.num_envs = num_envs
-        self.single_observation_space = observation_space(self.cfg)
-        self.single_action_space = spaces.Discrete(len(Action))
-        self.observation_space = gym.vector.utils.batch_space(
-            self.single_observation_space, num_envs
-        )
-        self.action_space = gym.vector.utils.batch_space(self.single_action_space, num_envs)
-        self.batch = FreewayBatch(num_envs, self.traffic, self.cfg)
-        self._seed = 0
-        self._next_episode = 0
-
-    def _load(self, slots: np.ndarray) -> None:
-        episodes = range(self._next_episode, self._next_episode + len(slots))
-        self._next_episode += len(slots)
-        self.batch.load_seeded(slots, self._seed, episodes)
-
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
-        if seed is not None:
-            self._seed = int(seed)
-        self._next_episode = 0
-        self._load(np.arange(self.num_envs))
-        return self.batch.observe(), {"action_mask": self.batch.action_masks()}
-
-    def step(self, actions):
-        res = self.batch.step(np.asarray(actions))
-        done = res.terminated | res.truncated
-        obs = res.obs
-        info: dict[str, Any] = {"applied_action": res.applied, "reward_terms": res.terms._asdict()}
-        if done.any():
-            slots = np.nonzero(done)[0]
-            s = self.batch.stats
-            info["episode"] = {
-                "r": s.ret.copy(),
-                "l": s.steps.copy(),
-                "collisions": s.collisions.copy(),
-                "_r": done,
-            }
-            info["final_obs"] = obs.copy()
-            info["_final_obs"] = done
-            self._load(slots)
-            obs = obs.copy()
-            obs[slots] = self.batch.observe(slots=slots)
-        info["action_mask"] = self.batch.action_masks()
-        return obs, res.reward, res.terminated, res.truncated, info
-
-
-def register() -> None:
-    """Register our environments with gymnasium (idempotent; done on ``import agent``)."""
-    if "freeway/Freeway-v0" not in gym.registry:
-        gym.register(
-            id="freeway/Freeway-v0",
-            entry_point="agent.sim.env:FreewayEnv",
-            vector_entry_point="agent.sim.env:FreewayVectorEnv",
-            max_episode_steps=None,
-        )
+        terminated, truncated = bool(res.terminated[0]), bool(res.truncated[0])
+        if terminated or truncated:
+            info["episode"] = self.batch.stats.metrics(0)
+        return res.obs[0], float(res.reward[0]), terminated, truncated, info

@@ -20,27 +20,9 @@ from agent.contract import (
     build_grids,
     step_reward,
 )
+from agent.contract.feasible import feasible_mask
+from agent.contract.stats import EpisodeStats
 from agent.sim.scenario import Scenario, TrafficConfig, draw_scenario, episode_rng, n_manual
-
-
-@dataclass
-class EpisodeStats:
-    """Running metrics of the N episodes in a batch (arrays of shape (N,))."""
-
-    steps: np.ndarray
-    collisions: np.ndarray
-    lane_changes: np.ndarray
-    at_desired_speed: np.ndarray
-    speed_sum: np.ndarray
-    ret: np.ndarray
-
-    @classmethod
-    def zeros(cls, n: int) -> "EpisodeStats":
-        return cls(*(np.zeros(n, dtype=np.float64) for _ in range(6)))
-
-    def reset(self, mask: np.ndarray) -> None:
-        for arr in vars(self).values():
-            arr[mask] = 0.0
 
 
 @dataclass
@@ -144,18 +126,16 @@ class FreewayBatch:
         )
         return grids.reshape(len(ego_x), -1)
 
-    def feasible(self, actions: np.ndarray) -> np.ndarray:
-        """Which chosen actions are feasible: the lane exists and the speed stays in range."""
-        lane = self.ego_lane + LANE_DELTA[actions]
-        v = self.ego_v + ACCELERATION_MPS2[actions] * self.cfg.step_s
-        return (
-            (lane >= 0) & (lane < self.traffic.n_lanes) & (v >= 0.0) & (v <= self.cfg.max_speed_mps)
-        )
-
     def action_masks(self) -> np.ndarray:
-        """(N, 7) feasibility of every action in the current state."""
-        all_actions = np.broadcast_to(np.arange(len(Action)), (self.n, len(Action)))
-        return np.stack([self.feasible(all_actions[:, a]) for a in range(len(Action))], axis=1)
+        """(N, 7) feasibility of every action now: the contract's rule on the ego's state."""
+        left_ok = self.ego_lane + 1 < self.traffic.n_lanes
+        right_ok = self.ego_lane > 0
+        return feasible_mask(self.ego_v, left_ok, right_ok, self.cfg)
+
+    def applied_actions(self, actions: np.ndarray) -> np.ndarray:
+        """The actions as carried out: an infeasible one acts as keep."""
+        feasible = np.take_along_axis(self.action_masks(), actions[:, None], axis=1)[:, 0]
+        return np.where(feasible, actions, int(Action.KEEP))
 
     # -- dynamics --------------------------------------------------------------------------
     def _collisions(self, x0: np.ndarray, v_e: np.ndarray, a: np.ndarray, new_lane: np.ndarray):
@@ -178,7 +158,7 @@ class FreewayBatch:
         """Advance every scenario by one decision; the caller reloads finished slots."""
         cfg, dt = self.cfg, self.cfg.step_s
         actions = np.asarray(actions, dtype=np.int64)
-        applied = np.where(self.feasible(actions), actions, int(Action.KEEP))
+        applied = self.applied_actions(actions)
         a = ACCELERATION_MPS2[applied]
         new_lane = self.ego_lane + LANE_DELTA[applied]
         x0, v0 = self.ego_x.copy(), self.ego_v.copy()
@@ -210,15 +190,7 @@ class FreewayBatch:
         terminated = collisions > 0
         truncated = ~terminated & (steps_left <= 0)
 
-        s = self.stats
-        s.steps += 1
-        s.collisions += collisions > 0
-        s.lane_changes += lane_changed
-        s.at_desired_speed += (
-            np.abs(self.ego_v - cfg.desired_speed_mps) <= cfg.desired_speed_tolerance_mps
-        )
-        s.speed_sum += self.ego_v
-        s.ret += reward
+        self.stats.add_step(reward, collisions > 0, lane_changed, self.ego_v, cfg)
         return StepResult(self.observe(now), reward, terminated, truncated, terms, applied)
 
 

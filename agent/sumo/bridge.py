@@ -24,6 +24,7 @@ are 2 + M m (SUMO judges a gap by the follower's minGap; the manual drivers keep
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -36,7 +37,9 @@ from agent.contract import (
     build_grid,
     step_reward,
 )
+from agent.contract.feasible import feasible_mask
 from agent.contract.grid import VehicleView
+from agent.contract.stats import EpisodeStats
 from agent.sumo.config import EgoDriver, SumoConfig
 from agent.sumo.network import GRID_EGO_LANE, GRID_LANES, lane_change_target_ok, road_mask
 from agent.sumo.runner import EgoState, SumoError, SumoRunner, VehicleState, sumo_args
@@ -73,26 +76,24 @@ def episode_spec(episode_id: str, seed: int, index: int, n_lanes: int) -> Episod
 
 
 @dataclass
-class EpisodeStats:
-    steps: int = 0
-    collisions: int = 0
-    lane_changes: int = 0
-    at_desired_speed: int = 0
-    speed_sum: float = 0.0
-    ret: float = 0.0
+class SumoEpisodeEnd:
+    """What SUMO tells of an episode beyond the contract's metrics."""
+
     collided_with: list[str] = field(default_factory=list)
     #: Metres driven along the route (for the per-km metrics).
     distance_m: float = 0.0
     #: Why the episode ended: "time", "collision", "route_end" or "left_route" ("" while running).
     end: str = ""
 
-    def per_km(self) -> dict[str, float | None]:
-        """The episode's distance and its collisions and lane changes per km of route driven."""
+    def as_dict(self, collisions: int, lane_changes: int) -> dict[str, Any]:
+        """The end, the distance and the collisions and lane changes per km of route driven."""
         km = self.distance_m / 1000.0
         return {
+            "collided_with": list(self.collided_with),
+            "end": self.end,
             "distance_km": round(km, 6),
-            "collisions_per_km": self.collisions / km if km > 0 else None,
-            "lane_changes_per_km": self.lane_changes / km if km > 0 else None,
+            "collisions_per_km": collisions / km if km > 0 else None,
+            "lane_changes_per_km": lane_changes / km if km > 0 else None,
         }
 
 
@@ -142,6 +143,7 @@ class SumoEpisode:
         self._lanes: dict[str, int] = {}
         self.route = files.route
         self.stats = EpisodeStats()
+        self.end = SumoEpisodeEnd()
         self.spec: EpisodeSpec | None = None
         self.depart_time_s = math.nan
         self._x_start = 0.0
@@ -156,7 +158,7 @@ class SumoEpisode:
 
     def reset(self, spec: EpisodeSpec) -> Observation:
         """Reload SUMO, let traffic warm up, insert the ego; t = 0 of its 60 s is its entry."""
-        self.spec, self.stats = spec, EpisodeStats()
+        self.spec = spec
         t = self.sumo_cfg.timing
         f = self.files
         self.runner.load(
@@ -187,7 +189,7 @@ class SumoEpisode:
 
     def attach_ego(self) -> Observation:
         """Take over the ego just inserted: its modes, its subscriptions; t = 0 starts now."""
-        self.stats = EpisodeStats()
+        self.stats, self.end = EpisodeStats(), SumoEpisodeEnd()
         self.depart_time_s = self.runner.time_s()
         self.runner.subscribe_ego(EGO_ID, self._upstream_m, self._downstream_m)
         ego = self.runner.ego(EGO_ID)
@@ -254,25 +256,23 @@ class SumoEpisode:
             raise RuntimeError("reset() first")
         return self._obs
 
-    def feasible(self, action: int) -> bool:
-        """Feasible: the target lane exists and leads along the route, and the speed stays in
-        [0, v_max]. (On our freeway the lane rule is 0 <= lane < 3; on a junction no change is
-        feasible; see :func:`agent.sumo.network.lane_change_target_ok`.)"""
-        o = self.last
-        delta = int(LANE_DELTA[action])
-        v = o.ego.speed_mps + float(ACCELERATION_MPS2[action]) * self.cfg.step_s
-        lane_ok = lane_change_target_ok(self.route, o.ego.edge_id, o.ego.lane, delta)
-        return lane_ok and -1e-9 <= v <= self.cfg.max_speed_mps + 1e-9
-
     def action_mask(self) -> np.ndarray:
-        return np.array([self.feasible(a) for a in range(len(Action))], dtype=np.int8)
+        """The contract's rule (:func:`agent.contract.feasible.feasible_mask`) with the route's
+        lanes: a change is feasible where the target lane exists and leads along the route (on
+        our freeway 0 <= lane < 3; on a junction none; see
+        :func:`agent.sumo.network.lane_change_target_ok`)."""
+        o = self.last
+        left, right = (
+            lane_change_target_ok(self.route, o.ego.edge_id, o.ego.lane, delta) for delta in (1, -1)
+        )
+        return feasible_mask(np.array([o.ego.speed_mps]), left, right, self.cfg)[0]
 
     # -- one decision step -----------------------------------------------------------------------
     def applied_action(self, action: int | None) -> int | None:
         """What :meth:`step` will do with ``action`` now: an infeasible one acts as keep."""
         if action is None:
             return None
-        return int(action) if self.feasible(int(action)) else int(Action.KEEP)
+        return int(action) if self.action_mask()[int(action)] else int(Action.KEEP)
 
     def step(self, action: int | None) -> StepOutcome:
         """Apply ``action`` over one second (``None``: SUMO drives the ego) and score it."""
@@ -316,17 +316,16 @@ class SumoEpisode:
                 lateral = lat
             if partners:
                 break
-        s = self.stats
+        s, end = self.stats, self.end
         collided = sorted(set(partners))
         if gone:
             # The ego left its route (its end, within this second): the episode ends here; the
             # unfinished second is not scored, the metres up to the end are counted.
             end_x = route.length_m if gone == "route_end" else last_x
-            s.distance_m = max(end_x - self._x_start, 0.0)
+            end.distance_m = max(end_x - self._x_start, 0.0)
             s.lane_changes += lane_changes
-            s.end = gone
+            end.end = gone
             return StepOutcome(0.0, {}, False, True, applied, ())
-        s.steps += 1
         after = self.observe()
         v = after.ego.speed_mps
         gaps = [
@@ -334,7 +333,7 @@ class SumoEpisode:
             for veh, rel, d in after.vehicles
             if d == 0 and self._sensed(rel, veh.length_m)
         ]
-        steps_left = self.cfg.horizon_steps - s.steps
+        steps_left = self.cfg.horizon_steps - (s.steps + 1)
         terms = step_reward(
             end_gap_m=np.array([gaps or [0.0]]),
             end_gap_valid=np.array([[True] * len(gaps) or [False]]),
@@ -345,19 +344,13 @@ class SumoEpisode:
             cfg=self.cfg,
         )
         reward = float(terms.total[0])
-        s.collisions += bool(collided)
-        s.collided_with += collided
-        s.lane_changes += lane_changes
-        s.at_desired_speed += abs(v - self.cfg.desired_speed_mps) <= (
-            self.cfg.desired_speed_tolerance_mps
-        )
-        s.speed_sum += v
-        s.ret += reward
-        s.distance_m = max(after.x_m - self._x_start, 0.0)
+        s.add_step(reward, bool(collided), lane_changes, v, self.cfg)
+        end.collided_with += collided
+        end.distance_m = max(after.x_m - self._x_start, 0.0)
         terminated = bool(collided)
         truncated = not terminated and (steps_left <= 0 or after.x_m >= route.length_m)
         if terminated or truncated:
-            s.end = "collision" if terminated else ("time" if steps_left <= 0 else "route_end")
+            end.end = "collision" if terminated else ("time" if steps_left <= 0 else "route_end")
         named = {k: float(val[0]) for k, val in terms._asdict().items()}
         return StepOutcome(reward, named, terminated, truncated, applied, tuple(collided))
 

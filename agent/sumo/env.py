@@ -13,6 +13,7 @@ Vectorising: libsumo allows one simulation per process, so either use
 import shutil
 import tempfile
 import weakref
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -22,7 +23,7 @@ import numpy as np
 from gymnasium import spaces
 
 from agent.contract import Action, DrivingConfig
-from agent.sim.env import observation_space
+from agent.contract.spaces import observation_space
 from agent.sumo.bridge import SumoEpisode, episode_spec
 from agent.sumo.config import EgoDriver, RunnerConfig, SumoConfig, SumoMode
 from agent.sumo.runner import SumoRunner
@@ -36,6 +37,12 @@ class SumoEnv(gym.Env):
     :param sigma: driver imperfection of the manual drivers.
     :param net_file: network; ``None`` is our 3-lane freeway.
     :param sumo_mode: ``"libsumo"`` (one env per process) or ``"traci"``.
+    :param driver: ``"policy"`` (the actions drive the ego) or one of SUMO's own drivers
+        (``"sumo-default"``, ``"sumo-manual"``), which ignore the actions: the baselines.
+    :param record_trajectories: record the trajectory of every episode whose index is below this.
+    :param episode: a ready :class:`SumoEpisode` on someone else's SUMO (the batch workers');
+        the scenario arguments are then its own and :meth:`close` leaves its SUMO running.
+    :param episode_id: names episode (seed, index), e.g. for its collision file.
     """
 
     metadata = {"render_modes": []}
@@ -48,63 +55,116 @@ class SumoEnv(gym.Env):
         sumo_mode: str = "libsumo",
         sumo_port: int | None = None,
         delta0_m: float = DrivingConfig.delta0_m,
+        driver: str = EgoDriver.POLICY.value,
+        record_trajectories: int = 0,
+        episode: SumoEpisode | None = None,
+        episode_id: Callable[[int, int], str] | None = None,
     ):
-        # delta0_m: the ego's collision gap and the danger term's delta0, wider than the
-        # contract's for a training margin (the manual drivers keep their own minGap)
-        self.cfg = replace(DrivingConfig(), delta0_m=delta0_m)
-        base = SumoConfig()
-        traffic = replace(base.traffic, slow_speed_mps=slow_speed_mps, sigma=sigma)
-        self.sumo_cfg = replace(base, traffic=traffic, net_file=Path(net_file or DEFAULT_NET))
+        self.record_trajectories = record_trajectories
+        self.episode_id = episode_id or (lambda seed, index: f"sumo-{seed}-{index}")
+        self._owned = episode is None
+        if episode is None:
+            # delta0_m: the ego's collision gap and the danger term's delta0, wider than the
+            # contract's for a training margin (the manual drivers keep their own minGap)
+            cfg = replace(DrivingConfig(), delta0_m=delta0_m)
+            base = SumoConfig()
+            traffic = replace(base.traffic, slow_speed_mps=slow_speed_mps, sigma=sigma)
+            sumo_cfg = replace(base, traffic=traffic, net_file=Path(net_file or DEFAULT_NET))
+            self._tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-env-"))
+            # an env that is never closed (gymnasium leaves that to the user) still cleans up
+            self._cleanup = weakref.finalize(self, shutil.rmtree, self._tmp, ignore_errors=True)
+            files = write_variant(self._tmp, sumo_cfg, cfg)
+            mode = SumoMode.ATTACH if sumo_port is not None else SumoMode(sumo_mode)
+            runner = SumoRunner(RunnerConfig(mode=mode, port=sumo_port))
+            episode = SumoEpisode(runner, files, EgoDriver(driver), sumo_cfg, cfg)
+        self.episode = episode
+        self.runner, self.cfg, self.sumo_cfg = episode.runner, episode.cfg, episode.sumo_cfg
         self.observation_space = observation_space(self.cfg)
         self.action_space = spaces.Discrete(len(Action))
-        self._tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-env-"))
-        # an env that is never closed (gymnasium leaves that to the user) still cleans up
-        self._cleanup = weakref.finalize(self, shutil.rmtree, self._tmp, ignore_errors=True)
-        files = write_variant(self._tmp, self.sumo_cfg, self.cfg)
-        mode = SumoMode.ATTACH if sumo_port is not None else SumoMode(sumo_mode)
-        self.runner = SumoRunner(RunnerConfig(mode=mode, port=sumo_port))
-        self.episode = SumoEpisode(self.runner, files, EgoDriver.POLICY, self.sumo_cfg, self.cfg)
         self._seed, self._index = 0, 0
         self._seeded = False
+        self._track: list[dict] | None = None
 
     def _obs(self) -> np.ndarray:
         return self.episode.last.grid.reshape(-1).astype(np.float32)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
+        """Episode ``options["episode"]`` (else the next) of ``seed``."""
         super().reset(seed=seed)
+        options = options or {}
         if seed is not None:
             self._seed, self._index, self._seeded = int(seed), 0, True
         elif not self._seeded:
             self._seed, self._seeded = int(self.np_random.integers(2**31)), True
+        index = int(options.get("episode", self._index))
+        episode_id = self.episode_id(self._seed, index)
         n_lanes = self.episode.files.road.n_lanes
-        spec = episode_spec(f"sumo-{self._seed}-{self._index}", self._seed, self._index, n_lanes)
-        self._index += 1
-        self.episode.reset(spec)
-        return self._obs(), {"action_mask": self.episode.action_mask()}
+        self._index = index + 1
+        self.episode.reset(episode_spec(episode_id, self._seed, index, n_lanes))
+        self._track = [] if index < self.record_trajectories else None
+        info = {"action_mask": self.action_masks(), "episode_index": index}
+        return self._obs(), info
+
+    def action_masks(self) -> np.ndarray:
+        """The 7 actions' feasibility now: the contract's rule, with the route's lanes."""
+        return self.episode.action_mask()
 
     def step(self, action):
-        out = self.episode.step(int(action))
+        ep = self.episode
+        chosen = int(action) if ep.driver is EgoDriver.POLICY else None
+        if self._track is not None:
+            self._track.append(ep.snapshot(ep.applied_action(chosen)))
+        out = ep.step(chosen)
         info: dict[str, Any] = {
             "applied_action": out.applied,
             "reward_terms": out.terms,
             "collided_with": list(out.collided_with),
         }
-        if out.truncated and not out.terms:  # the ego left a short network: no new state
+        left = out.truncated and not out.terms  # the ego left a short network: no new state
+        if out.terminated or out.truncated:
+            # No final state when the ego left its route within the second (that second is
+            # not scored either, so a file still holds the episode's steps + 1 states).
+            if self._track is not None and ep.stats.steps == len(self._track):
+                self._track.append(ep.snapshot(None))
+            info["episode"] = self.episode_end()
+            if self._track is not None:
+                info["trajectory"] = {"header": self.trajectory_header(), "steps": self._track}
+                self._track = None
+        if left:
             return np.zeros(self.observation_space.shape, np.float32), 0.0, False, True, info
-        info["action_mask"] = self.episode.action_mask()
+        info["action_mask"] = self.action_masks()
         return self._obs(), out.reward, out.terminated, out.truncated, info
 
+    def episode_end(self) -> dict[str, Any]:
+        """The finished episode's metrics (:mod:`agent.contract.stats`) and SUMO's account."""
+        ep, s = self.episode, self.episode.stats
+        assert ep.spec is not None
+        return {
+            "r": s.ret,
+            "l": s.steps,
+            **s.metrics(),
+            "sumo_seed": ep.spec.sumo_seed,
+            "ego_lane0": ep.spec.ego_lane,
+            "ego_depart_s": ep.depart_time_s,
+            **ep.end.as_dict(s.collisions, s.lane_changes),
+        }
+
+    def trajectory_header(self) -> dict[str, Any]:
+        """What a trajectory file states of this SUMO scenario beyond the contract."""
+        ep = self.episode
+        assert ep.spec is not None
+        return {
+            "n_lanes": ep.files.road.n_lanes,
+            "route": ep.route.describe(),
+            "sumo_seed": ep.spec.sumo_seed,
+            "sumo_step_s": ep.dt,
+            "ego_depart_s": ep.depart_time_s,
+        }
+
     def close(self) -> None:
-        self.runner.close()
-        self._cleanup()
-
-
-def register() -> None:
-    """Register ``freeway/Sumo-v0`` (idempotent); call from ``agent/__init__.py``."""
-    if "freeway/Sumo-v0" not in gym.registry:
-        gym.register(
-            id="freeway/Sumo-v0", entry_point="agent.sumo.env:SumoEnv", max_episode_steps=None
-        )
+        if self._owned:
+            self.runner.close()
+            self._cleanup()
 
 
 #: (slow speed m/s, sigma) of the paper's four SUMO conditions; training cycles through them.
@@ -136,36 +196,3 @@ def make_vector_env(
     ]
     env = AsyncVectorEnv(fns, autoreset_mode=AutoresetMode.SAME_STEP, context="spawn")
     return RecordEpisodeStatistics(env)
-
-
-def validation_rollouts(policy, episodes: int, seed: int) -> list[dict[str, float]]:
-    """Greedy episodes of ``policy`` in SUMOs of this process, spread over the four conditions."""
-    out = []
-    for k, (slow, sigma) in enumerate(TRAIN_CONDITIONS):
-        share = episodes // len(TRAIN_CONDITIONS) + (k < episodes % len(TRAIN_CONDITIONS))
-        if share == 0:
-            continue
-        env = SumoEnv(slow, sigma)
-        try:
-            obs, _ = env.reset(seed=seed + k)
-            for _ in range(share):
-                out.append(_greedy_episode(env, policy, obs))
-                obs, _ = env.reset()
-        finally:
-            env.close()
-    return out
-
-
-def _greedy_episode(env: "SumoEnv", policy, obs: np.ndarray) -> dict[str, float]:
-    """Drive one episode from ``obs`` with ``policy``; its return and metrics."""
-    done = False
-    while not done:
-        obs, _, terminated, truncated, _ = env.step(int(policy.act(obs[None])[0]))
-        done = terminated or truncated
-    s = env.episode.stats
-    return {
-        "ret": s.ret,
-        "collisions": s.collisions,
-        "lane_changes": s.lane_changes,
-        "desired_speed_pct": 100.0 * s.at_desired_speed / max(1, s.steps),
-    }

@@ -28,8 +28,7 @@ Definitions (the README section "Using your own network" repeats them):
   the edge after it. The grid extends the first edge's lanes backwards before x = 0 and the last
   edge's forwards from x = ``length_m`` on: the route's ends are where the ego's view of the
   network begins and ends, not walls (the ego enters at x = 0 and leaves at the end), and on our
-  own one-edge freeway this keeps the grid exactly what it was. :meth:`Route.lanes_at` is the
-  strict version (empty off the route).
+  own one-edge freeway this keeps the grid exactly what it was.
 * **Lane-change feasibility**: a change is feasible when the target lane exists on the ego's edge,
   allows passenger cars and has a connection to the next route edge (any lane of the last edge
   qualifies). A change attempted on a junction's internal lane is infeasible. The bridge applies
@@ -44,7 +43,6 @@ Definitions (the README section "Using your own network" repeats them):
 
 from __future__ import annotations
 
-import math
 import xml.etree.ElementTree as ET
 from collections import Counter
 from collections.abc import Mapping, Sequence
@@ -192,13 +190,6 @@ class Route:
         """
         a, b = self.lateral_of(edge_id, lane_index), self.lateral_of(ego_edge, ego_lane)
         return None if a is None or b is None else a - b
-
-    def lanes_at(self, x: float) -> frozenset[int]:
-        """Route lanes that exist at route coordinate ``x`` (empty off the route)."""
-        if not 0.0 <= x < self.length_m:
-            return frozenset()
-        k = int(np.searchsorted(self._segment_starts, x, side="right")) - 1
-        return frozenset(int(i) + self._lateral_min for i in np.flatnonzero(self._segment_table[k]))
 
     def describe(self) -> dict:
         """The route as it goes into results files: edges and length, so runs can be reproduced."""
@@ -465,74 +456,7 @@ def lane_continues(route: Route, edge: str, lane_index: int) -> bool:
     return f"{edge}_{lane_index}" in route._continuing
 
 
-# --------------------------------------------------------------------------- traffic
-
-
-@dataclass(frozen=True)
-class FlowSpec:
-    """Demand along the route: vTypes (defined elsewhere, e.g. ``vtypes.add.xml``) and their mix."""
-
-    vtype_ids: tuple[str, ...]
-    #: Share of each vType; None = equal shares.
-    fractions: tuple[float, ...] | None = None
-    veh_per_lane_hour: float = 600.0
-    begin_s: float = 0.0
-    end_s: float = 3600.0
-    #: "poisson": exponential gaps (``period="exp(rate)"``), varies with SUMO's seed;
-    #: "uniform": evenly spaced (``vehsPerHour``).
-    arrivals: str = "poisson"
-    depart_lane: str = "random"
-    depart_speed: str = "desired"
-    route_id: str = "route_main"
-
-
-def _shares(spec: FlowSpec) -> list[float]:
-    if not spec.vtype_ids:
-        raise NetworkError("generate_routes needs at least one vType id")
-    fr = list(spec.fractions) if spec.fractions is not None else [1.0] * len(spec.vtype_ids)
-    bad = any(f < 0 or not math.isfinite(f) for f in fr)
-    if len(fr) != len(spec.vtype_ids) or bad or sum(fr) <= 0:
-        raise NetworkError(f"vType fractions {fr} do not fit vTypes {list(spec.vtype_ids)}")
-    total = sum(fr)
-    return [f / total for f in fr]
-
-
-def generate_routes(net: Net, route: Route, out_file: str | Path, spec: FlowSpec) -> Path:
-    """Write a routes file with one flow per vType along the ego's route; returns its path.
-
-    Flows on the chosen route rather than randomTrips: the ego only meets traffic on its own route,
-    so demand elsewhere costs simulation time and changes nothing the policy sees, and a flow per
-    vType gives the fast/slow mix exactly. Demand is ``veh_per_lane_hour`` times the passenger lanes
-    of the route's first edge. Traffic from ramps needs the user's own ``--routes`` file.
-    """
-    if spec.arrivals not in ("poisson", "uniform"):
-        raise NetworkError(f"unknown arrivals {spec.arrivals!r}; expected 'poisson' or 'uniform'")
-    lanes = len(passenger_lanes(net.getEdge(route.edges[0])))
-    root = ET.Element("routes")
-    ET.SubElement(root, "route", id=spec.route_id, edges=" ".join(route.edges))
-    for vtype, share in zip(spec.vtype_ids, _shares(spec), strict=True):
-        rate = spec.veh_per_lane_hour * lanes * share  # veh/h
-        if rate <= 0:
-            continue
-        attrs = {
-            "id": f"flow_{vtype}",
-            "type": vtype,
-            "route": spec.route_id,
-            "begin": f"{spec.begin_s:g}",
-            "end": f"{spec.end_s:g}",
-            "departLane": spec.depart_lane,
-            "departSpeed": spec.depart_speed,
-        }
-        if spec.arrivals == "poisson":
-            attrs["period"] = f"exp({rate / 3600.0:.6g})"
-        else:
-            attrs["vehsPerHour"] = f"{rate:.6g}"
-        ET.SubElement(root, "flow", attrs)
-    ET.indent(root)
-    out = Path(out_file)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    ET.ElementTree(root).write(out, encoding="unicode", xml_declaration=True)
-    return out
+# --------------------------------------------------------------------------- routes files
 
 
 def check_routes_file(net: Net, path: str | Path) -> None:

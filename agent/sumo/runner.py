@@ -5,8 +5,8 @@ library call vs. a process and a socket), how many simulations a process may hol
 and what they raise when SUMO dies. Keeping that here lets the bridge, the gymnasium env and the
 batch runner stay free of ``traci``/``libsumo`` imports and SUMO's camelCase.
 
-One :class:`SumoRunner` is one SUMO, reused for many episodes with ``load`` (a reload costs
-milliseconds; ``traci.start`` about a second).
+One :class:`SumoRunner` is one SUMO, reused for many episodes with ``load``: reloading a
+scenario is much cheaper than starting SUMO again.
 """
 
 import itertools
@@ -208,15 +208,8 @@ class SumoRunner:
     def departed_ids(self) -> tuple[str, ...]:
         return tuple(self._call(self.sim.simulation.getDepartedIDList))
 
-    def arrived_ids(self) -> tuple[str, ...]:
-        """Vehicles that reached the end of their route in the last step (and were removed)."""
-        return tuple(self._call(self.sim.simulation.getArrivedIDList))
-
     def add_route(self, route_id: str, edges: Sequence[str]) -> None:
         self._call(self.sim.route.add, route_id, list(edges))
-
-    def has_vehicle(self, veh_id: str) -> bool:
-        return veh_id in self._call(self.sim.vehicle.getIDList)
 
     def collisions(self) -> list[tuple[str, str]]:
         """(collider, victim) of every collision SUMO detected in the last step."""

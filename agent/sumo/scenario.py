@@ -51,42 +51,15 @@ RESERVED_IDS = {
 
 @dataclass(frozen=True)
 class NetworkInfo:
-    """The road of a network the scenarios run on: its longest edge among those with most lanes."""
+    """The road a scenario runs on: the network, the route's first edge and entry lanes, its length.
+
+    ``n_lanes`` (the entry lanes) is what episode specs and results count lanes by.
+    """
 
     path: Path
     edge_id: str
     n_lanes: int
     length_m: float
-
-
-def inspect_network(path: Path) -> NetworkInfo:
-    """Find the road to drive on; raise :class:`NetworkError` with a clear message if none."""
-    path = Path(path)
-    if not path.is_file():
-        raise NetworkError(f"network file {path} does not exist")
-    try:
-        root = ET.parse(path).getroot()
-    except (ET.ParseError, OSError, UnicodeDecodeError) as exc:
-        raise NetworkError(f"network file {path} is not readable SUMO XML: {exc}") from None
-    if root.tag != "net":
-        raise NetworkError(f"{path} is not a SUMO network (root element <{root.tag}>, not <net>)")
-    best: tuple[int, float, str] | None = None
-    for edge in root.iter("edge"):
-        if edge.get("function") == "internal":
-            continue
-        lanes = edge.findall("lane")
-        if len(lanes) < 2:
-            continue
-        try:
-            length = min(float(lane.get("length", "0")) for lane in lanes)
-        except ValueError:
-            continue
-        key = (len(lanes), length, edge.get("id", ""))
-        if best is None or key[:2] > best[:2]:
-            best = key
-    if best is None:
-        raise NetworkError(f"network {path} has no road with at least two lanes")
-    return NetworkInfo(path=path, edge_id=best[2], n_lanes=best[0], length_m=best[1])
 
 
 # -- the plain network -----------------------------------------------------------------------

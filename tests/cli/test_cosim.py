@@ -16,7 +16,8 @@ from agent.cli.cosim import COMPOSE_FILE, REPO, CosimPlan, compose_text, free_po
 @pytest.mark.slow  # ~15 s idle, over 20 s beside a training run: three processes start
 def test_cosim_runs_three_processes_and_stops_them(tmp_path, model_path):
     out = tmp_path / "cosim"
-    cmd = [sys.executable, "-m", "agent.cli.cosim", "--episodes", "1", "--model", str(model_path)]
+    cmd = [sys.executable, "-m", "agent.cli", "cosim", "--episodes", "1"]
+    cmd += ["--model", str(model_path)]
     cmd += ["--health-timeout", "150"]  # a loaded machine once took over 60 s to start one
     done = subprocess.run([*cmd, "--out", str(out)], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-3000:]
@@ -38,7 +39,7 @@ def _zombie(pid: int) -> bool:
 
 def test_cosim_fails_clearly_when_the_service_cannot_start(tmp_path):
     bad = tmp_path / "missing.pt"
-    cmd = [sys.executable, "-m", "agent.cli.cosim", "--model", str(bad), "--out", str(tmp_path)]
+    cmd = [sys.executable, "-m", "agent.cli", "cosim", "--model", str(bad), "--out", str(tmp_path)]
     done = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
     assert done.returncode == 1
     assert "cosim: error: service exited with code 2 before it was healthy" in done.stderr
@@ -47,7 +48,7 @@ def test_cosim_fails_clearly_when_the_service_cannot_start(tmp_path):
 
 def test_compose_file_is_the_plan_make_cosim_runs():
     committed = yaml.safe_load(COMPOSE_FILE.read_text())
-    assert committed == yaml.safe_load(compose_text()), "rerun: python -m agent.cli.cosim compose"
+    assert committed == yaml.safe_load(compose_text()), "rerun: freeway cosim compose"
     services = committed["services"]
     plan = CosimPlan()
     assert list(services) == [p.name for p in plan.processes()]
@@ -66,7 +67,7 @@ def test_compose_file_is_the_plan_make_cosim_runs():
     for path in (plan.sumocfg, plan.model):
         assert f"COPY {Path(path).parts[0]} " in dockerfile
     assert (REPO / plan.sumocfg).is_file()
-    assert "$(BIN)/python -m agent.cli.cosim" in (REPO / "Makefile").read_text()
+    assert "$(BIN)/freeway cosim" in (REPO / "Makefile").read_text()
 
 
 def test_listen_check_sees_a_listening_port_without_connecting():
@@ -76,5 +77,13 @@ def test_listen_check_sees_a_listening_port_without_connecting():
         s.bind(("127.0.0.1", port))
         s.listen()
         assert port_in_use(port)
-    health = [sys.executable, "-m", "agent.cli.cosim", "health", "http", f"http://127.0.0.1:{port}"]
+    health = [
+        sys.executable,
+        "-m",
+        "agent.cli",
+        "cosim",
+        "health",
+        "http",
+        f"http://127.0.0.1:{port}",
+    ]
     assert subprocess.run(health, env={**os.environ, "PYTHONPATH": str(REPO)}).returncode == 1

@@ -1,20 +1,23 @@
 """Batches on the real SUMO: libsumo = traci, resume after a kill, retry after a worker death."""
 
 import json
+import multiprocessing
 import os
 import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
 import pytest
 
-from agent.evaluation.batch import CRASH_ENV, BatchConfig, Condition, Worker, make_tasks, run_batch
+from agent.evaluation.batch import BatchConfig, Worker, make_tasks, run_batch
+from agent.evaluation.conditions import SumoCondition
 from agent.sumo.config import RunnerConfig, SumoMode
 
-COND = Condition(16.0, 0.5)
+COND = SumoCondition(16.0, 0.5)
 
 
 def _records(mode: SumoMode, tmp: Path, model: Path) -> list[dict]:
@@ -90,15 +93,28 @@ def test_resume_after_kill_gives_the_uninterrupted_numbers(tmp_path, model_path)
     assert _rows(cut) == _rows(full)
 
 
+def _kill_workers_once_they_load(episode_file: Path, timeout_s: float = 60.0) -> None:
+    """SIGKILL this process's worker children once SUMO has opened ``episode_file`` (its
+    collision output, created when the episode loads): a worker dies mid-episode."""
+    deadline = time.time() + timeout_s
+    while time.time() < deadline and not episode_file.exists():
+        time.sleep(0.01)
+    for child in multiprocessing.active_children():
+        os.kill(child.pid, signal.SIGKILL)
+
+
 def test_a_dying_worker_is_replaced_and_the_episode_retried(tmp_path, monkeypatch):
     tasks = make_tasks(["sumo-manual"], [COND], 3, seed=1)
-    monkeypatch.setenv(CRASH_ENV, tasks[1].episode_id)
     scratch = tmp_path / "tmp"
     scratch.mkdir()
     monkeypatch.setattr(tempfile, "tempdir", str(scratch))
     monkeypatch.setenv("TMPDIR", str(scratch))  # and in the spawned workers
     cfg = BatchConfig(out=tmp_path / "out")
+    victim = cfg.out / "collisions" / f"{tasks[1].episode_id}.xml"
+    killer = threading.Thread(target=_kill_workers_once_they_load, args=(victim,), daemon=True)
+    killer.start()
     result = run_batch(tasks, cfg, workers=1)
+    killer.join()
     assert list(scratch.iterdir()) == []  # the dead worker's scenario files went too
     assert sorted(r.episode for r in result.records) == sorted(t.episode_id for t in tasks)
     assert [f["episode"] for f in result.failures] == [tasks[1].episode_id]

@@ -20,7 +20,8 @@ from agent.cli import main as freeway
 from agent.cli.cosim import free_port, http_ok
 from agent.contract import ACTION_NAMES, GridSpec
 from agent.contract.errors import UsageError
-from agent.evaluation.batch import BatchConfig, Condition, make_tasks, run_batch
+from agent.evaluation.batch import BatchConfig, make_tasks, run_batch
+from agent.evaluation.conditions import SumoCondition
 from agent.evaluation.results import ResultsDir
 from agent.policy.policies import QPolicy
 from agent.policy.remote import Connection, Disconnected, ServiceError, ServicePolicy
@@ -104,7 +105,7 @@ def test_json_and_binary_bodies_agree_with_the_model(model_path, service):
 def test_service_gone_midway_stops_the_batch_keeping_finished_episodes(tmp_path, model_path):
     proc, url = start_service(model_path)
     cfg = BatchConfig(out=tmp_path, service_url=url)
-    tasks = make_tasks(["rl"], [Condition(18.0, 0.0)], 3, seed=4)
+    tasks = make_tasks(["rl"], [SumoCondition(18.0, 0.0)], 3, seed=4)
 
     def kill_service(record) -> None:
         if proc.poll() is None:

@@ -7,7 +7,8 @@ import pytest
 import torch
 
 from agent.contract import DrivingConfig
-from agent.evaluation.evaluate import Condition, run_condition
+from agent.evaluation.conditions import FreewayCondition
+from agent.evaluation.evaluate import run_condition
 from agent.policy.model import QNetwork
 from agent.policy.policies import KeepPolicy, QPolicy
 from agent.sim.dp import DPPolicy, solve
@@ -56,7 +57,7 @@ class RandomPolicy:
 
 
 def test_dp_plan_replays_to_its_value_and_beats_other_policies():
-    cond = Condition(1.0)
+    cond = FreewayCondition(1.0)
     dp = DPPolicy()
     dp_records = run_condition(dp, cond, episodes=6, seed=5)
     torch.manual_seed(0)

@@ -6,12 +6,11 @@ import gymnasium as gym
 import numpy as np
 from gymnasium.utils.env_checker import check_env
 
+import agent  # noqa: F401  (registers the environments)
 from agent.contract.feasible import feasible_actions
-from agent.sumo.env import register
 
 
 def test_sumo_env_check_env_and_two_in_one_process():
-    register()
     a = gym.make("freeway/Sumo-v0", sumo_mode="traci")
     b = gym.make("freeway/Sumo-v0", sumo_mode="traci", slow_speed_mps=16.0)
     try:
@@ -38,7 +37,6 @@ def test_on_our_freeway_the_grid_and_the_bridge_agree_on_feasible_actions():
     (On other networks the bridge may also refuse a change into a lane that does not lead along
     the route, or on a junction, which the grid cannot show; it then applies keep.)
     """
-    register()
     env = gym.make("freeway/Sumo-v0")
     rng = np.random.default_rng(0)
     try:
@@ -53,7 +51,6 @@ def test_on_our_freeway_the_grid_and_the_bridge_agree_on_feasible_actions():
 
 
 def test_an_env_that_is_never_closed_still_removes_its_scenario_files():
-    register()
     env = gym.make("freeway/Sumo-v0").unwrapped
     env.reset(seed=0)
     tmp = env._tmp

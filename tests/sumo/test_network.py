@@ -8,6 +8,7 @@ junction boundary.
 """
 
 import xml.etree.ElementTree as ET
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -15,21 +16,21 @@ import pytest
 
 from agent.contract import GridSpec, build_grid
 from agent.contract.grid import VehicleView
+from agent.sumo.config import SumoConfig
 from agent.sumo.network import (
     GRID_EGO_LANE,
     GRID_LANES,
-    FlowSpec,
     NetworkError,
     Route,
     check_routes_file,
     choose_route,
-    generate_routes,
     lane_change_target_ok,
     lane_continues,
     load_network,
     parse_route_option,
     road_mask,
 )
+from agent.sumo.scenario import MANUAL_DIST_ID, ROUTE_ID, write_variant
 
 SPEC = GridSpec()
 TILES = np.arange(SPEC.tiles)
@@ -83,7 +84,6 @@ def test_four_lanes_route_positions_and_mask(nets):
     assert np.array_equal(road_mask(route, 100.0, 3, "A0B0"), _mask_from([[], ALL, ALL]))
     # Lane 1 near the start: the first edge's lanes continue behind x = 0 (where the ego enters).
     assert np.array_equal(road_mask(route, 30.0, 1, "A0B0"), _mask_from([ALL] * 3))
-    assert route.lanes_at(-1.0) == frozenset()  # the strict version
     # Rightmost lane near the end: no lane to the right; the last edge's lanes continue ahead.
     assert np.array_equal(road_mask(route, 750.0, 0, "B0C0"), _mask_from([ALL, ALL, []]))
     # Two lanes left of the ego: outside the grid, the builder drops it.
@@ -257,11 +257,17 @@ STEP_S = 0.1
 
 
 def _fcd_steps(tools, net_file: Path, routes: Path, tmp: Path, end_s: int) -> dict[str, list]:
-    """Drive the real sumo and collect each vehicle's (lane id, pos, speed) per step."""
-    vtypes = tmp / "vtypes.add.xml"
+    """Drive the real sumo and collect each vehicle's (lane id, pos, speed) per step.
+
+    Plain vTypes under the product's distribution id: without an action step of their own they
+    move by exactly new speed x step (Euler) each step, which the route-x check relies on.
+    """
+    vtypes = tmp / "plain_vtypes.add.xml"
     vtypes.write_text(
-        '<additional><vType id="fast" maxSpeed="25" speedDev="0" sigma="0"/>'
-        '<vType id="slow" maxSpeed="18" speedDev="0" sigma="0"/></additional>'
+        f'<additional><vTypeDistribution id="{MANUAL_DIST_ID}">'
+        '<vType id="fast" maxSpeed="25" speedDev="0" sigma="0" probability="0.5"/>'
+        '<vType id="slow" maxSpeed="18" speedDev="0" sigma="0" probability="0.5"/>'
+        "</vTypeDistribution></additional>"
     )
     fcd = tmp / "fcd.xml"
     tools.run(
@@ -276,6 +282,8 @@ def _fcd_steps(tools, net_file: Path, routes: Path, tmp: Path, end_s: int) -> di
         str(end_s),
         "--fcd-output",
         str(fcd),
+        "--precision",
+        "4",  # at SUMO's default 2 decimals the rounding alone can reach the 0.01 m tolerance
         "--no-step-log",
         "--seed",
         "1",
@@ -289,25 +297,23 @@ def _fcd_steps(tools, net_file: Path, routes: Path, tmp: Path, end_s: int) -> di
 def test_route_x_follows_sumo(nets, name, tmp_path, sumo_tools):
     """Each step a vehicle's route x grows by new speed x step (Euler), across every boundary.
 
-    Short steps, so that cars are seen on the few metres of junction lanes too.
+    Short steps, so that cars are seen on the few metres of junction lanes too. The flows are
+    the product's own (``write_variant``'s routes file), plus ramp cars on the merge.
     """
     net = load_network(nets[name])
     route = choose_route(net)
-    routes = generate_routes(
-        net,
-        route,
-        tmp_path / "gen.rou.xml",
-        FlowSpec(vtype_ids=("fast", "slow"), fractions=(0.5, 0.5), end_s=30.0),
-    )
-    check_routes_file(net, routes)
+    files = write_variant(tmp_path, replace(SumoConfig(), net_file=nets[name]))
+    assert files.route.edges == route.edges
+    routes = files.routes
     if name == "merge":  # ramp traffic, to cross the ramp's junction lane
         routes.write_text(
             routes.read_text().replace(
                 "</routes>",
-                '<flow id="ramp" type="slow" begin="0" end="30" period="3" from="R" to="C"'
-                ' departLane="0" departSpeed="desired"/></routes>',
+                '    <flow id="ramp" type="slow" begin="0" end="30" period="3" from="R" to="C"'
+                ' departLane="0" departSpeed="desired"/>\n</routes>',
             )
         )
+    check_routes_file(net, routes)
     tracks = _fcd_steps(sumo_tools, nets[name], routes, tmp_path, 60)
     crossings, checked = set(), 0
     for track in tracks.values():
@@ -331,20 +337,20 @@ def test_route_x_follows_sumo(nets, name, tmp_path, sumo_tools):
 # --------------------------------------------------------------------------- traffic files
 
 
-def test_generate_routes_rates(merge, tmp_path):
+def test_generated_traffic_flows_along_the_route(nets, merge, tmp_path):
+    """Without --routes the product writes one Bernoulli flow per entry lane along the route."""
     net, route = merge
-    out = generate_routes(
-        net,
-        route,
-        tmp_path / "r.rou.xml",
-        FlowSpec(vtype_ids=("fast", "slow"), fractions=(3, 1), arrivals="uniform"),
-    )
-    root = ET.parse(out).getroot()
-    assert root.find("route").get("edges") == "A B C"
-    rates = {f.get("type"): float(f.get("vehsPerHour")) for f in root.iter("flow")}
-    assert rates == pytest.approx({"fast": 1350.0, "slow": 450.0})  # 600 x 3 lanes, 3:1
-    with pytest.raises(NetworkError, match="fractions"):
-        generate_routes(net, route, tmp_path / "x.rou.xml", FlowSpec(("a",), fractions=(1, 2)))
+    files = write_variant(tmp_path, replace(SumoConfig(), net_file=nets["merge"]))
+    assert files.route.edges == route.edges and files.entry_lanes == (0, 1, 2)
+    check_routes_file(net, files.routes)
+    root = ET.parse(files.routes).getroot()
+    (r,) = root.findall("route")
+    assert (r.get("id"), r.get("edges")) == (ROUTE_ID, "A B C")
+    flows = root.findall("flow")
+    assert [f.get("departLane") for f in flows] == ["0", "1", "2"]
+    for f in flows:
+        assert (f.get("type"), f.get("route")) == (MANUAL_DIST_ID, ROUTE_ID)
+        assert float(f.get("probability")) == pytest.approx(600.0 / 3600.0, abs=1e-6)
 
 
 # --------------------------------------------------------------------------- bad input

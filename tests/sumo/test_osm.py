@@ -10,6 +10,7 @@ included; and ``freeway scenario`` runs whole episodes on both carriageways with
 """
 
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -19,8 +20,9 @@ import sumolib
 from agent.cli import main
 from agent.contract import Action, GridSpec, build_grid
 from agent.contract.grid import VehicleView
-from agent.sumo.network import FlowSpec, choose_route, generate_routes, load_network
-from agent.sumo.scenario import strip_generated_header
+from agent.sumo.config import SumoConfig
+from agent.sumo.network import choose_route, load_network
+from agent.sumo.scenario import MANUAL_DIST_ID, strip_generated_header, write_variant
 from sumo_scenarios.osm import build
 
 NET = build.NET
@@ -190,11 +192,13 @@ STEP_S = 0.1
 @pytest.mark.parametrize("edges", [SW, NE], ids=["south-west", "north-east"])
 def test_route_x_follows_sumo_on_both_carriageways(edges, tmp_path, sumo_tools):
     """Each 0.1 s step every vehicle on the route moves by speed x step in route x, across
-    every junction, the on-ramp's included (fcd at 4 decimals: 1 mm on the road edges)."""
+    every junction, the on-ramp's included (fcd at 4 decimals: 1 mm on the road edges). The
+    flows along the route are the product's own (``write_variant``'s routes file), driven by
+    plain vTypes that move by exactly new speed x step; ramp cars are added."""
     net = load_network(NET)
     route = choose_route(net, list(edges))
-    spec = FlowSpec(vtype_ids=("fast", "slow"), fractions=(0.5, 0.5), end_s=90.0)
-    routes = generate_routes(net, route, tmp_path / "gen.rou.xml", spec)
+    files = write_variant(tmp_path, replace(SumoConfig(), net_file=NET), route_edges=edges)
+    routes = files.routes
     ramp = next(  # the one-lane on-ramp joining the 3-lane stretch
         src.getID()
         for src in net.getEdge(edges[1]).getIncoming()
@@ -203,14 +207,16 @@ def test_route_x_follows_sumo_on_both_carriageways(edges, tmp_path, sumo_tools):
     routes.write_text(
         routes.read_text().replace(
             "</routes>",
-            f'<flow id="ramp" begin="0" end="90" period="4" from="{ramp}" to="{edges[-1]}"'
-            ' departLane="0" departSpeed="desired"/></routes>',
+            f'    <flow id="ramp" begin="0" end="90" period="4" from="{ramp}" to="{edges[-1]}"'
+            ' departLane="0" departSpeed="desired"/>\n</routes>',
         )
     )
-    vtypes = tmp_path / "vtypes.add.xml"
+    vtypes = tmp_path / "plain_vtypes.add.xml"
     vtypes.write_text(
-        '<additional><vType id="fast" maxSpeed="25" speedDev="0" sigma="0"/>'
-        '<vType id="slow" maxSpeed="18" speedDev="0" sigma="0"/></additional>'
+        f'<additional><vTypeDistribution id="{MANUAL_DIST_ID}">'
+        '<vType id="fast" maxSpeed="25" speedDev="0" sigma="0" probability="0.5"/>'
+        '<vType id="slow" maxSpeed="18" speedDev="0" sigma="0" probability="0.5"/>'
+        "</vTypeDistribution></additional>"
     )
     fcd = tmp_path / "fcd.xml"
     sumo_tools.run(

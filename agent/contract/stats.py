@@ -1,0 +1,75 @@
+"""How an episode is measured, once for both simulators (BRIEF section 2: "at desired speed").
+
+:class:`EpisodeStats` holds running sums, as arrays of N episodes (our batched simulator) or as
+plain numbers (one SUMO episode); :meth:`EpisodeStats.add_step` is the one place a driven second
+is counted and :meth:`EpisodeStats.metrics` the one place the sums become an episode's metrics.
+"""
+
+from dataclasses import dataclass, fields
+from typing import Any
+
+import numpy as np
+
+from agent.contract.config import DrivingConfig
+
+#: The metrics of one episode, as every results file names them.
+METRICS = ("steps", "collisions", "lane_changes", "desired_speed_pct", "mean_speed_mps", "ret")
+
+
+@dataclass
+class EpisodeStats:
+    """Running sums of one episode (numbers) or of N episodes (arrays of shape (N,))."""
+
+    steps: Any = 0
+    collisions: Any = 0
+    lane_changes: Any = 0
+    at_desired_speed: Any = 0
+    speed_sum: Any = 0.0
+    ret: Any = 0.0
+
+    @classmethod
+    def zeros(cls, n: int) -> "EpisodeStats":
+        """N episodes' sums as float64 arrays."""
+        return cls(*(np.zeros(n, dtype=np.float64) for _ in fields(cls)))
+
+    def reset(self, mask: np.ndarray) -> None:
+        """Zero the sums of the episodes in ``mask`` (arrays only)."""
+        for f in fields(self):
+            getattr(self, f.name)[mask] = 0.0
+
+    def add_step(
+        self,
+        reward: Any,
+        collided: Any,
+        lane_changes: Any,
+        speed_mps: Any,
+        cfg: DrivingConfig,
+    ) -> None:
+        """Count one driven second: its reward, a collision, its lane changes (a bool counts
+        one), the speed reached."""
+        self.steps += 1
+        self.collisions += collided
+        self.lane_changes += lane_changes
+        self.at_desired_speed += (
+            np.abs(speed_mps - cfg.desired_speed_mps) <= cfg.desired_speed_tolerance_mps
+        )
+        self.speed_sum += speed_mps
+        self.ret += reward
+
+    def metrics(self, i: int | None = None) -> dict[str, Any]:
+        """Episode ``i``'s metrics (or the one episode's): what a results row is made of."""
+
+        def at(name: str):
+            value = getattr(self, name)
+            return value if i is None else value[i]
+
+        steps = int(at("steps"))
+        driven = max(steps, 1)
+        return {
+            "steps": steps,
+            "collisions": int(at("collisions")),
+            "lane_changes": int(at("lane_changes")),
+            "desired_speed_pct": float(100.0 * at("at_desired_speed") / driven),
+            "mean_speed_mps": float(at("speed_sum") / driven),
+            "ret": float(at("ret")),
+        }

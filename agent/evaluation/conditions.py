@@ -1,0 +1,110 @@
+"""Conditions: the cells of the tables, one idea for both simulators.
+
+A condition names a simulator's traffic (``as_dict`` is the ``condition`` of every result row,
+BRIEF section 3), builds the env that runs it, and gives each of its episodes an id that is
+unique within an output folder: the same (seed, index) is the same traffic for every policy.
+"""
+
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+import gymnasium as gym
+from gymnasium.vector import AutoresetMode, SyncVectorEnv
+
+from agent.sim.env import FreewayVectorEnv
+
+#: The network of ``SumoCondition.net`` when none is given (our freeway).
+DEFAULT_NET_NAME = "freeway.net.xml"
+
+
+@dataclass(frozen=True)
+class Condition:
+    """One cell of a table."""
+
+    def as_dict(self) -> dict[str, Any]:
+        raise NotImplementedError
+
+    def episode_id(self, policy: str, seed: int, index: int) -> str:
+        raise NotImplementedError
+
+    #: Most envs one process steps at once for this condition.
+    max_envs: ClassVar[int] = 1
+
+    def make_env(
+        self, num_envs: int, record_trajectories: int = 0, policy: str = "rl"
+    ) -> gym.vector.VectorEnv:
+        raise NotImplementedError
+
+
+@dataclass(frozen=True)
+class FreewayCondition(Condition):
+    """A cell of Table 1 or 2: our simulator's entry interval and sensor noise."""
+
+    entry_interval_s: float
+    noise: float = 0.0
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"entry_interval_s": self.entry_interval_s, "noise": self.noise}
+
+    def episode_id(self, policy: str, seed: int, index: int) -> str:
+        return f"{policy}-s{seed}-i{self.entry_interval_s:g}-n{self.noise:g}-e{index:04d}"
+
+    max_envs: ClassVar[int] = 256
+
+    def make_env(
+        self, num_envs: int, record_trajectories: int = 0, policy: str = "rl"
+    ) -> FreewayVectorEnv:
+        return FreewayVectorEnv(
+            num_envs,
+            entry_interval_s=self.entry_interval_s,
+            noise=self.noise,
+            record_trajectories=record_trajectories,
+        )
+
+
+@dataclass(frozen=True)
+class SumoCondition(Condition):
+    """A cell of Table 3: the slow drivers' desired speed, sigma, and the network's file name."""
+
+    slow_speed_mps: float
+    sigma: float
+    net: str = DEFAULT_NET_NAME
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"slow_speed_mps": self.slow_speed_mps, "sigma": self.sigma, "net": self.net}
+
+    def episode_id(self, policy: str, seed: int, index: int) -> str:
+        stem = self.net.removesuffix(".xml").removesuffix(".net")
+        return f"{policy}-{stem}-s{seed}-v{self.slow_speed_mps:g}-g{self.sigma:g}-e{index:04d}"
+
+    def make_env(
+        self, num_envs: int = 1, record_trajectories: int = 0, policy: str = "rl"
+    ) -> gym.vector.VectorEnv:
+        """One SUMO on our freeway (libsumo allows one a process), SUMO's own driver for the
+        baseline policies; see :func:`single_env`."""
+        from agent.sumo.env import SumoEnv  # SUMO loads only when a SUMO condition runs
+
+        if num_envs != 1 or self.net != DEFAULT_NET_NAME:
+            raise ValueError("make_env runs one SUMO on our freeway; batches run other networks")
+        env = SumoEnv(
+            self.slow_speed_mps,
+            self.sigma,
+            driver=sumo_driver(policy),
+            record_trajectories=record_trajectories,
+        )
+        return single_env(env)
+
+
+#: Policies whose ego SUMO drives itself (the bridge only measures): Table 3's baselines.
+SUMO_DRIVERS = ("sumo-default", "sumo-manual")
+
+
+def sumo_driver(policy: str) -> str:
+    """Who drives the ego in SUMO for ``policy``: SUMO itself for its baselines, else the policy."""
+    return policy if policy in SUMO_DRIVERS else "policy"
+
+
+def single_env(env: gym.Env) -> gym.vector.VectorEnv:
+    """One env as a vector env that never resets by itself: the rollout starts each episode
+    it wants, so no SUMO warms up an episode that nobody asked for."""
+    return SyncVectorEnv([lambda: env], autoreset_mode=AutoresetMode.DISABLED)

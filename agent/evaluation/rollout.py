@@ -1,0 +1,108 @@
+"""The one rollout loop: any policy on any of our gymnasium vector envs, episode by episode.
+
+Evaluation, the tables, SUMO batches and the trainer's validation all drive episodes through
+:func:`rollout`, so a policy meets both simulators the same way. It relies on the envs' info
+conventions (:mod:`agent.sim.env`, :mod:`agent.sumo.env`): ``episode_index`` names the scenario
+a slot starts, ``episode`` carries a finished episode's metrics and ``trajectory`` its recorded
+steps. Envs that autoreset in the same step (ours) and envs that do not (SUMO's, wrapped in a
+``SyncVectorEnv`` with autoreset disabled, so no SUMO warms up an episode nobody asked for) are
+both driven.
+"""
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium.vector import AutoresetMode
+
+from agent.policy.policies import Policy
+
+
+@dataclass(frozen=True)
+class EpisodeEnd:
+    """A finished episode: its scenario's index, its metrics and its trajectory (if recorded)."""
+
+    index: int
+    metrics: dict[str, Any]
+    trajectory: dict[str, Any] | None = None
+
+
+def rollout(
+    env: gym.vector.VectorEnv,
+    policy: Policy,
+    episodes: int,
+    seed: int,
+    first_episode: int = 0,
+    on_episodes: Callable[[list[EpisodeEnd]], None] | None = None,
+) -> list[EpisodeEnd]:
+    """Drive episodes ``first_episode .. first_episode + episodes - 1`` of ``seed`` to their end.
+
+    Episodes end in any order; each is reported once, through ``on_episodes`` with the others
+    that ended in the same step, and in the returned list. Slots that start an episode beyond
+    the last are left to idle.
+    """
+    last = first_episode + episodes
+    same_step = env.metadata.get("autoreset_mode") == AutoresetMode.SAME_STEP
+    obs, info = env.reset(seed=seed, options={"episode": first_episode})
+    index = np.full(env.num_envs, -1, dtype=np.int64)
+    _started(index, info, policy, last)
+    next_episode = int(index.max()) + 1
+    live = (index >= first_episode) & (index < last)
+    ended: list[EpisodeEnd] = []
+    while len(ended) < episodes:
+        obs, _, terminated, truncated, info = env.step(policy.act(obs))
+        done = (terminated | truncated) & live
+        final = info.get("final_info", info)
+        now = [
+            EpisodeEnd(
+                int(index[i]),
+                _slot(final["episode"], i),
+                _slot(final["trajectory"], i) if _has(final, "trajectory", i) else None,
+            )
+            for i in np.nonzero(done)[0]
+        ]
+        ended += now
+        if now and on_episodes is not None:
+            on_episodes(now)
+        live &= ~done
+        if same_step and "_episode_index" in info:
+            _started(index, info, policy, last)
+            live |= info["_episode_index"] & (index >= first_episode) & (index < last)
+        elif not same_step:  # start the next scenario in each finished slot, one slot at a time
+            for i in np.nonzero(done & (next_episode < last))[0]:
+                mask = np.zeros(env.num_envs, dtype=bool)
+                mask[i] = True
+                fresh, info = env.reset(options={"reset_mask": mask, "episode": next_episode})
+                obs[i] = fresh[i]
+                _started(index, info, policy, last)
+                live[i] = True
+                next_episode += 1
+    return ended
+
+
+def _started(index: np.ndarray, info: dict, policy: Policy, last: int) -> None:
+    """Note which scenario each (re)started slot holds; tell a policy that plans per episode."""
+    if "episode_index" not in info:
+        return
+    mask = np.asarray(info.get("_episode_index", np.ones(len(index), dtype=bool)), dtype=bool)
+    index[mask] = np.asarray(info["episode_index"])[mask]
+    start = getattr(policy, "start", None)
+    wanted = mask & (index < last)
+    if start is not None and wanted.any():
+        start(wanted, info)
+
+
+def _has(info: dict, key: str, i: int) -> bool:
+    return key in info and bool(np.asarray(info.get(f"_{key}", True)).reshape(-1)[i])
+
+
+def _slot(value: Any, i: int) -> Any:
+    """Slot ``i``'s share of a vector env's info entry (dicts of arrays, nested), as Python."""
+    if isinstance(value, dict):
+        return {k: _slot(v, i) for k, v in value.items() if not k.startswith("_")}
+    if isinstance(value, np.ndarray):
+        item = value[i]
+        return item.item() if isinstance(item, np.generic) else item
+    return value

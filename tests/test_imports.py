@@ -1,0 +1,127 @@
+"""The house's floors: the contract at the ground, each wing imports only from floors below it
+(or from itself), no import cycles, and the service and the envs' registration stay light."""
+
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+
+#: Wing -> floor. A module may import its own wing and wings on lower floors, nothing else.
+FLOORS = {
+    "agent.contract": 0,
+    "agent.sim": 1,
+    "agent.sumo": 1,
+    "agent.policy": 2,
+    "agent.evaluation": 3,
+    "agent.learn": 4,
+    "agent.cli": 5,
+}
+#: The service stands beside the CLI and may import only these wings.
+SERVICE_MAY_IMPORT = ("agent.contract", "agent.policy")
+
+
+def _modules() -> dict[str, Path]:
+    out = {}
+    for root in ("agent", "service"):
+        for path in (REPO / root).rglob("*.py"):
+            parts = path.relative_to(REPO).with_suffix("").parts
+            name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+            out[name] = path
+    return out
+
+
+def _imports(path: Path, top_level_only: bool = False) -> set[str]:
+    """The project modules ``path`` imports (``from x import y`` also counts x.y if a module)."""
+    tree = ast.parse(path.read_text())
+    nodes = tree.body if top_level_only else list(ast.walk(tree))
+    found = set()
+    for node in nodes:
+        if isinstance(node, ast.Import):
+            found |= {alias.name for alias in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            found.add(node.module)
+            found |= {f"{node.module}.{alias.name}" for alias in node.names}
+    return {m for m in found if m.split(".")[0] in ("agent", "service")}
+
+
+def _wing(module: str) -> str | None:
+    return next((w for w in FLOORS if module == w or module.startswith(w + ".")), None)
+
+
+MODULES = _modules()
+
+
+def test_every_agent_module_lives_in_a_wing():
+    loose = [m for m in MODULES if m.startswith("agent.") and _wing(m) is None]
+    assert loose == [], f"modules outside the wings: {loose}"
+
+
+@pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("agent.")))
+def test_no_import_reaches_up_or_sideways(module):
+    wing = _wing(module)
+    for target in _imports(MODULES[module]):
+        if target not in MODULES:
+            continue  # a name imported from a module, already checked as that module
+        other = _wing(target)
+        if other is None or other == wing:
+            continue
+        assert FLOORS[other] < FLOORS[wing], f"{module} (floor {FLOORS[wing]}) imports {target}"
+
+
+def test_the_service_imports_only_the_contract_and_the_policy():
+    for module in (m for m in MODULES if m.startswith("service")):
+        for target in _imports(MODULES[module]):
+            if target in MODULES and target.startswith("agent."):
+                assert target.startswith(SERVICE_MAY_IMPORT), f"{module} imports {target}"
+
+
+def test_no_import_cycles():
+    graph = {
+        m: {t for t in _imports(p, top_level_only=True) if t in MODULES and t != m}
+        for m, p in MODULES.items()
+    }
+    state: dict[str, int] = {}  # 1 = on the path, 2 = done
+
+    def visit(m: str, path: list[str]) -> None:
+        state[m] = 1
+        for t in sorted(graph[m]):
+            if state.get(t) == 1:
+                raise AssertionError(" -> ".join([*path[path.index(t) :], t]))
+            if t not in state:
+                visit(t, [*path, t])
+        state[m] = 2
+
+    for m in sorted(graph):
+        if m not in state:
+            visit(m, [m])
+
+
+HEAVY = ("traci", "libsumo", "sumolib", "agent.sumo", "agent.learn", "agent.cli")
+
+
+def _loaded_after(statement: str, names: tuple[str, ...]) -> list[str]:
+    code = (
+        f"import sys; {statement}; "
+        f"print(','.join(n for n in {names!r} if n in sys.modules))"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO, check=True
+    )
+    return [n for n in done.stdout.strip().split(",") if n]
+
+
+def test_importing_the_service_loads_no_sumo_trainer_or_cli():
+    assert _loaded_after("import service.app", HEAVY) == []
+
+
+def test_registering_the_envs_loads_no_simulator():
+    statement = "import agent, gymnasium; assert 'freeway/Sumo-v0' in gymnasium.registry"
+    assert _loaded_after(statement, (*HEAVY, "agent.sim")) == []
+
+
+def test_inference_does_not_import_the_trainer():
+    assert _loaded_after("import agent.policy.registry, agent.policy.policies", HEAVY) == []
