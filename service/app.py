@@ -30,7 +30,7 @@ def create_app(settings: Settings | None = None, policy: QPolicy | None = None) 
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         app.state.policy = policy or QPolicy.from_checkpoint(settings.model_path)
         warm_up()  # the JSON parser compiled (or loaded from numba's cache) before any request
-        # A batch of 256 takes 40x longer with OpenBLAS's default threads beside a busy core.
+        # OpenBLAS's default threads stall a batch badly beside a busy core.
         with threadpool_limits(limits=settings.blas_threads, user_api="blas"):
             yield
 
@@ -38,7 +38,7 @@ def create_app(settings: Settings | None = None, policy: QPolicy | None = None) 
     app.state.settings = settings
     app.state.metrics = Metrics()
     # The action routes go straight into the app's route list: an included router is matched
-    # twice per request in FastAPI 0.16x (~20 us), a tenth of a single-grid request.
+    # twice per request in FastAPI 0.16x, a noticeable share of a single-grid request.
     app.router.routes.extend(act.router.routes)
     for router in (model.router, health.router):
         app.include_router(router)

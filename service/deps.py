@@ -1,8 +1,8 @@
 """Dependencies as ``Annotated`` aliases: the loaded policy, the settings, the metrics.
 
 The action routes are the hot path and take the bare ``Request`` instead, calling
-``action_call``: FastAPI spends ~50 us solving even one dependency with a security header, a
-fifth of a single-grid request. ``document_api_key`` puts the key back into the OpenAPI schema.
+``action_call``: FastAPI's solving of even one dependency with a security header is a sizeable
+share of a single-grid request. ``document_api_key`` puts the key back into the OpenAPI schema.
 """
 
 import secrets

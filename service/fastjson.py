@@ -1,22 +1,11 @@
 """The fast path for the common JSON body: one key and grids of plain numbers, parsed in one pass.
 
-``orjson.loads`` makes a Python float of every tile and ``np.array`` reads them back: ~7 ms of a
-batch of 256 grids (134,400 numbers). :func:`read_grids` parses the bytes straight into float32
-instead (~2.5 ms), accepting only bodies that the general path (``service.grids``) accepts too,
-with the very same values:
-
-- exactly ``{"grids": [GRID, ...]}`` (``{"grid": GRID}``), each grid 3 x 175 or 525 numbers, in
-  strict JSON syntax (whitespace anywhere JSON allows it);
-- every number is what ``float(token)`` (correctly rounded, as orjson and the stdlib parse it)
-  rounded to float32 gives: a decimal significand of at most 18 digits times ``10**q`` with
-  ``|q| <= 22`` is converted in at most two float64 roundings, and a value is only accepted when
-  every float64 within 1e-15 of it rounds to the same float32 and lies within the contract's
-  range (significands below 2**53 are exact, one correctly rounded operation);
-- integer tokens (``5``, ``-0``) become ``float(int(token))``, as the general path makes them.
-
-Anything else (another key, NaN, a long significand, a value out of range, a wrong shape, a
-syntax error) returns ``None``: the general path then parses the body and names the problem.
-Compiled once by numba (cached on disk); :func:`warm_up` compiles it at start-up.
+Rather than ``orjson.loads`` (a Python float per tile) and ``np.array``, :func:`read_grids`
+parses the bytes straight into float32, accepting only bodies that the general path
+(``service.grids``) accepts too, with the very same float32 values. Anything else (another key,
+NaN, a long significand, a value out of range, a wrong shape, a syntax error) returns ``None``:
+the general path then parses the body and names the problem. Compiled by numba (cached on disk;
+:func:`warm_up` at start-up). What it accepts and why its numbers are exact: docs/service.md.
 """
 
 import numba
@@ -50,7 +39,7 @@ def _ws(buf, i):
 @numba.njit(cache=True, nogil=True)
 def _numbers(buf, i, count, out, k, pow10):
     """``count`` comma-separated numbers into ``out[k:]``, then ``]``: the index after it, or
-    _BAD. One function, no calls: numba's calls between functions cost ~25 ns each."""
+    _BAD. One function, no calls: numba's calls between functions would cost per number."""
     n = len(buf)
     for j in range(count):
         while i < n and (buf[i] == 32 or buf[i] == 10 or buf[i] == 13 or buf[i] == 9):

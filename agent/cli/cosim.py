@@ -1,21 +1,11 @@
 """``freeway cosim`` (``make cosim``): SUMO, the policy service and the bridge as three processes.
 
-Why one module holds both this runner and ``docker-compose.yml``: the three command lines and
-their health checks are defined once (:meth:`CosimPlan.processes`); ``make cosim`` runs them
-here, and ``freeway cosim compose`` writes the compose file from them, which a test
-compares with the committed file, so the two cannot drift.
-
-- SUMO: ``sumo -c sumo_scenarios/freeway.sumocfg --remote-port P --num-clients 1``; the bridge
-  attaches (``--sumo-port P``) and reloads it with each episode's own arguments
-  (:func:`agent.sumo.runner.sumo_args`), so the configuration only has to let SUMO start.
-  Healthy once its port listens: a probe that connected would take SUMO's one client slot.
-- The service: ``freeway serve --port Q`` on loopback; healthy once ``/healthz`` answers.
-- The bridge: ``freeway scenario --sumo-port P --service http://127.0.0.1:Q``; it ends SUMO when
-  it closes the TraCI connection; the service is stopped here.
-
-Usage: ``freeway cosim [--episodes N] [--seed S] [--model PATH] [--out DIR]``;
-``freeway cosim health listen PORT | http URL`` (the health checks, also in compose);
-``freeway cosim compose [--out FILE]``.
+One module holds both this runner and ``docker-compose.yml`` so that the three command lines
+and their health checks are defined once (:meth:`CosimPlan.processes`): ``make cosim`` runs
+them here, ``freeway cosim compose`` writes the compose file from them, and a test compares it
+with the committed file, so the two cannot drift. SUMO counts as healthy once its port
+listens, because a probe that connected would take its one client slot. The processes, their
+health checks and the commands: docs/service.md.
 """
 
 import argparse

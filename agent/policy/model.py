@@ -1,26 +1,11 @@
 """The Q-network of the paper (hidden layers 256 and 128) and a numpy twin for fast inference.
 
-The net takes the contract's raw grid and encodes it itself, so every caller passes grids in
-m/s. Three encodings (:data:`ENCODINGS`), each reading the channels of the one before it first:
-
-- ``"scaled"``: the grid divided by :data:`INPUT_SCALE`, 525 inputs. A car that moves by a tile
-  changes two inputs by about 0.5, but a speed that changes by 1 m/s changes each of the five
-  tiles under the car by only 0.033, so the net barely tells 20 from 21 m/s, nor a car that
-  closes in at 1 m/s from one that keeps its gap.
-- ``"speed-detail"``: those 525 inputs plus 525 more that resolve the speed on every occupied
-  tile: ``(min(v, SPEED_TOP) - SPEED_CENTRE) / SPEED_DETAIL`` there, 0 on free road and off
-  it. 1 m/s now moves each tile by 0.25, as much as half a tile of position does. Above
-  ``SPEED_TOP``, the fastest speed our simulator shows (the ego's cap), the channel saturates
-  rather than extrapolate at that gain (SUMO's fast drivers go 25 m/s); the first channel
-  still carries the speed.
-- ``"speed-relative"``: those 1050 plus 525 with each occupied tile's speed relative to the
-  ego's, ``(v - v_ego) / SPEED_DETAIL`` clipped to +-:data:`RELATIVE_CLIP`, 0 elsewhere and on
-  the ego's own tiles. How fast a gap closes is the quantity a crash turns on, and from the
-  first two channels the net must learn it as a product of two tiles. Above 21 m/s the second
-  channel saturates, so a 25 m/s car behind the ego looked like one keeping its pace; here it
-  closes at +1 per 4 m/s. Its first 1050 inputs are ``"speed-detail"``'s, so a
-  ``"speed-detail"`` net extends to it with the new inputs' weights at zero
-  (:func:`extend_first_layer`), computing the same Q-values until training moves them.
+The net takes the contract's raw grid in m/s and encodes it itself, so every caller passes the
+same grids and the checkpoint records how its net reads them. Each encoding (:data:`ENCODINGS`)
+starts with the channels of the one before: ``"scaled"`` (grid / :data:`INPUT_SCALE`),
+``"speed-detail"`` (plus each occupied tile's speed, at 0.25 per m/s rather than 0.033) and
+``"speed-relative"`` (plus its speed relative to the ego's), so a net extends to a wider one with
+zero weights for the new inputs (:func:`extend_first_layer`). Why each: docs/training.md.
 """
 
 from typing import Literal, get_args
@@ -153,7 +138,7 @@ def extend_first_layer(net: QNetwork, encoding: Encoding) -> QNetwork:
 
 
 class NumpyQ:
-    """The same forward pass in numpy: ~10 us for one grid, no torch overhead per call."""
+    """The same forward pass in numpy, without torch's overhead per call."""
 
     def __init__(self, net: QNetwork):
         lin = [m for m in net.layers if isinstance(m, nn.Linear)]

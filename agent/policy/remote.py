@@ -1,15 +1,11 @@
 """A policy whose actions come from the HTTP service (``freeway serve``): ``--service URL``.
 
-Why a client policy rather than a special case in the bridge: the bridge only needs the
-:class:`Policy` protocol, so the same episode code runs with the model in-process
-or behind HTTP, and the two give identical episodes (the float32 grids travel as raw bytes).
-
-A service that is unreachable or answers an error is retried briefly (a restart, a dropped
-connection), then :class:`ServiceError` stops the batch: no retry of the episode can fix it.
-
-The client (:class:`Connection`) is one keep-alive socket with httptools parsing the answers:
-a decision waits for one round trip, and httpx's layers would cost about 1 ms of it, more than
-the service itself (``bench/bench_service.py``).
+A client policy rather than a special case in the bridge: the bridge only needs the
+:class:`Policy` protocol, so the same episode code runs with the model in-process or behind
+HTTP, and the two give identical episodes (the float32 grids travel as raw bytes). Failures are
+retried briefly, then :class:`ServiceError` stops the batch. The client (:class:`Connection`)
+is one keep-alive socket with httptools parsing the answers, because a decision waits for one
+round trip and httpx's layers cost more than the service itself (docs/benchmarks.md).
 """
 
 import socket
@@ -87,13 +83,12 @@ class Connection:
     """One keep-alive HTTP/1.1 connection to ``url`` (``http`` or ``https``), reopened as needed.
 
     The request is written in one piece and the answer parsed by httptools (uvicorn's C parser:
-    content-length, chunked, keep-alive): ~0.05 ms of client per round trip, where
-    ``http.client`` takes ~0.3 ms and httpx ~1 ms, more than the service itself
-    (``bench/bench_service.py``). A request on a connection that the server closed while idle is
-    repeated at once on a new one (the action routes are pure functions, so repeating is safe);
-    other failures raise :data:`TRANSPORT_ERRORS` and close the connection, which the next
-    request opens again. ``timeout_s`` bounds the whole exchange, not each read, and an answer
-    over :data:`MAX_ANSWER_BYTES` is a :class:`ServiceError`.
+    content-length, chunked, keep-alive), which adds little to a bare socket, where httpx costs
+    more than the service itself (``bench/bench_service.py``). A request on a connection that the
+    server closed while idle is repeated at once on a new one (the action routes are pure
+    functions, so repeating is safe); other failures raise :data:`TRANSPORT_ERRORS` and close the
+    connection, which the next request opens again. ``timeout_s`` bounds the whole exchange, not
+    each read, and an answer over :data:`MAX_ANSWER_BYTES` is a :class:`ServiceError`.
     """
 
     def __init__(self, url: str, headers: Mapping[str, str] | None = None, timeout_s: float = 5.0):

@@ -1,14 +1,10 @@
 """The exact dynamic-programming optimum on our simulator (the paper's DP benchmark).
 
-In our simulator the manual vehicles' futures are known, and the ego's accelerations are whole
-m/s^2 held for 1 s, so from its entry speed v0 the ego's speeds are v0 + k and its positions
-t v0 + j / 2 (k, j integers): the states lie on a lattice and a backward recursion over it is the
-exact optimum of the same reward, with no discretisation error. ``tests/agent/test_dp.py`` checks
-it against exhaustive search over all 7^k action sequences.
-
+The traffic's future is known and the ego's accelerations are whole m/s^2 held for 1 s, so its
+states lie on a lattice and a backward recursion over it (numba) is the exact optimum of the
+same reward (docs/decisions.md; ``tests/sim/test_dp.py`` checks it against exhaustive search).
 State at decision t: (lane, speed index k, position index p) with v = v0 - k0 + k and
 x = p / 2 + phase(t), phase(t) = t v0 - floor(2 t v0) / 2. Lanes are SUMO's (0 = rightmost).
-The backward recursion is compiled with numba: about 10^8 state-action pairs per scenario.
 """
 
 import os

@@ -62,7 +62,8 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
     """N scenarios stepped together in numpy; finished ones restart in the same step.
 
     Autoreset is ``SAME_STEP``: the observation of a finished env is already the first of its next
-    episode, and the last one is in ``info["final_obs"]`` (with ``info["_final_obs"]`` the mask).
+    episode, and the last one is in ``info["final_obs"]`` (an object array, as gymnasium's vector
+    envs give it, with ``info["_final_obs"]`` the mask).
     Slots that (re)start an episode are named in ``info["episode_index"]`` and carry their
     ``info["scenario"]`` (the DP, which knows the future, plans from it).
 
@@ -147,11 +148,15 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
                     trajectory[i] = {"header": header, "steps": self._tracks.pop(i)}
                 info["trajectory"] = trajectory
                 info["_trajectory"] = np.array([t is not None for t in trajectory])
-            info["final_obs"] = obs.copy()
+            # As gymnasium's own vector envs give it: one array per finished env, None elsewhere
+            # (copying all N grids each step would cost as much as the step).
+            final = np.full(self.num_envs, None, dtype=object)
+            for i in slots:
+                final[i] = obs[i].copy()
+            info["final_obs"] = final
             info["_final_obs"] = done
             self._load(slots, info)
-            obs = obs.copy()
-            obs[slots] = self.batch.observe(slots=slots)
+            obs[slots] = self.batch.observe(slots=slots)  # a fresh array every step
         info["action_mask"] = self.batch.action_masks()
         return obs, res.reward, res.terminated, res.truncated, info
 
@@ -197,9 +202,10 @@ class FreewayEnv(gym.Env):
         elif self._episode == 0 and self._seed == 0:
             self._seed = int(self.np_random.integers(2**31))
         self._episode = int((options or {}).get("episode", self._episode))
-        self.batch.load_seeded([0], self._seed, [self._episode])
+        (scenario,) = self.batch.load_seeded([0], self._seed, [self._episode])
+        info = {"action_mask": self.action_masks(), "episode_index": self._episode}
         self._episode += 1
-        return self.batch.observe()[0], {"action_mask": self.action_masks()}
+        return self.batch.observe()[0], {**info, "scenario": scenario}
 
     def action_masks(self) -> np.ndarray:
         """The 7 actions' feasibility now (the contract's rule)."""

@@ -1,24 +1,11 @@
 """The bridge: once per second, SUMO's scene -> tile grid -> action -> ego controls.
 
-It reads the ego's surroundings with a context subscription (ego lane +-2, 75 m upstream,
-100 m downstream), places every vehicle in the ego's route coordinates (distance along the route,
-lane relative to the ego's: :mod:`agent.sumo.network`, so curves, junctions, on-ramps and lane
-drops of any network give the straight picture the policy knows), builds the grid with the
-contract's builder (the same picture our simulator hands the policy; lanes that do not exist are
--1 through :func:`agent.sumo.network.road_mask`), and applies the action as ten speed set-points
-over the next second (SUMO step 0.1 s) or as a lane change. On our one-edge freeway the route is
-that edge and everything reduces to what it always was.
-
-Collisions are SUMO's own detections; the first one involving the ego
-ends the episode and is charged :func:`agent.contract.crash_penalty`, exactly as in our
-simulator, so crashing never pays.
-
-How SUMO's collision relates to the contract's ``f(delta) >= 1``: every vehicle's minGap is
-delta0 (2 m) and SUMO runs with ``--collision.mingap-factor 1``, so SUMO registers a collision
-exactly when a gap in a lane falls below delta0, i.e. ``f > 1``, checked every 0.1 s. That is
-the only collision count we use; the f term itself still enters the reward (danger penalty).
-A learner that trains with a crash margin gets an ego whose minGap, and the bridge's delta0,
-are 2 + M m (SUMO judges a gap by the follower's minGap; the manual drivers keep 2 m).
+It places every sensed vehicle in the ego's route coordinates (:mod:`agent.sumo.network`), so
+any network looks like the straight road the policy knows, builds the grid with the contract's
+builder, and applies the action as a lane change or as ten speed set-points (SUMO step 0.1 s,
+ballistic), so that the ego moves exactly as in our simulator. Collisions are SUMO's own: with
+every minGap = delta0 and ``--collision.mingap-factor 1`` it flags exactly the contract's f > 1,
+and the first one involving the ego ends the episode with the crash penalty. Why: docs/sumo.md.
 """
 
 import math

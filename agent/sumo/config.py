@@ -46,8 +46,14 @@ class RoadConfig:
 
 
 @dataclass(frozen=True)
-class TrafficConfig:
-    """Manual traffic: fast and slow drivers, all of SUMO's safety on, 600 veh/lane/h."""
+class SumoTraffic:
+    """Manual traffic: fast and slow drivers, all of SUMO's safety on, 600 veh/lane/h.
+
+    What SUMO's traffic shares in meaning with our simulator's (:class:`agent.sim.scenario.
+    TrafficConfig`) is not repeated here: every vehicle is the contract's ``vehicle_length_m``
+    long and keeps the contract's ``delta0_m`` as its minGap (``DrivingConfig``), so SUMO's
+    collision check (gap < minGap, ``--collision.mingap-factor 1``) is the contract's
+    f(delta) > 1."""
 
     fast_speed_mps: float = 25.0
     slow_speed_mps: float = 18.0
@@ -55,10 +61,6 @@ class TrafficConfig:
     fast_fraction: float = 0.1
     sigma: float = 0.0
     flow_veh_per_lane_h: float = 600.0
-    #: Gap (m) car following keeps at standstill; equal to delta0 so that SUMO's collision
-    #: check (gap < minGap, --collision.mingap-factor 1) is exactly the contract's f(delta) > 1.
-    min_gap_m: float = 2.0
-    length_m: float = 5.0
     accel_mps2: float = 2.6
     decel_mps2: float = 4.5
     #: -1 disables strategic and cooperative lane changes entirely in LC2013 (SUMO 1.28);
@@ -104,7 +106,7 @@ class SumoConfig:
     """Everything one SUMO scenario family needs; a condition of Table 3 varies ``traffic``."""
 
     road: RoadConfig = field(default_factory=RoadConfig)
-    traffic: TrafficConfig = field(default_factory=TrafficConfig)
+    traffic: SumoTraffic = field(default_factory=SumoTraffic)
     timing: EpisodeTiming = field(default_factory=EpisodeTiming)
     #: Network file; ``None`` is our freeway in ``sumo_scenarios/``.
     net_file: Path | None = None

@@ -3,11 +3,8 @@
 The observation is the flat 525-tile grid, the action one of the 7 of the contract, the reward
 the contract's (a collision terminates and charges the undriven steps, so crashing never pays).
 Episode k after ``reset(seed=S)`` is episode k of the batch runner with seed S: the same traffic.
-
-Vectorising: libsumo allows one simulation per process, so either use
-``gymnasium.vector.AsyncVectorEnv([lambda: gym.make("freeway/Sumo-v0") for _ in range(n)])``
-(one libsumo per subprocess, the fast way) or construct several envs in one process with
-``sumo_mode="traci"`` (each starts its own ``sumo`` process).
+libsumo allows one simulation per process: vectorise with ``AsyncVectorEnv`` or use
+``sumo_mode="traci"`` (docs/sumo.md).
 """
 
 import shutil

@@ -1,44 +1,11 @@
 """Any SUMO network in the ego's route coordinates: route choice, positions, lanes, road mask.
 
-The policy only ever sees a 3 x 175 tile grid of a straight road. On a user's network (several
-edges, curves, junctions, on-ramps, lane drops, 2 or 5 lanes) the bridge must turn SUMO's
-``(edge, lane index, lane position)`` of each vehicle into that straight picture. This module does
-that with sumolib and numpy only -- no traci -- so it can be tested without a running SUMO and the
-bridge stays a thin caller.
-
-Definitions (the README section "Using your own network" repeats them):
-
-* **Route coordinate x** (m): distance along the ego's route from the start of its first edge.
-  Edge ``k`` starts at ``starts_m[k]``; between two route edges lies the junction *gap*, whose
-  length is the mean length of the internal-lane chains of the connections between them (0 for a
-  network built with ``--no-internal-links``). A vehicle at ``lane_pos`` on a route edge is at
-  ``start + lane_pos * edge_length / lane_length``; on an internal lane of the gap it is at the
-  gap's start plus its position scaled so the chain spans exactly the gap. Vehicles on internal
-  lanes that feed into a route edge from elsewhere (an on-ramp's junction) are mapped the same way.
-  Everything else (a ramp before its junction, an exit after it) is off the route: ``None``.
-* **Lateral coordinate**: lane ``i`` of route edge ``e`` is lane ``i + shift[e]`` of the route, with
-  ``shift`` 0 on the first edge. Between consecutive edges the shift changes by the most common
-  ``from_lane - to_lane`` offset of their connections, so a lane keeps its number where it
-  continues: at an on-ramp where lane 0 of the main road continues as lane 1 of the next edge, the
-  new rightmost lane gets route lane -1. Ties between equally common offsets go to the offset of
-  the leftmost lane (in right-hand traffic lanes are added and dropped on the right). Internal lanes
-  carry the lateral coordinate of the lane they lead to. :meth:`Route.lateral_index` is the
-  difference of two such coordinates: +1 = one lane left of the ego, -1 = one lane right.
-* **Which lanes exist where**: on a route edge, its passenger lanes; in a junction gap, the lanes of
-  the edge after it. The grid extends the first edge's lanes backwards before x = 0 and the last
-  edge's forwards from x = ``length_m`` on: the route's ends are where the ego's view of the
-  network begins and ends, not walls (the ego enters at x = 0 and leaves at the end), and on our
-  own one-edge freeway this keeps the grid exactly what it was.
-* **Lane-change feasibility**: a change is feasible when the target lane exists on the ego's edge,
-  allows passenger cars and has a connection to the next route edge (any lane of the last edge
-  qualifies). A change attempted on a junction's internal lane is infeasible. The bridge applies
-  an infeasible change as ``keep``, exactly as our simulator does with infeasible actions, so the
-  policy meets the same rule it was trained under.
-* **Default route**: among the edges with at least two passenger lanes (the *multi-lane
-  subgraph*, turnarounds ignored), entries have no multi-lane predecessor and exits no multi-lane
-  successor; the route is the longest of SUMO's shortest paths (``net.getShortestPath``) from an
-  entry to an exit that stays inside the subgraph. Ties go to the lexicographically smallest list
-  of edge ids, so the choice is deterministic.
+The policy only ever sees a 3 x 175 tile grid of a straight road, so on a user's network
+(several edges, curves, junctions, on-ramps, lane drops, 2 or 5 lanes) each vehicle's SUMO
+``(edge, lane index, lane position)`` becomes a distance along the ego's route and a lane
+relative to the ego's. sumolib and numpy only, no traci: it is tested without a running SUMO
+and the bridge stays a thin caller. The definitions (default route, route x, lanes across
+edges, road mask, lane-change feasibility): docs/sumo.md, "Definitions and rules".
 """
 
 from __future__ import annotations

@@ -14,7 +14,7 @@ from pathlib import Path
 import sumolib
 
 from agent.contract import DrivingConfig
-from agent.sumo.config import EpisodeTiming, RoadConfig, SumoConfig, TrafficConfig
+from agent.sumo.config import EpisodeTiming, RoadConfig, SumoConfig, SumoTraffic
 from agent.sumo.network import (
     NetworkError,
     Route,
@@ -28,6 +28,8 @@ from agent.sumo.network import (
 #: Folder of the committed scenario (plain XML, generated network, vTypes, routes, .sumocfg).
 SCENARIO_DIR = Path(__file__).resolve().parent.parent.parent / "sumo_scenarios"
 DEFAULT_NET = SCENARIO_DIR / "freeway.net.xml"
+#: The contract as every manual driver keeps it (a learner may widen only its own ego's delta0).
+CONTRACT = DrivingConfig()
 
 #: Route id of the main road; the flows and the ego use it.
 ROUTE_ID = "main"
@@ -118,21 +120,22 @@ def strip_generated_header(text: str) -> str:
 # -- vehicle types and demand ------------------------------------------------------------------
 def _vtype(
     type_id: str,
-    traffic: TrafficConfig,
+    traffic: SumoTraffic,
     max_speed: float,
     sigma: float,
     lc: bool,
     probability: float | None = None,
     color: str = "1,1,0",
     sumo_driven: bool = True,
-    min_gap_m: float | None = None,
+    min_gap_m: float = CONTRACT.delta0_m,
 ) -> str:
-    """One passenger vType; ``lc=False`` switches off strategic and cooperative changes."""
+    """One passenger vType, the contract's length; ``lc=False`` switches off strategic and
+    cooperative changes. Its minGap is the contract's delta0 but for a learner's widened one."""
     attrs = {
         "id": type_id,
         "vClass": "passenger",
-        "length": f"{traffic.length_m:g}",
-        "minGap": f"{traffic.min_gap_m if min_gap_m is None else min_gap_m:g}",
+        "length": f"{CONTRACT.vehicle_length_m:g}",
+        "minGap": f"{min_gap_m:g}",
         "accel": f"{traffic.accel_mps2:g}",
         "decel": f"{traffic.decel_mps2:g}",
         "sigma": f"{sigma:g}",
@@ -151,7 +154,7 @@ def _vtype(
     return "<vType " + " ".join(f'{k}="{v}"' for k, v in attrs.items()) + "/>"
 
 
-def vtypes_xml(traffic: TrafficConfig, driving: DrivingConfig | None = None) -> str:
+def vtypes_xml(traffic: SumoTraffic, driving: DrivingConfig | None = None) -> str:
     """Manual drivers (fast/slow distribution) and the three ego types of Table 3."""
     driving = driving or DrivingConfig()
     s, vd = traffic.sigma, driving.desired_speed_mps
@@ -198,7 +201,7 @@ def vtypes_xml(traffic: TrafficConfig, driving: DrivingConfig | None = None) -> 
 def routes_xml(
     edges: str | Sequence[str],
     lanes: int | Sequence[int],
-    traffic: TrafficConfig,
+    traffic: SumoTraffic,
     timing: EpisodeTiming,
 ) -> str:
     """One random flow per entry lane (Bernoulli each second, seeded by SUMO's --seed).

@@ -27,7 +27,7 @@ class RawRoute(APIRoute):
     FastAPI still documents it (body, answers, key: ``openapi_extra``); ``get_route_handler``,
     FastAPI's hook for custom request handling, hands the endpoint to Starlette as it is,
     skipping the dependency solving and response-model plumbing that such an endpoint never
-    uses: ~60 us of a ~300 us single-grid request.
+    uses, a sizeable share of a single-grid request.
     """
 
     def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:

@@ -9,7 +9,7 @@ import pytest
 
 from agent.cli import main
 from agent.contract import DrivingConfig
-from agent.sumo.config import RoadConfig, TrafficConfig
+from agent.sumo.config import RoadConfig, SumoTraffic
 from agent.sumo.scenario import (
     EGO_TYPES,
     SCENARIO_DIR,
@@ -41,11 +41,11 @@ def test_manual_drivers_make_no_strategic_or_cooperative_changes():
 
 
 def test_a_training_margin_widens_only_the_policy_egos_min_gap():
-    root = ET.fromstring(vtypes_xml(TrafficConfig(), replace(DrivingConfig(), delta0_m=3.0)))
+    root = ET.fromstring(vtypes_xml(SumoTraffic(), replace(DrivingConfig(), delta0_m=3.0)))
     gaps = {v.get("id"): v.get("minGap") for v in root.iter("vType")}
     assert gaps.pop(EGO_TYPES["policy"]) == "3"
     assert set(gaps.values()) == {"2"}  # manual drivers and SUMO's own egos keep 2 m
-    default = ET.fromstring(vtypes_xml(TrafficConfig()))
+    default = ET.fromstring(vtypes_xml(SumoTraffic()))
     assert {v.get("minGap") for v in default.iter("vType")} == {"2"}
 
 
