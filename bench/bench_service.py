@@ -1,7 +1,7 @@
 """Our HTTP service against the plainest FastAPI server a user would write, on loopback.
 
 Both servers run as their own uvicorn process with the same uvicorn options and one BLAS thread
-(OpenBLAS's default threads stall 40x beside a busy core; our service limits them itself). Each
+(OpenBLAS's default threads stall beside a busy core; our service limits them itself). Each
 figure is timed with three keep-alive clients, the same for both servers: the product's own
 (``remote.Connection``: a socket and httptools, what ``freeway scenario --service`` uses),
 httpx (which alone costs more than either server), and a bare socket that trusts the answer's

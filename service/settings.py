@@ -39,7 +39,7 @@ class Settings(BaseSettings):
         le=256,
         description="BLAS threads per forward pass; more spin and stall on a busy machine",
     )
-    access_log: bool = Field(False, description="uvicorn's per-request log (costs ~30 us each)")
+    access_log: bool = Field(False, description="uvicorn's log line for every request")
 
     @field_validator("api_key", mode="before")
     @classmethod

@@ -30,7 +30,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--access-log",
         action=argparse.BooleanOptionalAction,
         default=None,
-        help="log every request (default off: it costs ~30 us per request)",
+        help="log every request (default off: it adds a log write to every request)",
     )
     p.set_defaults(func=run)
 
