@@ -2,8 +2,10 @@
 
     .venv/bin/python bench/bench_sim.py [--train-seconds 120]
 
-1. environment steps per second: our batched simulator (1,024 envs), our single env, and
-   highway-env's ``highway-fast-v0`` (the field's usual Python simulator), same machine, same run;
+1. environment steps per second: our batched simulator raw (1,024 scenarios), the same through
+   gymnasium (``gym.make_vec("freeway/Freeway-v0", num_envs=1024)``, autoreset and infos
+   included: what the trainer and the rollout loop drive), our single env, and highway-env's
+   ``highway-fast-v0`` (the field's usual Python simulator), same machine, same run;
 2. the exact DP: seconds per 60 s scenario on one core;
 3. our Double DQN against stable-baselines3's DQN on our env at equal wall time, both evaluated
    on the same 100 scenarios.
@@ -19,7 +21,8 @@ import gymnasium as gym
 import numpy as np
 
 import agent  # noqa: F401
-from agent.evaluation.evaluate import Condition, run_condition
+from agent.evaluation.conditions import FreewayCondition
+from agent.evaluation.evaluate import run_condition
 from agent.evaluation.results import summarize
 from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import TrafficConfig
@@ -36,6 +39,18 @@ def steps_per_s_batched(n: int = 1024, steps: int = 300) -> float:
         if k % 60 == 59:
             batch.load_seeded(range(n), k, range(n))
     return n * steps / (time.perf_counter() - t)
+
+
+def steps_per_s_vector(n: int = 1024, seconds: float = 5.0) -> float:
+    """Random actions through the gymnasium vector API; finished envs reset in the same step."""
+    env = gym.make_vec("freeway/Freeway-v0", num_envs=n)
+    env.reset(seed=0)
+    rng = np.random.default_rng(0)
+    steps, t = 0, time.perf_counter()
+    while time.perf_counter() - t < seconds:
+        env.step(rng.integers(0, 7, size=n))
+        steps += n
+    return steps / (time.perf_counter() - t)
 
 
 def steps_per_s_env(env: gym.Env, seconds: float = 5.0) -> float:
@@ -86,7 +101,7 @@ def equal_time_training(seconds: float) -> dict[str, dict]:
     from agent.policy.policies import QPolicy
 
     out: dict[str, dict] = {}
-    cond = Condition(2.0)
+    cond = FreewayCondition(2.0)
     with tempfile.TemporaryDirectory() as tmp:
         cfg = TrainConfig(
             max_wall_s=seconds,
@@ -144,11 +159,13 @@ def main() -> None:
     args = parser.parse_args()
     print(f"# Simulator, DP and trainer benchmark ({os.cpu_count()} cores)\n")
     ours_batched = steps_per_s_batched()
+    ours_vector = steps_per_s_vector()
     ours_single = steps_per_s_env(gym.make("freeway/Freeway-v0"))
     highway = highway_env_steps_per_s()
     print("| simulator | env steps/s | vs highway-fast-v0 |\n| --- | --- | --- |")
     for name, sps in (
-        ("ours, batched (1,024 envs)", ours_batched),
+        ("ours, batched (1,024 envs), raw FreewayBatch", ours_batched),
+        ("ours, gymnasium make_vec (1,024 envs)", ours_vector),
         ("ours, single env", ours_single),
     ):
         ratio = f"{sps / highway:,.0f}x" if highway else "n/a"

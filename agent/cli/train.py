@@ -7,8 +7,8 @@ from dataclasses import fields, replace
 from agent.cli.common import command_line, float_in, int_at_least, writable_dir
 from agent.contract.errors import UsageError
 from agent.learn.ddqn import LearnerConfig
-from agent.learn.demos import DemoConfig
-from agent.learn.train import DEMOS_IN_SUMO, DEMOS_WITH_MARGIN, MIRROR_IN_SUMO, TrainConfig, train
+from agent.learn.simulators import SIMULATORS
+from agent.learn.train import NOT_SYMMETRIC, TrainConfig, train
 from agent.policy.checkpoint import CheckpointError, load_checkpoint
 from agent.policy.model import ENCODINGS, extends
 
@@ -21,7 +21,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="train the DDQN policy",
         description="Writes model.pt, train_log.csv and learning_curve.png into --out.",
     )
-    p.add_argument("--sim", choices=("freeway", "sumo"), default="freeway")
+    p.add_argument("--sim", choices=tuple(SIMULATORS), default="freeway")
     p.add_argument("--out", type=writable_dir, default="runs/train")
     p.add_argument("--seed", type=int_at_least(0), default=DEFAULTS.seed)
     p.add_argument(
@@ -66,22 +66,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=None,
         metavar="I:N,I:N,...",
         help="trained traffic: entry interval (s) and noise per share of the envs, "
-        "e.g. 2:0,1:0,1:0.05 (default: the mix in agent/train.py)",
+        "e.g. 2:0,1:0,1:0.05 (default: the mix in agent/learn/train.py)",
     )
     learner_option(
         p, "--lr", "learning_rate", float_in(0, 1, low_open=True), "initial learning rate"
     )
     learner_option(
         p, "--n-step", "n_step", int_at_least(1), "steps per transition (n-step returns)"
-    )
-    p.add_argument(
-        "--n-step-cut",
-        dest="n_step_cut",
-        action=argparse.BooleanOptionalAction,
-        default=DEFAULTS.learner.n_step_cut,
-        help="end each n-step return before the first later exploratory action and bootstrap "
-        "there, so random actions' rewards stay out of the greedy policy's targets "
-        "(default off)",
     )
     learner_option(
         p,
@@ -123,81 +114,6 @@ def register(sub: argparse._SubParsersAction) -> None:
         "the learner's traffic counts a gap of delta0 + this many metres as a collision (in "
         "SUMO: the ego's gap to the car ahead, its minGap) and reckons its danger term from it, "
         "in [0, 10]; validation and selection keep the contract's delta0",
-    )
-    learner_option(
-        p,
-        "--ema-decay",
-        "ema_decay",
-        float_in(0, 1),
-        "validate and save an exponential average of the weights with this decay per update, "
-        "in [0, 1); 0 = the online weights",
-    )
-    demos = DEFAULTS.demos
-    p.add_argument(
-        "--demo-episodes",
-        type=int_at_least(0),
-        default=demos.episodes_per_condition,
-        help="learn from demonstrations: scenarios driven by the DP optimum per trained "
-        f"condition, 0 = none (default {demos.episodes_per_condition}; --sim freeway only)",
-    )
-    p.add_argument(
-        "--demo-perturb",
-        type=float_in(0, 1),
-        default=demos.perturb,
-        help="probability in [0, 1) that a demonstration step takes a random feasible action, "
-        f"so the DP also shows how to recover (default {demos.perturb:g})",
-    )
-    p.add_argument(
-        "--demo-fraction",
-        type=float_in(0, 1, low_open=True),
-        default=demos.batch_fraction,
-        help=f"share of every batch from the demonstrations (default {demos.batch_fraction:g})",
-    )
-    p.add_argument(
-        "--demo-fraction-end",
-        type=float_in(0, 1),
-        default=None,
-        help="share at the end of the run, reached linearly (default: --demo-fraction's)",
-    )
-    p.add_argument(
-        "--demo-safety-margin",
-        type=float_in(0, 20, high_open=False),
-        default=demos.safety_margin_m,
-        help="the DP demonstrator plans as if the minimum safe gap were this many metres larger "
-        f"(default {demos.safety_margin_m:g})",
-    )
-    p.add_argument(
-        "--demo-pretrain",
-        type=int_at_least(0),
-        default=demos.pretrain_updates,
-        help=f"updates on demonstrations alone before acting (default {demos.pretrain_updates})",
-    )
-    p.add_argument(
-        "--dagger-rounds",
-        type=int_at_least(0),
-        default=demos.dagger_rounds,
-        help="after pre-training, rounds in which the learner drives, the DP labels its states "
-        f"and pre-training goes on (default {demos.dagger_rounds})",
-    )
-    p.add_argument(
-        "--dagger-episodes",
-        type=int_at_least(1),
-        default=None,
-        help="scenarios per trained condition in each DAgger round (default: --demo-episodes)",
-    )
-    learner_option(
-        p,
-        "--demo-margin",
-        "demo_margin",
-        float_in(0, 10, high_open=False),
-        "margin by which the DP's action should lead the others (the nets' rescaled units)",
-    )
-    learner_option(
-        p,
-        "--demo-weight",
-        "demo_weight",
-        float_in(0, 100, high_open=False),
-        "weight of the margin loss",
     )
     p.add_argument(
         "--input-encoding",
@@ -250,14 +166,11 @@ def conditions_arg(text: str) -> tuple[tuple[float, float], ...]:
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.sim == "sumo" and args.mirror:
-        raise UsageError(f"--mirror: {MIRROR_IN_SUMO}")
-    if args.sim == "sumo" and args.demo_episodes:
-        raise UsageError(f"--demo-episodes: {DEMOS_IN_SUMO}")
-    if args.demo_episodes and args.crash_margin_m:
-        raise UsageError(f"--demo-episodes with --crash-margin: {DEMOS_WITH_MARGIN}")
+    symmetric = SIMULATORS[args.sim].symmetric
+    if args.mirror and not symmetric:
+        raise UsageError(f"--mirror: {NOT_SYMMETRIC}")
     if args.mirror is None:
-        args.mirror = args.sim == "freeway"
+        args.mirror = symmetric
     init_encoding = None
     if args.init:
         try:
@@ -290,18 +203,6 @@ def run(args: argparse.Namespace) -> int:
         per_alpha=args.per_alpha,
         conditions=args.conditions or DEFAULTS.conditions,
         learner=replace(DEFAULTS.learner, **learner),
-        demos=DemoConfig(
-            episodes_per_condition=args.demo_episodes,
-            perturb=args.demo_perturb,
-            batch_fraction=args.demo_fraction,
-            batch_fraction_end=(
-                args.demo_fraction if args.demo_fraction_end is None else args.demo_fraction_end
-            ),
-            safety_margin_m=args.demo_safety_margin,
-            pretrain_updates=args.demo_pretrain,
-            dagger_rounds=args.dagger_rounds,
-            dagger_episodes_per_condition=args.dagger_episodes or args.demo_episodes,
-        ),
     )
     result = train(cfg, args.out, command_line())
     print(json.dumps({"out": str(args.out), "selected": result["best"]}, indent=2, default=float))

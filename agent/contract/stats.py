@@ -5,6 +5,7 @@ plain numbers (one SUMO episode); :meth:`EpisodeStats.add_step` is the one place
 is counted and :meth:`EpisodeStats.metrics` the one place the sums become an episode's metrics.
 """
 
+from copy import copy
 from dataclasses import dataclass, fields
 from typing import Any
 
@@ -57,19 +58,19 @@ class EpisodeStats:
         self.ret += reward
 
     def metrics(self, i: int | None = None) -> dict[str, Any]:
-        """Episode ``i``'s metrics (or the one episode's): what a results row is made of."""
+        """The metrics (:data:`METRICS`) of episode ``i``, or of every episode held (arrays
+        for a batch, numbers for one): copies, which later steps leave alone."""
 
-        def at(name: str):
+        def at(name: str) -> Any:
             value = getattr(self, name)
-            return value if i is None else value[i]
+            return copy(value) if i is None else value[i]
 
-        steps = int(at("steps"))
-        driven = max(steps, 1)
+        driven = np.maximum(at("steps"), 1)
         return {
-            "steps": steps,
-            "collisions": int(at("collisions")),
-            "lane_changes": int(at("lane_changes")),
-            "desired_speed_pct": float(100.0 * at("at_desired_speed") / driven),
-            "mean_speed_mps": float(at("speed_sum") / driven),
-            "ret": float(at("ret")),
+            "steps": at("steps"),
+            "collisions": at("collisions"),
+            "lane_changes": at("lane_changes"),
+            "desired_speed_pct": 100.0 * at("at_desired_speed") / driven,
+            "mean_speed_mps": at("speed_sum") / driven,
+            "ret": at("ret"),
         }

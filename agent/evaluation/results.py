@@ -78,7 +78,12 @@ def episode_record(
         seed=seed,
         policy=policy,
         condition=condition.as_dict(),
-        **{k: m[k] for k in METRICS},
+        steps=int(m["steps"]),
+        collisions=int(m["collisions"]),
+        lane_changes=int(m["lane_changes"]),
+        desired_speed_pct=float(m["desired_speed_pct"]),
+        mean_speed_mps=float(m["mean_speed_mps"]),
+        ret=float(m["ret"]),
         extra={**extras, **(extra or {})},
     )
 

@@ -7,7 +7,6 @@ from typing import NamedTuple
 import numpy as np
 import torch
 import torch.nn.functional as F
-from torch.optim.swa_utils import AveragedModel, get_ema_multi_avg_fn
 
 from agent.contract import Action, GridSpec
 from agent.contract.feasible import feasible_actions
@@ -37,30 +36,6 @@ class Batch(NamedTuple):
     weights: torch.Tensor | None = None
     #: Buffer slots of the sample, to update their priorities after the update.
     indices: np.ndarray | None = None
-    #: A demonstrator's action in each state, -1 where there is none (:mod:`agent.learn.demos`).
-    expert: torch.Tensor | None = None
-
-
-def join_batches(agent: Batch, demos: Batch) -> Batch:
-    """The agent's sample followed by a demonstration sample, as one batch.
-
-    ``indices`` stay the agent's (its priorities are updated from the first ``len(indices)``
-    errors); the demonstrations get importance weight 1 and the agent's samples no label.
-    """
-
-    def weights(b: Batch) -> torch.Tensor:
-        return torch.ones(len(b.actions)) if b.weights is None else b.weights
-
-    def expert(b: Batch) -> torch.Tensor:
-        return torch.full_like(b.actions, -1) if b.expert is None else b.expert
-
-    fields = ("obs", "actions", "rewards", "next_obs", "terminated", "discounts")
-    return Batch(
-        *(torch.cat([getattr(agent, f), getattr(demos, f)]) for f in fields),
-        weights=torch.cat([weights(agent), weights(demos)]),
-        indices=agent.indices,
-        expert=torch.cat([expert(agent), expert(demos)]),
-    )
 
 
 class _Queued(NamedTuple):
@@ -69,8 +44,6 @@ class _Queued(NamedTuple):
     obs: np.ndarray
     action: int
     reward: float
-    #: The action was exploratory and the queue cuts returns there.
-    cut: bool
 
 
 class NStepTransitions:
@@ -80,28 +53,17 @@ class NStepTransitions:
     later and the discount gamma^n to bootstrap with; at an episode's end the queue is flushed
     with shorter horizons (terminated: no bootstrap; truncated: bootstrap from the last state).
     Fewer bootstraps per unit of time also means less compounding of the max operator's bias.
-
-    With ``cut_at_exploration`` a return stops before the first later action that was
-    exploratory (not the greedy one) and bootstraps from the state it was taken in, as in
-    Watkins's Q(lambda): without the cut, the random actions' rewards are summed into the
-    greedy policy's targets, which undervalues states where a random action is dangerous.
     """
 
-    def __init__(self, n: int, gamma: float, num_envs: int, cut_at_exploration: bool = False):
-        self.n, self.gamma, self.cut = n, gamma, cut_at_exploration
+    def __init__(self, n: int, gamma: float, num_envs: int):
+        self.n, self.gamma = n, gamma
         self.queues: list[deque] = [deque() for _ in range(num_envs)]
 
-    def push(
-        self, obs, actions, rewards, next_obs, terminated, done, explored=None
-    ) -> tuple[np.ndarray, ...]:
-        """Feed one vector step; returns (obs, actions, returns, next_obs, terminated, disc).
-
-        ``explored`` flags the envs whose action was not the greedy one (None: none was).
-        """
-        flags = np.zeros(len(self.queues), dtype=bool) if explored is None else explored
+    def push(self, obs, actions, rewards, next_obs, terminated, done) -> tuple[np.ndarray, ...]:
+        """Feed one vector step; returns (obs, actions, returns, next_obs, terminated, disc)."""
         out: list[tuple] = []
         for i, queue in enumerate(self.queues):
-            queue.append(_Queued(obs[i], actions[i], rewards[i], bool(flags[i]) and self.cut))
+            queue.append(_Queued(obs[i], actions[i], rewards[i]))
             if done[i]:
                 while queue:
                     out.append(self._emit(queue, next_obs[i], float(terminated[i])))
@@ -115,13 +77,9 @@ class NStepTransitions:
         return tuple(np.asarray(c) for c in cols)
 
     def _emit(self, queue: deque, last_obs: np.ndarray, terminated: float) -> tuple:
-        cut = next((k for k in range(1, len(queue)) if queue[k].cut), None)
-        if cut is not None:  # bootstrap from the state the exploratory action was taken in
-            last_obs, terminated = queue[cut].obs, 0.0
-        steps = len(queue) if cut is None else cut
-        ret = sum(self.gamma**k * queue[k].reward for k in range(steps))
+        ret = sum(self.gamma**k * step.reward for k, step in enumerate(queue))
         first = queue[0]
-        return first.obs, first.action, ret, last_obs, terminated, self.gamma**steps
+        return first.obs, first.action, ret, last_obs, terminated, self.gamma ** len(queue)
 
 
 class ReplayBuffer:
@@ -182,8 +140,7 @@ class PrioritizedReplayBuffer(ReplayBuffer):
     Importance weights (N P(i))^-beta, normalised by their maximum, undo the bias; beta rises
     from ``beta_start`` to 1 as the trainer reports progress (:meth:`set_progress`). Sampling
     is a cumulative sum and a binary search over the filled part of the buffer: O(capacity) per
-    batch, about a millisecond at 300k, far less than the update itself, and no sum tree to get
-    wrong.
+    batch, far less than the update itself, and no sum tree to get wrong.
     """
 
     def __init__(
@@ -237,15 +194,10 @@ def mirror_batch(batch: Batch, generator: torch.Generator | None = None) -> Batc
         rows = obs.view(len(obs), *GridSpec().shape)
         return torch.where(flip[:, None], rows.flip(1).reshape(len(obs), -1), obs)
 
-    def mirrored(actions: torch.Tensor) -> torch.Tensor:
-        return torch.where(flip & (actions >= 0), MIRRORED_ACTION[actions.clamp(min=0)], actions)
-
-    expert = None if batch.expert is None else mirrored(batch.expert)
     return batch._replace(
         obs=grids(batch.obs),
         next_obs=grids(batch.next_obs),
-        actions=mirrored(batch.actions),
-        expert=expert,
+        actions=torch.where(flip, MIRRORED_ACTION[batch.actions], batch.actions),
     )
 
 
@@ -296,30 +248,12 @@ def action_gaps(
     return best - q.gather(1, actions.unsqueeze(1)).squeeze(1)
 
 
-def margin_loss(
-    q: torch.Tensor, expert: torch.Tensor, feasible: torch.Tensor, margin: float
-) -> torch.Tensor:
-    """DQfD's large-margin loss per sample: max_a [Q(s, a) + margin 1(a != a_E)] - Q(s, a_E).
-
-    Zero once the expert's action leads every other feasible one by ``margin``; rows with no
-    expert (-1) give 0.
-    """
-    labelled = expert >= 0
-    a_e = expert.clamp(min=0).unsqueeze(1)
-    bonus = torch.full_like(q, margin).scatter(1, a_e, 0.0)
-    best = (q + bonus).masked_fill(~feasible, -torch.inf).max(dim=1).values
-    return torch.where(labelled, best - q.gather(1, a_e).squeeze(1), torch.zeros_like(best))
-
-
 @dataclass(frozen=True)
 class LearnerConfig:
     learning_rate: float = 3e-4
     gamma: float = 0.95
     #: Transitions span this many steps (n-step returns).
     n_step: int = 3
-    #: Cut each n-step return before the first later exploratory action
-    #: (:class:`NStepTransitions`).
-    n_step_cut: bool = False
     #: The paper synchronises the target net every 1000 updates.
     target_sync_updates: int = 1000
     max_grad_norm: float = 10.0
@@ -343,13 +277,6 @@ class LearnerConfig:
     mirror: bool = True
     #: Advantage learning's alpha (:func:`action_gaps`); 0 = the plain Double-DQN target.
     action_gap: float = 0.9
-    #: The policy that is validated and saved averages the online weights exponentially
-    #: with this decay per update (0 = the online weights themselves).
-    ema_decay: float = 0.0
-    #: DQfD's margin (in the nets' rescaled units; the median gap between the two best
-    #: actions of the shipped model is about 0.1) and the weight of its loss (:func:`margin_loss`).
-    demo_margin: float = 0.1
-    demo_weight: float = 1.0
     #: How the nets encode a grid (:data:`agent.policy.model.ENCODINGS`); "speed-detail" resolves
     #: the speeds that "scaled" (the models before it) barely told apart.
     input_encoding: Encoding = "speed-detail"
@@ -373,23 +300,10 @@ class DoubleDQN:
         )
         self.updates = 0
         self.generator = torch.Generator().manual_seed(seed)
-        self.averaged = None
-        if cfg.ema_decay > 0:
-            self.averaged = AveragedModel(
-                self.online, multi_avg_fn=get_ema_multi_avg_fn(cfg.ema_decay)
-            )
-
-    @property
-    def policy_net(self) -> QNetwork:
-        """The weights to validate and save (exploration acts with the online net): the
-        average once there is one, the online net before the first update."""
-        if self.averaged is None or self.averaged.n_averaged == 0:
-            return self.online
-        return self.averaged.module
 
     def load_weights(self, net: QNetwork) -> None:
-        """Start both nets from ``net``'s weights (the average starts at the first update); a
-        net of a narrower encoding is extended to the learner's (:func:`extend_first_layer`)."""
+        """Start both nets from ``net``'s weights; a net of a narrower encoding is extended to
+        the learner's (:func:`extend_first_layer`)."""
         if extends(self.online.encoding, net.encoding):
             net = extend_first_layer(net, self.online.encoding)
         if net.encoding != self.online.encoding:
@@ -421,31 +335,21 @@ class DoubleDQN:
             rescaled,
             torch.from_numpy(feasible_actions(batch.next_obs.numpy())),
         )
-        demos = batch.expert is not None and self.cfg.demo_weight > 0
-        if self.cfg.action_gap > 0 or demos:
-            feasible = torch.from_numpy(feasible_actions(batch.obs.numpy()))
         if self.cfg.action_gap > 0:
+            feasible = torch.from_numpy(feasible_actions(batch.obs.numpy()))
             y = y - self.cfg.action_gap * action_gaps(
                 self.target, batch.obs, batch.actions, feasible
             )
-        q_all = self.online(batch.obs)
-        q = q_all.gather(1, batch.actions.unsqueeze(1)).squeeze(1)
+        q = self.online(batch.obs).gather(1, batch.actions.unsqueeze(1)).squeeze(1)
         per_sample = F.smooth_l1_loss(q, y, reduction="none")
-        if batch.weights is not None:
+        if batch.weights is not None:  # prioritised replay's importance weights
             per_sample = per_sample * batch.weights
         loss = per_sample.mean()
-        if demos:
-            # A mean over the whole batch: the demonstrations' share of the batch sets how much
-            # the margin weighs, so annealing that share anneals the imitation.
-            margins = margin_loss(q_all, batch.expert, feasible, self.cfg.demo_margin)
-            loss = loss + self.cfg.demo_weight * margins.mean()
         self.optimizer.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(self.online.parameters(), self.cfg.max_grad_norm)
         self.optimizer.step()
         self.scheduler.step()
-        if self.averaged is not None:
-            self.averaged.update_parameters(self.online)
         self.updates += 1
         if self.updates % self.cfg.target_sync_updates == 0:
             self.target.load_state_dict(self.online.state_dict())

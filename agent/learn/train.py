@@ -17,7 +17,7 @@ from tqdm import tqdm
 
 from agent.contract import DrivingConfig, crash_penalty
 from agent.contract.feasible import feasible_actions
-from agent.evaluation.evaluate import Condition, run_condition
+from agent.evaluation.evaluate import run_condition
 from agent.evaluation.results import summarize
 from agent.learn.ddqn import (
     DoubleDQN,
@@ -25,14 +25,10 @@ from agent.learn.ddqn import (
     NStepTransitions,
     PrioritizedReplayBuffer,
     ReplayBuffer,
-    join_batches,
 )
-from agent.learn.demos import DemoBuffer, DemoConfig, add_demonstrations, new_demo_buffer
+from agent.learn.simulators import SIMULATORS
 from agent.policy.checkpoint import git_commit, load_checkpoint, save_checkpoint
-from agent.policy.policies import Policy, QPolicy, masked_argmax
-
-#: Validation scenarios come from this seed, which no table uses by default.
-VALIDATION_SEED = 999_983
+from agent.policy.policies import QPolicy, masked_argmax
 
 
 def learners_contract(learner: LearnerConfig) -> DrivingConfig:
@@ -95,32 +91,17 @@ class TrainConfig:
     #: Start from this checkpoint's weights (fine-tuning, e.g. in SUMO from our simulator's model).
     init_model: str | None = None
     learner: LearnerConfig = field(default_factory=LearnerConfig)
-    #: Demonstrations of the DP optimum (our simulator only: the DP needs its known futures).
-    demos: DemoConfig = field(default_factory=DemoConfig)
 
     def __post_init__(self) -> None:
-        if self.sim == "sumo" and self.learner.mirror:
-            raise ValueError(MIRROR_IN_SUMO)
-        if self.sim == "sumo" and self.demos.episodes_per_condition:
-            raise ValueError(DEMOS_IN_SUMO)
-        if self.demos.episodes_per_condition and self.learner.crash_margin_m:
-            raise ValueError(DEMOS_WITH_MARGIN)
+        if self.sim not in SIMULATORS:
+            raise ValueError(f"unknown simulator {self.sim!r}; choose from {', '.join(SIMULATORS)}")
+        if self.learner.mirror and not SIMULATORS[self.sim].symmetric:
+            raise ValueError(f"{self.sim}: {NOT_SYMMETRIC}")
 
 
-MIRROR_IN_SUMO = (
+NOT_SYMMETRIC = (
     "mirrored replay needs left-right symmetric traffic, and SUMO's drivers keep right and "
     "overtake on the left"
-)
-
-
-DEMOS_WITH_MARGIN = (
-    "the DP plans and rewards its demonstrations with the contract's delta0, not with the "
-    "learner's widened one"
-)
-
-
-DEMOS_IN_SUMO = (
-    "demonstrations come from the DP optimum of our simulator, which needs the traffic's future"
 )
 
 
@@ -155,46 +136,23 @@ def make_buffer(cfg: TrainConfig, obs_size: int) -> ReplayBuffer:
 
 
 def make_envs(cfg: TrainConfig) -> list[gym.vector.VectorEnv]:
-    """One batched env per trained density; SUMO's is built by agent.sumo when asked for."""
-    delta0 = learners_contract(cfg.learner).delta0_m
-    if cfg.sim == "sumo":
-        from agent.sumo.env import make_vector_env  # imported late: SUMO only when needed
-
-        return [make_vector_env(cfg.num_envs, seed=cfg.seed, delta0_m=delta0)]
-    share = max(1, cfg.num_envs // len(cfg.conditions))
-    return [
-        gym.make_vec(
-            "freeway/Freeway-v0",
-            num_envs=share,
-            entry_interval_s=interval,
-            noise=noise,
-            delta0_m=delta0,
-        )
-        for interval, noise in cfg.conditions
-    ]
+    """The simulator's training envs, with the learner's delta0 (its crash margin)."""
+    return SIMULATORS[cfg.sim].make_envs(cfg, learners_contract(cfg.learner).delta0_m)
 
 
 def validate(learner: DoubleDQN, cfg: TrainConfig) -> dict[str, float]:
-    """Greedy policy on held-out scenarios of every distinct trained condition.
-
-    Returns and desired-speed shares are means over the conditions, collisions and lane
-    changes totals: selecting on one density alone picked models that crash at the others.
-    """
-    policy = QPolicy(learner.policy_net)
-    if cfg.sim == "sumo":
-        from agent.sumo.env import validation_rollouts
-
-        episodes = validation_rollouts(policy, cfg.eval_episodes, VALIDATION_SEED)
-        return _validation_row([{**e, "mean_return": e["ret"]} for e in episodes])
+    """The greedy policy on the simulator's held-out validation cells (one rollout loop)."""
+    policy = QPolicy(learner.online)
     rows = [
-        summarize(run_condition(policy, Condition(*c), cfg.eval_episodes, VALIDATION_SEED))[0]
-        for c in dict.fromkeys(cfg.conditions)
+        summarize(run_condition(policy, v.condition, v.episodes, v.seed))[0]
+        for v in SIMULATORS[cfg.sim].validation(cfg)
     ]
     return _validation_row(rows)
 
 
 def _validation_row(parts: list[dict]) -> dict[str, float]:
-    """Mean return and desired-speed share, total collisions and lane changes, over ``parts``."""
+    """Mean return and desired-speed share over the cells' rows, total collisions and lane
+    changes: the return weighs a crash against a whole scenario of speed."""
     return {
         "eval_return": float(np.mean([p["mean_return"] for p in parts])),
         "eval_collisions": int(sum(p["collisions"] for p in parts)),
@@ -215,7 +173,6 @@ def train(
     torch.set_num_threads(cfg.torch_threads)
     rng = np.random.default_rng(cfg.seed)
     total_updates = cfg.total_env_steps // cfg.num_envs * cfg.updates_per_step
-    total_updates += cfg.demos.pretrain_updates * (1 + cfg.demos.dagger_rounds)
     learner = DoubleDQN(cfg.learner, seed=cfg.seed, total_updates=total_updates)
     if cfg.init_model:
         learner.load_weights(load_checkpoint(cfg.init_model)[0])
@@ -223,12 +180,7 @@ def train(
     contract = learners_contract(cfg.learner)  # the one whose crash penalty the envs charge
     obs = [env.reset(seed=cfg.seed + 1000 * k)[0] for k, env in enumerate(envs)]
     buffer = make_buffer(cfg, obs[0].shape[1])
-    demos = make_demos(cfg, obs[0].shape[1], progress)
-
-    n_step = [
-        NStepTransitions(cfg.learner.n_step, cfg.learner.gamma, len(o), cfg.learner.n_step_cut)
-        for o in obs
-    ]
+    n_step = [NStepTransitions(cfg.learner.n_step, cfg.learner.gamma, len(o)) for o in obs]
     n_per_step = sum(o.shape[0] for o in obs)
 
     log_path = out / "train_log.csv"
@@ -274,20 +226,13 @@ def train(
         }
         if cfg.keep_checkpoints:
             kept = out / "checkpoints" / f"step-{env_steps:08d}.pt"
-            save_checkpoint(kept, learner.policy_net, meta)
+            save_checkpoint(kept, learner.online, meta)
         if best is not None and not _better(row, best):
             return best
-        save_checkpoint(out / "model.pt", learner.policy_net, meta)
+        save_checkpoint(out / "model.pt", learner.online, meta)
         return row
 
-    if demos is not None:
-        losses += pretrain(learner, demos, cfg, progress)
-        per, first = cfg.demos.dagger_episodes_per_condition, cfg.demos.episodes_per_condition
-        for r in range(cfg.demos.dagger_rounds):
-            driver = QPolicy(learner.policy_net)
-            fill_demos(demos, cfg, per, first + r * per, f"DAgger {r + 1}", progress, driver)
-            losses += pretrain(learner, demos, cfg, progress)
-    if cfg.init_model or (demos is not None and cfg.demos.pretrain_updates):
+    if cfg.init_model:
         # Fine-tuning must beat where it starts: the initial weights are the first candidate.
         best = checkpoint(0, cfg.eps_start, best)
     while env_steps < cfg.total_env_steps:
@@ -309,9 +254,7 @@ def train(
                 episodes += int(done.sum())
                 recent_returns += [float(r) for r in np.asarray(info["episode"]["r"])[done]]
             rewards = charged_rewards(rewards, terminated, cfg.learner.crash_weight, contract)
-            transitions = n_step[k].push(
-                obs[k], actions, rewards, real_next, terminated, done, actions != greedy
-            )
+            transitions = n_step[k].push(obs[k], actions, rewards, real_next, terminated, done)
             if transitions:
                 buffer.add(*transitions)
             obs[k] = next_obs
@@ -319,14 +262,10 @@ def train(
         bar.update(n_per_step)
         if buffer.size >= cfg.learning_starts:
             buffer.set_progress(min(1.0, env_steps / cfg.total_env_steps))
-            n_demo = demo_share(cfg, env_steps) if demos is not None else 0
             for _ in range(cfg.updates_per_step):
-                batch = buffer.sample(cfg.batch_size - n_demo)
-                if n_demo:
-                    batch = join_batches(batch, demos.sample(n_demo))
+                batch = buffer.sample(cfg.batch_size)
                 stats = learner.update(batch)
-                td_abs = stats.pop("td_abs")
-                buffer.update_priorities(batch.indices, td_abs[: len(batch.indices)])
+                buffer.update_priorities(batch.indices, stats.pop("td_abs"))
                 losses.append(stats)
         out_of_time = cfg.max_wall_s > 0 and time.perf_counter() - start > cfg.max_wall_s
         if out_of_time:
@@ -342,61 +281,6 @@ def train(
         env.close()
     plot_learning_curve(rows, out / "learning_curve.png")
     return {"best": best, "rows": rows}
-
-
-def demo_share(cfg: TrainConfig, step: int) -> int:
-    """Demonstrations per batch at ``step``: linear from the start's share to the end's."""
-    d = cfg.demos
-    frac = min(1.0, step / cfg.total_env_steps)
-    return round(
-        cfg.batch_size * (d.batch_fraction + frac * (d.batch_fraction_end - d.batch_fraction))
-    )
-
-
-def make_demos(cfg: TrainConfig, obs_size: int, progress: bool) -> DemoBuffer | None:
-    """The DP's demonstrations on every trained condition, or None when there are none."""
-    per = cfg.demos.episodes_per_condition
-    if not per:
-        return None
-    demos = new_demo_buffer(len(cfg.conditions), cfg.demos, obs_size, cfg.seed)
-    fill_demos(demos, cfg, per, 0, "DP demos", progress)
-    return demos
-
-
-def fill_demos(
-    demos: DemoBuffer,
-    cfg: TrainConfig,
-    per_condition: int,
-    first_episode: int,
-    desc: str,
-    progress: bool,
-    driver: Policy | None = None,
-) -> None:
-    """Add ``per_condition`` labelled scenarios of every trained condition, with a progress bar."""
-    total = per_condition * len(cfg.conditions)
-    with tqdm(total=total, unit="scenario", desc=desc, disable=not progress) as bar:
-        add_demonstrations(
-            demos,
-            cfg.conditions,
-            cfg.demos,
-            cfg.learner.n_step,
-            cfg.learner.gamma,
-            cfg.seed,
-            per_condition,
-            first_episode=first_episode,
-            driver=driver,
-            on_episodes=bar.update,
-        )
-
-
-def pretrain(learner: DoubleDQN, demos: DemoBuffer, cfg: TrainConfig, progress: bool) -> list:
-    """DQfD's pre-training: ``pretrain_updates`` updates on demonstrations alone."""
-    stats = []
-    for _ in tqdm(range(cfg.demos.pretrain_updates), desc="pre-train", disable=not progress):
-        row = learner.update(demos.sample(cfg.batch_size))
-        row.pop("td_abs")
-        stats.append(row)
-    return stats
 
 
 def _better(row: dict, best: dict) -> bool:

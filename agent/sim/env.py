@@ -161,21 +161,10 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
         return obs, res.reward, res.terminated, res.truncated, info
 
     def _episode_info(self, done: np.ndarray) -> dict[str, np.ndarray]:
-        """Every slot's metrics (valid where ``done``): return ``r`` and length ``l`` as
-        gymnasium's RecordEpisodeStatistics names them, and the contract's metrics."""
+        """Every slot's metrics (valid where ``done``): the contract's, and return ``r`` and
+        length ``l`` as gymnasium's RecordEpisodeStatistics names them."""
         s = self.batch.stats
-        steps = np.maximum(s.steps, 1)
-        return {
-            "r": s.ret.copy(),
-            "l": s.steps.copy(),
-            "steps": s.steps.astype(np.int64),
-            "collisions": s.collisions.astype(np.int64),
-            "lane_changes": s.lane_changes.astype(np.int64),
-            "desired_speed_pct": 100.0 * s.at_desired_speed / steps,
-            "mean_speed_mps": s.speed_sum / steps,
-            "ret": s.ret.copy(),
-            "_r": done,
-        }
+        return {"r": s.ret.copy(), "l": s.steps.copy(), **s.metrics(), "_r": done}
 
 
 class FreewayEnv(gym.Env):

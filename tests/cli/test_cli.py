@@ -146,7 +146,6 @@ def test_same_seed_same_scenarios_for_every_policy(tmp_path, model):
         (["train", "--conditions", "fast"], "is not INTERVAL:NOISE"),
         (["train", "--per-alpha", "2"], "--per-alpha"),
         (["train", "--action-gap", "1"], "--action-gap: must be in [0, 1)"),
-        (["train", "--ema-decay", "-0.1"], "--ema-decay: must be in [0, 1)"),
         (["train", "--n-step", "0"], "--n-step: must be >= 1"),
         (["train", "--sim", "sumo", "--mirror"], "--mirror: mirrored replay needs left-right"),
         (["train", "--input-encoding", "polar"], "--input-encoding: invalid choice"),

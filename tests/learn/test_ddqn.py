@@ -88,47 +88,6 @@ def test_n_step_transitions_by_hand():
     assert ns.queues[0] == type(ns.queues[0])()
 
 
-def test_n_step_cut_stops_returns_before_an_exploratory_action():
-    obs = [np.array([[float(t)]]) for t in range(6)]
-    no = np.array([False])
-
-    def run(cut: bool, explored_at: int):
-        ns = NStepTransitions(n=3, gamma=0.5, num_envs=1, cut_at_exploration=cut)
-        out = []
-        for t in range(5):
-            flag = np.array([t == explored_at])
-            out.append(
-                ns.push(obs[t], np.array([t]), np.array([1.0 + t]), obs[t + 1], no, no, flag)
-            )
-        return [o for o in out if o]
-
-    # Step 1's action is exploratory: the transition from step 0 keeps only its own reward
-    # and bootstraps from step 1's state with gamma^1; the one from step 1 is whole (an
-    # exploratory first action is what Q(s, a) is about).
-    (o0, _, r0, n0, _, d0), (o1, _, r1, n1, _, d1), (o2, _, r2, n2, _, d2) = run(True, 1)
-    assert (o0[0, 0], r0[0], n0[0, 0], d0[0]) == (0, 1.0, 1, 0.5)
-    assert (o1[0, 0], r1[0], n1[0, 0], d1[0]) == (1, 2 + 0.5 * 3 + 0.25 * 4, 4, 0.125)
-    assert (o2[0, 0], r2[0], n2[0, 0], d2[0]) == (2, 3 + 0.5 * 4 + 0.25 * 5, 5, 0.125)
-    # Without the cut the same steps give whole three-step returns.
-    (o0, _, r0, n0, _, d0), *_ = run(False, 1)
-    assert (r0[0], n0[0, 0], d0[0]) == (1 + 0.5 * 2 + 0.25 * 3, 3, 0.125)
-    # A cut before a crash: the earlier transition bootstraps (not terminated), the later
-    # ones see the crash.
-    ns = NStepTransitions(n=3, gamma=0.5, num_envs=1, cut_at_exploration=True)
-    ns.push(obs[0], np.array([0]), np.array([1.0]), obs[1], no, no, no)
-    _, a, ret, nxt, term, disc = ns.push(
-        obs[1],
-        np.array([1]),
-        np.array([-8.0]),
-        obs[2],
-        np.array([True]),
-        np.array([True]),
-        np.array([True]),
-    )
-    assert a.tolist() == [0, 1] and ret.tolist() == [1.0, -8.0]
-    assert nxt[:, 0].tolist() == [1, 2] and term.tolist() == [0, 1] and disc.tolist() == [0.5, 0.5]
-
-
 def test_prioritized_replay_samples_in_proportion_and_weights_undo_it():
     buf = PrioritizedReplayBuffer(capacity=8, obs_size=1, seed=0, alpha=1.0)
     obs = np.arange(4, dtype=np.float32)[:, None]
@@ -151,12 +110,17 @@ def test_prioritized_replay_samples_in_proportion_and_weights_undo_it():
 
 
 def test_uniform_buffer_ignores_priorities():
-    buf = ReplayBuffer(capacity=4, obs_size=1, seed=0)
+    """update_priorities is a no-op on uniform replay, so the trainer needs no branch: a
+    buffer told that one slot's error is huge samples exactly as its untold twin."""
+    told, untold = ReplayBuffer(capacity=4, obs_size=1, seed=0), ReplayBuffer(4, 1, seed=0)
     obs = np.zeros((4, 1), dtype=np.float32)
-    buf.add(obs, np.arange(4), np.zeros(4), obs, np.zeros(4), np.ones(4))
-    batch = buf.sample(8)
+    for buf in (told, untold):
+        buf.add(obs, np.arange(4), np.zeros(4), obs, np.zeros(4), np.ones(4))
+    batch = told.sample(8)
     assert batch.weights is None
-    buf.update_priorities(batch.indices, np.ones(8))  # a no-op, so the trainer needs no branch
+    np.testing.assert_array_equal(batch.indices, untold.sample(8).indices)
+    told.update_priorities(np.array([3]), np.array([1e6]))
+    np.testing.assert_array_equal(told.sample(256).indices, untold.sample(256).indices)
 
 
 def test_mirrored_transitions_are_ones_the_simulator_makes():
@@ -203,29 +167,6 @@ def test_mirror_batch_reflects_a_random_half():
     ]
 
 
-def test_averaged_policy_follows_the_online_weights_exponentially():
-    learner = DoubleDQN(LearnerConfig(ema_decay=0.5), seed=0, total_updates=10)
-    rng = np.random.default_rng(0)
-    buf = ReplayBuffer(64, 525, seed=0)
-    buf.add(
-        rng.uniform(0, 20, (64, 525)).astype(np.float32),
-        rng.integers(0, 7, 64),
-        rng.normal(size=64),
-        rng.uniform(0, 20, (64, 525)).astype(np.float32),
-        np.zeros(64),
-        np.full(64, 0.9),
-    )
-    expected = None
-    for _ in range(3):
-        learner.update(buf.sample(32))
-        w = learner.online.layers[0].weight.detach().clone()
-        expected = w if expected is None else 0.5 * expected + 0.5 * w
-    assert torch.allclose(learner.policy_net.layers[0].weight, expected)
-    assert not torch.allclose(learner.policy_net.layers[0].weight, learner.online.layers[0].weight)
-    plain = DoubleDQN(LearnerConfig(ema_decay=0.0), seed=0)
-    assert plain.policy_net is plain.online
-
-
 def test_action_gaps_by_hand_over_feasible_actions_only():
     target = FixedQ([[1.0, 5.0, 2.0], [3.0, 0.0, 4.0]])
     obs = torch.tensor([[0.0], [0.0], [1.0]])
@@ -234,3 +175,19 @@ def test_action_gaps_by_hand_over_feasible_actions_only():
     # Row 0: best feasible is 2 (action 1's 5 is infeasible), action 0 has 1 -> gap 1.
     # Row 1: action 2 is the best -> 0. Row 2: best 4, action 1 has 0 -> 4.
     assert torch.equal(gaps, torch.tensor([1.0, 0.0, 4.0]))
+
+
+def test_an_update_weighs_each_sample_by_its_importance_weight():
+    """Prioritised replay's weights reach the loss: with every weight 0 an update moves no
+    weight, with none (uniform replay) it does."""
+    rng = np.random.default_rng(0)
+    buf = ReplayBuffer(64, 525, seed=0)
+    grids = rng.uniform(0, 20, (64, 525)).astype(np.float32)
+    buf.add(grids, rng.integers(0, 7, 64), rng.normal(size=64), grids, np.zeros(64), np.ones(64))
+    batch = buf.sample(32)
+    for weights, moves in ((torch.zeros(32), False), (None, True)):
+        learner = DoubleDQN(LearnerConfig(), seed=0, total_updates=10)
+        before = learner.online.layers[0].weight.detach().clone()
+        stats = learner.update(batch._replace(weights=weights))
+        assert stats["td_abs"].shape == (32,) and learner.updates == 1
+        assert (not torch.equal(learner.online.layers[0].weight, before)) is moves

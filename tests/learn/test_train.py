@@ -12,7 +12,6 @@ import torch
 from agent.cli import main
 from agent.contract import Action, DrivingConfig, crash_penalty
 from agent.learn.ddqn import DoubleDQN, LearnerConfig
-from agent.learn.demos import DemoConfig
 from agent.learn.train import TrainConfig, charged_rewards, train, validate
 from agent.policy.checkpoint import load_checkpoint, save_checkpoint
 from agent.policy.model import QNetwork
@@ -30,6 +29,9 @@ TINY = dict(
 #: A tiny run on the command line, for the tests of --init.
 TINY_CLI = ["--num-envs", "4", "--steps", "64", "--learning-starts", "32"]
 TINY_CLI += ["--eval-every", "64", "--eval-episodes", "1", "--updates-per-step", "1"]
+
+#: The log's wall-time columns, which differ from run to run.
+TIMINGS = ("steps_per_s", "wall_s")
 
 
 @pytest.mark.slow
@@ -52,8 +54,6 @@ def test_training_writes_model_log_and_curve(tmp_path):
             "--mirror",
             "--action-gap",
             "0.9",
-            "--ema-decay",
-            "0.99",
         ]
     )
     assert code == 0
@@ -61,7 +61,7 @@ def test_training_writes_model_log_and_curve(tmp_path):
     assert meta["command"].startswith("freeway train")
     assert meta["train_config"]["total_env_steps"] == 4096
     learner = meta["train_config"]["learner"]
-    assert (learner["mirror"], learner["action_gap"], learner["ema_decay"]) == (True, 0.9, 0.99)
+    assert (learner["mirror"], learner["action_gap"]) == (True, 0.9)
     rows = list(csv.DictReader((tmp_path / "train_log.csv").open()))
     assert [int(r["env_steps"]) for r in rows] == [2048, 4096]
     assert float(rows[-1]["loss"]) > 0
@@ -72,21 +72,24 @@ def test_training_writes_model_log_and_curve(tmp_path):
     "learner",
     [
         LearnerConfig(mirror=False, action_gap=0.0, input_encoding="scaled"),
-        LearnerConfig(mirror=True, action_gap=0.9, ema_decay=0.99),
+        LearnerConfig(mirror=True, action_gap=0.9),
     ],
-    ids=["plain-double-dqn-scaled", "mirror-gap-ema-speed-detail"],
+    ids=["plain-double-dqn-scaled", "mirror-gap-speed-detail"],
 )
 def test_same_seed_same_training(tmp_path, learner):
+    """The same seed gives the same weights and the same log (bar the timing columns)."""
+
     def run(name, seed):
         out = tmp_path / name
         train(TrainConfig(seed=seed, learner=learner, **TINY), out, "test", progress=False)
-        return hashlib.sha256((out / "train_log.csv").read_bytes().split(b"steps_per_s")[0]), (
-            load_checkpoint(out / "model.pt")[1]["checksum"]
-        )
+        with (out / "train_log.csv").open() as f:
+            rows = [{k: v for k, v in r.items() if k not in TIMINGS} for r in csv.DictReader(f)]
+        log = hashlib.sha256(repr(rows).encode()).hexdigest()
+        return log, load_checkpoint(out / "model.pt")[1]["checksum"]
 
     a, b, c = run("a", 1), run("b", 1), run("c", 2)
-    assert a[1] == b[1]
-    assert a[1] != c[1]
+    assert a == b
+    assert a[0] != c[0] and a[1] != c[1]
 
 
 def test_crash_weight_charges_crashes_only_and_changes_what_is_learned(tmp_path):
@@ -186,27 +189,6 @@ def test_fine_tuning_keeps_the_initial_weights_unless_beaten(tmp_path):
     assert kept["checksum"] == load_checkpoint(init)[1]["checksum"]
 
 
-def test_training_with_demonstrations_and_dagger_is_reproducible(tmp_path):
-    demos = DemoConfig(
-        episodes_per_condition=1,
-        pretrain_updates=20,
-        dagger_rounds=1,
-        dagger_episodes_per_condition=1,
-        batch_fraction_end=0.0,
-    )
-    tiny = {**TINY, "total_env_steps": 1024, "conditions": ((2.0, 0.0), (1.0, 0.05))}
-
-    def run(name):
-        out = tmp_path / name
-        train(TrainConfig(seed=1, demos=demos, **tiny), out, "test", progress=False)
-        rows = list(csv.DictReader((out / "train_log.csv").open()))
-        return [r["env_steps"] for r in rows], load_checkpoint(out / "model.pt")[1]["checksum"]
-
-    a, b = run("a"), run("b")
-    assert a[0] == ["0", "1024"]  # the pre-trained weights are the first candidate
-    assert a == b
-
-
 def test_fine_tuning_takes_the_encoding_of_its_initial_weights(tmp_path, capsys):
     init = tmp_path / "init.pt"
     save_checkpoint(init, QNetwork(encoding="speed-detail"), {"command": "test"})
@@ -222,6 +204,25 @@ def test_fine_tuning_takes_the_encoding_of_its_initial_weights(tmp_path, capsys)
         DoubleDQN(LearnerConfig(input_encoding="scaled")).load_weights(
             QNetwork(encoding="speed-detail")
         )
+
+
+def test_fine_tuning_from_a_checkpoint_saved_with_since_removed_settings(tmp_path):
+    """Older checkpoints record settings the trainer no longer has (demonstrations, the
+    weights' average, the n-step cut): they still load, drive and start a run."""
+    from agent.policy.policies import QPolicy
+
+    torch.manual_seed(0)
+    init = tmp_path / "old.pt"
+    learner = {"value_rescaling": True, "reward_scale": 0.01, "ema_decay": 0.99}
+    learner |= {"n_step_cut": True, "demo_margin": 0.1, "demo_weight": 1.0}
+    legacy = {"sim": "freeway", "demos": {"episodes_per_condition": 4}, "learner": learner}
+    save_checkpoint(init, QNetwork(), {"command": "old", "train_config": legacy})
+    assert QPolicy.from_checkpoint(init).rescaled
+    out = tmp_path / "tuned"
+    assert main(["train", "--init", str(init), "--out", str(out), *TINY_CLI]) == 0
+    saved = load_checkpoint(out / "model.pt")[1]["train_config"]
+    assert saved["init_model"] == str(init)
+    assert "demos" not in saved and not {"ema_decay", "n_step_cut"} & set(saved["learner"])
 
 
 def test_fine_tuning_may_widen_the_encoding_and_starts_from_the_same_q_values(tmp_path):
@@ -297,13 +298,6 @@ def test_eps_end_is_the_rate_kept_after_the_first_quarter(tmp_path, capsys):
     assert exc.value.code == 2 and "--eps-end" in capsys.readouterr().err
 
 
-def test_n_step_cut_is_a_learner_setting_saved_with_the_model(tmp_path):
-    assert main(["train", "--out", str(tmp_path), "--n-step-cut", *TINY_CLI]) == 0
-    saved = load_checkpoint(tmp_path / "model.pt")[1]["train_config"]
-    assert saved["learner"]["n_step_cut"] is True
-    assert TrainConfig().learner.n_step_cut is False
-
-
 def test_crash_margin_widens_the_learners_collisions_only(tmp_path, capsys):
     """--crash-margin M: the training traffic counts a gap of delta0 + M as a collision;
     validation (and every table) keeps the contract's delta0. SUMO's side:
@@ -330,8 +324,6 @@ def test_crash_margin_widens_the_learners_collisions_only(tmp_path, capsys):
     # Validation drives the contract's traffic whatever the margin: the same row for both.
     learner = DoubleDQN(cfg.learner, seed=0, total_updates=1)
     assert validate(learner, cfg) == validate(learner, TrainConfig(**TINY))
-    with pytest.raises(ValueError, match="contract's delta0"):
-        TrainConfig(learner=cfg.learner, demos=DemoConfig(episodes_per_condition=1))
 
     assert main(["train", "--out", str(tmp_path), "--crash-margin", "1", *TINY_CLI]) == 0
     saved = load_checkpoint(tmp_path / "model.pt")[1]["train_config"]

@@ -1,0 +1,94 @@
+"""The simulators the trainer drives, behind one face: training envs and validation cells.
+
+The training loop (:func:`agent.learn.train.train`) never asks which simulator it drives: it
+takes a :class:`Simulator` and uses its vector envs and its validation conditions. SUMO is
+imported only when a SUMO simulator builds its envs.
+"""
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import gymnasium as gym
+
+from agent.evaluation.conditions import Condition, FreewayCondition, SumoCondition
+
+if TYPE_CHECKING:
+    from agent.learn.train import TrainConfig
+
+#: Validation scenarios come from this seed (SUMO's condition k from this + k).
+VALIDATION_SEED = 999_983
+
+
+@dataclass(frozen=True)
+class Validation:
+    """One validation cell: ``episodes`` scenarios of ``condition`` from ``seed``."""
+
+    condition: Condition
+    episodes: int
+    seed: int
+
+
+@dataclass(frozen=True)
+class Simulator:
+    """What the trainer needs of a simulator."""
+
+    name: str
+    #: The training envs for a config and the learner's delta0 (widened by a crash margin).
+    make_envs: Callable[["TrainConfig", float], list[gym.vector.VectorEnv]]
+    #: The held-out cells a checkpoint is validated on.
+    validation: Callable[["TrainConfig"], list[Validation]]
+    #: Left-right symmetric traffic, so mirrored replay is sound.
+    symmetric: bool
+
+
+def _freeway_envs(cfg: "TrainConfig", delta0_m: float) -> list[gym.vector.VectorEnv]:
+    """One natively batched env per trained condition, an equal share of the envs each."""
+    share = max(1, cfg.num_envs // len(cfg.conditions))
+    return [
+        gym.make_vec(
+            "freeway/Freeway-v0",
+            num_envs=share,
+            entry_interval_s=interval,
+            noise=noise,
+            delta0_m=delta0_m,
+        )
+        for interval, noise in cfg.conditions
+    ]
+
+
+def _freeway_validation(cfg: "TrainConfig") -> list[Validation]:
+    """Every distinct trained condition: selecting on one density alone picked models that
+    crash at the others."""
+    return [
+        Validation(FreewayCondition(*c), cfg.eval_episodes, VALIDATION_SEED)
+        for c in dict.fromkeys(cfg.conditions)
+    ]
+
+
+def _sumo_envs(cfg: "TrainConfig", delta0_m: float) -> list[gym.vector.VectorEnv]:
+    from agent.sumo.env import make_vector_env
+
+    return [make_vector_env(cfg.num_envs, seed=cfg.seed, delta0_m=delta0_m)]
+
+
+def _sumo_validation(cfg: "TrainConfig") -> list[Validation]:
+    """The paper's four SUMO conditions, the episodes shared out among them."""
+    from agent.sumo.env import TRAIN_CONDITIONS
+
+    n = len(TRAIN_CONDITIONS)
+    cells = [
+        Validation(
+            SumoCondition(slow, sigma),
+            cfg.eval_episodes // n + (k < cfg.eval_episodes % n),
+            VALIDATION_SEED + k,
+        )
+        for k, (slow, sigma) in enumerate(TRAIN_CONDITIONS)
+    ]
+    return [c for c in cells if c.episodes > 0]
+
+
+SIMULATORS: dict[str, Simulator] = {
+    "freeway": Simulator("freeway", _freeway_envs, _freeway_validation, symmetric=True),
+    "sumo": Simulator("sumo", _sumo_envs, _sumo_validation, symmetric=False),
+}
