@@ -1,8 +1,9 @@
 """Plain SUMO stepping vs stepping with the bridge, per 0.1 s step (printed, not asserted).
 
 Both run the same 600 veh/lane/h freeway on libsumo in this process: "plain" reloads and steps
-with no ego control at all; "bridge" runs full episodes of the policy ego (subscriptions, grid,
-policy, 10 speed set-points per second). Usage: ``python bench/bench_sumo.py [EPISODES]``.
+with no ego control at all; "bridge" runs full episodes of the policy ego through Sumo-v0 and
+the rollout loop (subscriptions, grid, policy, 10 speed set-points per second).
+Usage: ``python bench/bench_sumo.py [EPISODES]``.
 """
 
 import sys
@@ -10,10 +11,12 @@ import tempfile
 import time
 from pathlib import Path
 
-from agent.evaluation.batch import run_episode
+from agent.evaluation.conditions import single_env
+from agent.evaluation.rollout import rollout
 from agent.policy.policies import KeepPolicy
-from agent.sumo.bridge import SumoEpisode, episode_spec
+from agent.sumo.bridge import SumoEpisode
 from agent.sumo.config import EgoDriver, SumoConfig
+from agent.sumo.env import SumoEnv
 from agent.sumo.runner import SumoRunner, sumo_args
 from agent.sumo.scenario import write_variant
 
@@ -30,11 +33,11 @@ def main(episodes: int = 20) -> None:
         for _ in range(steps):
             runner.step()
     plain_ms = 1e3 * (time.perf_counter() - t0) / (episodes * steps)
-    ep = SumoEpisode(runner, files, EgoDriver.POLICY, cfg)
+    env = single_env(SumoEnv(episode=SumoEpisode(runner, files, EgoDriver.POLICY, cfg)))
     policy, sim_steps = KeepPolicy(), 0
     t0 = time.perf_counter()
-    for i in range(episodes):
-        run_episode(ep, episode_spec(f"b{i}", 0, i, 3), policy, trajectories=False)
+    for i in range(episodes):  # the rollout loop, one episode at a time, as the batch workers
+        rollout(env, policy, 1, seed=0, first_episode=i)
         sim_steps += int(round((runner.time_s()) / dt))
     bridge_ms = 1e3 * (time.perf_counter() - t0) / sim_steps
     runner.close()

@@ -7,8 +7,10 @@ from pathlib import Path
 from pydantic import Field, SecretStr, field_validator, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-#: Where `freeway train` writes the shipped model; the service's default.
-DEFAULT_MODEL_PATH = Path("models/freeway/tuned/model.pt")
+from agent.policy.registry import DEFAULT_MODEL
+
+#: The shipped model of our simulator (``agent.policy.registry``): the service's default.
+DEFAULT_MODEL_PATH = DEFAULT_MODEL
 
 
 class Settings(BaseSettings):

@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from agent.cli.common import int_at_least
+from agent.policy.registry import DEFAULT_SUMO_MODEL
 
 REPO = Path(__file__).resolve().parents[2]
 COMPOSE_FILE = REPO / "docker-compose.yml"
@@ -67,7 +68,7 @@ class CosimPlan:
 
     sumo_port: int = 8813
     service_port: int = 8000
-    model: str = "models/sumo/model.pt"
+    model: str = str(DEFAULT_SUMO_MODEL.relative_to(REPO))
     sumocfg: str = "sumo_scenarios/freeway.sumocfg"
     out: str = "runs/cosim"
     policy: str = "rl"
@@ -367,8 +368,6 @@ def main(args: argparse.Namespace) -> int:
     if args.cosim_command == "compose":
         Path(args.compose_out).write_text(compose_text())
         return 0
-    from agent.policy.registry import DEFAULT_SUMO_MODEL
-
     plan = CosimPlan(
         sumo_port=free_port(),
         service_port=free_port(),
