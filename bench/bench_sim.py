@@ -2,7 +2,8 @@
 
     .venv/bin/python bench/bench_sim.py [--train-seconds 120]
 
-1. environment steps per second: our batched simulator raw (1,024 scenarios), the same through
+1. environment steps per second, random actions (so many episodes end in a crash and the next
+   scenario is drawn at once): our batched simulator raw (1,024 scenarios), the same through
    gymnasium (``gym.make_vec("freeway/Freeway-v0", num_envs=1024)``, autoreset and infos
    included: what the trainer and the rollout loop drive), our single env, and highway-env's
    ``highway-fast-v0`` (the field's usual Python simulator), same machine, same run;
@@ -28,17 +29,22 @@ from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import TrafficConfig
 
 
-def steps_per_s_batched(n: int = 1024, steps: int = 300) -> float:
+def steps_per_s_batched(n: int = 1024, seconds: float = 5.0) -> float:
+    """The raw batch doing the vector env's work: random actions, and every finished scenario
+    replaced by the next one (drawn from its seed) and observed in the same step."""
     batch = FreewayBatch(n)
     batch.load_seeded(range(n), 0, range(n))
     rng = np.random.default_rng(0)
-    actions = rng.integers(0, 7, size=(steps, n))
-    t = time.perf_counter()
-    for k in range(steps):
-        batch.step(actions[k])
-        if k % 60 == 59:
-            batch.load_seeded(range(n), k, range(n))
-    return n * steps / (time.perf_counter() - t)
+    steps, next_episode, t = 0, n, time.perf_counter()
+    while time.perf_counter() - t < seconds:
+        res = batch.step(rng.integers(0, 7, size=n))
+        done = np.nonzero(res.terminated | res.truncated)[0]
+        if len(done):
+            batch.load_seeded(done, 0, range(next_episode, next_episode + len(done)))
+            next_episode += len(done)
+            batch.observe(slots=done)
+        steps += n
+    return steps / (time.perf_counter() - t)
 
 
 def steps_per_s_vector(n: int = 1024, seconds: float = 5.0) -> float:
