@@ -7,8 +7,10 @@ SEED ?= 0
 EPISODES ?= 20
 NET ?=
 POLICY ?= rl
+# Output folder of demo and scenario (default runs/demo, runs/scenario): make demo OUT=runs/x
+OUT ?=
 
-TABLE_EPISODES ?= 100
+TABLE_EPISODES ?= 300
 RESULTS := docs/results
 
 .PHONY: setup test test-fast demo train train-sumo bench tables scenario serve cosim lint clean
@@ -34,7 +36,7 @@ lint: setup
 
 # The main job: SUMO in-process (libsumo), the shipped SUMO model, SUMO's own drivers beside it.
 demo: setup
-	$(BIN)/freeway table3 --episodes $(or $(DEMO_EPISODES),10) --seed $(SEED) --out runs/demo
+	$(BIN)/freeway table3 --episodes $(or $(DEMO_EPISODES),10) --seed $(SEED) --out $(or $(OUT),runs/demo) --overwrite
 
 # Two stages: 3M steps with exploration, then 0.8M greedy-ish steps at a lower learning rate.
 # Both with the learner's defaults: mirrored replay, advantage learning (alpha 0.9) and the
@@ -56,13 +58,13 @@ train-sumo: setup
 		--eval-every 20000 --eval-episodes 200 --out models/sumo
 
 tables: setup
-	$(BIN)/freeway table1 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table1
-	$(BIN)/freeway table2 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table2
-	$(BIN)/freeway table3 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table3
+	$(BIN)/freeway table1 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table1 --overwrite
+	$(BIN)/freeway table2 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table2 --overwrite
+	$(BIN)/freeway table3 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table3 --overwrite
 	$(BIN)/freeway report $(RESULTS)/table1 $(RESULTS)/table2 $(RESULTS)/table3
 
 scenario: setup
-	$(BIN)/freeway scenario $(if $(NET),--net $(NET)) --policy $(POLICY) --episodes $(EPISODES) --seed $(SEED) --out runs/scenario
+	$(BIN)/freeway scenario $(if $(NET),--net $(NET)) --policy $(POLICY) --episodes $(EPISODES) --seed $(SEED) --out $(or $(OUT),runs/scenario) $(if $(RESUME),--resume,--overwrite)
 
 serve: setup
 	$(BIN)/freeway serve

@@ -8,14 +8,16 @@ from threadpoolctl import threadpool_limits
 
 from agent.policy.policies import QPolicy
 from service.deps import document_api_key
-from service.errors import install_error_handlers
+from service.errors import InternalErrorMiddleware, install_error_handlers
 from service.fastjson import warm_up
 from service.metrics import Metrics, MetricsMiddleware
 from service.routes import act, health, model
+from service.routes.docs import DOCS_URL, REDOC_URL, install_docs
 from service.settings import Settings, get_settings
 
 DESCRIPTION = """The Double-DQN freeway policy over HTTP: POST a 3 x 175 tile grid, get one of the
-seven actions. Bad input is answered with a 4xx whose `detail` names the problem."""
+seven actions. Bad input is answered with a 4xx whose `detail` names the problem; a bug of the
+service with a 500 and a `request_id`, the same as in its log and the `X-Request-ID` header."""
 
 
 def create_app(settings: Settings | None = None, policy: QPolicy | None = None) -> FastAPI:
@@ -34,7 +36,13 @@ def create_app(settings: Settings | None = None, policy: QPolicy | None = None) 
         with threadpool_limits(limits=settings.blas_threads, user_api="blas"):
             yield
 
-    app = FastAPI(title="freeway-ddqn policy", description=DESCRIPTION, lifespan=lifespan)
+    app = FastAPI(
+        title="freeway-ddqn policy",
+        description=DESCRIPTION,
+        lifespan=lifespan,
+        docs_url=None,  # install_docs: the same pages, their assets served here (offline)
+        redoc_url=None,
+    )
     app.state.settings = settings
     app.state.metrics = Metrics()
     # The action routes go straight into the app's route list: an included router is matched
@@ -42,9 +50,12 @@ def create_app(settings: Settings | None = None, policy: QPolicy | None = None) 
     app.router.routes.extend(act.router.routes)
     for router in (model.router, health.router):
         app.include_router(router)
+    install_docs(app)
     install_error_handlers(app)
     document_api_key(app)
     # Included routers are resolved lazily by FastAPI, so their paths come from the schema.
-    routes = frozenset(app.openapi()["paths"]) | {app.openapi_url or "", app.docs_url or ""}
+    routes = frozenset(app.openapi()["paths"]) | {app.openapi_url or "", DOCS_URL, REDOC_URL}
+    # Added first, so it runs inside the metrics middleware, which then counts its 500s.
+    app.add_middleware(InternalErrorMiddleware)
     app.add_middleware(MetricsMiddleware, metrics=app.state.metrics, routes=routes)
     return app

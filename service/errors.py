@@ -1,17 +1,31 @@
-"""The JSON response class and the exception handlers: bad input is always a 4xx, never a 5xx."""
+"""The JSON response class and the error handling: bad input is a 4xx, a bug of ours a 500.
+
+A request the client must fix (``InputError``, a body FastAPI could not validate, a missing key)
+is answered with a 4xx whose ``detail`` names the problem. Anything else that escapes a route is
+ours: ``InternalErrorMiddleware`` logs it with its traceback and a request id, and answers 500
+with ``{"error": "internal error", "request_id": ...}`` and the same id in ``X-Request-ID``, so
+that a client's report can be matched with the log line. It never passes a bug off as bad input.
+"""
 
 import logging
+import re
+import uuid
 from typing import Any
 
 import orjson
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from starlette.responses import Response
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from service.grids import InputError
-from service.schemas import ErrorResponse
+from service.schemas import ErrorResponse, InternalErrorResponse
 
 log = logging.getLogger("service")
+
+REQUEST_ID_HEADER = "X-Request-ID"
+#: A client's (or a proxy's) own request id is kept when it looks like one; else one is made.
+_CLIENT_REQUEST_ID = re.compile(r"[A-Za-z0-9._:-]{1,128}")
 
 #: Documented on every route that reads a body.
 ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
@@ -22,6 +36,10 @@ ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
         413: "body or batch over its limit",
         422: "wrong shape, type or value; detail names the position",
     }.items()
+}
+ERROR_RESPONSES[500] = {
+    "model": InternalErrorResponse,
+    "description": f"a bug of the service, logged under request_id (also in {REQUEST_ID_HEADER})",
 }
 
 
@@ -52,13 +70,59 @@ async def _validation_error(_: Request, exc: Exception) -> Response:
     return error(422, "; ".join(parts) or "invalid request")
 
 
-async def _unexpected(request: Request, exc: Exception) -> Response:
-    """Last resort: whatever a request managed to break is answered as its fault, and logged."""
-    log.exception("unexpected error on %s %s", request.method, request.url.path)
-    return error(400, f"the request could not be processed: {type(exc).__name__}: {exc}"[:500])
+def request_id(scope: Scope) -> str:
+    """The client's ``X-Request-ID`` when it is a plain token, else a fresh one."""
+    for name, value in scope.get("headers", ()):
+        if name == b"x-request-id":
+            text = value.decode("latin-1")
+            if _CLIENT_REQUEST_ID.fullmatch(text):
+                return text
+            break
+    return uuid.uuid4().hex
+
+
+class InternalErrorMiddleware:
+    """Pure ASGI, inside the metrics middleware (which then counts the 500): an exception that
+    no handler claimed is a bug of ours, logged with its traceback and answered 500.
+
+    The 4xx handlers run further in (Starlette's ``ExceptionMiddleware``), so what reaches this
+    is never the client's fault. Once a response has started it cannot be replaced: the bug is
+    logged and re-raised, and the server drops the connection.
+    """
+
+    def __init__(self, app: ASGIApp):
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        started = False
+
+        async def send_and_note(message: Message) -> None:
+            nonlocal started
+            if message["type"] == "http.response.start":
+                started = True
+            await send(message)
+
+        try:
+            await self.app(scope, receive, send_and_note)
+        except Exception:
+            rid = request_id(scope)
+            log.exception(
+                "internal error, request_id=%s, on %s %s", rid, scope["method"], scope["path"]
+            )
+            if started:
+                raise
+            response = NumpyJSONResponse(
+                {"error": "internal error", "request_id": rid},
+                status_code=500,
+                headers={REQUEST_ID_HEADER: rid},
+            )
+            await response(scope, receive, send)
 
 
 def install_error_handlers(app: FastAPI) -> None:
+    """The 4xx handlers; ``create_app`` adds ``InternalErrorMiddleware`` for everything else."""
     app.add_exception_handler(InputError, _input_error)
     app.add_exception_handler(RequestValidationError, _validation_error)
-    app.add_exception_handler(Exception, _unexpected)

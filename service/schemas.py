@@ -140,3 +140,15 @@ class ErrorResponse(BaseModel):
     model_config = ConfigDict(
         json_schema_extra={"examples": [{"detail": "grid[1][17] = 75.0 is outside [-1, 60]"}]}
     )
+
+
+class InternalErrorResponse(BaseModel):
+    """A 500: a bug of the service, never the request's fault; the log line has the same id."""
+
+    error: Literal["internal error"] = "internal error"
+    request_id: str = Field(description="also in the X-Request-ID header and the service's log")
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [{"error": "internal error", "request_id": "3f2c9a0e8b7d4c1f"}]
+        }
+    )

@@ -104,10 +104,7 @@ HEAVY = ("traci", "libsumo", "sumolib", "agent.sumo", "agent.learn", "agent.cli"
 
 
 def _loaded_after(statement: str, names: tuple[str, ...]) -> list[str]:
-    code = (
-        f"import sys; {statement}; "
-        f"print(','.join(n for n in {names!r} if n in sys.modules))"
-    )
+    code = f"import sys; {statement}; print(','.join(n for n in {names!r} if n in sys.modules))"
     done = subprocess.run(
         [sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO, check=True
     )

@@ -1,8 +1,12 @@
 """The ``freeway`` command line: one subcommand per module, each with ``register``."""
 
 import argparse
+import copy
 import importlib
+import signal
 import sys
+import threading
+from typing import Any
 
 from agent.cli.common import set_argv
 from agent.contract.errors import UsageError
@@ -11,8 +15,45 @@ from agent.contract.errors import UsageError
 COMMANDS = ("train", "evaluate", "tables", "plot", "report", "sumo", "serve", "cosim")
 
 
+class DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """``--help`` shows every option's default, also where the option has no help text.
+
+    Left out: a default of None (the help says what "not given" means), a flag's (store_true
+    and the like: off unless given), and a help that already names its default.
+    """
+
+    def _format_action(self, action: argparse.Action) -> str:
+        if not action.help and _shows_default(action):
+            action = copy.copy(action)
+            action.help = "(default: %(default)s)"
+        return super()._format_action(action)
+
+    def _get_help_string(self, action: argparse.Action) -> str | None:
+        if not _shows_default(action) or "default" in (action.help or "").lower():
+            return action.help
+        return super()._get_help_string(action)
+
+
+def _shows_default(action: argparse.Action) -> bool:
+    if action.default is None or action.default is argparse.SUPPRESS:
+        return False
+    if action.nargs == 0 and not isinstance(action, argparse.BooleanOptionalAction):
+        return False  # a flag (store_true, store_const, count, help, version)
+    return bool(action.option_strings) or action.nargs in (argparse.OPTIONAL, argparse.ZERO_OR_MORE)
+
+
+class Parser(argparse.ArgumentParser):
+    """``freeway``'s parser: ``DefaultsHelpFormatter`` unless told otherwise. Subcommands are made
+    by ``add_subparsers``, whose parsers are of the parent's class, so every command of every
+    module (and a command's own subcommands) gets it without naming it."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        kwargs.setdefault("formatter_class", DefaultsHelpFormatter)
+        super().__init__(*args, **kwargs)
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="freeway",
         description="Double-DQN driving policy for a freeway, co-simulated with SUMO.",
     )
@@ -22,10 +63,16 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _terminate(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt  # SIGTERM cleans up as Ctrl-C does: workers, temporary folders
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     set_argv(argv)
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, _terminate)
     try:
         return int(args.func(args) or 0)
     except UsageError as exc:

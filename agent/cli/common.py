@@ -76,6 +76,16 @@ def existing_file(text: str) -> Path:
     return path
 
 
+def add_overwrite(p: argparse.ArgumentParser) -> None:
+    """``--overwrite``: replace the results an output folder holds (else a run refuses it)."""
+    p.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="replace the results --out holds (a run into a folder with results refuses "
+        "otherwise, so two runs are never mixed)",
+    )
+
+
 _argv: list[str] | None = None
 
 

@@ -19,7 +19,7 @@ import time
 import urllib.error
 import urllib.request
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
 
@@ -114,6 +114,7 @@ class CosimPlan:
                 str(self.seed),
                 "--out",
                 self.out,
+                "--overwrite",
                 *self.extra,
             ),
         )
@@ -251,9 +252,12 @@ class Processes:
 def run(plan: CosimPlan, health_timeout_s: float = 60.0) -> int:
     """Start SUMO and the service, wait until both are healthy, run the bridge; print the table.
 
-    Returns the bridge's exit code; the three processes are stopped on every way out.
+    Returns the bridge's exit code; the three processes are stopped on every way out. A relative
+    ``plan.out`` is the caller's, resolved against the current folder like every other command's
+    ``--out``; the bridge, which runs in the repository, is handed it absolute.
     """
-    out = Path(plan.out) if Path(plan.out).is_absolute() else REPO / plan.out
+    out = Path(plan.out).resolve()
+    plan = replace(plan, out=str(out))
     log_dir = out / "logs"
     log_dir.mkdir(parents=True, exist_ok=True)
     sumo, service, bridge = plan.processes()
@@ -351,7 +355,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--episodes", type=int_at_least(1), default=2)
     p.add_argument("--seed", type=int_at_least(0), default=0)
     p.add_argument("--model", default=None, help="checkpoint (default: the shipped SUMO model)")
-    p.add_argument("--out", default="runs/cosim")
+    p.add_argument("--out", default="runs/cosim", help="results and logs (relative: to here)")
     p.add_argument("--health-timeout", type=float, default=60.0, help="seconds")
     inner = p.add_subparsers(dest="cosim_command")
     h = inner.add_parser("health", help="exit 0 when healthy (the compose health checks)")

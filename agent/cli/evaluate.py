@@ -5,10 +5,11 @@ import json
 
 from tqdm import tqdm
 
-from agent.cli.common import command_line, float_in, int_at_least, writable_dir
+from agent.cli.common import add_overwrite, command_line, float_in, int_at_least, writable_dir
 from agent.evaluation.conditions import FreewayCondition
 from agent.evaluation.evaluate import run_condition
-from agent.evaluation.results import ResultsDir
+from agent.evaluation.results import ResultsDir, run_description
+from agent.policy.checkpoint import git_commit
 from agent.policy.registry import DEFAULT_MODEL, FREEWAY_POLICIES, make_policy
 
 
@@ -34,14 +35,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int_at_least(0), default=0)
     p.add_argument("--out", type=writable_dir, default="runs/evaluate")
     p.add_argument("--trajectories", action="store_true", help="write trajectories/EPISODE.json")
+    add_overwrite(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     policy = make_policy(args.policy, args.model)
     results = ResultsDir(args.out)
-    results.start_fresh()
     cond = FreewayCondition(args.entry_interval, args.noise)
+    run = run_description([policy], args.seed, [cond], command_line())
+    results.begin(run, overwrite=args.overwrite)
     with tqdm(total=args.episodes, desc=f"{args.policy} {cond.as_dict()}", unit="ep") as bar:
         run_condition(
             policy,
@@ -51,6 +54,7 @@ def run(args: argparse.Namespace) -> int:
             results=results,
             trajectories=args.trajectories,
             on_episodes=bar.update,
+            provenance={"commit": git_commit(), "command": command_line()},
         )
     summary = results.write_summary(args.seed, command_line())
     print(json.dumps(summary["rows"], indent=2))

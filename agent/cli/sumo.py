@@ -6,11 +6,13 @@ Part of the ``freeway`` command line (``python -m agent.cli`` runs it too).
 import argparse
 import json
 import os
+import sys
 from pathlib import Path
 
 from tqdm import tqdm
 
 from agent.cli.common import (
+    add_overwrite,
     choice_list,
     command_line,
     float_in,
@@ -22,13 +24,15 @@ from agent.evaluation.batch import (
     SUMO_POLICIES,
     BatchConfig,
     Task,
+    make_action_source,
     make_tasks,
     run_batch,
     write_summary,
 )
 from agent.evaluation.conditions import SumoCondition
+from agent.evaluation.results import ResultsDir, run_description
 from agent.evaluation.table3 import chart, conditions, markdown
-from agent.policy.checkpoint import CheckpointError
+from agent.policy.checkpoint import CheckpointError, git_commit
 from agent.sumo.config import RunnerConfig, SumoMode
 from agent.sumo.network import choose_route, load_network, parse_route_option
 from agent.sumo.runner import display_available
@@ -43,7 +47,13 @@ def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
     p.add_argument("--episodes", type=int_at_least(1), default=episodes)
     p.add_argument("--seed", type=int_at_least(0), default=0)
     p.add_argument("--workers", type=int_at_least(1), default=workers, help="processes")
-    p.add_argument("--resume", action="store_true", help="skip episodes already in --out")
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="finish the run --out holds: skip its finished episodes (refused if the policies, "
+        "seed, conditions or model differ)",
+    )
+    add_overwrite(p)
     p.add_argument("--trajectories", action="store_true", help="write trajectories/EPISODE.json")
     p.add_argument(
         "--sumo-mode",
@@ -167,11 +177,27 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
         service_api_key=args.api_key,
         route_edges=route.edges,
         routes_file=routes_file.resolve() if routes_file else None,
+        provenance={"commit": git_commit(), "command": command_line()},
     )
     return cfg, net_path.name
 
 
+def _begin(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig) -> None:
+    """Refuse an output folder that holds another run (:meth:`ResultsDir.begin`)."""
+    names = list(dict.fromkeys(t.policy for t in tasks))
+    sources = [make_action_source(name, cfg) for name in names]
+    try:
+        conditions = list(dict.fromkeys(t.condition for t in tasks))
+        run = run_description(sources, args.seed, conditions, command_line(), cfg.stream)
+        ResultsDir(cfg.out).begin(run, resume=args.resume, overwrite=args.overwrite)
+    finally:
+        for source in sources:
+            if hasattr(source, "close"):
+                source.close()
+
+
 def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: str) -> dict:
+    _begin(args, tasks, cfg)
     done_before = 0
     with tqdm(total=len(tasks), desc=desc, unit="ep") as bar:
 
@@ -180,8 +206,6 @@ def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: st
 
         result = run_batch(tasks, cfg, workers=args.workers, resume=args.resume, on_episode=tick)
         done_before = result.skipped
-    from agent.evaluation.results import ResultsDir
-
     extra = {
         "sumo_mode": cfg.runner.mode.value,
         "workers": args.workers,
@@ -192,7 +216,22 @@ def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: st
         "service": args.service_info,
         "route": args.route_info,
     }
-    return write_summary(ResultsDir(cfg.out), tasks, args.seed, command_line(), extra)
+    summary = write_summary(ResultsDir(cfg.out), tasks, args.seed, command_line(), extra)
+    summary["finished"] = sum(r["episodes"] for r in summary["rows"])
+    return summary
+
+
+def _complete(summary: dict, tasks: list[Task], out: Path) -> int:
+    """0 when every episode asked for is in ``out``; else say how many are, and 1."""
+    if summary["finished"] == len(tasks):
+        return 0
+    failed = len({f["episode"] for f in summary["failures"] if not f.get("retried", True)})
+    print(
+        f"freeway: only {summary['finished']} of {len(tasks)} episodes finished ({failed} failed "
+        f"every attempt: {out / 'failures.jsonl'}); rerun with --resume to finish them",
+        file=sys.stderr,
+    )
+    return 1
 
 
 def run_scenario(args: argparse.Namespace) -> int:
@@ -201,7 +240,7 @@ def run_scenario(args: argparse.Namespace) -> int:
     tasks = make_tasks([args.policy], [cond], args.episodes, args.seed)
     summary = _run(args, tasks, cfg, f"{args.policy} v{args.slow_speed:g} s{args.sigma:g}")
     print(json.dumps(summary["rows"], indent=2))
-    return 0
+    return _complete(summary, tasks, cfg.out)
 
 
 def run_table3(args: argparse.Namespace) -> int:
@@ -212,4 +251,4 @@ def run_table3(args: argparse.Namespace) -> int:
     (args.out / "table.md").write_text(table)
     chart(summary["rows"], args.out / "table3.png")
     print(table)
-    return 0
+    return _complete(summary, tasks, cfg.out)

@@ -2,7 +2,13 @@
 
 import argparse
 
-from agent.cli.common import choice_list, command_line, int_at_least, writable_dir
+from agent.cli.common import (
+    add_overwrite,
+    choice_list,
+    command_line,
+    int_at_least,
+    writable_dir,
+)
 from agent.evaluation.tables import TABLE1_SPEC, TABLE2_SPEC, TableSpec, run_table
 from agent.policy.registry import DEFAULT_MODEL, FREEWAY_POLICIES, make_policy
 
@@ -23,12 +29,13 @@ def register(sub: argparse._SubParsersAction) -> None:
             help=f"comma-separated rows to compute (default {','.join(spec.default_policies)})",
         )
         p.add_argument("--model", default=str(DEFAULT_MODEL), help="checkpoint of the rl policy")
+        add_overwrite(p)
         p.set_defaults(func=run, spec=spec)
 
 
 def run(args: argparse.Namespace) -> int:
     spec: TableSpec = args.spec
     policies = [make_policy(name, args.model) for name in args.policies]
-    run_table(spec, policies, args.episodes, args.seed, args.out, command_line())
+    run_table(spec, policies, args.episodes, args.seed, args.out, command_line(), args.overwrite)
     print((args.out / "table.md").read_text())
     return 0

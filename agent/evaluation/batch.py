@@ -23,6 +23,7 @@ from typing import Any
 
 from agent.contract import DrivingConfig
 from agent.contract.errors import UsageError
+from agent.contract.streams import Stream
 from agent.evaluation.conditions import SUMO_DRIVERS, SumoCondition, single_env, sumo_driver
 from agent.evaluation.results import (
     EpisodeRecord,
@@ -32,7 +33,7 @@ from agent.evaluation.results import (
     trajectory_file,
 )
 from agent.evaluation.rollout import rollout
-from agent.policy.policies import KeepPolicy, Policy
+from agent.policy.policies import KeepPolicy, Policy, policy_provenance
 from agent.sumo.bridge import SumoEpisode
 from agent.sumo.config import EgoDriver, RunnerConfig, SumoConfig
 from agent.sumo.env import SumoEnv
@@ -81,6 +82,10 @@ class BatchConfig:
     route_edges: tuple[str, ...] | None = None
     #: ``--routes``: the user's own traffic; None = flows along the ego's route.
     routes_file: Path | None = None
+    #: The scenario stream the episodes come from (:mod:`agent.contract.streams`).
+    stream: Stream = Stream.EVALUATE
+    #: What every record names besides its policy's weights and stream: commit, command.
+    provenance: dict[str, str] = field(default_factory=dict)
 
 
 def make_action_source(policy: str, cfg: BatchConfig) -> Policy:
@@ -159,11 +164,19 @@ class Worker:
             episode=episode,
             record_trajectories=task.index + 1 if self.cfg.trajectories else 0,
             episode_id=lambda seed, index: cond.episode_id(task.policy, seed, index),
+            stream=self.cfg.stream,
         )
-        (end,) = rollout(single_env(env), self._source(task.policy), 1, task.seed, task.index)
+        source = self._source(task.policy)
+        (end,) = rollout(single_env(env), source, 1, task.seed, task.index)
         self._prune_collision_file()
         self._last_collision_file = episode.collision_file(task.episode_id)
-        record = episode_record(end, task.policy, task.seed, cond, {"attempts": attempt})
+        extra = {
+            "attempts": attempt,
+            **policy_provenance(source),
+            "stream": str(self.cfg.stream),
+            **self.cfg.provenance,
+        }
+        record = episode_record(end, task.policy, task.seed, cond, extra)
         trajectory = None
         if end.trajectory is not None:
             trajectory = trajectory_file(record, end.trajectory, self.cfg.driving)

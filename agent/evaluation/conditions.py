@@ -11,6 +11,7 @@ from typing import Any, ClassVar
 import gymnasium as gym
 from gymnasium.vector import AutoresetMode, SyncVectorEnv
 
+from agent.contract.streams import Stream
 from agent.sim.env import FreewayVectorEnv
 
 #: The network of ``SumoCondition.net`` when none is given (our freeway).
@@ -31,8 +32,14 @@ class Condition:
     max_envs: ClassVar[int] = 1
 
     def make_env(
-        self, num_envs: int, record_trajectories: int = 0, policy: str = "rl"
+        self,
+        num_envs: int,
+        record_trajectories: int = 0,
+        policy: str = "rl",
+        stream: Stream = Stream.EVALUATE,
     ) -> gym.vector.VectorEnv:
+        """The env of this cell: ``num_envs`` scenarios at once of ``stream``, driven by
+        ``policy`` (SUMO's own drivers for its baselines)."""
         raise NotImplementedError
 
 
@@ -52,13 +59,18 @@ class FreewayCondition(Condition):
     max_envs: ClassVar[int] = 256
 
     def make_env(
-        self, num_envs: int, record_trajectories: int = 0, policy: str = "rl"
+        self,
+        num_envs: int,
+        record_trajectories: int = 0,
+        policy: str = "rl",
+        stream: Stream = Stream.EVALUATE,
     ) -> FreewayVectorEnv:
         return FreewayVectorEnv(
             num_envs,
             entry_interval_s=self.entry_interval_s,
             noise=self.noise,
             record_trajectories=record_trajectories,
+            stream=stream,
         )
 
 
@@ -78,7 +90,11 @@ class SumoCondition(Condition):
         return f"{policy}-{stem}-s{seed}-v{self.slow_speed_mps:g}-g{self.sigma:g}-e{index:04d}"
 
     def make_env(
-        self, num_envs: int = 1, record_trajectories: int = 0, policy: str = "rl"
+        self,
+        num_envs: int = 1,
+        record_trajectories: int = 0,
+        policy: str = "rl",
+        stream: Stream = Stream.EVALUATE,
     ) -> gym.vector.VectorEnv:
         """One SUMO on our freeway (libsumo allows one a process), SUMO's own driver for the
         baseline policies; see :func:`single_env`."""
@@ -91,6 +107,7 @@ class SumoCondition(Condition):
             self.sigma,
             driver=sumo_driver(policy),
             record_trajectories=record_trajectories,
+            stream=stream,
         )
         return single_env(env)
 

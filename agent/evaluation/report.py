@@ -1,5 +1,6 @@
 """Refresh the README's Results section from the tables' own ``table.md`` files."""
 
+import os
 import re
 from pathlib import Path
 
@@ -8,11 +9,13 @@ END = "<!-- results:end -->"
 
 
 def results_markdown(table_dirs: list[Path], readme: Path) -> str:
-    """Each table.md with its links made relative to the README's folder."""
+    """Each table.md with its links made relative to the README's folder (wherever the command
+    runs: the folders may be given relative to the current one)."""
     parts = []
     for folder in table_dirs:
         md = (folder / "table.md").read_text()
-        rel = folder.resolve().relative_to(readme.resolve().parent).as_posix()
+        # relpath, not relative_to: a table folder outside the README's folder gets "../" links.
+        rel = Path(os.path.relpath(folder.resolve(), readme.resolve().parent)).as_posix()
 
         def fix(match: re.Match, rel: str = rel) -> str:
             target = match.group(2)

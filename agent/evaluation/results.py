@@ -7,6 +7,7 @@ interrupted keeps every finished episode and ``--resume`` can skip them.
 import json
 import math
 import os
+import shutil
 from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -16,9 +17,12 @@ from typing import Any
 import numpy as np
 
 from agent.contract import DrivingConfig
+from agent.contract.errors import UsageError
 from agent.contract.stats import METRICS
+from agent.contract.streams import Stream
 from agent.evaluation.conditions import Condition
 from agent.evaluation.rollout import EpisodeEnd
+from agent.policy.policies import Policy, policy_provenance
 
 
 @dataclass
@@ -86,6 +90,24 @@ def episode_record(
         ret=float(m["ret"]),
         extra={**extras, **(extra or {})},
     )
+
+
+def run_description(
+    policies: Sequence[Policy],
+    seed: int,
+    conditions: Sequence[Condition],
+    command: str,
+    stream: Stream = Stream.EVALUATE,
+) -> dict[str, Any]:
+    """What a run is, for its folder's ``run.json`` (see :meth:`ResultsDir.begin`)."""
+    return {
+        "policies": [p.name for p in policies],
+        "seed": seed,
+        "conditions": [c.as_dict() for c in conditions],
+        "models": {p.name: policy_provenance(p)["model_sha256"] for p in policies},
+        "stream": str(stream),
+        "command": command,
+    }
 
 
 def trajectory_file(
@@ -168,6 +190,7 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
                 "mean_return": float(sum(r.ret for r in recs) / n),
             }
         )
+        rows[-1].update(_provenance(recs))
         if all("distance_km" in r.extra for r in recs):  # SUMO: per km of route driven
             km = sum(float(r.extra["distance_km"]) for r in recs)
             rows[-1].update(
@@ -178,6 +201,26 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
                 }
             )
     return rows
+
+
+#: What must agree for ``--resume`` to add episodes to a folder's run.
+RUN_KEYS = ("policies", "seed", "conditions", "models", "stream")
+
+#: What every episode and summary row names about where it came from (BRIEF section 3b).
+PROVENANCE = ("model", "model_sha256", "stream", "commit", "command")
+
+
+def _provenance(records: list[EpisodeRecord]) -> dict[str, Any]:
+    """The provenance the records share; a key they disagree on lists every value (a resumed
+    batch run by other code, say), one they lack (older files) is left out."""
+    out: dict[str, Any] = {}
+    for key in PROVENANCE:
+        values = list(dict.fromkeys(str(r.extra[key]) for r in records if key in r.extra))
+        if len(values) == 1 and all(key in r.extra for r in records):
+            out[key] = values[0]
+        elif values:
+            out[key] = values
+    return out
 
 
 def rate_interval_text(row: dict[str, Any]) -> str:
@@ -232,6 +275,39 @@ class ResultsDir:
 
     def start_fresh(self) -> None:
         self.episodes_path.write_text("")
+
+    def begin(self, run: dict[str, Any], resume: bool = False, overwrite: bool = False) -> None:
+        """Start a run here, or resume the one here: two runs' episodes are never mixed.
+
+        ``run`` describes the run (policies, seed, conditions, models, stream, command) and is
+        kept as ``run.json``. A folder that holds episodes is refused unless ``resume`` (then the
+        run must be the same in every key of :data:`RUN_KEYS`) or ``overwrite`` (then its results
+        go first).
+        """
+        manifest = self.out / "run.json"
+        held = len(self.load_episodes())
+        if resume:
+            old = json.loads(manifest.read_text()) if manifest.exists() else None
+            if old is not None:
+                differ = [k for k in RUN_KEYS if k in old and old[k] != run.get(k)]
+                if differ:
+                    details = "; ".join(f"{k}: {old[k]} there, {run.get(k)} now" for k in differ)
+                    raise UsageError(
+                        f"--resume: {self.out} holds another run ({details}); resume it with "
+                        "the same options or choose another --out"
+                    )
+            manifest.write_text(json.dumps({**(old or {}), **run}, indent=2) + "\n")
+            return
+        if held and not overwrite:
+            raise UsageError(
+                f"{self.out} already holds {held} finished episodes; add --resume to finish that "
+                "run, --overwrite to replace it, or choose another --out"
+            )
+        self.start_fresh()
+        for stale in ("summary.json", "failures.jsonl"):
+            (self.out / stale).unlink(missing_ok=True)
+        shutil.rmtree(self.out / "trajectories", ignore_errors=True)
+        manifest.write_text(json.dumps(run, indent=2) + "\n")
 
     def append(self, records: Iterable[EpisodeRecord]) -> None:
         with self.episodes_path.open("a") as fh:

@@ -51,31 +51,34 @@ def markdown(rows: Sequence[dict[str, Any]], seed: int, command: str | None = No
     return table + (f"\nProduced by `{command}`.\n" if command else "")
 
 
+#: Where each chart metric is in the paper's (collisions %, lane changes, average speed).
+_PAPER_INDEX = {"collision_rate_pct": 0, "lane_changes_per_episode": 1, "mean_speed_mps": 2}
+
+
+def chart_label(row: dict[str, Any], with_net: bool = False) -> str:
+    """A row's condition in words: "slow 18 m/s, sigma 0.5" (and its network if asked)."""
+    c = row["condition"]
+    net = f", {c['net']}" if with_net and c.get("net") else ""
+    return f"slow {c['slow_speed_mps']:g} m/s, sigma {c['sigma']:g}{net}"
+
+
 def chart(rows: Sequence[dict[str, Any]], path: Path) -> None:
-    """Average speed and collision rate, ours beside the paper's, one bar pair per row."""
-    import matplotlib
+    """Average speed and collision rate per condition and policy, with their 95 % intervals,
+    the paper's figure on each as a black ring."""
+    from agent.evaluation.plots import COLLISION_RATE, MEAN_SPEED, Metric, plot_rows
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    with_net = len({r["condition"].get("net") for r in rows}) > 1
 
-    labels = [
-        f"{r['policy']}\nv{r['condition']['slow_speed_mps']:g} s{r['condition']['sigma']:g}"
-        for r in rows
-    ]
-    papers = [paper_figures(r) for r in rows]
-    x = range(len(rows))
-    fig, axes = plt.subplots(2, 1, figsize=(max(8, len(rows) * 0.9), 7), sharex=True)
-    for ax, key, idx, title in (
-        (axes[0], "mean_speed_mps", 2, "average speed (m/s)"),
-        (axes[1], "collision_rate_pct", 0, "collision rate (%)"),
-    ):
-        ax.bar([i - 0.2 for i in x], [r[key] for r in rows], 0.4, label="ours")
-        ax.bar([i + 0.2 for i in x], [p[idx] if p else 0 for p in papers], 0.4, label="paper")
-        ax.set_ylabel(title)
-        ax.legend()
-    axes[0].set_ylim(14, 22)
-    axes[1].set_xticks(list(x), labels, fontsize=7)
-    fig.suptitle("Table 3: SUMO scenarios, ours vs the paper")
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
+    def paper(row: dict[str, Any], key: str) -> float | None:
+        figures = paper_figures(row)
+        return None if figures is None or key not in _PAPER_INDEX else figures[_PAPER_INDEX[key]]
+
+    plot_rows(
+        rows,
+        lambda r: chart_label(r, with_net),
+        [MEAN_SPEED, COLLISION_RATE, Metric("lane_changes_per_episode", "lane changes / episode")],
+        path,
+        reference=paper,
+        title="Table 3 (SUMO): ours beside the paper",
+        columns=1,
+    )

@@ -13,8 +13,14 @@ from tqdm import tqdm
 from agent.evaluation.conditions import FreewayCondition
 from agent.evaluation.evaluate import run_condition
 from agent.evaluation.paper import TABLE1, TABLE2
-from agent.evaluation.plots import plot_rows, plot_trajectory
-from agent.evaluation.results import RATE_INTERVAL_NOTE, ResultsDir, rate_interval_text
+from agent.evaluation.plots import COLLISION_RATE, MEAN_SPEED, Metric, plot_rows, plot_trajectory
+from agent.evaluation.results import (
+    RATE_INTERVAL_NOTE,
+    ResultsDir,
+    rate_interval_text,
+    run_description,
+)
+from agent.policy.checkpoint import git_commit
 from agent.policy.policies import Policy
 
 ENTRY_INTERVALS_S = (8.0, 4.0, 2.0, 1.0)
@@ -27,7 +33,8 @@ class TableSpec:
     conditions: tuple[FreewayCondition, ...]
     default_policies: tuple[str, ...]
     render: Callable[[list[dict], dict[str, str]], str]
-    chart_metrics: tuple[tuple[str, str], ...]
+    chart_metrics: tuple[Metric, ...]
+    chart_title: str = ""
 
 
 def run_table(
@@ -37,10 +44,14 @@ def run_table(
     seed: int,
     out: Path,
     command: str,
+    overwrite: bool = False,
 ) -> dict:
-    """Every condition x policy on the same scenarios; outputs as described in the module doc."""
+    """Every condition x policy on the same scenarios; outputs as described in the module doc.
+
+    A folder that holds results is refused unless ``overwrite`` (:meth:`ResultsDir.begin`)."""
     results = ResultsDir(out)
-    results.start_fresh()
+    results.begin(run_description(policies, seed, spec.conditions, command), overwrite=overwrite)
+    provenance = {"commit": git_commit(), "command": command}
     total = len(spec.conditions) * len(policies) * episodes
     with tqdm(total=total, desc=spec.name, unit="ep") as bar:
         for cond in spec.conditions:
@@ -54,17 +65,31 @@ def run_table(
                     results=results,
                     trajectories=1,
                     on_episodes=bar.update,
+                    provenance=provenance,
                 )
     summary = results.write_summary(seed, command, {"table": spec.name})
     plots = {}
     for traj in sorted((out / "trajectories").glob("*.json")):
         png = plot_trajectory(traj, out / "plots" / f"{traj.stem}.png")
         plots[traj.stem] = str(png.relative_to(out))
-    chart = plot_rows(summary["rows"], _label, list(spec.chart_metrics), out / "chart.png")
+    chart = plot_rows(
+        summary["rows"],
+        chart_label,
+        spec.chart_metrics,
+        out / "chart.png",
+        title=spec.chart_title,
+    )
     md = spec.render(summary["rows"], plots)
     md += f"\n![chart]({chart.name})\n\nProduced by `{command}` (seed {seed}).\n"
     (out / "table.md").write_text(md)
     return summary
+
+
+def chart_label(row: dict) -> str:
+    """A row's condition in words, for the charts: "1 veh./2 s" or "1 veh./2 s, ±5 %"."""
+    c = row["condition"]
+    noise = f", ±{100 * c['noise']:g} %" if c["noise"] else ""
+    return f"1 veh./{c['entry_interval_s']:g} s{noise}"
 
 
 def _label(row: dict) -> str:
@@ -140,10 +165,12 @@ TABLE1_SPEC = TableSpec(
     default_policies=("rl", "dp"),
     render=render_table1,
     chart_metrics=(
-        ("collisions", "collisions"),
-        ("lane_changes", "lane changes"),
-        ("desired_speed_pct", "time at desired speed (%)"),
+        COLLISION_RATE,
+        MEAN_SPEED,
+        Metric("lane_changes", "lane changes"),
+        Metric("desired_speed_pct", "time at desired speed (%)"),
     ),
+    chart_title="Table 1: RL vs DP on our simulator",
 )
 
 TABLE2_SPEC = TableSpec(
@@ -151,5 +178,6 @@ TABLE2_SPEC = TableSpec(
     conditions=tuple(FreewayCondition(i, n) for i in ENTRY_INTERVALS_S for n in NOISES),
     default_policies=("rl",),
     render=render_table2,
-    chart_metrics=(("collisions", "collisions"),),
+    chart_metrics=(COLLISION_RATE,),
+    chart_title="Table 2: collisions under position errors",
 )

@@ -17,6 +17,7 @@ from tqdm import tqdm
 
 from agent.contract import DrivingConfig, crash_penalty
 from agent.contract.feasible import feasible_actions
+from agent.contract.streams import Stream
 from agent.evaluation.evaluate import run_condition
 from agent.evaluation.results import summarize
 from agent.learn.ddqn import (
@@ -144,7 +145,7 @@ def validate(learner: DoubleDQN, cfg: TrainConfig) -> dict[str, float]:
     """The greedy policy on the simulator's held-out validation cells (one rollout loop)."""
     policy = QPolicy(learner.online)
     rows = [
-        summarize(run_condition(policy, v.condition, v.episodes, v.seed))[0]
+        summarize(run_condition(policy, v.condition, v.episodes, v.seed, stream=Stream.VALIDATE))[0]
         for v in SIMULATORS[cfg.sim].validation(cfg)
     ]
     return _validation_row(rows)

@@ -28,15 +28,20 @@ def weights_checksum(state_dict: dict[str, torch.Tensor]) -> str:
 
 
 def git_commit() -> str:
-    try:
+    """The commit of the code that runs, ``-dirty`` when the tree has uncommitted changes to
+    tracked files (results from such a tree are not reproducible from the commit alone)."""
+
+    def git(*args: str) -> str:
         out = subprocess.run(
-            ["git", "rev-parse", "HEAD"],
-            capture_output=True,
-            text=True,
-            cwd=Path(__file__).parent,
-            timeout=5,
+            ["git", *args], capture_output=True, text=True, cwd=Path(__file__).parent, timeout=5
         )
-        return out.stdout.strip() or "unknown"
+        return out.stdout.strip()
+
+    try:
+        head = git("rev-parse", "HEAD")
+        if not head:
+            return "unknown"
+        return head + ("-dirty" if git("status", "--porcelain", "--untracked-files=no") else "")
     except (OSError, subprocess.SubprocessError):
         return "unknown"
 

@@ -35,8 +35,10 @@ class QPolicy:
 
     name = "rl"
 
-    def __init__(self, net: QNetwork, meta: dict | None = None):
+    def __init__(self, net: QNetwork, meta: dict | None = None, path: str | Path | None = None):
         self.meta = meta or {}
+        #: Where the weights came from ("in-memory" for a net being trained).
+        self.path = str(path) if path is not None else "in-memory"
         self.encoding = net.encoding
         self.q = NumpyQ(net)
         learner = self.meta.get("train_config", {}).get("learner", {})
@@ -46,7 +48,11 @@ class QPolicy:
     @classmethod
     def from_checkpoint(cls, path: str | Path) -> "QPolicy":
         net, meta = load_checkpoint(path)
-        return cls(net, meta)
+        return cls(net, meta, Path(path).resolve())
+
+    def provenance(self) -> dict[str, str]:
+        """The weights this policy acts with: their file and checksum."""
+        return {"model": self.path, "model_sha256": str(self.meta.get("checksum", "none"))}
 
     def raw_q(self, grids: np.ndarray) -> np.ndarray:
         """The network's outputs; their argmax is the action."""
@@ -68,6 +74,13 @@ class QPolicy:
     def _in_reward_units(self, raw: np.ndarray) -> np.ndarray:
         q = value_unrescale(raw) if self.rescaled else raw
         return q / self.reward_scale
+
+
+def policy_provenance(policy: Policy) -> dict[str, str]:
+    """Which weights a policy acts with, for every result it produces: "none" for policies
+    without (keep, the DP, SUMO's own drivers)."""
+    provenance = getattr(policy, "provenance", None)
+    return provenance() if provenance is not None else {"model": "none", "model_sha256": "none"}
 
 
 def masked_argmax(q: np.ndarray, feasible: np.ndarray) -> np.ndarray:

@@ -276,6 +276,10 @@ class ServicePolicy:
             )
         return np.array(actions, dtype=np.int64)
 
+    def provenance(self) -> dict[str, str]:
+        """The weights the service acts with: its URL and the checksum it reports."""
+        return {"model": f"{self.url}/v1/model", "model_sha256": self.info.checksum or "none"}
+
     def probe(self) -> ServiceInfo:
         """One action on an empty road: fails now, not mid-batch, on a wrong or missing key."""
         self.act(np.zeros((1, SPEC.size), dtype=np.float32))

@@ -16,7 +16,9 @@ from gymnasium import spaces
 from gymnasium.vector import AutoresetMode
 
 from agent.contract import ACTION_NAMES, Action, DrivingConfig
+from agent.contract.render import Window, render_grid, require_display
 from agent.contract.spaces import observation_space
+from agent.contract.streams import Stream
 from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import TrafficConfig
 
@@ -68,6 +70,8 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
     ``info["scenario"]`` (the DP, which knows the future, plans from it).
 
     :param record_trajectories: record the trajectory of every episode whose index is below this.
+    :param stream: the scenario stream (:mod:`agent.contract.streams`): train by default,
+        validate for checkpoint selection, evaluate for the tables.
     """
 
     metadata = {"autoreset_mode": AutoresetMode.SAME_STEP}
@@ -79,8 +83,10 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
         noise: float = 0.0,
         delta0_m: float = DrivingConfig.delta0_m,
         record_trajectories: int = 0,
+        stream: str = Stream.TRAIN,
     ):
         self.traffic, self.cfg = _configs(entry_interval_s, noise, delta0_m)
+        self.stream = Stream(stream)
         self.num_envs = num_envs
         self.single_observation_space = observation_space(self.cfg)
         self.single_action_space = spaces.Discrete(len(Action))
@@ -88,7 +94,7 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
             self.single_observation_space, num_envs
         )
         self.action_space = gym.vector.utils.batch_space(self.single_action_space, num_envs)
-        self.batch = FreewayBatch(num_envs, self.traffic, self.cfg)
+        self.batch = FreewayBatch(num_envs, self.traffic, self.cfg, self.stream)
         self.record_trajectories = record_trajectories
         self._seed = 0
         self._next_episode = 0
@@ -168,20 +174,34 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
 
 
 class FreewayEnv(gym.Env):
-    """One scenario at a time of our simulator (a batch of one, reset by the caller)."""
+    """One scenario at a time of our simulator (a batch of one, reset by the caller).
 
-    metadata = {"render_modes": []}
+    :param render_mode: ``"rgb_array"``: :meth:`render` returns the frame of the grid the policy
+        sees and the last action (:mod:`agent.contract.render`); ``"human"``: each reset and step
+        shows it in a window, in real time (needs a display).
+    """
+
+    metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 1}
 
     def __init__(
         self,
         entry_interval_s: float = 2.0,
         noise: float = 0.0,
         delta0_m: float = DrivingConfig.delta0_m,
+        stream: str = Stream.TRAIN,
+        render_mode: str | None = None,
     ):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None")
+        if render_mode == "human":
+            require_display()
+        self.render_mode = render_mode
+        self._window: Window | None = None
+        self._shown: tuple[np.ndarray, int | None] | None = None  # the grid and action drawn
         self.traffic, self.cfg = _configs(entry_interval_s, noise, delta0_m)
         self.observation_space = observation_space(self.cfg)
         self.action_space = spaces.Discrete(len(Action))
-        self.batch = FreewayBatch(1, self.traffic, self.cfg)
+        self.batch = FreewayBatch(1, self.traffic, self.cfg, Stream(stream))
         self._seed, self._episode = 0, 0
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -194,7 +214,12 @@ class FreewayEnv(gym.Env):
         (scenario,) = self.batch.load_seeded([0], self._seed, [self._episode])
         info = {"action_mask": self.action_masks(), "episode_index": self._episode}
         self._episode += 1
-        return self.batch.observe()[0], {**info, "scenario": scenario}
+        obs = self.batch.observe()[0]
+        if self.render_mode is not None:
+            self._shown = (obs.copy(), None)
+            if self.render_mode == "human":
+                self.render()
+        return obs, {**info, "scenario": scenario}
 
     def action_masks(self) -> np.ndarray:
         """The 7 actions' feasibility now (the contract's rule)."""
@@ -210,4 +235,28 @@ class FreewayEnv(gym.Env):
         terminated, truncated = bool(res.terminated[0]), bool(res.truncated[0])
         if terminated or truncated:
             info["episode"] = self.batch.stats.metrics(0)
+        if self.render_mode is not None:
+            self._shown = (res.obs[0].copy(), int(res.applied[0]))
+            if self.render_mode == "human":
+                self.render()
         return res.obs[0], float(res.reward[0]), terminated, truncated, info
+
+    def render(self) -> np.ndarray | None:
+        """The frame (96 x 704 x 3, uint8) of the last observation in ``"rgb_array"`` mode; in
+        ``"human"`` mode shows it and returns None. The noise of Table 2 is in it: it is the
+        grid the policy was handed."""
+        if self.render_mode is None or self._shown is None:
+            return None
+        grid, action = self._shown
+        frame = render_grid(grid, action, f"t {self.batch.t[0]:.0f} s", self.cfg)
+        if self.render_mode == "rgb_array":
+            return frame
+        if self._window is None:
+            self._window = Window("freeway/Freeway-v0", self.metadata["render_fps"])
+        self._window.show(frame)
+        return None
+
+    def close(self) -> None:
+        if self._window is not None:
+            self._window.close()
+            self._window = None

@@ -22,6 +22,7 @@ from agent.contract import (
 )
 from agent.contract.feasible import feasible_mask
 from agent.contract.stats import EpisodeStats
+from agent.contract.streams import Stream
 from agent.sim.scenario import Scenario, TrafficConfig, draw_scenario, episode_rng, n_manual
 
 
@@ -42,6 +43,8 @@ class FreewayBatch:
     n: int
     traffic: TrafficConfig = field(default_factory=TrafficConfig)
     cfg: DrivingConfig = field(default_factory=DrivingConfig)
+    #: The scenario stream :meth:`load_seeded` draws from (:mod:`agent.contract.streams`).
+    stream: Stream = Stream.TRAIN
 
     def __post_init__(self) -> None:
         self.m = n_manual(self.traffic, self.cfg.horizon_steps * self.cfg.step_s)
@@ -74,12 +77,13 @@ class FreewayBatch:
         self.stats.reset(mask)
 
     def load_seeded(self, idx, seed: int, episodes) -> list[Scenario]:
-        """Load episode ``episodes[k]`` of ``seed`` into slot ``idx[k]``."""
+        """Load episode ``episodes[k]`` of ``seed`` (this batch's stream) into slot ``idx[k]``."""
         horizon = self.cfg.horizon_steps * self.cfg.step_s
-        scenarios = [draw_scenario(episode_rng(seed, e), self.traffic, horizon) for e in episodes]
+        rngs = [episode_rng(seed, e, 0, self.stream) for e in episodes]
+        scenarios = [draw_scenario(rng, self.traffic, horizon) for rng in rngs]
         noise = None
         if self.traffic.noise > 0:
-            noise = [episode_rng(seed, e, stream=1) for e in episodes]
+            noise = [episode_rng(seed, e, 1, self.stream) for e in episodes]
         self.load(idx, scenarios, noise)
         return scenarios
 

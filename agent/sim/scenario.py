@@ -4,6 +4,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from agent.contract.streams import Stream, seed_sequence
+
 
 @dataclass(frozen=True)
 class TrafficConfig:
@@ -48,9 +50,11 @@ def n_manual(traffic: TrafficConfig, horizon_s: float) -> int:
     return traffic.ego_entry_index + after
 
 
-def episode_rng(seed: int, episode: int, stream: int = 0) -> np.random.Generator:
-    """Independent generator for one episode; stream 0 = traffic, stream 1 = sensor noise."""
-    return np.random.default_rng(np.random.SeedSequence([seed, episode, stream]))
+def episode_rng(
+    seed: int, episode: int, part: int = 0, stream: Stream | str = Stream.TRAIN
+) -> np.random.Generator:
+    """Independent generator for one episode of ``stream``; part 0 = traffic, 1 = sensor noise."""
+    return np.random.default_rng(seed_sequence(stream, seed, episode, part))
 
 
 def draw_scenario(rng: np.random.Generator, traffic: TrafficConfig, horizon_s: float) -> Scenario:

@@ -27,6 +27,7 @@ from agent.contract import (
 from agent.contract.feasible import feasible_mask
 from agent.contract.grid import VehicleView
 from agent.contract.stats import EpisodeStats
+from agent.contract.streams import Stream, seed_sequence
 from agent.sumo.config import EgoDriver, SumoConfig
 from agent.sumo.network import GRID_EGO_LANE, GRID_LANES, lane_change_target_ok, road_mask
 from agent.sumo.runner import EgoState, SumoError, SumoRunner, VehicleState, sumo_args
@@ -56,9 +57,11 @@ class EpisodeSpec:
     ego_lane: int
 
 
-def episode_spec(episode_id: str, seed: int, index: int, n_lanes: int) -> EpisodeSpec:
-    """The same (seed, index) gives the same traffic and entry lane for every policy."""
-    rng = np.random.default_rng(np.random.SeedSequence([seed, index, 3]))
+def episode_spec(
+    episode_id: str, seed: int, index: int, n_lanes: int, stream: Stream | str = Stream.TRAIN
+) -> EpisodeSpec:
+    """The same (stream, seed, index) gives the same traffic and entry lane for every policy."""
+    rng = np.random.default_rng(seed_sequence(stream, seed, index, 3))
     return EpisodeSpec(episode_id, int(rng.integers(1, 2**31 - 1)), int(rng.integers(n_lanes)))
 
 
@@ -279,6 +282,7 @@ class SumoEpisode:
         # B_1 at an on-ramp is no lane change, a SUMO lane index that changes on one edge is.
         lateral = route.lateral_of(before.ego.edge_id, lane0)
         lane_changes = 0
+        departed: int | None = None
         gone = ""
         last_x = before.x_m
         for k in range(1, self.substeps + 1):
@@ -300,7 +304,10 @@ class SumoEpisode:
             lat = route.lateral_of(ego.edge_id, ego.lane)
             if lat != lateral:
                 lane_changes += 1
+                departed = lateral
                 lateral = lat
+            if departed is not None:  # the rest of the second, the lane left is the ego's too
+                partners += self._closing_in(departed, ego, x)
             if partners:
                 break
         s, end = self.stats, self.end
@@ -340,6 +347,25 @@ class SumoEpisode:
             end.end = "collision" if terminated else ("time" if steps_left <= 0 else "route_end")
         named = {k: float(val[0]) for k, val in terms._asdict().items()}
         return StepOutcome(reward, named, terminated, truncated, applied, tuple(collided))
+
+    def _closing_in(self, lane: int, ego: EgoState, x_m: float) -> list[str]:
+        """Vehicles in ``lane`` (route lateral coordinate) closer than delta0 to the ego.
+
+        SUMO moves a changing vehicle to its new lane at once; our simulator, and the contract,
+        have the ego occupy both lanes for the whole second of a change, so a car closing in
+        the lane it left is a collision there. This counts it in SUMO too (checked every 0.1 s
+        for the rest of that second, the gap measured as SUMO measures it: bumper to bumper,
+        below delta0)."""
+        out = []
+        for v in self.runner.neighbours(EGO_ID):
+            vx = self.route.route_x(v.edge_id, v.lane, v.lane_pos_m)
+            if vx is None or self.route.lateral_of(v.edge_id, v.lane) != lane:
+                continue
+            rel = vx - x_m
+            gap = rel - v.length_m if rel > 0 else -rel - ego.length_m
+            if gap < self.cfg.delta0_m:
+                out.append(v.veh_id)
+        return out
 
     def _sensed(self, rel_m: float, length_m: float) -> bool:
         g = self.cfg.grid

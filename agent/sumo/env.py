@@ -10,7 +10,7 @@ libsumo allows one simulation per process: vectorise with ``AsyncVectorEnv`` or 
 import shutil
 import tempfile
 import weakref
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -20,9 +20,12 @@ import numpy as np
 from gymnasium import spaces
 
 from agent.contract import Action, DrivingConfig
+from agent.contract.render import render_grid, require_display
 from agent.contract.spaces import observation_space
-from agent.sumo.bridge import SumoEpisode, episode_spec
+from agent.contract.streams import Stream
+from agent.sumo.bridge import EGO_ID, SumoEpisode, episode_spec
 from agent.sumo.config import EgoDriver, RunnerConfig, SumoConfig, SumoMode
+from agent.sumo.network import parse_route_option
 from agent.sumo.runner import SumoRunner
 from agent.sumo.scenario import DEFAULT_NET, write_variant
 
@@ -40,9 +43,19 @@ class SumoEnv(gym.Env):
     :param episode: a ready :class:`SumoEpisode` on someone else's SUMO (the batch workers');
         the scenario arguments are then its own and :meth:`close` leaves its SUMO running.
     :param episode_id: names episode (seed, index), e.g. for its collision file.
+    :param stream: the scenario stream (:mod:`agent.contract.streams`), train by default.
+    :param net: the network, as ``freeway scenario --net`` (``net_file`` is its older name).
+    :param route: the ego's route, edge ids in driving order (a list or ``"A,B,C"``), as
+        ``--route``; ``None``: the network's longest multi-lane route.
+    :param routes: your own traffic (a SUMO routes file), as ``--routes``; ``None``: flows along
+        the ego's route.
+    :param gui: run sumo-gui (in traci mode: libsumo has no GUI); needs a display.
+    :param render_mode: ``"human"``: sumo-gui, following the ego (``gui=True``);
+        ``"rgb_array"``: :meth:`render` returns the frame of the grid the policy sees and the
+        last action, as ``freeway/Freeway-v0`` draws it (:mod:`agent.contract.render`).
     """
 
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 1}
 
     def __init__(
         self,
@@ -56,8 +69,27 @@ class SumoEnv(gym.Env):
         record_trajectories: int = 0,
         episode: SumoEpisode | None = None,
         episode_id: Callable[[int, int], str] | None = None,
+        stream: str = Stream.TRAIN,
+        net: str | Path | None = None,
+        route: str | Sequence[str] | None = None,
+        routes: str | Path | None = None,
+        gui: bool = False,
+        render_mode: str | None = None,
     ):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None")
+        if net is not None and net_file is not None and Path(net) != Path(net_file):
+            raise ValueError(f"net={net!r} and net_file={net_file!r}: give one of them")
+        net_file = net if net is not None else net_file
+        self.render_mode = render_mode
+        self.gui = gui = (gui or render_mode == "human") and episode is None
+        if gui and sumo_port is not None:
+            raise ValueError("gui with sumo_port: start the SUMO you attach to in sumo-gui")
+        if gui:
+            require_display("sumo-gui (gui=True or render_mode='human')")
+        self._last_action: int | None = None
         self.record_trajectories = record_trajectories
+        self.stream = Stream(stream)
         self.episode_id = episode_id or (lambda seed, index: f"sumo-{seed}-{index}")
         self._owned = episode is None
         if episode is None:
@@ -68,11 +100,22 @@ class SumoEnv(gym.Env):
             traffic = replace(base.traffic, slow_speed_mps=slow_speed_mps, sigma=sigma)
             sumo_cfg = replace(base, traffic=traffic, net_file=Path(net_file or DEFAULT_NET))
             self._tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-env-"))
-            # an env that is never closed (gymnasium leaves that to the user) still cleans up
-            self._cleanup = weakref.finalize(self, shutil.rmtree, self._tmp, ignore_errors=True)
-            files = write_variant(self._tmp, sumo_cfg, cfg)
+            edges = parse_route_option(route) if isinstance(route, str) else route
+            files = write_variant(
+                self._tmp,
+                sumo_cfg,
+                cfg,
+                route_edges=list(edges) if edges else None,
+                routes_file=Path(routes) if routes else None,
+            )
             mode = SumoMode.ATTACH if sumo_port is not None else SumoMode(sumo_mode)
-            runner = SumoRunner(RunnerConfig(mode=mode, port=sumo_port))
+            if gui:
+                runner = SumoRunner(RunnerConfig(mode=SumoMode.TRACI, gui=True))
+            else:
+                runner = SumoRunner(RunnerConfig(mode=mode, port=sumo_port))
+            # an env that is never closed (gymnasium leaves that to the user) still frees its
+            # SUMO (libsumo holds one a process) and its scenario files
+            self._cleanup = weakref.finalize(self, _release, runner, self._tmp)
             episode = SumoEpisode(runner, files, EgoDriver(driver), sumo_cfg, cfg)
         self.episode = episode
         self.runner, self.cfg, self.sumo_cfg = episode.runner, episode.cfg, episode.sumo_cfg
@@ -97,8 +140,11 @@ class SumoEnv(gym.Env):
         episode_id = self.episode_id(self._seed, index)
         n_lanes = self.episode.files.road.n_lanes
         self._index = index + 1
-        self.episode.reset(episode_spec(episode_id, self._seed, index, n_lanes))
+        self.episode.reset(episode_spec(episode_id, self._seed, index, n_lanes, self.stream))
         self._track = [] if index < self.record_trajectories else None
+        self._last_action = None
+        if self.runner.cfg.gui:
+            self.runner.follow(EGO_ID)
         info = {"action_mask": self.action_masks(), "episode_index": index}
         return self._obs(), info
 
@@ -112,6 +158,7 @@ class SumoEnv(gym.Env):
         if self._track is not None:
             self._track.append(ep.snapshot(ep.applied_action(chosen)))
         out = ep.step(chosen)
+        self._last_action = out.applied
         info: dict[str, Any] = {
             "applied_action": out.applied,
             "reward_terms": out.terms,
@@ -131,6 +178,21 @@ class SumoEnv(gym.Env):
             return np.zeros(self.observation_space.shape, np.float32), 0.0, False, True, info
         info["action_mask"] = self.action_masks()
         return self._obs(), out.reward, out.terminated, out.truncated, info
+
+    def render(self) -> np.ndarray | None:
+        """The frame (96 x 704 x 3, uint8) of the grid last observed and the action last carried
+        out in ``"rgb_array"`` mode (None before the first reset); sumo-gui draws ``"human"``."""
+        if self.render_mode != "rgb_array":
+            return None
+        ep = self.episode
+        try:
+            grid = ep.last.grid
+        except RuntimeError:  # not reset yet
+            return None
+        text = f"t {ep.stats.steps * self.cfg.step_s:.0f} s"
+        if ep.driver is not EgoDriver.POLICY:
+            text += f"  {ep.driver.value} drives"
+        return render_grid(grid, self._last_action, text, self.cfg)
 
     def episode_end(self) -> dict[str, Any]:
         """The finished episode's metrics (:mod:`agent.contract.stats`) and SUMO's account."""
@@ -160,8 +222,12 @@ class SumoEnv(gym.Env):
 
     def close(self) -> None:
         if self._owned:
-            self.runner.close()
             self._cleanup()
+
+
+def _release(runner: SumoRunner, tmp: Path) -> None:
+    runner.close()
+    shutil.rmtree(tmp, ignore_errors=True)
 
 
 #: (slow speed m/s, sigma) of the paper's four SUMO conditions; training cycles through them.

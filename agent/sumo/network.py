@@ -10,7 +10,9 @@ edges, road mask, lane-change feasibility): docs/sumo.md, "Definitions and rules
 
 from __future__ import annotations
 
+import gzip
 import xml.etree.ElementTree as ET
+import xml.sax
 from collections import Counter
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -55,7 +57,7 @@ def load_network(path: str | Path) -> Net:
     try:
         net = sumolib.net.readNet(str(p), withInternal=True)
     except Exception as exc:  # lxml/sax syntax errors, missing attributes, bad numbers
-        raise NetworkError(f"cannot read SUMO network {p}: {type(exc).__name__}: {exc}") from exc
+        raise NetworkError(f"cannot read SUMO network {p}: {_read_problem(p, exc)}") from exc
     edges = net.getEdges(withInternal=False)
     if not edges:
         raise NetworkError(f"{p} contains no road edges; is it a SUMO .net.xml?")
@@ -66,6 +68,60 @@ def load_network(path: str | Path) -> Net:
             f"({len(edges)} edges, the widest has {widest}); the policy needs a multi-lane road"
         )
     return net
+
+
+class _LocatingReader(sumolib.net.NetReader):
+    """sumolib's own reader, noting the element (and its line) it is at: for the error message."""
+
+    where = ""
+
+    def startElement(self, name: str, attrs: Mapping) -> None:  # noqa: N802 (SAX's name)
+        self.where = f"line {self._line()}, <{name}>"
+        super().startElement(name, attrs)
+
+    def endElement(self, name: str) -> None:  # noqa: N802
+        self.where = f"line {self._line()}, </{name}>"
+        super().endElement(name)
+
+    def _line(self) -> object:
+        locator = getattr(self, "_locator", None)  # set by the SAX parser
+        return locator.getLineNumber() if locator is not None else "?"
+
+
+def _read_problem(path: Path, exc: Exception) -> str:
+    """What is wrong with a network sumolib failed on, and where, in words.
+
+    sumolib's reader indexes attributes directly, so a missing one surfaces as a bare
+    ``KeyError: 'version'``; reading the file again with the reader that notes its position
+    says which element on which line lacks it (a failure is the rare path, so twice is fine).
+    """
+    if isinstance(exc, xml.sax.SAXParseException):
+        return (
+            f"not well-formed XML at line {exc.getLineNumber()}, column "
+            f"{exc.getColumnNumber()}: {exc.getMessage()}"
+        )
+    where = ""
+    reader = _LocatingReader(withInternal=True)
+    try:
+        with gzip.open(path) as probe:  # sumolib reads .net.xml.gz too
+            probe.read(10)
+        source: object = gzip.open(path)
+    except OSError:
+        source = str(path)
+    try:
+        xml.sax.parse(source, reader)
+    except Exception:
+        where = reader.where  # the same failure, now with the element it happened in
+    finally:
+        if hasattr(source, "close"):
+            source.close()
+    if isinstance(exc, KeyError) and exc.args:
+        problem = f"missing required attribute {exc.args[0]!r}"
+    elif isinstance(exc, ValueError):
+        problem = f"bad attribute value ({exc})"
+    else:
+        problem = f"{type(exc).__name__}: {exc}"
+    return f"{where}: {problem}" if where else problem
 
 
 def passenger_lanes(edge: sumolib.net.edge.Edge) -> list[int]:

@@ -9,6 +9,8 @@ One :class:`SumoRunner` is one SUMO, reused for many episodes with ``load``: rel
 scenario is much cheaper than starting SUMO again.
 """
 
+import contextlib
+import io
 import itertools
 import os
 from collections.abc import Sequence
@@ -20,6 +22,7 @@ import sumolib
 import traci
 import traci.constants as tc
 
+from agent.contract.errors import UsageError
 from agent.sumo.config import RunnerConfig, SumoMode
 
 #: Variables of the ego read each step through a plain subscription.
@@ -92,6 +95,12 @@ def display_available() -> bool:
     return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
 
 
+#: What sumo-gui needs to run without a click and end with the run.
+GUI_ARGS = ["--start", "--quit-on-end"]
+#: Seconds (one try a second) to find a SUMO to attach to before giving up.
+ATTACH_RETRIES = 10
+
+
 class SumoRunner:
     """One SUMO simulation, started once and reloaded per episode.
 
@@ -122,6 +131,8 @@ class SumoRunner:
     def load(self, args: Sequence[str]) -> None:
         """Start SUMO with ``args`` (first call) or reload it with them (every later call)."""
         args = list(args)
+        if self.cfg.gui:  # sumo-gui runs by itself (TraCI waits for its play button otherwise)
+            args += GUI_ARGS  # and closes with us (traci.close waits for the window otherwise)
         try:
             if self._sim is None:
                 self._start(args)
@@ -151,10 +162,29 @@ class SumoRunner:
             self._sim = libsumo
         elif self.cfg.mode is SumoMode.TRACI:
             trace = str(self.cfg.trace_file) if self.cfg.trace_file else None
-            traci.start([self.binary(), *args], label=self._label, traceFile=trace)
+            try:
+                with contextlib.redirect_stdout(io.StringIO()):  # traci prints every retry
+                    traci.start([self.binary(), *args], label=self._label, traceFile=trace)
+            except (traci.TraCIException, traci.FatalTraCIError, OSError) as exc:
+                if self.cfg.gui:  # no retry helps a display that does not answer
+                    display = os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+                    raise UsageError(
+                        f"sumo-gui could not start on display {display}: {exc}"
+                    ) from None
+                raise
             self._sim = traci.getConnection(self._label)
         else:
-            self._sim = traci.connect(port=int(self.cfg.port), label=self._label)
+            port = int(self.cfg.port)
+            try:
+                with contextlib.redirect_stdout(io.StringIO()):  # traci prints every retry
+                    self._sim = traci.connect(
+                        port=port, numRetries=ATTACH_RETRIES, label=self._label
+                    )
+            except (traci.FatalTraCIError, OSError):
+                raise UsageError(
+                    f"no SUMO answered on port {port} within {ATTACH_RETRIES} s; start one "
+                    f"with `sumo -c FILE.sumocfg --remote-port {port}` or drop --sumo-port"
+                ) from None
             self._sim.load(args)
 
     def close(self) -> None:
@@ -251,6 +281,10 @@ class SumoRunner:
 
     def change_lane(self, veh_id: str, lane: int, duration_s: float) -> None:
         self._call(self.sim.vehicle.changeLane, veh_id, int(lane), float(duration_s))
+
+    def follow(self, veh_id: str) -> None:
+        """Keep sumo-gui's view on a vehicle (gui only)."""
+        self._call(self.sim.gui.trackVehicle, "View #0", veh_id)
 
     def move_to(self, veh_id: str, lane_id: str, pos_m: float) -> None:
         """Place a vehicle (tests build hand-made scenes with this)."""

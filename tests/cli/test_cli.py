@@ -188,3 +188,21 @@ def test_every_command_has_help():
         with pytest.raises(SystemExit) as exc:
             main([command, "--help"])
         assert exc.value.code == 0
+
+
+def test_plot_draws_a_png_by_default_and_an_animation_on_request(tmp_path, capsys):
+    out = tmp_path / "ev"
+    argv = ["evaluate", "--policy", "keep", "--episodes", "1", "--out", str(out)]
+    assert main([*argv, "--trajectories"]) == 0
+    (traj,) = (out / "trajectories").glob("*.json")
+    steps = json.loads(traj.read_text())["steps"]
+    assert main(["plot", str(traj)]) == 0
+    assert traj.with_suffix(".png").is_file()
+    gif = tmp_path / "anim" / "ep.gif"
+    assert main(["plot", str(traj), "--animate", str(gif), "--fps", "5"]) == 0
+    from PIL import Image
+
+    assert Image.open(gif).n_frames == len(steps) > 1
+    with pytest.raises(SystemExit) as exc:
+        main(["plot", str(traj), "--animate", str(tmp_path / "ep.avi")])
+    assert exc.value.code == 2 and "--animate" in capsys.readouterr().err

@@ -6,6 +6,7 @@ import socket
 import subprocess
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 import pytest
 import yaml
@@ -44,6 +45,53 @@ def test_cosim_fails_clearly_when_the_service_cannot_start(tmp_path):
     assert done.returncode == 1
     assert "cosim: error: service exited with code 2 before it was healthy" in done.stderr
     assert "does not exist" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_out_is_relative_to_the_current_folder(tmp_path, monkeypatch):
+    """``--out rel`` from another folder lands there, and the bridge is told the absolute path."""
+    from agent.cli import cosim, main
+
+    started = []
+
+    class Recorded:
+        def __init__(self, log_dir: Path):
+            self.log_dir = log_dir
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc: object) -> None:
+            pass
+
+        def start(self, spec, show_stderr=False):
+            started.append(spec)
+            return SimpleNamespace(pid=0, wait=lambda: 3)  # the bridge "fails": no table read
+
+        def wait_healthy(self, *args: object) -> None:
+            pass
+
+        def log_path(self, spec) -> Path:
+            return self.log_dir / f"{spec.name}.log"
+
+    monkeypatch.setattr(cosim, "Processes", Recorded)
+    monkeypatch.setattr(cosim.signal, "signal", lambda *args: None)
+    monkeypatch.chdir(tmp_path)
+    assert main(["cosim", "--out", "rel/run", "--episodes", "1"]) == 3
+    bridge = list(started[-1].argv)
+    assert bridge[bridge.index("--out") + 1] == str(tmp_path / "rel" / "run")
+    assert (tmp_path / "rel" / "run" / "logs").is_dir()
+    assert not (REPO / "rel").exists()
+
+
+def test_relative_out_of_a_real_run_lands_in_the_current_folder(tmp_path):
+    cmd = [sys.executable, "-m", "agent.cli", "cosim", "--model", str(tmp_path / "missing.pt")]
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    done = subprocess.run(
+        [*cmd, "--out", "here"], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=60
+    )
+    assert done.returncode == 1, done.stderr[-2000:]
+    assert (tmp_path / "here" / "logs" / "service.log").is_file()
+    assert not (REPO / "here").exists()
 
 
 def test_compose_file_is_the_plan_make_cosim_runs():

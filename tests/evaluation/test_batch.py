@@ -90,7 +90,15 @@ def test_resume_after_kill_gives_the_uninterrupted_numbers(tmp_path, model_path)
     )
     ids = [json.loads(line)["episode"] for line in episodes.read_text().splitlines() if line]
     assert sorted(ids) == sorted(set(ids)) and len(ids) == 8  # every episode exactly once
-    assert _rows(cut) == _rows(full)
+
+    def numbers(rows: list[dict]) -> list[dict]:
+        return [{k: v for k, v in r.items() if k != "command"} for r in rows]
+
+    assert numbers(_rows(cut)) == numbers(_rows(full))
+    # Provenance: the row names both commands that produced its episodes.
+    (row,) = _rows(cut)
+    assert len(row["command"]) == 2 and "--resume" in row["command"][1]
+    assert row["stream"] == "evaluate" and len(row["model_sha256"]) == 64
 
 
 def _kill_workers_once_they_load(episode_file: Path, timeout_s: float = 60.0) -> None:

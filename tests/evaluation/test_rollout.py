@@ -22,7 +22,9 @@ def test_autoresetting_and_hand_reset_envs_give_the_same_episodes():
     cond = FreewayCondition(1.0)
     policy = Wobbly()
     native = rollout(cond.make_env(5), policy, 12, seed=3, first_episode=4)
-    by_hand = rollout(single_env(FreewayEnv(1.0)), policy, 12, seed=3, first_episode=4)
+    by_hand = rollout(
+        single_env(FreewayEnv(1.0, stream="evaluate")), policy, 12, seed=3, first_episode=4
+    )
     assert sorted(e.index for e in native) == list(range(4, 16))  # each once, none beyond
     assert len({e.metrics["steps"] for e in native}) > 1  # they did end at different steps
 

@@ -87,6 +87,14 @@ def test_service_gives_the_in_process_episodes(tmp_path, model_path, service):
     assert freeway(_scenario(tmp_path / "local", "--model", str(model_path))) == 0
     assert freeway(_scenario(tmp_path / "http", "--service", service)) == 0
     local, http = _episodes(tmp_path / "local"), _episodes(tmp_path / "http")
+
+    def where_from(records: list[dict]) -> list[tuple[str, str]]:  # pops what may differ
+        return [(r.pop("model"), r.pop("command")) for r in records]
+
+    (local_model, _), _ = where_from(local[0])
+    (http_model, _), _ = where_from(http[0])
+    assert local_model == str(model_path.resolve()) and http_model == f"{service}/v1/model"
+    # the same weights (model_sha256 is still in the records), the same episodes
     assert len(local[0]) == 2 and local == http
     assert any(len(set(a)) > 1 for a in local[1].values()), "the policy never changed its action"
     summary = json.loads((tmp_path / "http" / "summary.json").read_text())

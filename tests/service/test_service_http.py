@@ -1,5 +1,6 @@
 """The service over a real socket: uvicorn on a free loopback port, httpx2 as the client."""
 
+import logging
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -9,6 +10,7 @@ import httpx2 as httpx
 import numpy as np
 import pytest
 import uvicorn
+from fastapi import FastAPI
 
 from agent.contract import ACTION_NAMES
 from agent.policy.policies import QPolicy
@@ -17,9 +19,13 @@ from service.settings import Settings
 
 
 @pytest.fixture(scope="module")
-def base_url(model_path: Path) -> Iterator[str]:
-    app = create_app(Settings(model_path=model_path, port=0))
-    config = uvicorn.Config(app, host="127.0.0.1", port=0, log_level="warning")
+def served_app(model_path: Path) -> FastAPI:
+    return create_app(Settings(model_path=model_path, port=0))
+
+
+@pytest.fixture(scope="module")
+def base_url(served_app: FastAPI) -> Iterator[str]:
+    config = uvicorn.Config(served_app, host="127.0.0.1", port=0, log_level="warning")
     server = uvicorn.Server(config)
     thread = threading.Thread(target=server.run, daemon=True)
     thread.start()
@@ -95,3 +101,27 @@ def test_streamed_body_over_the_limit_is_refused(http: httpx.Client) -> None:
     r = http.post("/v1/act/batch", content=chunks())
     assert r.status_code == 413 and "limit of 33554432 bytes" in r.json()["detail"]
     assert http.get("/healthz").status_code == 200
+
+
+def test_a_bug_of_ours_is_a_500_over_the_socket(
+    http: httpx.Client,
+    served_app: FastAPI,
+    monkeypatch: pytest.MonkeyPatch,
+    caplog: pytest.LogCaptureFixture,
+    random_grids: Callable[..., np.ndarray],
+) -> None:
+    """Also from the worker thread a large batch runs in; the server keeps serving after it."""
+
+    def broken(_: np.ndarray) -> np.ndarray:
+        raise ZeroDivisionError("a bug")
+
+    monkeypatch.setattr(served_app.state.policy, "act", broken)
+    grids = {"grids": random_grids(40).tolist()}  # over 64 KiB: decoded in a worker thread
+    with caplog.at_level(logging.ERROR, logger="service"):
+        r = http.post("/v1/act/batch", json=grids)
+    assert r.status_code == 500, r.text
+    assert r.json() == {"error": "internal error", "request_id": r.headers["x-request-id"]}
+    assert f"request_id={r.headers['x-request-id']}" in caplog.text
+    assert "ZeroDivisionError: a bug" in caplog.text
+    monkeypatch.undo()
+    assert http.post("/v1/act/batch", json=grids).status_code == 200

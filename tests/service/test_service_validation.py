@@ -1,6 +1,7 @@
-"""Every class of bad input gets a 4xx whose detail names the problem; none gets a 5xx."""
+"""Every class of bad input gets a 4xx whose detail names the problem; a bug of ours a 500."""
 
 import json
+import logging
 from collections.abc import Callable
 
 import numpy as np
@@ -150,12 +151,37 @@ def test_body_over_the_limit(make_client: Callable[..., TestClient]) -> None:
     assert r.json()["detail"] == f"the body has {len(body)} bytes; the limit is 4096"
 
 
-def test_an_unexpected_error_is_still_a_4xx(make_client: Callable[..., TestClient]) -> None:
-    client = make_client(raise_server_exceptions=False)
+def test_a_bug_of_ours_is_a_500_with_a_request_id(
+    make_client: Callable[..., TestClient],
+    monkeypatch: pytest.MonkeyPatch,
+    caplog: pytest.LogCaptureFixture,
+) -> None:
+    """A valid request that breaks the service is not the client's fault: 500, logged, an id."""
+    client = make_client()
 
     def broken(_: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         raise RuntimeError("boom")
 
-    client.app.state.policy.decide = broken  # type: ignore[attr-defined]
-    r = client.post("/v1/act", json={"grid": ZEROS})
-    assert r.status_code == 400 and "RuntimeError: boom" in r.json()["detail"]
+    monkeypatch.setattr(client.app.state.policy, "decide", broken)  # type: ignore[attr-defined]
+    with caplog.at_level(logging.ERROR, logger="service"):
+        r = client.post("/v1/act", json={"grid": ZEROS})
+    assert r.status_code == 500, r.text
+    request_id = r.headers["X-Request-ID"]
+    assert r.json() == {"error": "internal error", "request_id": request_id}
+    assert "boom" not in r.text  # the client gets the id, the log gets the details
+    (record,) = [rec for rec in caplog.records if request_id in rec.getMessage()]
+    assert "POST /v1/act" in record.getMessage()
+    assert record.exc_info is not None and isinstance(record.exc_info[1], RuntimeError)
+    assert "Traceback" in caplog.text and "boom" in caplog.text
+    # A caller's own request id (a proxy's, say) is the one answered and logged.
+    r = client.post("/v1/act", json={"grid": ZEROS}, headers={"X-Request-ID": "trace-42.a"})
+    assert r.status_code == 500 and r.json()["request_id"] == "trace-42.a"
+    assert r.headers["X-Request-ID"] == "trace-42.a" and "trace-42.a" in caplog.text
+    odd = client.post("/v1/act", json={"grid": ZEROS}, headers={"X-Request-ID": "a b\tc"})
+    assert odd.json()["request_id"] != "a b\tc"  # not a plain token: a fresh id instead
+    # Bad input is still the client's 4xx, and the 500s are counted as such.
+    assert client.post("/v1/act", content=b"not json").status_code == 400
+    metrics = client.get("/metrics").text
+    assert 'freeway_http_requests_total{route="/v1/act",status="500"} 3.0' in metrics
+    monkeypatch.undo()
+    assert client.post("/v1/act", json={"grid": ZEROS}).status_code == 200

@@ -371,6 +371,40 @@ def test_bad_network_files(nets, tmp_path):
         load_network(nets["one"])
 
 
+TINY_NET = """<net{version}>
+  <edge id="a" from="J0" to="J1">
+    <lane id="a_0" index="0" speed="{speed}" length="100" shape="0,-4.8 100,-4.8"/>
+    <lane id="a_1" index="1" speed="30" length="100" shape="0,-1.6 100,-1.6"/>
+  </edge>
+  <junction id="J0" type="dead_end" x="0" y="0" incLanes="" intLanes="" shape="0,0"/>
+  <junction id="J1" type="dead_end" x="100" y="0" incLanes="a_0 a_1" intLanes="" shape="100,0"/>
+</net>
+"""
+
+
+def test_malformed_net_names_the_file_and_the_problem(tmp_path):
+    """Not sumolib's bare ``KeyError: 'version'``: the file, line, element and attribute."""
+    good = tmp_path / "good.net.xml"
+    good.write_text(TINY_NET.format(version=' version="1.20"', speed="30"))
+    assert [e.getID() for e in load_network(good).getEdges(withInternal=False)] == ["a"]
+    no_version = tmp_path / "no_version.net.xml"
+    no_version.write_text(TINY_NET.format(version="", speed="30"))
+    with pytest.raises(NetworkError) as exc:
+        load_network(no_version)
+    assert str(exc.value) == (
+        f"cannot read SUMO network {no_version}: line 1, <net>: missing required attribute "
+        "'version'"
+    )
+    bad_speed = tmp_path / "bad_speed.net.xml"
+    bad_speed.write_text(TINY_NET.format(version=' version="1.20"', speed="fast"))
+    with pytest.raises(NetworkError, match=r"bad_speed\.net\.xml: line 3, <lane>: bad attribute"):
+        load_network(bad_speed)
+    cut = tmp_path / "cut.net.xml"
+    cut.write_text(TINY_NET.format(version=' version="1.20"', speed="30")[:200])
+    with pytest.raises(NetworkError, match=r"cut\.net\.xml: not well-formed XML at line \d+"):
+        load_network(cut)
+
+
 def test_ring_needs_an_explicit_route(tmp_path, sumo_tools):
     ring = sumo_tools.plain(
         tmp_path,

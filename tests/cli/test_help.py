@@ -1,0 +1,58 @@
+"""``--help`` of every command shows every default (``agent.cli.DefaultsHelpFormatter``)."""
+
+import argparse
+import subprocess
+import sys
+from collections.abc import Iterator
+
+from agent.cli import Parser, _shows_default, build_parser
+
+
+def _parsers(parser: argparse.ArgumentParser, name: str) -> Iterator[tuple[str, Parser]]:
+    assert isinstance(parser, Parser), name  # so its formatter is ours
+    yield name, parser
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub_name, sub in action.choices.items():
+                yield from _parsers(sub, f"{name} {sub_name}")
+
+
+def _squeezed(text: str) -> str:
+    return "".join(text.split())  # help wraps long lines, at spaces and hyphens
+
+
+def test_every_command_shows_every_default() -> None:
+    commands = dict(_parsers(build_parser(), "freeway"))
+    assert {"freeway train", "freeway scenario", "freeway cosim compose"} <= set(commands)
+    checked = 0
+    for name, parser in commands.items():
+        text = parser.format_help()
+        assert "(default: None)" not in text, name
+        for action in parser._actions:
+            if not _shows_default(action):
+                continue
+            if "default" in (action.help or "").lower():  # the help says it in its own words
+                continue
+            expected = f"(default: {action.default})"
+            assert _squeezed(expected) in _squeezed(text), (name, action.dest, expected)
+            checked += 1
+    assert checked > 30
+
+
+def test_train_and_scenario_help_from_the_command_line() -> None:
+    def help_of(*command: str) -> str:
+        done = subprocess.run(
+            [sys.executable, "-m", "agent.cli", *command, "--help"],
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
+        assert done.returncode == 0, done.stderr
+        return _squeezed(done.stdout)
+
+    train = help_of("train")
+    for shown in ("--outOUT(default:runs/train)", "--num-envsNUM_ENVS(default:64)"):
+        assert shown in train
+    scenario = help_of("scenario")
+    assert "--episodesEPISODES(default:100)" in scenario
+    assert "--outOUT(default:runs/scenario)" in scenario

@@ -1,0 +1,98 @@
+"""What a run does with its output folder and when it cannot do all it was asked."""
+
+import json
+import multiprocessing
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from agent.cli import main
+from agent.cli.cosim import free_port
+
+
+def _evaluate(out: Path, *extra: str) -> list[str]:
+    return ["evaluate", "--policy", "keep", "--episodes", "3", "--out", str(out), *extra]
+
+
+def test_a_folder_with_results_is_refused_unless_overwritten(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(_evaluate(out)) == 0
+    before = (out / "episodes.jsonl").read_text()
+    with pytest.raises(SystemExit) as exc:
+        main(_evaluate(out, "--seed", "1"))
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and "already holds 3 finished episodes" in err
+    assert "--resume" in err and "--overwrite" in err
+    assert (out / "episodes.jsonl").read_text() == before  # nothing lost
+    assert main(_evaluate(out, "--seed", "1", "--overwrite")) == 0
+    run = json.loads((out / "run.json").read_text())
+    assert run["seed"] == 1 and run["stream"] == "evaluate" and run["models"] == {"keep": "none"}
+    rows = json.loads((out / "summary.json").read_text())["rows"]
+    assert rows[0]["episodes"] == 3 and rows[0]["model"] == "none" and rows[0]["commit"]
+
+
+def _scenario(out: Path, *extra: str) -> list[str]:
+    return ["scenario", "--policy", "sumo-manual", "--episodes", "1", "--out", str(out), *extra]
+
+
+def test_resume_refuses_another_run_and_names_what_differs(tmp_path, capsys):
+    out = tmp_path / "batch"
+    assert main(_scenario(out)) == 0
+    with pytest.raises(SystemExit) as exc:
+        main(_scenario(out, "--resume", "--seed", "9", "--sigma", "0.5"))
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and "seed: 0 there, 9 now" in err and "conditions" in err
+    assert main(_scenario(out, "--resume", "--episodes", "2")) == 0  # the same run, extended
+    assert len((out / "episodes.jsonl").read_text().splitlines()) == 2
+
+
+def test_attaching_to_a_sumo_that_is_not_there_fails_fast_naming_the_port(tmp_path, capsys):
+    port = free_port()
+    t0 = time.monotonic()
+    with pytest.raises(SystemExit) as exc:
+        main(_scenario(tmp_path / "x", "--sumo-port", str(port)))
+    assert time.monotonic() - t0 < 60  # the issue asks for about 30 s; it waits 10
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and f"no SUMO answered on port {port}" in err
+    assert "0 finished episodes are kept" in err
+
+
+def test_a_batch_that_finished_less_than_asked_exits_non_zero(tmp_path, capsys):
+    """A worker killed mid-episode with no attempt left: the batch says how many finished."""
+    out = tmp_path / "short"
+    victim = out / "collisions" / "sumo-manual-freeway-s0-v18-g0-e0001.xml"
+
+    def kill_when_loaded() -> None:
+        deadline = time.time() + 60
+        while time.time() < deadline and not victim.exists():
+            time.sleep(0.01)
+        for child in multiprocessing.active_children():
+            os.kill(child.pid, signal.SIGKILL)
+
+    killer = threading.Thread(target=kill_when_loaded, daemon=True)
+    killer.start()
+    code = main(_scenario(out, "--episodes", "2", "--max-attempts", "1"))
+    killer.join()
+    err = capsys.readouterr().err
+    assert code == 1 and "only 1 of 2 episodes finished" in err and "--resume" in err
+    assert main(_scenario(out, "--episodes", "2", "--resume")) == 0  # and it can be finished
+
+
+def test_sigterm_leaves_no_temporary_folder(tmp_path):
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    env = {**os.environ, "TMPDIR": str(scratch)}
+    cmd = [sys.executable, "-m", "agent.cli", *_scenario(tmp_path / "t", "--episodes", "50")]
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 60
+    while time.time() < deadline and not (tmp_path / "t" / "collisions").exists():
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(timeout=60) != 0
+    assert list(scratch.iterdir()) == []
