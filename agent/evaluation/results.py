@@ -306,7 +306,8 @@ class ResultsDir:
         self.start_fresh()
         for stale in ("summary.json", "failures.jsonl"):
             (self.out / stale).unlink(missing_ok=True)
-        shutil.rmtree(self.out / "trajectories", ignore_errors=True)
+        for stale in ("trajectories", "collisions", "plots"):
+            shutil.rmtree(self.out / stale, ignore_errors=True)
         manifest.write_text(json.dumps(run, indent=2) + "\n")
 
     def append(self, records: Iterable[EpisodeRecord]) -> None:

@@ -113,8 +113,8 @@ def render_table1(rows: list[dict], plots: dict[str, str]) -> str:
     lines = [
         f"# Table 1: RL vs DP ({n} scenarios per density)",
         "",
-        "| density | policy | collisions (95 % interval) | lane changes | desired speed (%)"
-        " | paper: collisions"
+        "| density | policy | collisions per 100 (95 % interval) | lane changes per 100"
+        " | desired speed (%) | paper, per 100: collisions"
         " / lane changes / desired speed (%) | episode 0 |",
         "| --- | --- | --- | --- | --- | --- | --- |",
     ]
@@ -123,13 +123,25 @@ def render_table1(rows: list[dict], plots: dict[str, str]) -> str:
         paper = TABLE1.get(interval, {}).get(r["policy"])
         paper_txt = " / ".join(map(str, paper)) if paper else "—"
         lines.append(
-            f"| 1 veh./{interval:g} s | {r['policy']} | {r['collisions']} ({rate_interval_text(r)})"
-            f" | {r['lane_changes']} |"
+            f"| 1 veh./{interval:g} s | {r['policy']} | {_per_100(r)}"
+            f" | {100 * r['lane_changes_per_episode']:.0f} |"
             f" {r['desired_speed_pct']:.1f} | {paper_txt} |"
             f" [plot]({_plot_path(plots, r)}) |"
         )
-    lines += ["", RATE_INTERVAL_NOTE]
+    lines += ["", PER_100_NOTE, RATE_INTERVAL_NOTE]
     return "\n".join(lines) + "\n"
+
+
+#: The paper counts over 100 scenarios; ours are scaled to its unit at any episode count.
+PER_100_NOTE = (
+    "Collisions and lane changes per 100 scenarios, the paper's unit (its tables count 100); "
+    "the totals are in summary.json."
+)
+
+
+def _per_100(row: dict) -> str:
+    """Episodes with a collision per 100 (an episode ends at its first), with the interval."""
+    return f"{row['collision_rate_pct']:.1f} ({rate_interval_text(row)})"
 
 
 def render_table2(rows: list[dict], plots: dict[str, str]) -> str:
@@ -137,7 +149,8 @@ def render_table2(rows: list[dict], plots: dict[str, str]) -> str:
     lines = [
         f"# Table 2: collisions under position errors ({n} scenarios per cell)",
         "",
-        "| density | policy | ±5 % | ±10 % | ±15 % | paper (±5 / ±10 / ±15 %) |",
+        "| density | policy | collisions per 100 at ±5 % | ±10 % | ±15 %"
+        " | paper, per 100 (±5 / ±10 / ±15 %) |",
         "| --- | --- | --- | --- | --- | --- |",
     ]
     by_cell = {
@@ -148,13 +161,11 @@ def render_table2(rows: list[dict], plots: dict[str, str]) -> str:
             cells = [by_cell.get((policy, interval, noise)) for noise in NOISES]
             if not any(cells):
                 continue
-            ours = " | ".join(
-                f"{c['collisions']} ({rate_interval_text(c)})" if c else "—" for c in cells
-            )
+            ours = " | ".join(_per_100(c) if c else "—" for c in cells)
             paper = " / ".join(str(TABLE2[interval][noise]) for noise in NOISES)
             lines.append(f"| 1 veh./{interval:g} s | {policy} | {ours} | {paper} |")
     links = ", ".join(f"[{_label(r)} {r['policy']}]({_plot_path(plots, r)})" for r in rows)
-    lines += ["", RATE_INTERVAL_NOTE]
+    lines += ["", PER_100_NOTE, RATE_INTERVAL_NOTE]
     lines += ["", f"Space-time plots of episode 0 of each cell: {links}."]
     return "\n".join(lines) + "\n"
 

@@ -86,8 +86,8 @@ def test_table1_and_table2_write_their_four_outputs_with_intervals(tmp_path, mod
         md = (out / "table.md").read_text()
         if table == "table1":  # the DP never crashes: no collision in 2 still allows 65.8 %
             assert all(r["collisions"] == 0 for r in summary["rows"] if r["policy"] == "dp")
-            assert md.count("| dp | 0 (0.0-65.8) |") == 4
-        assert "95 % interval (Wilson)" in md
+            assert md.count("| dp | 0.0 (0.0-65.8) |") == 4
+        assert "95 % interval (Wilson)" in md and "per 100 scenarios, the paper's unit" in md
         for link in re.findall(r"\]\((plots/[^)]+)\)", md):
             assert (out / link).is_file()
 

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T21:16:16.909770+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T19:37:52.937560+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-rg6wx3q8/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-rg6wx3q8/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0040.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0123.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="5544543"/>
+        <seed value="596222220"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="86.70" type="collision" lane="road_0" pos="1145.39" collider="ego" victim="m0.2" colliderType="ego_policy" victimType="slow" colliderSpeed="17.20" victimSpeed="16.00" colliderFront="1145.39,-8.00" colliderBack="1140.39,-8.00" victimFront="1152.30,-8.00" victimBack="1147.30,-8.00"/>
+    <collision time="61.50" type="collision" lane="road_1" pos="658.86" collider="ego" victim="m1.1" colliderType="ego_policy" victimType="slow" colliderSpeed="18.60" victimSpeed="15.24" colliderFront="658.86,-4.80" colliderBack="653.86,-4.80" victimFront="665.74,-4.80" victimBack="660.74,-4.80"/>
 </collisions>

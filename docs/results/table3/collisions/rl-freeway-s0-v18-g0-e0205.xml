@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T21:16:20.492518+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T19:35:34.092361+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-7br3n3qg/routes_v18_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-7br3n3qg/vtypes_v18_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0091.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0-e0205.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="2090325363"/>
+        <seed value="284785460"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="79.90" type="collision" lane="road_1" pos="1036.19" collider="ego" victim="m1.8" colliderType="ego_policy" victimType="fast" colliderSpeed="19.20" victimSpeed="12.50" colliderFront="1036.19,-4.80" colliderBack="1031.19,-4.80" victimFront="1042.88,-4.80" victimBack="1037.88,-4.80"/>
+    <collision time="63.70" type="collision" lane="road_1" pos="659.14" collider="ego" victim="m1.5" colliderType="ego_policy" victimType="fast" colliderSpeed="17.80" victimSpeed="13.23" colliderFront="659.14,-4.80" colliderBack="654.14,-4.80" victimFront="665.70,-4.80" victimBack="660.70,-4.80"/>
 </collisions>

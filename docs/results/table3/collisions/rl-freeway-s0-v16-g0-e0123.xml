@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T21:15:44.708345+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T19:37:06.926656+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/routes_v18_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/vtypes_v18_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-7br3n3qg/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-7br3n3qg/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0-e0098.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0123.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1710241303"/>
+        <seed value="596222220"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="79.10" type="collision" lane="road_0" pos="986.34" collider="ego" victim="m0.9" colliderType="ego_policy" victimType="slow" colliderSpeed="19.80" victimSpeed="18.00" colliderFront="986.34,-8.00" colliderBack="981.34,-8.00" victimFront="993.30,-8.00" victimBack="988.30,-8.00"/>
+    <collision time="66.10" type="collision" lane="road_1" pos="759.99" collider="ego" victim="m1.1" colliderType="ego_policy" victimType="slow" colliderSpeed="18.80" victimSpeed="16.00" colliderFront="759.99,-4.80" colliderBack="754.99,-4.80" victimFront="766.70,-4.80" victimBack="761.70,-4.80"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T21:15:57.286346+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T19:37:59.812432+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/routes_v18_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/vtypes_v18_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-7br3n3qg/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-7br3n3qg/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0.5-e0008.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0259.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="916834540"/>
+        <seed value="548454334"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="36.30" type="collision" lane="road_2" pos="70.90" collider="ego" victim="m2.8" colliderType="ego_policy" victimType="slow" colliderSpeed="19.00" victimSpeed="17.82" colliderFront="70.90,-1.60" colliderBack="65.90,-1.60" victimFront="77.80,-1.60" victimBack="72.80,-1.60"/>
+    <collision time="76.50" type="collision" lane="road_1" pos="961.91" collider="ego" victim="m2.5" colliderType="ego_policy" victimType="slow" colliderSpeed="17.60" victimSpeed="14.70" colliderFront="961.91,-4.80" colliderBack="956.91,-4.80" victimFront="968.89,-4.80" victimBack="963.89,-4.80"/>
 </collisions>

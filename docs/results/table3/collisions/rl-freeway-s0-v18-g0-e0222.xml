@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T21:15:38.154039+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T19:35:35.243136+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/routes_v18_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/vtypes_v18_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-7br3n3qg/routes_v18_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-7br3n3qg/vtypes_v18_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0-e0017.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0-e0222.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="911106384"/>
+        <seed value="2076231128"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="91.00" type="collision" lane="road_2" pos="1197.03" collider="m1.7" victim="ego" colliderType="fast" victimType="ego_policy" colliderSpeed="23.20" victimSpeed="16.00" colliderFront="1197.03,-1.60" colliderBack="1192.03,-1.60" victimFront="1203.40,-1.60" victimBack="1198.40,-1.60"/>
+    <collision time="73.10" type="collision" lane="road_2" pos="878.07" collider="m1.6" victim="ego" colliderType="fast" victimType="ego_policy" colliderSpeed="23.20" victimSpeed="17.00" colliderFront="878.07,-1.60" colliderBack="873.07,-1.60" victimFront="884.80,-1.60" victimBack="879.80,-1.60"/>
 </collisions>

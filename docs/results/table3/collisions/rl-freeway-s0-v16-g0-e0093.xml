@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T21:16:37.088882+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T19:37:05.395420+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-rg6wx3q8/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-rg6wx3q8/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0069.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0093.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1843611699"/>
+        <seed value="1257487826"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="41.50" type="collision" lane="road_2" pos="188.10" collider="ego" victim="m2.4" colliderType="ego_policy" victimType="slow" colliderSpeed="19.00" victimSpeed="15.24" colliderFront="188.10,-1.60" colliderBack="183.10,-1.60" victimFront="194.87,-1.60" victimBack="189.87,-1.60"/>
+    <collision time="35.10" type="side" lane="road_1" pos="112.20" collider="ego" victim="m2.1" colliderType="ego_policy" victimType="slow" colliderSpeed="21.00" victimSpeed="16.00" colliderFront="112.20,-4.80" colliderBack="107.20,-4.80" victimFront="118.70,-4.80" victimBack="113.70,-4.80"/>
 </collisions>

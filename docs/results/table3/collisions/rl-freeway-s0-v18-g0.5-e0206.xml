@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T21:16:18.818037+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T19:36:28.058654+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-rg6wx3q8/routes_v18_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-rg6wx3q8/vtypes_v18_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0067.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0.5-e0206.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="725603878"/>
+        <seed value="1278532162"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="76.50" type="collision" lane="road_0" pos="977.35" collider="ego" victim="m0.3" colliderType="ego_policy" victimType="slow" colliderSpeed="18.00" victimSpeed="16.00" colliderFront="977.35,-8.00" colliderBack="972.35,-8.00" victimFront="984.30,-8.00" victimBack="979.30,-8.00"/>
+    <collision time="81.50" type="collision" lane="road_0" pos="938.00" collider="ego" victim="m0.6" colliderType="ego_policy" victimType="fast" colliderSpeed="19.00" victimSpeed="11.91" colliderFront="938.00,-8.00" colliderBack="933.00,-8.00" victimFront="944.46,-8.00" victimBack="939.46,-8.00"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T21:15:57.610579+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T19:37:02.232521+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/routes_v18_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/vtypes_v18_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-7br3n3qg/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-7br3n3qg/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0.5-e0012.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0047.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1392117641"/>
+        <seed value="324498891"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="45.00" type="collision" lane="road_0" pos="296.00" collider="ego" victim="m0.4" colliderType="ego_policy" victimType="slow" colliderSpeed="19.00" victimSpeed="16.23" colliderFront="296.00,-8.00" colliderBack="291.00,-8.00" victimFront="302.78,-8.00" victimBack="297.78,-8.00"/>
+    <collision time="67.30" type="collision" lane="road_0" pos="750.14" collider="ego" victim="m1.5" colliderType="ego_policy" victimType="slow" colliderSpeed="17.80" victimSpeed="16.00" colliderFront="750.14,-8.00" colliderBack="745.14,-8.00" victimFront="757.10,-8.00" victimBack="752.10,-8.00"/>
 </collisions>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T21:16:38.319106+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T19:37:02.870677+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-rg6wx3q8/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-rg6wx3q8/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0088.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0056.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1060776595"/>
+        <seed value="123858560"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="47.60" type="collision" lane="road_2" pos="351.94" collider="ego" victim="m2.5" colliderType="ego_policy" victimType="slow" colliderSpeed="15.80" victimSpeed="14.87" colliderFront="351.94,-1.60" colliderBack="346.94,-1.60" victimFront="358.93,-1.60" victimBack="353.93,-1.60"/>
+    <collision time="77.50" type="collision" lane="road_1" pos="930.70" collider="ego" victim="m1.4" colliderType="ego_policy" victimType="slow" colliderSpeed="19.00" victimSpeed="16.00" colliderFront="930.70,-4.80" colliderBack="925.70,-4.80" victimFront="937.66,-4.80" victimBack="932.66,-4.80"/>
 </collisions>

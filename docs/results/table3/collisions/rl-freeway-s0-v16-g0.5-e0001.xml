@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T21:16:02.966062+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T19:37:45.745368+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/routes_v18_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-2c6wqfm8/freeway-sumo-ajeg92aa/vtypes_v18_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-rg6wx3q8/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-ba1nadn2/freeway-sumo-rg6wx3q8/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v18-g0.5-e0074.xml"/>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0.5-e0001.xml"/>
     </output>
 
     <time>
@@ -32,12 +32,12 @@
     </report>
 
     <random_number>
-        <seed value="1142596982"/>
+        <seed value="1830961676"/>
     </random_number>
 
 </libsumoConfiguration>
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="53.40" type="collision" lane="road_0" pos="437.39" collider="ego" victim="m0.6" colliderType="ego_policy" victimType="slow" colliderSpeed="17.80" victimSpeed="15.41" colliderFront="437.39,-8.00" colliderBack="432.39,-8.00" victimFront="444.32,-8.00" victimBack="439.32,-8.00"/>
+    <collision time="78.10" type="collision" lane="road_0" pos="1013.99" collider="ego" victim="m0.1" colliderType="ego_policy" victimType="slow" colliderSpeed="18.80" victimSpeed="14.89" colliderFront="1013.99,-8.00" colliderBack="1008.99,-8.00" victimFront="1020.97,-8.00" victimBack="1015.97,-8.00"/>
 </collisions>
