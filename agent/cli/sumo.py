@@ -7,6 +7,7 @@ import argparse
 import json
 import os
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 from tqdm import tqdm
@@ -33,7 +34,7 @@ from agent.evaluation.conditions import SumoCondition
 from agent.evaluation.results import ResultsDir, run_description
 from agent.evaluation.table3 import chart, conditions, markdown
 from agent.policy.checkpoint import CheckpointError, git_commit
-from agent.sumo.config import RunnerConfig, SumoMode
+from agent.sumo.config import RunnerConfig, SumoConfig, SumoMode
 from agent.sumo.network import choose_route, load_network, parse_route_option
 from agent.sumo.runner import display_available
 from agent.sumo.scenario import DEFAULT_NET, NetworkError, check_user_routes
@@ -42,7 +43,11 @@ from agent.sumo.scenario import DEFAULT_NET, NetworkError, check_user_routes
 def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
     p.add_argument("--net", default=str(DEFAULT_NET), help="SUMO network (.net.xml)")
     p.add_argument(
-        "--model", default=None, help="checkpoint of the rl policy (default models/sumo/model.pt)"
+        "--model",
+        default=None,
+        metavar="PATH|NAME",
+        help="checkpoint of the rl policy, or a shipped model's name (freeway, sumo; default "
+        "sumo: models/sumo/model.pt); with --service, the model the service must serve",
     )
     p.add_argument("--episodes", type=int_at_least(1), default=episodes)
     p.add_argument("--seed", type=int_at_least(0), default=0)
@@ -82,6 +87,13 @@ def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
     )
     p.add_argument(
         "--max-attempts", type=int_at_least(1), default=3, help="tries per episode when SUMO dies"
+    )
+    p.add_argument(
+        "--instant-lane-changes",
+        action="store_true",
+        help="count collisions as SUMO does, a changing ego being in its new lane at once (by "
+        "default it occupies both lanes for the second of its change, as in the contract and "
+        "our simulator)",
     )
 
 
@@ -140,17 +152,18 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
     except NetworkError as exc:
         raise UsageError(str(exc)) from None
     args.route_info = {**route.describe(), "routes_file": str(routes_file) if routes_file else None}
-    model = Path(args.model) if args.model else None
+    from agent.policy.registry import DEFAULT_SUMO_MODEL, make_policy, model_path
+
+    model = model_path(args.model) if args.model else None
     args.service_info = None
+    service = args.service
     if args.service:
-        from agent.policy.remote import API_KEY_ENV, check_service
+        from agent.policy.remote import API_KEY_ENV
 
         args.api_key = args.api_key or os.environ.get(API_KEY_ENV)
     if "rl" in policies and args.service:
-        args.service_info = check_service(args.service, args.api_key).as_dict()
+        service = _checked_service(args)
     elif "rl" in policies:
-        from agent.policy.registry import DEFAULT_SUMO_MODEL, make_policy
-
         try:
             make_policy("rl", model or DEFAULT_SUMO_MODEL)
         except CheckpointError as exc:
@@ -173,13 +186,39 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
         runner=runner,
         trajectories=args.trajectories,
         max_attempts=args.max_attempts,
-        service_url=args.service,
+        service_url=service,
         service_api_key=args.api_key,
         route_edges=route.edges,
         routes_file=routes_file.resolve() if routes_file else None,
         provenance={"commit": git_commit(), "command": command_line()},
+        sumo=replace(SumoConfig(), ego_in_both_lanes=not args.instant_lane_changes),
     )
     return cfg, net_path.name
+
+
+def _checked_service(args: argparse.Namespace) -> str:
+    """``--service``: the service must serve the model the in-process run would use (``sumo``,
+    or ``--model NAME``, or the weights of ``--model PATH``), else exit 2 naming both checksums.
+
+    Sets ``args.service_info``; returns the URL the workers get, naming the model and its
+    checksum (``?model=NAME&sha256=HEX``), so that each worker asks for that model and checks it.
+    """
+    from agent.policy.registry import SHIPPED_MODELS, SUMO_MODEL_NAME, model_path
+    from agent.policy.remote import check_service, service_url
+    from agent.policy.weights import export_path, load_weights
+
+    asked = args.model or SUMO_MODEL_NAME
+    name = asked if asked in SHIPPED_MODELS else None
+    path = model_path(asked)
+    checksum = None
+    if name is None or path.is_file() or export_path(path).is_file():
+        try:  # a shipped model that is not here (an install without models/) is asked by name
+            checksum = str(load_weights(path).meta["checksum"])
+        except CheckpointError as exc:
+            raise UsageError(f"{exc} (--model, which the service's model must match)") from None
+    info = check_service(args.service, args.api_key, name, checksum, source=str(path))
+    args.service_info = info.as_dict()
+    return service_url(args.service, info.name, info.checksum)
 
 
 def _begin(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig) -> None:
@@ -189,6 +228,7 @@ def _begin(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig) -> Non
     try:
         conditions = list(dict.fromkeys(t.condition for t in tasks))
         run = run_description(sources, args.seed, conditions, command_line(), cfg.stream)
+        run["lane_changes_counted"] = "in both lanes" if cfg.sumo.ego_in_both_lanes else "instant"
         ResultsDir(cfg.out).begin(run, resume=args.resume, overwrite=args.overwrite)
     finally:
         for source in sources:
@@ -215,6 +255,7 @@ def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: st
         "failures": result.failures,
         "service": args.service_info,
         "route": args.route_info,
+        "lane_changes_counted": "instant" if args.instant_lane_changes else "in both lanes",
     }
     summary = write_summary(ResultsDir(cfg.out), tasks, args.seed, command_line(), extra)
     summary["finished"] = sum(r["episodes"] for r in summary["rows"])

@@ -204,7 +204,7 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
 
 
 #: What must agree for ``--resume`` to add episodes to a folder's run.
-RUN_KEYS = ("policies", "seed", "conditions", "models", "stream")
+RUN_KEYS = ("policies", "seed", "conditions", "models", "stream", "lane_changes_counted")
 
 #: What every episode and summary row names about where it came from (BRIEF section 3b).
 PROVENANCE = ("model", "model_sha256", "stream", "commit", "command")

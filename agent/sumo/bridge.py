@@ -306,7 +306,8 @@ class SumoEpisode:
                 lane_changes += 1
                 departed = lateral
                 lateral = lat
-            if departed is not None:  # the rest of the second, the lane left is the ego's too
+            if departed is not None and self.sumo_cfg.ego_in_both_lanes:
+                # the rest of the second, the lane it left is the ego's too
                 partners += self._closing_in(departed, ego, x)
             if partners:
                 break

@@ -110,6 +110,10 @@ class SumoConfig:
     timing: EpisodeTiming = field(default_factory=EpisodeTiming)
     #: Network file; ``None`` is our freeway in ``sumo_scenarios/``.
     net_file: Path | None = None
+    #: The contract's lane change: for the second of a change the ego occupies both lanes, so a
+    #: car closing in (or passed) in the lane it left is a collision, as in our simulator.
+    #: False counts as SUMO does, whose changes are instantaneous.
+    ego_in_both_lanes: bool = True
 
 
 @dataclass(frozen=True)

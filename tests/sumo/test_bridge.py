@@ -97,11 +97,18 @@ def test_a_training_margin_is_the_egos_collision_gap(scene_on, delta0, steps):
     assert outs[-1].terms["crash_terminal"] == pytest.approx(-crash_penalty(contract))
 
 
-@pytest.mark.parametrize(("behind_front_m", "crash"), [(88.0, True), (40.0, False)])
-def test_a_car_closing_in_the_lane_the_ego_left_is_a_collision(scene, behind_front_m, crash):
+@pytest.mark.parametrize(
+    ("behind_front_m", "both_lanes", "crash"),
+    [(88.0, True, True), (40.0, True, False), (88.0, False, False)],
+)
+def test_a_car_closing_in_the_lane_the_ego_left_is_a_collision(
+    scene, behind_front_m, both_lanes, crash
+):
     """SUMO moves a changing car to its new lane at once; the contract (and our simulator) has
     the ego occupy both lanes for the whole second, so a faster car closing in behind it in the
-    lane it left hits it: 7 m behind at 10 m/s more, the gap is below 2 m after 0.5 s."""
+    lane it left hits it: 7 m behind at 10 m/s more, the gap is below 2 m after 0.5 s. Counted
+    as SUMO counts (``--instant-lane-changes``), it does not."""
+    scene.episode.sumo_cfg = replace(scene.episode.sumo_cfg, ego_in_both_lanes=both_lanes)
     scene.place("closer", 1, 5.0, 25.0)  # far enough behind for SUMO to insert the ego
     scene.start(lane=1, front_m=100.0, speed_mps=15.0)
     scene.runner.move_to("closer", "road_1", behind_front_m)

@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+
+<!-- generated on 2026-12-16T19:44:18.744530+00:00 by Eclipse SUMO libsumo 1.28.0
+<libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
+
+    <input>
+        <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
+        <route-files value="/tmp/freeway-batch-fkp4aomn/freeway-sumo-r9jz18l_/routes_v18_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-fkp4aomn/freeway-sumo-r9jz18l_/vtypes_v18_g0_f0.1.add.xml"/>
+    </input>
+
+    <output>
+        <collision-output value="docs/results/table3-instant/collisions/rl-freeway-s0-v18-g0-e0205.xml"/>
+    </output>
+
+    <time>
+        <step-length value="0.1"/>
+    </time>
+
+    <processing>
+        <step-method.ballistic value="true"/>
+        <collision.action value="warn"/>
+        <collision.check-junctions value="false"/>
+        <collision.mingap-factor value="1"/>
+        <time-to-teleport value="-1"/>
+    </processing>
+
+    <report>
+        <no-warnings value="true"/>
+        <duration-log.disable value="true"/>
+        <no-step-log value="true"/>
+    </report>
+
+    <random_number>
+        <seed value="284785460"/>
+    </random_number>
+
+</libsumoConfiguration>
+-->
+
+<collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
+    <collision time="63.70" type="collision" lane="road_1" pos="659.14" collider="ego" victim="m1.5" colliderType="ego_policy" victimType="fast" colliderSpeed="17.80" victimSpeed="13.23" colliderFront="659.14,-4.80" colliderBack="654.14,-4.80" victimFront="665.70,-4.80" victimBack="660.70,-4.80"/>
+</collisions>
