@@ -30,7 +30,7 @@ services:
   bridge:
     image: freeway-ddqn:latest
     command: [freeway, scenario, --policy, rl, --sumo-port, '8813', --service, 'http://127.0.0.1:8000',
-      --episodes, '2', --seed, '0', --out, runs/cosim, --overwrite]
+      --model, models/sumo/model.pt, --episodes, '2', --seed, '0', --out, runs/cosim, --overwrite]
     network_mode: service:sumo
     depends_on:
       sumo: {condition: service_healthy}

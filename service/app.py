@@ -1,4 +1,8 @@
-"""The app factory: settings in, a FastAPI app out; the model is loaded once, at start-up."""
+"""The app factory: settings in, a FastAPI app out; the models are loaded once, at start-up.
+
+Importing this loads neither torch nor SUMO (``tests/test_imports.py``): the models are read
+from their ``.npz`` exports with numpy.
+"""
 
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
@@ -11,18 +15,26 @@ from service.deps import document_api_key
 from service.errors import InternalErrorMiddleware, install_error_handlers
 from service.fastjson import warm_up
 from service.metrics import Metrics, MetricsMiddleware
-from service.routes import act, health, model
+from service.models import ServedModels, load_models
+from service.routes import act, health, model, v2
 from service.routes.docs import DOCS_URL, REDOC_URL, install_docs
 from service.settings import Settings, get_settings
 
 DESCRIPTION = """The Double-DQN freeway policy over HTTP: POST a 3 x 175 tile grid, get one of the
-seven actions. Bad input is answered with a 4xx whose `detail` names the problem; a bug of the
-service with a 500 and a `request_id`, the same as in its log and the `X-Request-ID` header."""
+seven actions. Every shipped model is served by name (`?model=NAME`, `GET /v1/models`), and the
+same through the Open Inference Protocol (KServe v2) under `/v2`. Bad input is answered with a
+4xx whose `detail` (v2: `error`) names the problem; a bug of the service with a 500 and a
+`request_id`, the same as in its log and the `X-Request-ID` header."""
 
 
-def create_app(settings: Settings | None = None, policy: QPolicy | None = None) -> FastAPI:
-    """``policy`` lets a caller that already loaded the checkpoint (``freeway serve``, which must
-    report a bad model before uvicorn starts) hand it over instead of loading it twice.
+def create_app(
+    settings: Settings | None = None,
+    policy: QPolicy | None = None,
+    models: ServedModels | None = None,
+) -> FastAPI:
+    """``models`` lets a caller that already loaded them (``freeway serve``, which must report a
+    bad model before uvicorn starts) hand them over instead of loading them twice; ``policy``
+    stands for ``settings.model_path``'s (the shipped models are loaded beside it).
 
     For ``uvicorn --factory service.app:create_app`` the settings come from ``FREEWAY_*``.
     """
@@ -30,7 +42,8 @@ def create_app(settings: Settings | None = None, policy: QPolicy | None = None) 
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-        app.state.policy = policy or QPolicy.from_checkpoint(settings.model_path)
+        app.state.models = models or load_models(settings, policy)
+        app.state.policy = app.state.models.default.policy  # the default model's
         warm_up()  # the JSON parser compiled (or loaded from numba's cache) before any request
         # OpenBLAS's default threads stall a batch badly beside a busy core.
         with threadpool_limits(limits=settings.blas_threads, user_api="blas"):
@@ -48,7 +61,8 @@ def create_app(settings: Settings | None = None, policy: QPolicy | None = None) 
     # The action routes go straight into the app's route list: an included router is matched
     # twice per request in FastAPI 0.16x, a noticeable share of a single-grid request.
     app.router.routes.extend(act.router.routes)
-    for router in (model.router, health.router):
+    app.router.routes.extend(v2.infer_router.routes)
+    for router in (model.router, health.router, v2.router):
         app.include_router(router)
     install_docs(app)
     install_error_handlers(app)

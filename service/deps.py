@@ -1,4 +1,4 @@
-"""Dependencies as ``Annotated`` aliases: the loaded policy, the settings, the metrics.
+"""Dependencies as ``Annotated`` aliases: the loaded models, the settings, the metrics.
 
 The action routes are the hot path and take the bare ``Request`` instead, calling
 ``action_call``: FastAPI's solving of even one dependency with a security header is a sizeable
@@ -14,6 +14,7 @@ from fastapi import Depends, FastAPI, HTTPException, Request
 from agent.policy.policies import QPolicy
 from service.grids import InputError
 from service.metrics import Metrics
+from service.models import ServedModel, ServedModels
 from service.settings import Settings
 
 API_KEY_HEADER = "X-API-Key"
@@ -27,7 +28,17 @@ async def get_app_settings(request: Request) -> Settings:
 
 
 async def get_policy(request: Request) -> QPolicy:
-    return request.app.state.policy
+    """The default model's policy."""
+    return request.app.state.models.default.policy
+
+
+async def get_models(request: Request) -> ServedModels:
+    return request.app.state.models
+
+
+async def get_model(request: Request) -> ServedModel:
+    """The model ``?model=NAME`` names, else the default."""
+    return model_of(request)
 
 
 async def get_metrics(request: Request) -> Metrics:
@@ -36,6 +47,8 @@ async def get_metrics(request: Request) -> Metrics:
 
 SettingsDep = Annotated[Settings, Depends(get_app_settings)]
 PolicyDep = Annotated[QPolicy, Depends(get_policy)]
+ModelsDep = Annotated[ServedModels, Depends(get_models)]
+ModelDep = Annotated[ServedModel, Depends(get_model)]
 MetricsDep = Annotated[Metrics, Depends(get_metrics)]
 
 
@@ -48,15 +61,25 @@ class ActionCall:
     metrics: Metrics
     body: bytes
     content_type: str
+    model: ServedModel
+
+
+def model_of(request: Request) -> ServedModel:
+    """``?model=NAME``'s model (404 for a name not served), the default without one."""
+    models: ServedModels = request.app.state.models
+    if not request.scope.get("query_string"):  # the usual request: no parsing at all
+        return models.default
+    return models.get(request.query_params.get("model"))
 
 
 async def action_call(request: Request) -> ActionCall:
-    """Check the key, then read the body within its limit."""
+    """Check the key, pick the model, then read the body within its limit."""
     state = request.app.state
     check_api_key(state.settings, request.headers.get(API_KEY_HEADER))
+    model = model_of(request)
     body = await read_body(request, state.settings.max_body_bytes)
     content_type = request.headers.get("content-type", "")
-    return ActionCall(state.policy, state.settings, state.metrics, body, content_type)
+    return ActionCall(model.policy, state.settings, state.metrics, body, content_type, model)
 
 
 def document_api_key(app: FastAPI) -> None:
@@ -66,7 +89,8 @@ def document_api_key(app: FastAPI) -> None:
         "type": "apiKey",
         "in": "header",
         "name": API_KEY_HEADER,
-        "description": "required on /v1/act* when the service has FREEWAY_API_KEY set",
+        "description": "required on /v1/act* and /v2/models/*/infer when the service has "
+        "FREEWAY_API_KEY set",
     }
 
 

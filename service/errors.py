@@ -33,6 +33,7 @@ ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
     for code, text in {
         400: "the body is not JSON",
         401: "missing or wrong X-API-Key",
+        404: "no served model of that name (GET /v1/models lists them)",
         413: "body or batch over its limit",
         422: "wrong shape, type or value; detail names the position",
     }.items()

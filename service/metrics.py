@@ -1,5 +1,6 @@
 """Prometheus metrics, one registry per app so that several apps can live in one process."""
 
+import re
 import time
 from dataclasses import dataclass, field
 
@@ -35,6 +36,12 @@ class Metrics:
             buckets=BATCH_BUCKETS,
             registry=self.registry,
         )
+        self.infer_grids = Histogram(
+            "freeway_v2_infer_grids",
+            "grids per accepted POST /v2/models/{name}/infer",
+            buckets=BATCH_BUCKETS,
+            registry=self.registry,
+        )
 
     def observe(self, route: str, status: str, seconds: float) -> None:
         """Label lookups take a lock and a tuple hash each: keep the children once made."""
@@ -44,6 +51,22 @@ class Metrics:
             self._children[(route, status)] = children
         children[0].inc()
         children[1].observe(seconds)
+
+
+#: A v2 model path, labelled by its template so that model names do not grow the label set.
+_V2_MODEL_PATH = re.compile(r"/v2/models/[^/]+(/versions/[^/]+)?(/ready|/infer)?")
+
+
+def route_label(path: str, routes: frozenset[str]) -> str:
+    """The route a path belongs to: itself if the app has it, a v2 model path's template, or
+    ``other``."""
+    if path in routes:
+        return path
+    match = _V2_MODEL_PATH.fullmatch(path)
+    if match is None:
+        return "other"
+    version = "/versions/{version}" if match.group(1) else ""
+    return f"/v2/models/{{name}}{version}{match.group(2) or ''}"
 
 
 class MetricsMiddleware:
@@ -68,7 +91,7 @@ class MetricsMiddleware:
                 status = str(message["status"])
             await send(message)
 
-        route = scope["path"] if scope["path"] in self.routes else "other"
+        route = route_label(scope["path"], self.routes)
         try:
             await self.app(scope, receive, send_and_record)
         finally:

@@ -110,6 +110,9 @@ class Limits(BaseModel):
 class ModelInfo(BaseModel):
     """The model being served and where it came from."""
 
+    name: str = Field(description="the name it is served under (?model=NAME, /v2/models/NAME)")
+    version: str = Field(description="the first 12 hex digits of the checksum (its v2 version)")
+    default: bool = Field(description="whether requests without ?model= get this model")
     grid: GridInfo
     actions: list[ActionName]
     checksum: str = Field(
@@ -124,6 +127,46 @@ class ModelInfo(BaseModel):
         description="the checkpoint's remaining metadata: training command, seed, steps, ..."
     )
     limits: Limits
+
+
+_EXAMPLE_CHECKSUM = "20c18984df54af39359e7ee37f43c7c6a3cb301c4633ad063fb7f3ca3ad53cd7"
+
+
+class ModelSummary(BaseModel):
+    """One served model."""
+
+    name: str
+    version: str
+    checksum: str = Field(description="sha256 of the weights")
+    input_encoding: str
+    source: str = Field(description="the checkpoint it was loaded from")
+    default: bool
+
+
+class ModelList(BaseModel):
+    """Every served model; ``default`` answers requests that name none."""
+
+    default: str
+    models: list[ModelSummary]
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "default": "freeway",
+                    "models": [
+                        {
+                            "name": "freeway",
+                            "version": _EXAMPLE_CHECKSUM[:12],
+                            "checksum": _EXAMPLE_CHECKSUM,
+                            "input_encoding": "speed-detail",
+                            "source": "/srv/models/freeway/tuned/model.pt",
+                            "default": True,
+                        }
+                    ],
+                }
+            ]
+        }
+    )
 
 
 class Health(BaseModel):
@@ -152,3 +195,114 @@ class InternalErrorResponse(BaseModel):
             "examples": [{"error": "internal error", "request_id": "3f2c9a0e8b7d4c1f"}]
         }
     )
+
+
+# -- v2: the Open Inference Protocol (service.inference) ---------------------------------------
+class V2Error(BaseModel):
+    """Every v2 error: 400 (a request to fix), 401, 404 (no such model or version), 413."""
+
+    error: str
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [{"error": "input grid has datatype 'FP64'; the model takes FP32"}]
+        }
+    )
+
+
+class ServerMetadata(BaseModel):
+    name: str
+    version: str
+    extensions: list[str]
+
+
+class ServerLive(BaseModel):
+    live: bool
+
+
+class ServerReady(BaseModel):
+    ready: bool
+
+
+class ModelReady(BaseModel):
+    name: str
+    ready: bool
+
+
+class TensorMetadata(BaseModel):
+    name: str
+    datatype: str
+    shape: list[int] = Field(description="-1: the batch dimension, any size")
+
+
+class ModelMetadata(BaseModel):
+    """``GET /v2/models/{name}``: one input ``grid``, three outputs."""
+
+    name: str
+    versions: list[str] = Field(description="the first 12 hex digits of the weights' checksum")
+    platform: str
+    inputs: list[TensorMetadata]
+    outputs: list[TensorMetadata]
+
+
+class InferInput(BaseModel):
+    """The one input: ``grid``, FP32, ``[N, 3, 175]`` or ``[N, 525]``; ``data`` flat or nested
+    (row-major), or ``parameters.binary_data_size`` bytes after the JSON header."""
+
+    name: Literal["grid"]
+    shape: list[int] = Field(min_length=2, max_length=3, examples=[[1, ROWS, TILES]])
+    datatype: Literal["FP32"]
+    parameters: dict[str, Any] | None = None
+    data: list[Any] | None = None
+
+
+class InferRequestedOutput(BaseModel):
+    name: Literal["action", "q_values", "feasible"]
+    parameters: dict[str, Any] | None = Field(
+        None, description='{"binary_data": true}: this output as raw bytes after the header'
+    )
+
+
+class InferRequestBody(BaseModel):
+    """A v2 infer request. ``parameters``: ``binary_data_output`` (bool, every output as binary
+    data), ``shield`` (only false for now); other parameters are ignored."""
+
+    id: str | None = None
+    parameters: dict[str, Any] | None = None
+    inputs: list[InferInput] = Field(min_length=1, max_length=1)
+    outputs: list[InferRequestedOutput] | None = Field(
+        None, description="the outputs to give, in this order (default: all three)"
+    )
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "inputs": [
+                        {
+                            "name": "grid",
+                            "shape": [1, ROWS, TILES],
+                            "datatype": "FP32",
+                            "data": example_grid(),
+                        }
+                    ]
+                }
+            ]
+        }
+    )
+
+
+class InferOutput(BaseModel):
+    name: str
+    datatype: str
+    shape: list[int]
+    parameters: dict[str, Any] | None = None
+    data: list[Any] | None = None
+
+
+class InferResponseBody(BaseModel):
+    """``action`` INT64 [N] (the best feasible action), ``q_values`` FP32 [N, 7] (reward units),
+    ``feasible`` BOOL [N, 7] (``agent.contract.feasible``)."""
+
+    model_name: str
+    model_version: str
+    id: str | None = None
+    outputs: list[InferOutput]

@@ -7,7 +7,7 @@ from pathlib import Path
 from pydantic import Field, SecretStr, field_validator, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-from agent.policy.registry import DEFAULT_MODEL
+from agent.policy.registry import DEFAULT_MODEL, DEFAULT_MODEL_NAME, MODEL_NAME
 
 #: The shipped model of our simulator (``agent.policy.registry``): the service's default.
 DEFAULT_MODEL_PATH = DEFAULT_MODEL
@@ -18,7 +18,24 @@ class Settings(BaseSettings):
 
     model_config = SettingsConfigDict(env_prefix="FREEWAY_", frozen=True, extra="ignore")
 
-    model_path: Path = Field(DEFAULT_MODEL_PATH, description="checkpoint written by freeway train")
+    model_path: Path | None = Field(
+        None,
+        description="a checkpoint (.pt, or its .npz export) served besides the shipped models, "
+        "under model_name and as the default; a shipped model's name picks that one as default",
+    )
+    model_name: str | None = Field(
+        None,
+        description="the name model_path is served under (default: its folder's name for "
+        "model.pt, else its file's stem)",
+    )
+    default_model: str | None = Field(
+        None,
+        description=f"the model a request without ?model= gets (default: model_path's, else "
+        f"{DEFAULT_MODEL_NAME})",
+    )
+    shipped_models: bool = Field(
+        True, description="also serve the shipped models (freeway, sumo) under their names"
+    )
     host: str = Field("127.0.0.1", description="address to bind; loopback unless told otherwise")
     port: int = Field(8000, ge=0, le=65535, description="TCP port (0 picks a free one)")
     max_batch_grids: int = Field(
@@ -42,6 +59,15 @@ class Settings(BaseSettings):
         description="BLAS threads per forward pass; more spin and stall on a busy machine",
     )
     access_log: bool = Field(False, description="uvicorn's log line for every request")
+
+    @field_validator("model_name", "default_model")
+    @classmethod
+    def _a_model_name(cls, value: str | None) -> str | None:
+        if value is not None and not MODEL_NAME.fullmatch(value):
+            raise ValueError(
+                f"model name {value!r} must be 1 to 64 letters, digits and ._- (a URL segment)"
+            )
+        return value
 
     @field_validator("api_key", mode="before")
     @classmethod

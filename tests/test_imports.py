@@ -1,5 +1,6 @@
 """The house's floors: the contract at the ground, each wing imports only from floors below it
-(or from itself), no import cycles, and the service and the envs' registration stay light."""
+(or from itself), no import cycles, and the service (no torch, no SUMO) and the envs'
+registration stay light."""
 
 import ast
 import subprocess
@@ -111,8 +112,18 @@ def _loaded_after(statement: str, names: tuple[str, ...]) -> list[str]:
     return [n for n in done.stdout.strip().split(",") if n]
 
 
-def test_importing_the_service_loads_no_sumo_trainer_or_cli():
-    assert _loaded_after("import service.app", HEAVY) == []
+def test_importing_the_service_loads_no_torch_sumo_trainer_or_cli():
+    """A serving install needs neither torch nor SUMO: the models load from their .npz."""
+    assert _loaded_after("import service.app", (*HEAVY, "torch")) == []
+
+
+def test_serving_the_shipped_models_loads_no_torch():
+    statement = (
+        "import service.app, service.models, service.settings; "
+        "models = service.models.load_models(service.settings.Settings()); "
+        "assert models.names() == ['freeway', 'sumo'], models.names()"
+    )
+    assert _loaded_after(statement, (*HEAVY, "torch")) == []
 
 
 def test_registering_the_envs_loads_no_simulator():
@@ -120,5 +131,6 @@ def test_registering_the_envs_loads_no_simulator():
     assert _loaded_after(statement, (*HEAVY, "agent.sim")) == []
 
 
-def test_inference_does_not_import_the_trainer():
-    assert _loaded_after("import agent.policy.registry, agent.policy.policies", HEAVY) == []
+def test_inference_does_not_import_the_trainer_or_torch():
+    modules = "agent.policy.registry, agent.policy.policies, agent.policy.remote"
+    assert _loaded_after(f"import {modules}", (*HEAVY, "torch")) == []

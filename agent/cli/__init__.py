@@ -12,7 +12,11 @@ from agent.cli.common import set_argv
 from agent.contract.errors import UsageError
 
 #: Modules under agent.cli that each add one or more subcommands.
-COMMANDS = ("train", "evaluate", "tables", "plot", "report", "sumo", "serve", "cosim")
+COMMANDS = ("train", "evaluate", "tables", "plot", "report", "sumo", "serve", "cosim", "export")
+#: Commands whose module of the same name adds them alone: ``freeway serve ...`` parses with that
+#: module only, so that the service starts without importing the other commands (torch, SUMO)
+#: and runs where only ``pip install .[serve]``'s list is installed.
+STANDALONE = ("serve",)
 
 
 class DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
@@ -52,13 +56,13 @@ class Parser(argparse.ArgumentParser):
         super().__init__(*args, **kwargs)
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(modules: tuple[str, ...] = COMMANDS) -> argparse.ArgumentParser:
     parser = Parser(
         prog="freeway",
         description="Double-DQN driving policy for a freeway, co-simulated with SUMO.",
     )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for name in COMMANDS:
+    for name in modules:
         importlib.import_module(f"agent.cli.{name}").register(sub)
     return parser
 
@@ -68,7 +72,8 @@ def _terminate(signum: int, frame: object) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
+    given = sys.argv[1:] if argv is None else argv
+    parser = build_parser((given[0],) if given[:1] and given[0] in STANDALONE else COMMANDS)
     args = parser.parse_args(argv)
     set_argv(argv)
     if threading.current_thread() is threading.main_thread():

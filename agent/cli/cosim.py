@@ -108,6 +108,9 @@ class CosimPlan:
                 str(self.sumo_port),
                 "--service",
                 self.service_url,
+                # the service must serve this model: the bridge refuses another one's weights
+                "--model",
+                self.model,
                 "--episodes",
                 str(self.episodes),
                 "--seed",

@@ -1,6 +1,10 @@
-"""Checkpoints that carry their own metadata and are loaded safely (``weights_only``)."""
+"""Checkpoints that carry their own metadata and are loaded safely (``weights_only``); torch.
 
-import hashlib
+:func:`save_checkpoint` writes ``X.pt`` and its torch-free export ``X.npz`` beside it (the same
+arrays, metadata and checksum: :mod:`agent.policy.weights`); :func:`export_checkpoint` makes the
+export of an existing ``.pt`` (``freeway export``).
+"""
+
 import json
 import subprocess
 from pathlib import Path
@@ -9,22 +13,36 @@ from typing import Any
 import torch
 
 from agent.contract import ACTION_NAMES, GridSpec
-from agent.policy.model import ENCODINGS, QNetwork
+from agent.policy.forward import as_arrays
+from agent.policy.model import QNetwork
+from agent.policy.weights import (
+    FORMAT,
+    CheckpointError,
+    Weights,
+    check_checksum,
+    check_meta,
+    export_path,
+    load_weights,
+    write_npz,
+)
+from agent.policy.weights import weights_checksum as arrays_checksum
 
-FORMAT = "freeway-ddqn/1"
-
-
-class CheckpointError(ValueError):
-    """A checkpoint that is missing, corrupt or made for another grid or action set."""
+__all__ = [
+    "FORMAT",
+    "CheckpointError",
+    "export_checkpoint",
+    "git_commit",
+    "load_checkpoint",
+    "read_checkpoint",
+    "save_checkpoint",
+    "weights_checksum",
+]
 
 
 def weights_checksum(state_dict: dict[str, torch.Tensor]) -> str:
-    """sha256 over the weights in key order: identifies a model independently of its metadata."""
-    h = hashlib.sha256()
-    for key in sorted(state_dict):
-        h.update(key.encode())
-        h.update(state_dict[key].detach().cpu().contiguous().numpy().tobytes())
-    return h.hexdigest()
+    """sha256 over the weights in key order: identifies a model independently of its metadata
+    (:func:`agent.policy.weights.weights_checksum` of the same arrays)."""
+    return arrays_checksum(as_arrays({k: v.contiguous() for k, v in state_dict.items()}))
 
 
 def git_commit() -> str:
@@ -47,7 +65,7 @@ def git_commit() -> str:
 
 
 def save_checkpoint(path: Path, net: QNetwork, meta: dict[str, Any]) -> str:
-    """Write weights plus provenance; returns the weights' checksum."""
+    """Write weights plus provenance, and the export beside them; returns the weights' checksum."""
     state = {k: v.detach().cpu().clone() for k, v in net.state_dict().items()}
     checksum = weights_checksum(state)
     if "git_commit" not in meta:  # training passes the commit it started at
@@ -66,13 +84,15 @@ def save_checkpoint(path: Path, net: QNetwork, meta: dict[str, Any]) -> str:
             default=float,
         )
     )
+    path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     torch.save({"state_dict": state, "meta": full_meta}, path)
+    write_npz(export_path(path), as_arrays(state), full_meta, source=path)
     return checksum
 
 
-def load_checkpoint(path: str | Path) -> tuple[QNetwork, dict[str, Any]]:
-    """Load a checkpoint, refusing any whose grid, actions or checksum do not match."""
+def read_checkpoint(path: str | Path) -> Weights:
+    """A ``.pt`` through torch, refusing any whose grid, actions or checksum do not match."""
     path = Path(path)
     if not path.is_file():
         raise CheckpointError(f"checkpoint {path} does not exist")
@@ -83,27 +103,30 @@ def load_checkpoint(path: str | Path) -> tuple[QNetwork, dict[str, Any]]:
     if not isinstance(blob, dict) or "state_dict" not in blob or "meta" not in blob:
         raise CheckpointError(f"checkpoint {path} is not a freeway-ddqn checkpoint")
     meta, state = blob["meta"], blob["state_dict"]
-    if meta.get("format") != FORMAT:
-        raise CheckpointError(f"checkpoint {path} has format {meta.get('format')!r}, not {FORMAT}")
-    if meta.get("grid") != GridSpec().as_dict():
-        raise CheckpointError(
-            f"checkpoint {path} was trained on grid {meta.get('grid')}, not {GridSpec().as_dict()}"
-        )
-    if list(meta.get("actions", [])) != list(ACTION_NAMES):
-        raise CheckpointError(
-            f"checkpoint {path} has actions {meta.get('actions')}, not {list(ACTION_NAMES)}"
-        )
-    if weights_checksum(state) != meta.get("checksum"):
-        raise CheckpointError(
-            f"checkpoint {path} is corrupt: its weights do not match its checksum"
-        )
-    encoding = meta.get("input_encoding", "scaled")  # older checkpoints are all "scaled"
-    if encoding not in ENCODINGS:
-        raise CheckpointError(f"checkpoint {path} has an unknown input encoding {encoding!r}")
-    net = QNetwork(encoding=encoding)
+    encoding = check_meta(path, meta)
+    if not isinstance(state, dict) or not all(isinstance(v, torch.Tensor) for v in state.values()):
+        raise CheckpointError(f"checkpoint {path} is not a freeway-ddqn checkpoint")
+    arrays = as_arrays({k: v.contiguous() for k, v in state.items()})
+    check_checksum(path, arrays, meta)
+    return Weights(arrays, meta, encoding, path)
+
+
+def load_checkpoint(path: str | Path) -> tuple[QNetwork, dict[str, Any]]:
+    """A checkpoint (``.pt``, or its ``.npz`` export) as a QNetwork, checked as
+    :func:`agent.policy.weights.load_weights` checks it."""
+    weights = load_weights(path)
+    net = QNetwork(encoding=weights.encoding)
+    state = {k: torch.from_numpy(v.copy()) for k, v in weights.arrays.items()}
     try:
         net.load_state_dict(state)
     except RuntimeError as exc:
         raise CheckpointError(f"checkpoint {path} does not fit the Q-network: {exc}") from None
     net.eval()
-    return net, meta
+    return net, weights.meta
+
+
+def export_checkpoint(path: str | Path) -> Path:
+    """Write ``X.npz`` beside the checkpoint ``X.pt`` (read through torch, checked); its path."""
+    path = Path(path)
+    weights = read_checkpoint(path)
+    return write_npz(export_path(path), weights.arrays, weights.meta, source=path)

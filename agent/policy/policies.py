@@ -1,14 +1,18 @@
-"""Policies: anything that maps a batch of tile grids (N, 525) to actions (N,)."""
+"""Policies: anything that maps a batch of tile grids (N, 525) to actions (N,).
+
+Torch-free: :class:`QPolicy` runs the numpy forward pass, from a checkpoint's export (``.npz``)
+or, where there is none, from the ``.pt`` through torch (:func:`agent.policy.weights.load_weights`).
+"""
 
 from pathlib import Path
 from typing import Protocol
 
 import numpy as np
 
-from agent.contract import Action
+from agent.contract import ACTION_NAMES, Action, GridSpec
 from agent.contract.feasible import feasible_actions
-from agent.policy.checkpoint import load_checkpoint
-from agent.policy.model import NumpyQ, QNetwork, value_unrescale
+from agent.policy.forward import NumpyQ, value_unrescale
+from agent.policy.weights import CheckpointError, Weights, load_weights
 
 
 class Policy(Protocol):
@@ -31,24 +35,45 @@ class KeepPolicy:
 
 
 class QPolicy:
-    """Greedy policy of a trained Q-network (numpy forward pass)."""
+    """Greedy policy of a trained Q-network (numpy forward pass).
+
+    :param net: a ``QNetwork`` (its weights are copied: a net being trained), or a
+        :class:`NumpyQ` as it is.
+    """
 
     name = "rl"
 
-    def __init__(self, net: QNetwork, meta: dict | None = None, path: str | Path | None = None):
+    def __init__(self, net: object, meta: dict | None = None, path: str | Path | None = None):
         self.meta = meta or {}
         #: Where the weights came from ("in-memory" for a net being trained).
         self.path = str(path) if path is not None else "in-memory"
-        self.encoding = net.encoding
-        self.q = NumpyQ(net)
+        self.q = net if isinstance(net, NumpyQ) else NumpyQ(net)
+        self.encoding = self.q.encoding
         learner = self.meta.get("train_config", {}).get("learner", {})
         self.rescaled = bool(learner.get("value_rescaling", False))
         self.reward_scale = float(learner.get("reward_scale", 1.0))
 
     @classmethod
     def from_checkpoint(cls, path: str | Path) -> "QPolicy":
-        net, meta = load_checkpoint(path)
-        return cls(net, meta, Path(path).resolve())
+        """A checkpoint (``.pt``) or its export (``.npz``); the path it reports is the one given."""
+        return cls.from_weights(load_weights(path), Path(path).resolve())
+
+    @classmethod
+    def from_weights(cls, weights: Weights, path: str | Path | None = None) -> "QPolicy":
+        """Checked weights (:func:`agent.policy.weights.load_weights`) as a policy; a net of
+        another shape than the contract's 525 tiles -> 7 actions is a :class:`CheckpointError`."""
+        where = path if path is not None else weights.read_from
+        try:
+            q = NumpyQ(weights.arrays, weights.encoding)
+        except (ValueError, KeyError) as exc:
+            raise CheckpointError(f"checkpoint {where} does not fit the Q-network: {exc}") from None
+        shape = (q.n_inputs, q.n_actions)
+        if shape != (GridSpec().size, len(ACTION_NAMES)):
+            raise CheckpointError(
+                f"checkpoint {where} does not fit the Q-network: it maps {shape[0]} tiles to "
+                f"{shape[1]} actions, not {GridSpec().size} to {len(ACTION_NAMES)}"
+            )
+        return cls(q, weights.meta, where)
 
     def provenance(self) -> dict[str, str]:
         """The weights this policy acts with: their file and checksum."""
@@ -70,6 +95,12 @@ class QPolicy:
         """:meth:`act` and :meth:`q_values` from one forward pass (the service answers both)."""
         raw = self.raw_q(grids)
         return masked_argmax(raw, feasible_actions(grids)), self._in_reward_units(raw)
+
+    def evaluate(self, grids: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`act`, :meth:`q_values` and the feasible mask (N, 7) from one forward pass."""
+        raw = self.raw_q(grids)
+        feasible = feasible_actions(grids)
+        return masked_argmax(raw, feasible), self._in_reward_units(raw), feasible
 
     def _in_reward_units(self, raw: np.ndarray) -> np.ndarray:
         q = value_unrescale(raw) if self.rescaled else raw

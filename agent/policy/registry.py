@@ -1,23 +1,53 @@
-"""Policies by name, as the command line and the batch runners name them."""
+"""Policies by name, as the command line and the batch runners name them, and the shipped
+models by name, as the service serves them (torch-free: the service reads this table)."""
 
+import re
 from pathlib import Path
 
 from agent.contract.errors import UsageError
-from agent.policy.checkpoint import CheckpointError
 from agent.policy.policies import KeepPolicy, Policy, QPolicy
+from agent.policy.weights import CheckpointError
 
 _MODELS = Path(__file__).resolve().parents[2] / "models"
-#: The model shipped for our simulator (both stages of ``make train``).
-DEFAULT_MODEL = _MODELS / "freeway" / "tuned" / "model.pt"
-#: The model shipped for SUMO (fine-tuned on SUMO scenarios by ``make train-sumo``).
-DEFAULT_SUMO_MODEL = _MODELS / "sumo" / "model.pt"
+#: The models shipped with the repository, by the name the service serves each under.
+SHIPPED_MODELS: dict[str, Path] = {
+    #: our simulator's (both stages of ``make train``): the service's default
+    "freeway": _MODELS / "freeway" / "tuned" / "model.pt",
+    #: SUMO's (fine-tuned on SUMO scenarios by ``make train-sumo``): every SUMO command's
+    "sumo": _MODELS / "sumo" / "model.pt",
+}
+#: The model a request that names none gets (``/v1/act``), and the one our simulator's commands use.
+DEFAULT_MODEL_NAME = "freeway"
+#: The model every SUMO command uses.
+SUMO_MODEL_NAME = "sumo"
+DEFAULT_MODEL = SHIPPED_MODELS[DEFAULT_MODEL_NAME]
+DEFAULT_SUMO_MODEL = SHIPPED_MODELS[SUMO_MODEL_NAME]
+#: What a model's name may be: it is a URL path segment (``/v2/models/NAME``) and a query value.
+MODEL_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,63}")
 
 #: Policies that run on our simulator.
 FREEWAY_POLICIES = ("rl", "dp", "keep")
 
 
+def model_path(model: str | Path) -> Path:
+    """A shipped model's name as its checkpoint, any other value as a path."""
+    if isinstance(model, str) and model in SHIPPED_MODELS:
+        return SHIPPED_MODELS[model]
+    return Path(model)
+
+
+def model_name(path: str | Path) -> str:
+    """The name a checkpoint given by path is served under: its file's stem, or its folder's
+    name for the usual ``model.pt`` (``runs/train/model.pt`` -> ``train``), made URL-safe."""
+    path = Path(path)
+    name = path.parent.name if path.stem == "model" and path.parent.name else path.stem
+    name = re.sub(r"[^A-Za-z0-9._-]", "-", name).lstrip("._-")[:64]
+    return name or "model"
+
+
 def make_policy(name: str, model: str | Path = DEFAULT_MODEL) -> Policy:
-    """Build a policy; a bad checkpoint becomes a :class:`UsageError` (exit code 2)."""
+    """Build a policy; a bad checkpoint becomes a :class:`UsageError` (exit code 2). ``model``
+    may be a shipped model's name (:data:`SHIPPED_MODELS`)."""
     if name == "keep":
         return KeepPolicy()
     if name == "dp":
@@ -26,7 +56,7 @@ def make_policy(name: str, model: str | Path = DEFAULT_MODEL) -> Policy:
         return DPPolicy()
     if name == "rl":
         try:
-            return QPolicy.from_checkpoint(model)
+            return QPolicy.from_checkpoint(model_path(model))
         except CheckpointError as exc:
             raise UsageError(str(exc)) from None
     raise UsageError(f"unknown policy {name!r}; choose from {', '.join(FREEWAY_POLICIES)}")

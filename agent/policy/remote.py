@@ -15,7 +15,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from types import TracebackType
 from typing import Any
-from urllib.parse import urlsplit
+from urllib.parse import parse_qs, quote, urlencode, urlsplit, urlunsplit
 
 import httptools
 import numpy as np
@@ -207,25 +207,68 @@ def _header_lines(headers: Mapping[str, str]) -> bytes:
 
 @dataclass(frozen=True)
 class ServiceInfo:
-    """What ``GET /v1/model`` says is served; kept for provenance (summary, logs)."""
+    """What ``GET /v1/model?model=NAME`` says is served; kept for provenance (summary, logs)."""
 
     url: str
     checksum: str
     git_commit: str | None
     provenance: dict[str, Any]
+    #: The name the service serves the model under (None: a service without names).
+    name: str | None = None
 
     def as_dict(self) -> dict[str, Any]:
-        return {"url": self.url, "model_checksum": self.checksum, "git_commit": self.git_commit}
+        return {
+            "url": self.url,
+            "model": self.name,
+            "model_checksum": self.checksum,
+            "git_commit": self.git_commit,
+        }
+
+
+#: The query keys a service URL may carry for :class:`ServicePolicy`.
+_URL_KEYS = ("model", "sha256")
+
+
+def service_url(url: str, model: str | None = None, checksum: str | None = None) -> str:
+    """``url`` naming the model to ask for (``?model=NAME``) and the weights it must have
+    (``&sha256=HEX``): how a batch hands its checked choice to every worker's ServicePolicy."""
+    base, _, _ = split_service_url(url)
+    query = urlencode({k: v for k, v in (("model", model), ("sha256", checksum)) if v})
+    return f"{base}?{query}" if query else base
+
+
+def split_service_url(url: str) -> tuple[str, str | None, str | None]:
+    """``(base URL, model, sha256)`` of a service URL that may carry ``?model=&sha256=``."""
+    parts = urlsplit(url)
+    query = parse_qs(parts.query, keep_blank_values=True)
+    unknown = sorted(set(query) - set(_URL_KEYS))
+    if unknown or any(len(v) > 1 for v in query.values()):
+        raise ServiceError(
+            f"the service URL {url!r} may carry only ?model=NAME and &sha256=HEX, once each"
+        )
+    base = urlunsplit((parts.scheme, parts.netloc, parts.path, "", "")).rstrip("/")
+    model, checksum = ((query.get(k) or [None])[0] or None for k in _URL_KEYS)
+    return base, model, checksum
 
 
 class ServicePolicy:
-    """A Policy over ``POST /v1/act/batch`` on one keep-alive connection.
+    """A Policy over ``POST /v1/act/batch?model=NAME`` on one keep-alive connection.
 
-    :param url: base URL of the service, e.g. ``http://127.0.0.1:8000``.
+    The model is chosen once, when the policy is made, and named on every request, so that a
+    service that serves several models answers with the same one throughout: ``model`` by name,
+    else the one whose weights have ``checksum`` (``GET /v1/models``), else the service's
+    default; with ``checksum`` a model of other weights is refused, naming both checksums.
+
+    :param url: base URL of the service, e.g. ``http://127.0.0.1:8000``; it may carry
+        ``?model=NAME&sha256=HEX`` instead of the two arguments (:func:`service_url`: how a
+        batch's workers get them).
     :param api_key: sent as ``X-API-Key`` (the service's ``FREEWAY_API_KEY``), if any.
     :param timeout_s: per request; a batch of one grid takes well under a millisecond.
     :param retries: further tries after a failed request, ``backoff_s * 2**i`` apart.
     :param binary: float32 bytes (exact, fastest) instead of JSON numbers.
+    :param model: the served model's name (``freeway``, ``sumo``, ...).
+    :param checksum: the weights' sha256 the model must have.
+    :param source: where ``checksum`` comes from, for the messages (``models/sumo/model.pt``).
     """
 
     def __init__(
@@ -238,9 +281,15 @@ class ServicePolicy:
         name: str = "rl",
         binary: bool = True,
         sleep: Callable[[float], None] = time.sleep,
+        model: str | None = None,
+        checksum: str | None = None,
+        source: str | None = None,
     ):
         self.name = name
-        self.url = url.rstrip("/")
+        base, url_model, url_checksum = split_service_url(url)
+        self.url = base
+        self.model, self.checksum = model or url_model, checksum or url_checksum
+        self.source = source
         self.retries, self.backoff_s, self.binary = retries, backoff_s, binary
         self._sleep = sleep
         headers = {API_KEY_HEADER: api_key} if api_key else {}
@@ -250,6 +299,7 @@ class ServicePolicy:
         except BaseException:
             self.close()
             raise
+        self._query = f"?model={quote(self.info.name, safe='')}" if self.info.name else ""
 
     # -- the Policy protocol -------------------------------------------------------------------
     def act(self, grids: np.ndarray) -> np.ndarray:
@@ -261,7 +311,7 @@ class ServicePolicy:
         else:
             body = orjson.dumps({"grids": grids}, option=orjson.OPT_SERIALIZE_NUMPY)
             headers = _JSON
-        answer = self._request("POST", "/v1/act/batch", body, headers)
+        answer = self._request("POST", f"/v1/act/batch{self._query}", body, headers)
         actions = answer.get("actions")
         # type() is int, as isinstance() would take true and false (1.0 is not an action either).
         if not isinstance(actions, list) or not all(type(a) is int for a in actions):
@@ -278,7 +328,8 @@ class ServicePolicy:
 
     def provenance(self) -> dict[str, str]:
         """The weights the service acts with: its URL and the checksum it reports."""
-        return {"model": f"{self.url}/v1/model", "model_sha256": self.info.checksum or "none"}
+        model = f"{self.url}/v1/model{self._query}"
+        return {"model": model, "model_sha256": self.info.checksum or "none"}
 
     def probe(self) -> ServiceInfo:
         """One action on an empty road: fails now, not mid-batch, on a wrong or missing key."""
@@ -287,8 +338,11 @@ class ServicePolicy:
 
     # -- plumbing ------------------------------------------------------------------------------
     def _check_model(self) -> ServiceInfo:
-        """The service must speak our contract: same grid shape, same actions in the same order."""
-        meta = self._request("GET", "/v1/model")
+        """The service must speak our contract (same grid shape, same actions in the same order)
+        and serve the model asked for, with the weights asked for."""
+        name = self.model if self.model is not None else self._find_by_checksum()
+        query = f"?model={quote(name, safe='')}" if name else ""
+        meta = self._request("GET", f"/v1/model{query}")
         shape = tuple(meta.get("grid", {}).get("shape", ()))
         if shape != SPEC.shape:
             raise ServiceError(f"the service at {self.url} expects grids {shape}, not {SPEC.shape}")
@@ -297,11 +351,44 @@ class ServicePolicy:
             raise ServiceError(
                 f"the service at {self.url} has actions {list(actions)}, not {list(ACTION_NAMES)}"
             )
+        served = str(meta.get("checksum", ""))
+        served_name = meta.get("name") if isinstance(meta.get("name"), str) else name
+        if self.checksum is not None and served != self.checksum:
+            raise ServiceError(
+                f"the service at {self.url} serves model {served_name or '(default)'} with weights "
+                f"sha256 {served or 'unknown'}, not {self.checksum}{self._from()}; start the "
+                "service with that model (freeway serve --model PATH) or ask for the one it has"
+            )
         return ServiceInfo(
             url=self.url,
-            checksum=str(meta.get("checksum", "")),
+            checksum=served,
             git_commit=meta.get("git_commit"),
             provenance=dict(meta.get("provenance") or {}),
+            name=served_name,
+        )
+
+    def _from(self) -> str:
+        return f" (what {self.source} holds)" if self.source else ""
+
+    def _find_by_checksum(self) -> str | None:
+        """The name of the served model with ``checksum`` (the default first); without a
+        checksum, None: the service's default."""
+        if self.checksum is None:
+            return None
+        listing = self._request("GET", "/v1/models")
+        models = [m for m in listing.get("models") or [] if isinstance(m, dict)]
+        default = listing.get("default")
+        matches = sorted(
+            (m.get("name") != default, str(m.get("name")))
+            for m in models
+            if m.get("checksum") == self.checksum
+        )
+        if matches:
+            return matches[0][1]
+        served = ", ".join(f"{m.get('name')} (sha256 {m.get('checksum')})" for m in models)
+        raise ServiceError(
+            f"the service at {self.url} serves no model with weights sha256 {self.checksum}"
+            f"{self._from()}; it serves {served or 'none'}"
         )
 
     def _request(
@@ -365,7 +452,15 @@ def _describe(status: int, content: bytes) -> str:
     return f"HTTP {status}" + (f": {detail}" if detail else "")
 
 
-def check_service(url: str, api_key: str | None = None) -> ServiceInfo:
-    """Fail fast, before SUMO starts: the service answers, speaks our contract, takes the key."""
-    with ServicePolicy(url, api_key=api_key) as policy:
-        return policy.probe()
+def check_service(
+    url: str,
+    api_key: str | None = None,
+    model: str | None = None,
+    checksum: str | None = None,
+    source: str | None = None,
+) -> ServiceInfo:
+    """Fail fast, before SUMO starts: the service answers, speaks our contract, serves the
+    model asked for (by name or by its weights' checksum, see :class:`ServicePolicy`) and
+    takes the key."""
+    with ServicePolicy(url, api_key=api_key, model=model, checksum=checksum, source=source) as p:
+        return p.probe()

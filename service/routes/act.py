@@ -1,4 +1,7 @@
-"""POST /v1/act and /v1/act/batch: grids in, the best feasible actions out (QPolicy.act)."""
+"""POST /v1/act and /v1/act/batch: grids in, the best feasible actions out (QPolicy.act).
+
+``?model=NAME`` picks one of the served models (``GET /v1/models``); without it, the default.
+"""
 
 from collections.abc import Callable, Coroutine
 from typing import Any
@@ -53,7 +56,22 @@ def _body_doc(model: type[BaseModel], binary: bool = False) -> dict[str, Any]:
                 "description": f"N x {SIZE} little-endian float32, grid after grid (row-major)",
             }
         }
-    return {"requestBody": {"required": True, "content": content}, **REQUIRES_API_KEY}
+    return {
+        "parameters": [MODEL_PARAMETER],
+        "requestBody": {"required": True, "content": content},
+        **REQUIRES_API_KEY,
+    }
+
+
+#: ``?model=NAME``, as the OpenAPI document shows it (the raw routes read it themselves).
+MODEL_PARAMETER: dict[str, Any] = {
+    "name": "model",
+    "in": "query",
+    "required": False,
+    "schema": {"type": "string"},
+    "description": "the served model to ask (GET /v1/models); default: the service's default "
+    "(freeway unless it was started with another)",
+}
 
 
 @router.post(

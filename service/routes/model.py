@@ -1,4 +1,5 @@
-"""GET /v1/model: what is being served, so that clients can check they talk to the right model."""
+"""GET /v1/model and /v1/models: what is served, so that clients can check they talk to the
+right model (``?model=NAME``; the default without it)."""
 
 import math
 from typing import Any
@@ -6,22 +7,34 @@ from typing import Any
 from fastapi import APIRouter
 
 from agent.contract import ACTION_NAMES, GridSpec
-from service.deps import PolicyDep, SettingsDep
-from service.schemas import GridInfo, Limits, ModelInfo
+from service.deps import ModelDep, ModelsDep, SettingsDep
+from service.errors import ERROR_RESPONSES
+from service.routes.act import MODEL_PARAMETER
+from service.schemas import GridInfo, Limits, ModelInfo, ModelList, ModelSummary
 
-router = APIRouter(prefix="/v1/model", tags=["model"])
+router = APIRouter(prefix="/v1", tags=["model"])
 
 #: Meta keys shown in their own fields; the rest is training provenance.
 _OWN_FIELDS = {"format", "grid", "actions", "checksum", "git_commit", "input_encoding"}
 
 
-@router.get("", response_model=ModelInfo, summary="Grid, actions, checksum and provenance")
-async def model_info(policy: PolicyDep, settings: SettingsDep) -> ModelInfo:
+@router.get(
+    "/model",
+    response_model=ModelInfo,
+    summary="Grid, actions, checksum and provenance of one served model (?model=NAME)",
+    responses={404: ERROR_RESPONSES[404]},
+    openapi_extra={"parameters": [MODEL_PARAMETER]},
+)
+async def model_info(model: ModelDep, models: ModelsDep, settings: SettingsDep) -> ModelInfo:
+    policy = model.policy
     meta, spec = policy.meta, GridSpec()
     return ModelInfo(
+        name=model.name,
+        version=model.version,
+        default=model.name == models.default_name,
         grid=GridInfo(shape=spec.shape, size=spec.size, **spec.as_dict()),
         actions=list(ACTION_NAMES),
-        checksum=str(meta.get("checksum", "")),
+        checksum=model.checksum,
         format=str(meta.get("format", "")),
         git_commit=meta.get("git_commit"),
         input_encoding=policy.encoding,
@@ -29,6 +42,24 @@ async def model_info(policy: PolicyDep, settings: SettingsDep) -> ModelInfo:
         limits=Limits(
             max_batch_grids=settings.max_batch_grids, max_body_bytes=settings.max_body_bytes
         ),
+    )
+
+
+@router.get("/models", response_model=ModelList, summary="Every served model, by name")
+async def model_list(models: ModelsDep) -> ModelList:
+    return ModelList(
+        default=models.default_name,
+        models=[
+            ModelSummary(
+                name=m.name,
+                version=m.version,
+                checksum=m.checksum,
+                input_encoding=m.policy.encoding,
+                source=m.source,
+                default=m.name == models.default_name,
+            )
+            for m in models
+        ],
     )
 
 

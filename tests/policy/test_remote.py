@@ -29,10 +29,11 @@ from agent.policy.remote import Connection, Disconnected, ServiceError, ServiceP
 SPEC = GridSpec()
 
 
-def start_service(model: Path) -> tuple[subprocess.Popen, str]:
+def start_service(model: Path, *options: str) -> tuple[subprocess.Popen, str]:
     """``freeway serve`` on a free loopback port, as its own process, once healthy."""
     port = free_port()
     cmd = [sys.executable, "-m", "agent.cli", "serve", "--model", str(model), "--port", str(port)]
+    cmd += options
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     url = f"http://127.0.0.1:{port}"
     deadline = time.monotonic() + 30
@@ -84,8 +85,11 @@ def _episodes(out: Path) -> tuple[list[dict], dict[str, list]]:
 
 
 def test_service_gives_the_in_process_episodes(tmp_path, model_path, service):
-    assert freeway(_scenario(tmp_path / "local", "--model", str(model_path))) == 0
-    assert freeway(_scenario(tmp_path / "http", "--service", service)) == 0
+    """``--model PATH --service URL``: the service's model with PATH's weights, found by their
+    checksum (the service serves it under its folder's name, beside the shipped models)."""
+    model = ("--model", str(model_path))
+    assert freeway(_scenario(tmp_path / "local", *model)) == 0
+    assert freeway(_scenario(tmp_path / "http", "--service", service, *model)) == 0
     local, http = _episodes(tmp_path / "local"), _episodes(tmp_path / "http")
 
     def where_from(records: list[dict]) -> list[tuple[str, str]]:  # pops what may differ
@@ -93,13 +97,60 @@ def test_service_gives_the_in_process_episodes(tmp_path, model_path, service):
 
     (local_model, _), _ = where_from(local[0])
     (http_model, _), _ = where_from(http[0])
-    assert local_model == str(model_path.resolve()) and http_model == f"{service}/v1/model"
+    name = model_path.parent.name  # tests/conftest.py's model is .../modelN/model.pt
+    assert local_model == str(model_path.resolve())
+    assert http_model == f"{service}/v1/model?model={name}"
     # the same weights (model_sha256 is still in the records), the same episodes
     assert len(local[0]) == 2 and local == http
     assert any(len(set(a)) > 1 for a in local[1].values()), "the policy never changed its action"
     summary = json.loads((tmp_path / "http" / "summary.json").read_text())
-    assert summary["service"]["url"] == service
-    assert len(summary["service"]["model_checksum"]) == 64
+    assert summary["service"]["url"] == service and summary["service"]["model"] == name
+    assert summary["service"]["model_checksum"] == local[0][0]["model_sha256"]
+
+
+def test_scenario_asks_for_the_sumo_model_and_refuses_other_weights(tmp_path, model_path):
+    """Without --model the service must serve the shipped ``sumo`` model; a service whose
+    ``sumo`` has other weights, or that lacks the weights of --model PATH, is refused (exit 2)
+    naming both checksums, before any SUMO starts."""
+    from agent.policy.registry import DEFAULT_SUMO_MODEL
+    from agent.policy.weights import load_weights
+
+    shipped = load_weights(DEFAULT_SUMO_MODEL).meta["checksum"]
+    ours = load_weights(model_path).meta["checksum"]
+    proc, url = start_service(model_path, "--model-name", "sumo")  # other weights as "sumo"
+    try:
+        cmd = [sys.executable, "-m", "agent.cli", "scenario", "--service", url, "--episodes", "1"]
+        done = subprocess.run([*cmd, "--out", str(tmp_path / "a")], capture_output=True, text=True)
+        assert done.returncode == 2, done.stderr
+        assert f"serves model sumo with weights sha256 {ours}, not {shipped}" in done.stderr
+        assert str(DEFAULT_SUMO_MODEL) in done.stderr and "Traceback" not in done.stderr
+        other = tmp_path / "other" / "model.pt"
+        _save_random(other, seed=7)
+        done = subprocess.run(
+            [*cmd, "--model", str(other), "--out", str(tmp_path / "b")],
+            capture_output=True,
+            text=True,
+        )
+        assert done.returncode == 2, done.stderr
+        theirs = load_weights(other).meta["checksum"]
+        assert f"serves no model with weights sha256 {theirs}" in done.stderr
+        assert f"sumo (sha256 {ours})" in done.stderr and "Traceback" not in done.stderr
+        # by name: the shipped freeway model is served as it is, so asking for it works
+        with ServicePolicy(url, model="freeway") as policy:
+            assert policy.info.name == "freeway" and policy.probe().checksum != ours
+    finally:
+        stop(proc)
+    assert not (tmp_path / "a" / "episodes.jsonl").exists()
+
+
+def _save_random(path: Path, seed: int) -> None:
+    import torch
+
+    from agent.policy.checkpoint import save_checkpoint
+    from agent.policy.model import QNetwork
+
+    torch.manual_seed(seed)
+    save_checkpoint(path, QNetwork(), {"command": "test", "seed": seed})
 
 
 def test_json_and_binary_bodies_agree_with_the_model(model_path, service):
@@ -133,7 +184,7 @@ def test_unreachable_service_is_a_message_and_exit_code_2(tmp_path):
     cmd = [sys.executable, "-m", "agent.cli", "scenario", "--service", url, "--episodes", "1"]
     done = subprocess.run([*cmd, "--out", str(tmp_path)], capture_output=True, text=True)
     assert done.returncode == 2
-    assert f"the service at {url} did not answer /v1/model after 4 tries" in done.stderr
+    assert f"the service at {url} did not answer /v1/model?model=sumo after 4 tries" in done.stderr
     assert "Traceback" not in done.stderr
 
 
@@ -172,7 +223,13 @@ class Stub:
                 body = self.rfile.read(int(self.headers.get("content-length") or 0))
                 headers = {k.lower(): v for k, v in self.headers.items()}
                 stub.seen.append(Seen(self.path, headers, body))
-                status, document = (200, model) if self.path == "/v1/model" else stub.answers.pop(0)
+                path = self.path.split("?")[0]
+                if path == "/v1/models":
+                    status, document = 200, {"default": model.get("name"), "models": [model]}
+                elif path == "/v1/model":
+                    status, document = 200, model
+                else:
+                    status, document = stub.answers.pop(0)
                 content = json.dumps(document).encode()
                 self.send_response(status)
                 self.send_header("content-type", "application/json")
@@ -180,7 +237,7 @@ class Stub:
                 self.send_header("connection", "keep-alive")
                 self.end_headers()
                 self.wfile.write(content)
-                self.close_connection = hang_up and self.path != "/v1/model"
+                self.close_connection = hang_up and path != "/v1/model"
 
             do_GET = do_POST = _answer
 
@@ -219,6 +276,32 @@ def test_client_retries_a_busy_service_then_succeeds(stub):
     assert [r.path for r in server.seen] == ["/v1/model", "/v1/act/batch", "/v1/act/batch"]
     assert server.seen[-1].headers["content-type"] == "application/octet-stream"
     assert len(server.seen[-1].body) == SPEC.size * 4
+
+
+def test_client_names_its_model_on_every_request_and_checks_its_weights(stub):
+    named = {**MODEL, "name": "sumo"}
+    server = stub([(200, {"actions": [3]}), (200, {"actions": [4]})], model=named)
+    policy = ServicePolicy(server.url, model="sumo", checksum="abc")
+    assert policy.info.name == "sumo" and policy.info.as_dict()["model"] == "sumo"
+    assert [policy.act(np.zeros((1, SPEC.size)))[0] for _ in range(2)] == [3, 4]
+    paths = [r.path for r in server.seen]
+    assert paths == ["/v1/model?model=sumo", "/v1/act/batch?model=sumo", "/v1/act/batch?model=sumo"]
+    assert policy.provenance()["model"] == f"{server.url}/v1/model?model=sumo"
+    # the same through the URL (how a batch hands the choice to its workers)
+    from agent.policy.remote import service_url
+
+    url = service_url(server.url, "sumo", "abc")
+    assert url == f"{server.url}?model=sumo&sha256=abc"
+    assert ServicePolicy(url).info.name == "sumo"
+    # found by its checksum alone; then named on every request too
+    assert ServicePolicy(server.url, checksum="abc").info.name == "sumo"
+    assert server.seen[-2].path == "/v1/models" and server.seen[-1].path == "/v1/model?model=sumo"
+    with pytest.raises(ServiceError, match="serves model sumo with weights sha256 abc, not def"):
+        ServicePolicy(server.url, model="sumo", checksum="def", source="m.pt")
+    with pytest.raises(ServiceError, match=r"no model with weights sha256 def \(what m.pt holds"):
+        ServicePolicy(server.url, checksum="def", source="m.pt")
+    with pytest.raises(ServiceError, match="may carry only"):
+        ServicePolicy(f"{server.url}?modle=sumo")
 
 
 def test_client_does_not_retry_a_refusal(stub):

@@ -7,7 +7,7 @@ import pytest
 from fastapi.testclient import TestClient
 from pydantic import ValidationError
 
-from service.settings import DEFAULT_MODEL_PATH, Settings, get_settings
+from service.settings import Settings, get_settings
 
 GRID = {"grid": [0.0] * 525}
 
@@ -18,7 +18,11 @@ def test_environment_with_prefix(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("FREEWAY_API_KEY", "")
     settings = Settings()
     assert (settings.port, settings.max_batch_grids, settings.api_key) == (9001, 17, None)
-    assert settings.host == "127.0.0.1" and settings.model_path == DEFAULT_MODEL_PATH
+    assert settings.host == "127.0.0.1" and settings.model_path is None
+    assert settings.shipped_models and settings.default_model is None  # freeway, the shipped
+    monkeypatch.setenv("FREEWAY_MODEL_PATH", "runs/m.pt")
+    monkeypatch.setenv("FREEWAY_DEFAULT_MODEL", "sumo")
+    assert (Settings().model_path, Settings().default_model) == (Path("runs/m.pt"), "sumo")
     get_settings.cache_clear()
     assert get_settings() is get_settings()
     get_settings.cache_clear()
@@ -32,6 +36,8 @@ def test_refuses_an_open_port_without_a_key() -> None:
     assert Settings(host="::1").host == "::1"
     with pytest.raises(ValidationError):
         Settings(port=70000)
+    with pytest.raises(ValidationError, match="must be 1 to 64 letters"):
+        Settings(model_name="a/b")
 
 
 def test_api_key_guards_the_action_routes(make_client: Callable[..., TestClient]) -> None:
