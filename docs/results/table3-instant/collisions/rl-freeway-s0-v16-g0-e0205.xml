@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-16T19:45:45.821549+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T20:20:49.212180+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-fkp4aomn/freeway-sumo-15sed2pf/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-fkp4aomn/freeway-sumo-15sed2pf/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-36vf0q7_/freeway-sumo-1q21kx55/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-36vf0q7_/freeway-sumo-1q21kx55/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
@@ -39,5 +39,5 @@
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="50.90" type="collision" lane="road_1" pos="377.10" collider="ego" victim="m1.5" colliderType="ego_policy" victimType="fast" colliderSpeed="19.00" victimSpeed="12.24" colliderFront="377.10,-4.80" colliderBack="372.10,-4.80" victimFront="383.65,-4.80" victimBack="378.65,-4.80"/>
+    <collision time="62.90" type="collision" lane="road_1" pos="569.60" collider="ego" victim="m1.5" colliderType="ego_policy" victimType="fast" colliderSpeed="16.00" victimSpeed="11.29" colliderFront="569.60,-4.80" colliderBack="564.60,-4.80" victimFront="576.59,-4.80" victimBack="571.59,-4.80"/>
 </collisions>

@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-16T19:45:49.866833+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T20:20:50.469288+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-fkp4aomn/freeway-sumo-15sed2pf/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-fkp4aomn/freeway-sumo-15sed2pf/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-36vf0q7_/freeway-sumo-1q21kx55/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-36vf0q7_/freeway-sumo-1q21kx55/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
@@ -39,5 +39,5 @@
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="89.90" type="collision" lane="road_1" pos="1209.35" collider="ego" victim="m0.3" colliderType="ego_policy" victimType="slow" colliderSpeed="18.00" victimSpeed="16.00" colliderFront="1209.35,-4.80" colliderBack="1204.35,-4.80" victimFront="1216.34,-4.80" victimBack="1211.34,-4.80"/>
+    <collision time="78.70" type="collision" lane="road_1" pos="994.91" collider="ego" victim="m2.2" colliderType="ego_policy" victimType="slow" colliderSpeed="17.40" victimSpeed="16.00" colliderFront="994.91,-4.80" colliderBack="989.91,-4.80" victimFront="1001.90,-4.80" victimBack="996.90,-4.80"/>
 </collisions>

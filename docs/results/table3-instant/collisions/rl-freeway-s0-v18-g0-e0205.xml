@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-16T19:44:18.744530+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T20:19:58.005710+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-fkp4aomn/freeway-sumo-r9jz18l_/routes_v18_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-fkp4aomn/freeway-sumo-r9jz18l_/vtypes_v18_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-36vf0q7_/freeway-sumo-m80ukg5u/routes_v18_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-36vf0q7_/freeway-sumo-m80ukg5u/vtypes_v18_g0_f0.1.add.xml"/>
     </input>
 
     <output>
@@ -39,5 +39,5 @@
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="63.70" type="collision" lane="road_1" pos="659.14" collider="ego" victim="m1.5" colliderType="ego_policy" victimType="fast" colliderSpeed="17.80" victimSpeed="13.23" colliderFront="659.14,-4.80" colliderBack="654.14,-4.80" victimFront="665.70,-4.80" victimBack="660.70,-4.80"/>
+    <collision time="64.00" type="collision" lane="road_1" pos="662.79" collider="ego" victim="m1.5" colliderType="ego_policy" victimType="fast" colliderSpeed="18.20" victimSpeed="14.01" colliderFront="662.79,-4.80" colliderBack="657.79,-4.80" victimFront="669.78,-4.80" victimBack="664.78,-4.80"/>
 </collisions>

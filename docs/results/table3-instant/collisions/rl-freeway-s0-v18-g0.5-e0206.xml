@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-16T19:45:06.747225+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-16T20:20:22.898109+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-fkp4aomn/freeway-sumo-15sed2pf/routes_v18_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-fkp4aomn/freeway-sumo-15sed2pf/vtypes_v18_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-36vf0q7_/freeway-sumo-1q21kx55/routes_v18_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-36vf0q7_/freeway-sumo-1q21kx55/vtypes_v18_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
@@ -39,5 +39,5 @@
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="81.50" type="collision" lane="road_0" pos="938.00" collider="ego" victim="m0.6" colliderType="ego_policy" victimType="fast" colliderSpeed="19.00" victimSpeed="11.91" colliderFront="938.00,-8.00" colliderBack="933.00,-8.00" victimFront="944.46,-8.00" victimBack="939.46,-8.00"/>
+    <collision time="53.50" type="collision" lane="road_0" pos="434.99" collider="ego" victim="m0.6" colliderType="ego_policy" victimType="fast" colliderSpeed="18.80" victimSpeed="13.52" colliderFront="434.99,-8.00" colliderBack="429.99,-8.00" victimFront="441.90,-8.00" victimBack="436.90,-8.00"/>
 </collisions>

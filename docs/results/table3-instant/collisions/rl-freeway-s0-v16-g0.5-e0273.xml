@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+
+<!-- generated on 2026-12-16T20:21:20.610029+00:00 by Eclipse SUMO libsumo 1.28.0
+<libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
+
+    <input>
+        <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
+        <route-files value="/tmp/freeway-batch-36vf0q7_/freeway-sumo-m80ukg5u/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-36vf0q7_/freeway-sumo-m80ukg5u/vtypes_v16_g0.5_f0.1.add.xml"/>
+    </input>
+
+    <output>
+        <collision-output value="docs/results/table3-instant/collisions/rl-freeway-s0-v16-g0.5-e0273.xml"/>
+    </output>
+
+    <time>
+        <step-length value="0.1"/>
+    </time>
+
+    <processing>
+        <step-method.ballistic value="true"/>
+        <collision.action value="warn"/>
+        <collision.check-junctions value="false"/>
+        <collision.mingap-factor value="1"/>
+        <time-to-teleport value="-1"/>
+    </processing>
+
+    <report>
+        <no-warnings value="true"/>
+        <duration-log.disable value="true"/>
+        <no-step-log value="true"/>
+    </report>
+
+    <random_number>
+        <seed value="766049748"/>
+    </random_number>
+
+</libsumoConfiguration>
+-->
+
+<collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
+    <collision time="40.80" type="collision" lane="road_0" pos="193.76" collider="ego" victim="m0.5" colliderType="ego_policy" victimType="fast" colliderSpeed="14.40" victimSpeed="12.84" colliderFront="193.76,-8.00" colliderBack="188.76,-8.00" victimFront="200.67,-8.00" victimBack="195.67,-8.00"/>
+</collisions>

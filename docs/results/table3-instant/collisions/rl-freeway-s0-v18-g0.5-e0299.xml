@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+
+<!-- generated on 2026-12-16T20:20:27.277681+00:00 by Eclipse SUMO libsumo 1.28.0
+<libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
+
+    <input>
+        <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
+        <route-files value="/tmp/freeway-batch-36vf0q7_/freeway-sumo-1q21kx55/routes_v18_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-36vf0q7_/freeway-sumo-1q21kx55/vtypes_v18_g0.5_f0.1.add.xml"/>
+    </input>
+
+    <output>
+        <collision-output value="docs/results/table3-instant/collisions/rl-freeway-s0-v18-g0.5-e0299.xml"/>
+    </output>
+
+    <time>
+        <step-length value="0.1"/>
+    </time>
+
+    <processing>
+        <step-method.ballistic value="true"/>
+        <collision.action value="warn"/>
+        <collision.check-junctions value="false"/>
+        <collision.mingap-factor value="1"/>
+        <time-to-teleport value="-1"/>
+    </processing>
+
+    <report>
+        <no-warnings value="true"/>
+        <duration-log.disable value="true"/>
+        <no-step-log value="true"/>
+    </report>
+
+    <random_number>
+        <seed value="977111858"/>
+    </random_number>
+
+</libsumoConfiguration>
+-->
+
+<collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
+    <collision time="76.50" type="collision" lane="road_0" pos="868.46" collider="ego" victim="m0.2" colliderType="ego_policy" victimType="slow" colliderSpeed="16.60" victimSpeed="16.31" colliderFront="868.46,-8.00" colliderBack="863.46,-8.00" victimFront="875.42,-8.00" victimBack="870.42,-8.00"/>
+</collisions>

@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+
+<!-- generated on 2026-12-16T20:18:32.140837+00:00 by Eclipse SUMO libsumo 1.28.0
+<libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
+
+    <input>
+        <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
+        <route-files value="/tmp/freeway-batch-6nb1f8t8/freeway-sumo-htrv98kz/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-6nb1f8t8/freeway-sumo-htrv98kz/vtypes_v16_g0_f0.1.add.xml"/>
+    </input>
+
+    <output>
+        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0105.xml"/>
+    </output>
+
+    <time>
+        <step-length value="0.1"/>
+    </time>
+
+    <processing>
+        <step-method.ballistic value="true"/>
+        <collision.action value="warn"/>
+        <collision.check-junctions value="false"/>
+        <collision.mingap-factor value="1"/>
+        <time-to-teleport value="-1"/>
+    </processing>
+
+    <report>
+        <no-warnings value="true"/>
+        <duration-log.disable value="true"/>
+        <no-step-log value="true"/>
+    </report>
+
+    <random_number>
+        <seed value="465965225"/>
+    </random_number>
+
+</libsumoConfiguration>
+-->
+
+<collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
+    <collision time="81.50" type="side" lane="road_0" pos="1025.90" collider="m2.2" victim="ego" colliderType="slow" victimType="ego_policy" colliderSpeed="16.00" victimSpeed="20.00" colliderFront="1025.90,-8.00" colliderBack="1020.90,-8.00" victimFront="1031.60,-8.00" victimBack="1026.60,-8.00"/>
+</collisions>
