@@ -1,21 +1,19 @@
 """The service over a real socket: uvicorn on a free loopback port, httpx2 as the client."""
 
 import logging
-import threading
-import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import httpx2 as httpx
 import numpy as np
 import pytest
-import uvicorn
 from fastapi import FastAPI
 
 from agent.contract import ACTION_NAMES
 from agent.policy.policies import QPolicy
 from service.app import create_app
 from service.settings import Settings
+from tests.service.conftest import serving
 
 
 @pytest.fixture(scope="module")
@@ -25,18 +23,8 @@ def served_app(model_path: Path) -> FastAPI:
 
 @pytest.fixture(scope="module")
 def base_url(served_app: FastAPI) -> Iterator[str]:
-    config = uvicorn.Config(served_app, host="127.0.0.1", port=0, log_level="warning")
-    server = uvicorn.Server(config)
-    thread = threading.Thread(target=server.run, daemon=True)
-    thread.start()
-    deadline = time.monotonic() + 30
-    while not server.started:
-        assert thread.is_alive() and time.monotonic() < deadline, "uvicorn did not start"
-        time.sleep(0.02)
-    port = server.servers[0].sockets[0].getsockname()[1]
-    yield f"http://127.0.0.1:{port}"
-    server.should_exit = True
-    thread.join(10)
+    with serving(served_app) as address:
+        yield f"http://{address}"
 
 
 @pytest.fixture(scope="module")
