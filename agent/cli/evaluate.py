@@ -8,7 +8,7 @@ from tqdm import tqdm
 from agent.cli.common import add_overwrite, command_line, float_in, int_at_least, writable_dir
 from agent.evaluation.conditions import FreewayCondition
 from agent.evaluation.evaluate import run_condition
-from agent.evaluation.results import ResultsDir, run_description
+from agent.evaluation.results import ResultsDir, model_checksums, run_description
 from agent.policy.checkpoint import git_commit
 from agent.policy.registry import DEFAULT_MODEL, FREEWAY_POLICIES, make_policy
 
@@ -43,7 +43,7 @@ def run(args: argparse.Namespace) -> int:
     policy = make_policy(args.policy, args.model)
     results = ResultsDir(args.out)
     cond = FreewayCondition(args.entry_interval, args.noise)
-    run = run_description([policy], args.seed, [cond], command_line())
+    run = run_description(model_checksums([policy]), args.seed, [cond], command_line())
     results.begin(run, overwrite=args.overwrite)
     with tqdm(total=args.episodes, desc=f"{args.policy} {cond.as_dict()}", unit="ep") as bar:
         run_condition(

@@ -25,7 +25,6 @@ from agent.evaluation.batch import (
     SUMO_POLICIES,
     BatchConfig,
     Task,
-    make_action_source,
     make_tasks,
     run_batch,
     write_summary,
@@ -34,6 +33,7 @@ from agent.evaluation.conditions import SumoCondition
 from agent.evaluation.results import ResultsDir, run_description
 from agent.evaluation.table3 import chart, conditions, markdown
 from agent.policy.checkpoint import CheckpointError, git_commit
+from agent.policy.policies import policy_provenance
 from agent.sumo.config import RunnerConfig, SumoConfig, SumoMode
 from agent.sumo.network import choose_route, load_network, parse_route_option
 from agent.sumo.runner import display_available
@@ -161,13 +161,16 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
         from agent.policy.remote import API_KEY_ENV
 
         args.api_key = args.api_key or os.environ.get(API_KEY_ENV)
+    args.models = {}  # policy -> weights' checksum, for run.json
     if "rl" in policies and args.service:
         service = _checked_service(args)
+        args.models["rl"] = args.service_info["model_checksum"]
     elif "rl" in policies:
         try:
-            make_policy("rl", model or DEFAULT_SUMO_MODEL)
+            rl = make_policy("rl", model or DEFAULT_SUMO_MODEL)
         except CheckpointError as exc:
             raise UsageError(str(exc)) from None
+        args.models["rl"] = policy_provenance(rl)["model_sha256"]
     mode = SumoMode(args.sumo_mode)
     if args.sumo_port is not None:
         mode = SumoMode.ATTACH
@@ -222,18 +225,13 @@ def _checked_service(args: argparse.Namespace) -> str:
 
 
 def _begin(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig) -> None:
-    """Refuse an output folder that holds another run (:meth:`ResultsDir.begin`)."""
-    names = list(dict.fromkeys(t.policy for t in tasks))
-    sources = [make_action_source(name, cfg) for name in names]
-    try:
-        conditions = list(dict.fromkeys(t.condition for t in tasks))
-        run = run_description(sources, args.seed, conditions, command_line(), cfg.stream)
-        run["lane_changes_counted"] = "in both lanes" if cfg.sumo.ego_in_both_lanes else "instant"
-        ResultsDir(cfg.out).begin(run, resume=args.resume, overwrite=args.overwrite)
-    finally:
-        for source in sources:
-            if hasattr(source, "close"):
-                source.close()
+    """Refuse an output folder that holds another run (:meth:`ResultsDir.begin`); the models'
+    checksums are those :func:`batch_config` found when it checked them."""
+    models = {t.policy: args.models.get(t.policy, "none") for t in tasks}
+    conditions = list(dict.fromkeys(t.condition for t in tasks))
+    run = run_description(models, args.seed, conditions, command_line(), cfg.stream)
+    run["lane_changes_counted"] = cfg.sumo.lane_changes_counted
+    ResultsDir(cfg.out).begin(run, resume=args.resume, overwrite=args.overwrite)
 
 
 def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: str) -> dict:
@@ -255,7 +253,7 @@ def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: st
         "failures": result.failures,
         "service": args.service_info,
         "route": args.route_info,
-        "lane_changes_counted": "instant" if args.instant_lane_changes else "in both lanes",
+        "lane_changes_counted": cfg.sumo.lane_changes_counted,
     }
     summary = write_summary(ResultsDir(cfg.out), tasks, args.seed, command_line(), extra)
     summary["finished"] = sum(r["episodes"] for r in summary["rows"])

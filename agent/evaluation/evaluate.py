@@ -47,14 +47,12 @@ def run_condition(
             on_episodes(len(new))
 
     # Ours: ``chunk`` scenarios side by side. SUMO: one SUMO, its episodes one after another.
-    span = min(chunk, condition.max_envs) if condition.max_envs > 1 else episodes
+    one_env = condition.max_envs == 1
+    span = episodes if one_env else min(chunk, condition.max_envs)
     for start in range(0, episodes, span):
         n = min(span, episodes - start)
         env = condition.make_env(
-            min(n, condition.max_envs),
-            record_trajectories=n_tracked,
-            policy=policy.name,
-            stream=stream,
+            1 if one_env else n, record_trajectories=n_tracked, policy=policy.name, stream=stream
         )
         try:
             rollout(env, policy, n, seed, first_episode=start, on_episodes=finished)

@@ -8,7 +8,7 @@ import json
 import math
 import os
 import shutil
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from statistics import NormalDist
@@ -93,21 +93,29 @@ def episode_record(
 
 
 def run_description(
-    policies: Sequence[Policy],
+    models: Mapping[str, str],
     seed: int,
     conditions: Sequence[Condition],
     command: str,
     stream: Stream = Stream.EVALUATE,
 ) -> dict[str, Any]:
-    """What a run is, for its folder's ``run.json`` (see :meth:`ResultsDir.begin`)."""
+    """What a run is, for its folder's ``run.json`` (see :meth:`ResultsDir.begin`).
+
+    :param models: each policy's name and its weights' checksum (:func:`model_checksums`).
+    """
     return {
-        "policies": [p.name for p in policies],
+        "policies": list(models),
         "seed": seed,
         "conditions": [c.as_dict() for c in conditions],
-        "models": {p.name: policy_provenance(p)["model_sha256"] for p in policies},
+        "models": dict(models),
         "stream": str(stream),
         "command": command,
     }
+
+
+def model_checksums(policies: Sequence[Policy]) -> dict[str, str]:
+    """Each policy's name and the checksum of the weights it acts with ("none" without)."""
+    return {p.name: policy_provenance(p)["model_sha256"] for p in policies}
 
 
 def trajectory_file(

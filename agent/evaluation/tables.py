@@ -17,6 +17,7 @@ from agent.evaluation.plots import COLLISION_RATE, MEAN_SPEED, Metric, plot_rows
 from agent.evaluation.results import (
     RATE_INTERVAL_NOTE,
     ResultsDir,
+    model_checksums,
     rate_interval_text,
     run_description,
 )
@@ -50,7 +51,8 @@ def run_table(
 
     A folder that holds results is refused unless ``overwrite`` (:meth:`ResultsDir.begin`)."""
     results = ResultsDir(out)
-    results.begin(run_description(policies, seed, spec.conditions, command), overwrite=overwrite)
+    run = run_description(model_checksums(policies), seed, spec.conditions, command)
+    results.begin(run, overwrite=overwrite)
     provenance = {"commit": git_commit(), "command": command}
     total = len(spec.conditions) * len(policies) * episodes
     with tqdm(total=total, desc=spec.name, unit="ep") as bar:

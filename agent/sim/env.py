@@ -31,10 +31,16 @@ def _configs(
     return traffic, replace(DrivingConfig(), delta0_m=delta0_m)
 
 
-def snapshot(batch: FreewayBatch, i: int) -> dict[str, Any]:
-    """Scene ``i`` now, as one step of a trajectory file: the ego and its sensed vehicles."""
+def snapshot(
+    batch: FreewayBatch, i: int, positions: tuple[np.ndarray, np.ndarray] | None = None
+) -> dict[str, Any]:
+    """Scene ``i`` now, as one step of a trajectory file: the ego and its sensed vehicles.
+
+    :param positions: :meth:`FreewayBatch.positions` now, when the caller snapshots several
+        scenes of one step (it covers the whole batch).
+    """
     cfg = batch.cfg
-    x, exists = batch.positions()
+    x, exists = batch.positions() if positions is None else positions
     rel = x[i] - batch.ego_x[i]
     sensed = (
         exists[i] & (rel - cfg.vehicle_length_m < cfg.grid.ahead_m) & (rel > -cfg.grid.behind_m)
@@ -114,9 +120,14 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
         info.update(
             episode_index=index, _episode_index=started, scenario=scenario, _scenario=started
         )
-        for slot, episode in zip(slots, episodes, strict=True):
-            if episode < self.record_trajectories:
-                self._tracks[int(slot)] = [snapshot(self.batch, int(slot))]
+        tracked = [
+            int(slot)
+            for slot, e in zip(slots, episodes, strict=True)
+            if e < self.record_trajectories
+        ]
+        now = self.batch.positions() if tracked else None
+        for slot in tracked:
+            self._tracks[slot] = [snapshot(self.batch, slot, now)]
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         if seed is not None:
@@ -138,10 +149,11 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
         done = res.terminated | res.truncated
         obs = res.obs
         info: dict[str, Any] = {"applied_action": res.applied, "reward_terms": res.terms._asdict()}
+        now = self.batch.positions() if tracked else None
         for slot in tracked:
             track = self._tracks[slot]
             track[-1]["ego"]["action"] = ACTION_NAMES[int(res.applied[slot])]
-            track.append(snapshot(self.batch, slot))
+            track.append(snapshot(self.batch, slot, now))
         if done.any():
             slots = np.nonzero(done)[0]
             info["episode"] = self._episode_info(done)

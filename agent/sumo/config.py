@@ -115,6 +115,11 @@ class SumoConfig:
     #: False counts as SUMO does, whose changes are instantaneous.
     ego_in_both_lanes: bool = True
 
+    @property
+    def lane_changes_counted(self) -> str:
+        """How a run counted lane-change collisions, as its run.json and summary say."""
+        return "in both lanes" if self.ego_in_both_lanes else "instant"
+
 
 @dataclass(frozen=True)
 class RunnerConfig:
