@@ -2,9 +2,13 @@
 # the policy service (freeway serve) and the bridge (freeway scenario). See docs/service.md.
 FROM python:3.11-slim
 
+# numba's cache (the JSON parser, the grid builder) and matplotlib's where any user may write:
+# compose runs the containers as the host user (FREEWAY_UID), who has no home here.
 ENV PYTHONUNBUFFERED=1 \
     PIP_NO_CACHE_DIR=1 \
-    PIP_DISABLE_PIP_VERSION_CHECK=1
+    PIP_DISABLE_PIP_VERSION_CHECK=1 \
+    NUMBA_CACHE_DIR=/tmp/numba-cache \
+    MPLCONFIGDIR=/tmp/matplotlib
 
 WORKDIR /app
 
@@ -21,8 +25,10 @@ COPY sumo_scenarios sumo_scenarios
 COPY models models
 RUN pip install --no-deps .
 
-# Not root: none of the three services needs it.
-RUN useradd --create-home freeway && mkdir -p runs && chown freeway runs
+# Not root: none of the three services needs it. /shared is the mount point of the volume SUMO
+# and the bridge share (docker-compose.yml); a new volume takes its mode, so any user writes it.
+RUN useradd --uid 1000 --create-home freeway && mkdir -p runs && chown freeway runs \
+    && mkdir -m 1777 /shared
 USER freeway
 
 CMD ["freeway", "--help"]

@@ -19,7 +19,7 @@ $(STAMP): pyproject.toml
 	@command -v $(PY) >/dev/null 2>&1 || { echo "$(PY) not found: install Python 3.11 (apt-get install python3.11 python3.11-venv)"; exit 1; }
 	$(PY) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e '.[dev]'
+	$(BIN)/pip install --quiet -e '.[dev,ray]'
 	touch $(STAMP)
 
 setup: $(STAMP)
@@ -73,11 +73,12 @@ cosim: setup
 	$(BIN)/freeway cosim --episodes $(or $(COSIM_EPISODES),2) --seed $(SEED)
 
 bench: setup
-	$(BIN)/pip install --quiet -e '.[dev,bench]'
+	$(BIN)/pip install --quiet -e '.[dev,ray,bench]'
 	$(BIN)/python bench/bench_sim.py
 	$(BIN)/python bench/bench_service.py
 	$(BIN)/python bench/bench_sumo.py
 	$(BIN)/python bench/bench_remote.py
+	$(BIN)/python bench/bench_ray.py
 
 clean:
 	rm -rf runs .pytest_cache

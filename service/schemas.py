@@ -169,11 +169,20 @@ class ModelList(BaseModel):
     )
 
 
+class HealthModel(BaseModel):
+    """A served model, as the health check names it."""
+
+    name: str
+    checksum: str = Field(description="sha256 of the weights")
+
+
 class Health(BaseModel):
-    """Liveness: the model is loaded and the service answers."""
+    """Liveness: the models are loaded and the service answers."""
 
     status: Literal["ok"] = "ok"
-    model_checksum: str
+    model_checksum: str = Field(description="the default model's checksum")
+    default: str = Field(description="the model requests that name none get")
+    models: list[HealthModel] = Field(description="every served model")
 
 
 class ErrorResponse(BaseModel):

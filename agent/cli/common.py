@@ -6,6 +6,10 @@ import shlex
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from agent.evaluation.schedulers import Scheduler
 
 
 def int_at_least(low: int) -> Callable[[str], int]:
@@ -84,6 +88,52 @@ def add_overwrite(p: argparse.ArgumentParser) -> None:
         help="replace the results --out holds (a run into a folder with results refuses "
         "otherwise, so two runs are never mixed)",
     )
+
+
+def ray_address(text: str) -> str:
+    """``--ray``'s value: ``auto`` or ``HOST:PORT``."""
+    from agent.evaluation.schedulers import parse_ray_address
+
+    try:
+        return parse_ray_address(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def add_ray(p: argparse.ArgumentParser) -> None:
+    """``--ray ADDRESS``: run the episodes as Ray actors on a running cluster (one per worker)."""
+    p.add_argument(
+        "--ray",
+        type=ray_address,
+        default=None,
+        metavar="ADDRESS",
+        help="run the episodes on a running Ray cluster, one actor per worker: auto (the "
+        "cluster this machine is part of) or HOST:PORT of its head; needs pip install '.[ray]' "
+        "on every node (default: processes on this machine)",
+    )
+
+
+def add_workers(p: argparse.ArgumentParser) -> None:
+    """``--workers K`` and ``--ray ADDRESS`` of the commands on our simulator (in-process unless
+    told otherwise: one process steps hundreds of scenarios side by side)."""
+    p.add_argument(
+        "--workers",
+        type=int_at_least(1),
+        default=None,
+        help="processes that share each condition's episodes (default: this process alone; "
+        "with --ray, one per CPU of the cluster)",
+    )
+    add_ray(p)
+
+
+def chunk_scheduler(args: argparse.Namespace) -> "Scheduler | None":
+    """The scheduler :func:`add_workers`'s options ask for (connected, so a cluster that cannot
+    be reached is a UsageError now); None: run in this process."""
+    from agent.evaluation.schedulers import scheduler
+
+    if args.ray is None and (args.workers or 1) == 1:
+        return None
+    return scheduler(args.ray, args.workers or 0)
 
 
 _argv: list[str] | None = None

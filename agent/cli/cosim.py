@@ -15,6 +15,7 @@ import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 import urllib.error
 import urllib.request
@@ -32,6 +33,12 @@ COMPOSE_FILE = REPO / "docker-compose.yml"
 IMAGE = "freeway-ddqn:latest"
 #: Programs named in the plan; resolved by :func:`resolve` here and found on PATH in the image.
 SUMO, FREEWAY = "sumo", "freeway"
+#: The image's working directory (``Dockerfile``'s WORKDIR): the plan's relative paths are in it.
+IMAGE_WORKDIR = "/app"
+#: The named volume SUMO and the bridge both mount: the scenario files, SUMO's collision output.
+VOLUME = "sumo-shared"
+#: Who the containers run as: the host user (FREEWAY_UID, FREEWAY_GID), who owns ./runs.
+COMPOSE_USER = "${FREEWAY_UID:-1000}:${FREEWAY_GID:-1000}"
 
 
 @dataclass(frozen=True)
@@ -74,6 +81,8 @@ class CosimPlan:
     policy: str = "rl"
     episodes: int = 2
     seed: int = 0
+    #: The folder SUMO and the bridge both see (``--sumo-shared``): the volume's mount point.
+    shared: str = "/shared"
     extra: tuple[str, ...] = field(default=())
 
     @property
@@ -106,6 +115,9 @@ class CosimPlan:
                 self.policy,
                 "--sumo-port",
                 str(self.sumo_port),
+                # every file SUMO reads or writes goes there: SUMO sees nothing else of ours
+                "--sumo-shared",
+                self.shared,
                 "--service",
                 self.service_url,
                 # the service must serve this model: the bridge refuses another one's weights
@@ -260,24 +272,26 @@ def run(plan: CosimPlan, health_timeout_s: float = 60.0) -> int:
     ``--out``; the bridge, which runs in the repository, is handed it absolute.
     """
     out = Path(plan.out).resolve()
-    plan = replace(plan, out=str(out))
     log_dir = out / "logs"
     log_dir.mkdir(parents=True, exist_ok=True)
-    sumo, service, bridge = plan.processes()
-    with Processes(log_dir) as procs:
-        for spec in (sumo, service):
-            t0 = time.perf_counter()
-            proc = procs.start(spec)
-            procs.wait_healthy(spec, proc, health_timeout_s)
-            print(
-                f"cosim: {spec.name} (pid {proc.pid}, port {spec.port}) healthy after "
-                f"{time.perf_counter() - t0:.1f} s; log {procs.log_path(spec)}",
-                flush=True,
-            )
-        code = procs.start(bridge, show_stderr=True).wait()
-        if code != 0:
-            print(f"cosim: the bridge exited with code {code}", file=sys.stderr)
-            return code
+    # the compose file's volume: every file SUMO reads or writes is put there by the bridge
+    with tempfile.TemporaryDirectory(prefix="freeway-cosim-") as shared:
+        plan = replace(plan, out=str(out), shared=shared)
+        sumo, service, bridge = plan.processes()
+        with Processes(log_dir) as procs:
+            for spec in (sumo, service):
+                t0 = time.perf_counter()
+                proc = procs.start(spec)
+                procs.wait_healthy(spec, proc, health_timeout_s)
+                print(
+                    f"cosim: {spec.name} (pid {proc.pid}, port {spec.port}) healthy after "
+                    f"{time.perf_counter() - t0:.1f} s; log {procs.log_path(spec)}",
+                    flush=True,
+                )
+            code = procs.start(bridge, show_stderr=True).wait()
+            if code != 0:
+                print(f"cosim: the bridge exited with code {code}", file=sys.stderr)
+                return code
     print_table(out)
     return 0
 
@@ -297,13 +311,15 @@ def compose_spec(plan: CosimPlan | None = None) -> dict[str, Any]:
 
     The service and the bridge share SUMO's network namespace (``network_mode: service:sumo``),
     like containers of one pod: the bridge's TraCI attach connects to localhost, and the
-    service keeps its loopback address, so it needs no API key and publishes no port.
+    service keeps its loopback address, so it needs no API key and publishes no port. SUMO and
+    the bridge share one file folder only, the volume at ``plan.shared`` (``--sumo-shared``);
+    the bridge alone mounts ``./runs``. All three run as the host user who owns ``./runs``.
     """
     plan = plan or CosimPlan()
     services: dict[str, Any] = {}
     specs = plan.processes()
     for spec in specs:
-        entry: dict[str, Any] = {"image": IMAGE, "command": list(spec.argv)}
+        entry: dict[str, Any] = {"image": IMAGE, "user": COMPOSE_USER, "command": list(spec.argv)}
         if spec.name == "sumo":
             entry["build"] = "."
             entry["expose"] = [str(s.port) for s in specs if s.port is not None]
@@ -323,16 +339,22 @@ def compose_spec(plan: CosimPlan | None = None) -> dict[str, Any]:
         "sumo": {"condition": "service_healthy"},
         "service": {"condition": "service_healthy"},
     }
-    services["bridge"]["volumes"] = ["./runs:/app/runs"]
+    shared = f"{VOLUME}:{plan.shared}"
+    runs = Path(plan.out).parts[0]  # the bridge writes its results there: the user's ./runs
+    services["sumo"]["volumes"] = [shared]
+    services["bridge"]["volumes"] = [shared, f"./{runs}:{IMAGE_WORKDIR}/{runs}"]
     services["bridge"]["restart"] = "no"
-    return {"name": "freeway-cosim", "services": services}
+    return {"name": "freeway-cosim", "services": services, "volumes": {VOLUME: {}}}
 
 
 COMPOSE_HEADER = """\
 # SUMO, the policy service and the bridge as three containers (what `make cosim` runs).
 # Generated by `freeway cosim compose` from agent/cli/cosim.py; a test compares the two.
-# Run: docker compose up --build --abort-on-container-exit --exit-code-from bridge
-# Results: ./runs/cosim (summary.json, episodes.jsonl).
+# Run, as the user who owns ./runs (the containers run as FREEWAY_UID:FREEWAY_GID, default 1000):
+#   mkdir -p runs && export FREEWAY_UID=$(id -u) FREEWAY_GID=$(id -g)
+#   docker compose up --build --abort-on-container-exit --exit-code-from bridge
+# Results: ./runs/cosim (summary.json, episodes.jsonl, collisions/). SUMO and the bridge share
+# only the volume sumo-shared (the scenario files the bridge writes, SUMO's collision output).
 """
 
 

@@ -5,7 +5,15 @@ import json
 
 from tqdm import tqdm
 
-from agent.cli.common import add_overwrite, command_line, float_in, int_at_least, writable_dir
+from agent.cli.common import (
+    add_overwrite,
+    add_workers,
+    chunk_scheduler,
+    command_line,
+    float_in,
+    int_at_least,
+    writable_dir,
+)
 from agent.evaluation.conditions import FreewayCondition
 from agent.evaluation.evaluate import run_condition
 from agent.evaluation.results import ResultsDir, model_checksums, run_description
@@ -36,6 +44,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=writable_dir, default="runs/evaluate")
     p.add_argument("--trajectories", action="store_true", help="write trajectories/EPISODE.json")
     add_overwrite(p)
+    add_workers(p)
     p.set_defaults(func=run)
 
 
@@ -44,18 +53,24 @@ def run(args: argparse.Namespace) -> int:
     results = ResultsDir(args.out)
     cond = FreewayCondition(args.entry_interval, args.noise)
     run = run_description(model_checksums([policy]), args.seed, [cond], command_line())
+    scheduler = chunk_scheduler(args)  # --ray: a cluster that cannot be reached fails here
     results.begin(run, overwrite=args.overwrite)
     with tqdm(total=args.episodes, desc=f"{args.policy} {cond.as_dict()}", unit="ep") as bar:
-        run_condition(
-            policy,
-            cond,
-            args.episodes,
-            args.seed,
-            results=results,
-            trajectories=args.trajectories,
-            on_episodes=bar.update,
-            provenance={"commit": git_commit(), "command": command_line()},
-        )
+        try:
+            run_condition(
+                policy,
+                cond,
+                args.episodes,
+                args.seed,
+                results=results,
+                trajectories=args.trajectories,
+                on_episodes=bar.update,
+                provenance={"commit": git_commit(), "command": command_line()},
+                scheduler=scheduler,
+            )
+        finally:
+            if scheduler is not None:
+                scheduler.close()
     summary = results.write_summary(args.seed, command_line())
     print(json.dumps(summary["rows"], indent=2))
     return 0

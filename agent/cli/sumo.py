@@ -14,6 +14,7 @@ from tqdm import tqdm
 
 from agent.cli.common import (
     add_overwrite,
+    add_ray,
     choice_list,
     command_line,
     float_in,
@@ -31,6 +32,7 @@ from agent.evaluation.batch import (
 )
 from agent.evaluation.conditions import SumoCondition
 from agent.evaluation.results import ResultsDir, run_description
+from agent.evaluation.schedulers import scheduler
 from agent.evaluation.table3 import chart, conditions, markdown
 from agent.policy.checkpoint import CheckpointError, git_commit
 from agent.policy.policies import policy_provenance
@@ -51,7 +53,15 @@ def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
     )
     p.add_argument("--episodes", type=int_at_least(1), default=episodes)
     p.add_argument("--seed", type=int_at_least(0), default=0)
-    p.add_argument("--workers", type=int_at_least(1), default=workers, help="processes")
+    p.add_argument(
+        "--workers",
+        type=int_at_least(1),
+        default=None,
+        help=f"processes, one SUMO each (default {workers}; with --ray, one per CPU of the "
+        "cluster)",
+    )
+    add_ray(p)
+    p.set_defaults(local_workers=workers)
     p.add_argument(
         "--resume",
         action="store_true",
@@ -72,6 +82,15 @@ def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
         default=None,
         metavar="P",
         help="attach to a SUMO started with --remote-port P (implies one worker)",
+    )
+    p.add_argument(
+        "--sumo-shared",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="with --sumo-port: a folder that SUMO sees under the same path (a volume both "
+        "containers mount); every file SUMO reads or writes is put there (default: SUMO sees "
+        "this machine's files)",
     )
     p.add_argument("--gui", action="store_true", help="watch in sumo-gui (needs a display)")
     p.add_argument(
@@ -152,7 +171,7 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
     except NetworkError as exc:
         raise UsageError(str(exc)) from None
     args.route_info = {**route.describe(), "routes_file": str(routes_file) if routes_file else None}
-    from agent.policy.registry import DEFAULT_SUMO_MODEL, make_policy, model_path
+    from agent.policy.registry import DEFAULT_SUMO_MODEL, MODEL_POLICIES, make_policy, model_path
 
     model = model_path(args.model) if args.model else None
     args.service_info = None
@@ -162,15 +181,16 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
 
         args.api_key = args.api_key or os.environ.get(API_KEY_ENV)
     args.models = {}  # policy -> weights' checksum, for run.json
-    if "rl" in policies and args.service:
+    learned = [p for p in dict.fromkeys(policies) if p in MODEL_POLICIES]
+    if learned and args.service:
         service = _checked_service(args)
-        args.models["rl"] = args.service_info["model_checksum"]
-    elif "rl" in policies:
+        args.models.update({p: args.service_info["model_checksum"] for p in learned})
+    elif learned:
         try:
             rl = make_policy("rl", model or DEFAULT_SUMO_MODEL)
         except CheckpointError as exc:
             raise UsageError(str(exc)) from None
-        args.models["rl"] = policy_provenance(rl)["model_sha256"]
+        args.models.update({p: policy_provenance(rl)["model_sha256"] for p in learned})
     mode = SumoMode(args.sumo_mode)
     if args.sumo_port is not None:
         mode = SumoMode.ATTACH
@@ -179,9 +199,20 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
             raise UsageError("--gui needs a display (DISPLAY or WAYLAND_DISPLAY is not set)")
         if mode is SumoMode.LIBSUMO:
             mode = SumoMode.TRACI  # libsumo has no GUI
-    workers = 1 if (args.gui or mode is SumoMode.ATTACH) else args.workers
-    args.workers = workers
-    runner = RunnerConfig(mode=mode, port=args.sumo_port, gui=args.gui)
+    if args.ray and (args.gui or mode is SumoMode.ATTACH):
+        raise UsageError("--ray runs SUMO on the cluster's workers: not with --gui or --sumo-port")
+    workers = args.workers or (0 if args.ray else args.local_workers)
+    if args.gui or mode is SumoMode.ATTACH:
+        workers = 1
+    args.scheduler = scheduler(args.ray, workers)  # --ray: connected now, or exit 2
+    args.workers = args.scheduler.workers
+    shared = args.sumo_shared
+    if shared is not None and mode is not SumoMode.ATTACH:
+        raise UsageError("--sumo-shared is the folder shared with the SUMO of --sumo-port")
+    if shared is not None and not (shared.is_dir() and os.access(shared, os.W_OK | os.X_OK)):
+        raise UsageError(f"--sumo-shared {shared} is not a folder this process can write")
+    shared = shared.resolve() if shared is not None else None
+    runner = RunnerConfig(mode=mode, port=args.sumo_port, gui=args.gui, shared_dir=shared)
     cfg = BatchConfig(
         out=args.out,
         net_file=net_path.resolve(),
@@ -242,11 +273,22 @@ def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: st
         def tick(_record) -> None:
             bar.update(1)
 
-        result = run_batch(tasks, cfg, workers=args.workers, resume=args.resume, on_episode=tick)
+        try:
+            result = run_batch(
+                tasks,
+                cfg,
+                workers=args.workers,
+                resume=args.resume,
+                on_episode=tick,
+                scheduler=args.scheduler,
+            )
+        finally:
+            args.scheduler.close()
         done_before = result.skipped
     extra = {
         "sumo_mode": cfg.runner.mode.value,
         "workers": args.workers,
+        "scheduler": args.scheduler.describe(),
         "wall_s": round(result.wall_s, 2),
         "episodes_run": len(result.records),
         "episodes_resumed": done_before,

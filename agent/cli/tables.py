@@ -4,7 +4,9 @@ import argparse
 
 from agent.cli.common import (
     add_overwrite,
+    add_workers,
     choice_list,
+    chunk_scheduler,
     command_line,
     int_at_least,
     writable_dir,
@@ -30,12 +32,27 @@ def register(sub: argparse._SubParsersAction) -> None:
         )
         p.add_argument("--model", default=str(DEFAULT_MODEL), help="checkpoint of the rl policy")
         add_overwrite(p)
+        add_workers(p)
         p.set_defaults(func=run, spec=spec)
 
 
 def run(args: argparse.Namespace) -> int:
     spec: TableSpec = args.spec
     policies = [make_policy(name, args.model) for name in args.policies]
-    run_table(spec, policies, args.episodes, args.seed, args.out, command_line(), args.overwrite)
+    scheduler = chunk_scheduler(args)
+    try:
+        run_table(
+            spec,
+            policies,
+            args.episodes,
+            args.seed,
+            args.out,
+            command_line(),
+            args.overwrite,
+            scheduler=scheduler,
+        )
+    finally:
+        if scheduler is not None:
+            scheduler.close()
     print((args.out / "table.md").read_text())
     return 0

@@ -42,3 +42,27 @@ ACTION_NAMES: tuple[str, ...] = (
 ACCELERATION_MPS2 = np.array([0.0, 0.0, 1.0, 2.0, -1.0, -2.0, 0.0])
 #: Lane index change, indexed by action: left is +1 because SUMO counts lanes from the right.
 LANE_DELTA = np.array([1, -1, 0, 0, 0, 0, 0])
+
+#: The supervisor's emergency brake (``rl-shield``), beyond the paper's 7: index 7, taken only
+#: when no high-level action is safe. Both simulators carry it out; the network never outputs it.
+EMERGENCY_BRAKE = len(ACTION_NAMES)
+#: Its deceleration (m/s^2), held for the whole step (less if the ego stops first). A whole
+#: number keeps the ego's speeds on whole m/s in our simulator; SUMO's passenger car brakes at
+#: 4.5 by default, so a leader can out-brake it: the shield's model of others accounts for that.
+EMERGENCY_DECEL_MPS2 = 4.0
+
+
+def step_acceleration(actions: np.ndarray, speed_mps: np.ndarray, step_s: float) -> np.ndarray:
+    """The acceleration (N,) each applied action holds for the step, the emergency brake's
+    limited so that the ego stops at 0 rather than reversing."""
+    actions = np.asarray(actions, dtype=np.int64)
+    emergency = actions == EMERGENCY_BRAKE
+    a = ACCELERATION_MPS2[np.where(emergency, int(Action.KEEP), actions)]
+    stop = -np.minimum(EMERGENCY_DECEL_MPS2, np.asarray(speed_mps, dtype=np.float64) / step_s)
+    return np.where(emergency, stop, a)
+
+
+def step_lane_delta(actions: np.ndarray) -> np.ndarray:
+    """The lane change (N,) of each applied action (the emergency brake keeps the lane)."""
+    actions = np.asarray(actions, dtype=np.int64)
+    return LANE_DELTA[np.where(actions == EMERGENCY_BRAKE, int(Action.KEEP), actions)]

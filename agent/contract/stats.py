@@ -23,6 +23,10 @@ class EpisodeStats:
 
     steps: Any = 0
     collisions: Any = 0
+    #: Collisions the ego caused (it hit something ahead, or changed lanes into a closing car);
+    #: the others are rear-ends in its own lane. Not in :data:`METRICS`: records carry it as
+    #: an extra, so older results files still read.
+    collisions_at_fault: Any = 0
     lane_changes: Any = 0
     at_desired_speed: Any = 0
     speed_sum: Any = 0.0
@@ -45,11 +49,13 @@ class EpisodeStats:
         lane_changes: Any,
         speed_mps: Any,
         cfg: DrivingConfig,
+        at_fault: Any = None,
     ) -> None:
-        """Count one driven second: its reward, a collision, its lane changes (a bool counts
-        one), the speed reached."""
+        """Count one driven second: its reward, a collision (``at_fault``: whether the ego
+        caused it; by default it did), its lane changes (a bool counts one), the speed reached."""
         self.steps += 1
         self.collisions += collided
+        self.collisions_at_fault += collided if at_fault is None else at_fault
         self.lane_changes += lane_changes
         self.at_desired_speed += (
             np.abs(speed_mps - cfg.desired_speed_mps) <= cfg.desired_speed_tolerance_mps
@@ -69,6 +75,7 @@ class EpisodeStats:
         return {
             "steps": at("steps"),
             "collisions": at("collisions"),
+            "collisions_at_fault": at("collisions_at_fault"),
             "lane_changes": at("lane_changes"),
             "desired_speed_pct": 100.0 * at("at_desired_speed") / driven,
             "mean_speed_mps": at("speed_sum") / driven,

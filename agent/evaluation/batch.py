@@ -1,23 +1,22 @@
 """Batches of SUMO episodes on worker processes, appended episode by episode by the parent.
 
 Why processes: libsumo holds one simulation per process, and two cores run two SUMOs. Each
-worker keeps one SUMO and reloads it per episode. The parent hands out one task at a time, so it
-always knows which episode a worker holds: if the worker (and its in-process SUMO) dies, the
-episode is retried on a fresh worker, up to ``max_attempts`` times, and every failure is recorded
-in ``failures.jsonl``. A SUMO that dies inside a live worker (traci mode) is restarted there.
-Results go to ``episodes.jsonl`` as they arrive (append-only, fsync'd), so ``--resume`` skips
-exactly the finished episodes.
+worker keeps one SUMO and reloads it per episode. The workers run on a scheduler
+(:mod:`agent.evaluation.schedulers`): local processes by default, Ray actors with ``--ray``; the
+same loop drives both. The parent hands out one task at a time, so it always knows which episode
+a worker holds: if the worker (and its in-process SUMO) dies, the episode is retried on a fresh
+worker, up to ``max_attempts`` times, and every failure is recorded in ``failures.jsonl``. A SUMO
+that dies inside a live worker (traci mode) is restarted there. Results go to ``episodes.jsonl``
+as they arrive (append-only, fsync'd), so ``--resume`` skips exactly the finished episodes.
 """
 
 import json
-import multiprocessing as mp
 import shutil
 import tempfile
 import time
 import traceback
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
-from multiprocessing.connection import Connection, wait
 from pathlib import Path
 from typing import Any
 
@@ -33,15 +32,17 @@ from agent.evaluation.results import (
     trajectory_file,
 )
 from agent.evaluation.rollout import rollout
+from agent.evaluation.schedulers import LocalPool, Outcome, Scheduler, drain
 from agent.policy.policies import KeepPolicy, Policy, policy_provenance
+from agent.policy.registry import DEFAULT_SUMO_MODEL, MODEL_POLICIES, make_policy
 from agent.sumo.bridge import SumoEpisode
-from agent.sumo.config import EgoDriver, RunnerConfig, SumoConfig
+from agent.sumo.config import EgoDriver, RunnerConfig, SumoConfig, SumoMode
 from agent.sumo.env import SumoEnv
 from agent.sumo.runner import SumoError, SumoRunner
 from agent.sumo.scenario import DEFAULT_NET, ScenarioFiles, write_variant
 
 #: Policies of the SUMO commands.
-SUMO_POLICIES = ("rl", *SUMO_DRIVERS)
+SUMO_POLICIES = (*MODEL_POLICIES, *SUMO_DRIVERS)
 
 
 @dataclass(frozen=True)
@@ -93,8 +94,6 @@ def make_action_source(policy: str, cfg: BatchConfig) -> Policy:
     SUMO's own drivers keep, which their env ignores."""
     if policy in SUMO_DRIVERS:
         return KeepPolicy(name=policy)
-    from agent.policy.registry import DEFAULT_SUMO_MODEL, make_policy
-
     if cfg.service_url is not None:
         from agent.policy.remote import ServicePolicy
 
@@ -107,17 +106,36 @@ def conditions_config(cfg: BatchConfig, cond: SumoCondition) -> SumoConfig:
     return replace(cfg.sumo, traffic=traffic, net_file=cfg.net_file)
 
 
+def preload_sources(policies: Sequence[str], cfg: BatchConfig) -> dict[str, Policy]:
+    """The in-process models the workers act with, loaded once by the parent (a bad checkpoint
+    fails here, not in every worker) and handed to each worker (Ray: through its object store).
+    The service's client and SUMO's drivers are made in each worker."""
+    if cfg.service_url is not None:
+        return {}
+    return {p: make_action_source(p, cfg) for p in dict.fromkeys(policies) if p in MODEL_POLICIES}
+
+
 class Worker:
     """Runs tasks on one reused SUMO; restarts it when it dies. Lives in a worker process."""
 
-    def __init__(self, cfg: BatchConfig, scratch: Path | None = None):
+    def __init__(
+        self,
+        cfg: BatchConfig,
+        scratch: Path | None = None,
+        sources: dict[str, Policy] | None = None,
+    ):
         self.cfg = cfg
         #: Scenario files; under the batch's ``scratch``, which the parent removes even when
-        #: this process is killed before :meth:`close`.
-        self.tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-", dir=scratch))
+        #: this process is killed before :meth:`close` (made here on a cluster's other nodes).
+        #: A SUMO that sees only a shared folder (attach mode) reads them there: the batch's
+        #: scratch is in it then.
+        if scratch is not None:
+            scratch.mkdir(parents=True, exist_ok=True)
+        where = scratch if scratch is not None else cfg.runner.shared_dir
+        self.tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-", dir=where))
         self.runner = SumoRunner(cfg.runner)
         self.files: dict[SumoCondition, ScenarioFiles] = {}
-        self.sources: dict[str, Any] = {}
+        self.sources: dict[str, Any] = dict(sources or {})
         self._last_collision_file: Path | None = None
 
     def _files(self, cond: SumoCondition) -> ScenarioFiles:
@@ -128,6 +146,7 @@ class Worker:
                 self.cfg.driving,
                 route_edges=self.cfg.route_edges,
                 routes_file=self.cfg.routes_file,
+                self_contained=self.cfg.runner.shared_dir is not None,
             )
         return self.files[cond]
 
@@ -135,6 +154,17 @@ class Worker:
         if policy not in self.sources:
             self.sources[policy] = make_action_source(policy, self.cfg)
         return self.sources[policy]
+
+    def serve(self, job: tuple[Task, int]) -> dict[str, Any]:
+        """A scheduler's job (a task and its attempt): its result, or why it failed or must stop
+        the batch, as a dict the parent can pickle."""
+        task, attempt = job
+        try:
+            return self.run(task, attempt)
+        except UsageError as exc:  # no retry fixes it (e.g. the action service is gone)
+            return {"task": task, "stop": str(exc)}
+        except Exception:
+            return {"task": task, "failed": [traceback.format_exc(limit=5)]}
 
     def run(self, task: Task, attempt: int) -> dict[str, Any]:
         """One task, retried here after a SUMO death; a dict the parent can pickle."""
@@ -158,7 +188,7 @@ class Worker:
             EgoDriver(sumo_driver(task.policy)),
             conditions_config(self.cfg, cond),
             self.cfg.driving,
-            collision_dir=self.cfg.out / "collisions",
+            collision_dir=self._collision_dir(),
         )
         env = SumoEnv(
             episode=episode,
@@ -182,48 +212,40 @@ class Worker:
             trajectory = trajectory_file(record, end.trajectory, self.cfg.driving)
         return {"task": task, "record": record, "trajectory": trajectory, "failures": failures}
 
-    def _prune_collision_file(self) -> None:
-        """SUMO closes an episode's collision output on the next load: drop it if empty."""
-        p = self._last_collision_file
-        if p is not None and p.exists() and "<collision " not in p.read_text():
+    def _collision_dir(self) -> Path:
+        """Where SUMO writes collision output: the results' ``collisions/``, or this worker's
+        folder in the shared one where SUMO sees only that (kept files are moved out)."""
+        if self.cfg.runner.shared_dir is None:
+            return self.cfg.out / "collisions"
+        return self.tmp / "collisions"
+
+    def _prune_collision_file(self, wait_s: float = 0.0) -> None:
+        """SUMO closes an episode's collision output on the next load: drop it if empty, else
+        keep it in the results' ``collisions/``. ``wait_s``: for the file's end after a close,
+        which an attached SUMO writes after it answered."""
+        p, self._last_collision_file = self._last_collision_file, None
+        if p is None or not p.exists():
+            return
+        deadline = time.monotonic() + wait_s
+        while not (text := p.read_text()).rstrip().endswith("</collisions>"):
+            if time.monotonic() >= deadline:
+                break
+            time.sleep(0.02)
+        kept = self.cfg.out / "collisions" / p.name
+        if "<collision " not in text:
             p.unlink()
-        self._last_collision_file = None
+        elif p != kept:
+            kept.parent.mkdir(parents=True, exist_ok=True)
+            shutil.move(p, kept)
 
     def close(self) -> None:
         self.runner.close()
-        self._prune_collision_file()
+        attached = self.cfg.runner.mode is SumoMode.ATTACH
+        self._prune_collision_file(wait_s=5.0 if attached else 0.0)
         shutil.rmtree(self.tmp, ignore_errors=True)
 
 
-def _worker_main(conn: Connection, cfg: BatchConfig, scratch: Path) -> None:
-    worker = Worker(cfg, scratch)
-    try:
-        while True:
-            msg = conn.recv()
-            if msg is None:
-                break
-            task, attempt = msg
-            try:
-                conn.send(worker.run(task, attempt))
-            except UsageError as exc:  # no retry fixes it (e.g. the action service is gone)
-                conn.send({"task": task, "stop": str(exc)})
-            except Exception:
-                conn.send({"task": task, "failed": [traceback.format_exc(limit=5)]})
-    except (EOFError, KeyboardInterrupt):
-        pass
-    finally:
-        worker.close()
-
-
 # -- the parent ------------------------------------------------------------------------------
-@dataclass
-class _Slot:
-    proc: Any
-    conn: Connection
-    task: Task | None = None
-    attempt: int = 0
-
-
 @dataclass
 class BatchResult:
     records: list[EpisodeRecord]
@@ -238,8 +260,10 @@ def run_batch(
     workers: int = 1,
     resume: bool = False,
     on_episode: Callable[[EpisodeRecord | None], None] | None = None,
+    scheduler: Scheduler | None = None,
 ) -> BatchResult:
-    """Run every task not yet in ``cfg.out/episodes.jsonl`` (with ``resume``) on ``workers``."""
+    """Run every task not yet in ``cfg.out/episodes.jsonl`` (with ``resume``) on ``workers``
+    workers of ``scheduler`` (default: a :class:`LocalPool`, processes on this machine)."""
     results = ResultsDir(cfg.out)
     if resume:
         done = results.done_keys()
@@ -250,97 +274,73 @@ def run_batch(
     todo = [t for t in tasks if t.key() not in done]
     queue: list[tuple[Task, int]] = [(t, 1) for t in todo]
     queue.reverse()  # pop() from the end keeps the task order
-    ctx = mp.get_context("spawn")
-    slots: list[_Slot] = []
     new: list[EpisodeRecord] = []
     failures: list[dict] = []
     stop: str | None = None
     t0 = time.perf_counter()
-    scratch = Path(tempfile.mkdtemp(prefix="freeway-batch-"))
+    scratch = Path(tempfile.mkdtemp(prefix="freeway-batch-", dir=cfg.runner.shared_dir))
 
-    def spawn() -> _Slot:
-        parent, child = ctx.Pipe()
-        proc = ctx.Process(target=_worker_main, args=(child, cfg, scratch), daemon=True)
-        proc.start()
-        child.close()
-        return _Slot(proc, parent)
-
-    def fail(slot_task: Task, attempt: int, why: list[str]) -> None:
-        entry = {
-            "episode": slot_task.episode_id,
-            "attempt": attempt,
-            "errors": why,
-            "retried": attempt < cfg.max_attempts,
-        }
+    def log_failure(entry: dict) -> None:
         failures.append(entry)
         with (cfg.out / "failures.jsonl").open("a") as fh:
             fh.write(json.dumps(entry) + "\n")
+
+    def fail(slot_task: Task, attempt: int, why: list[str]) -> None:
+        log_failure(
+            {
+                "episode": slot_task.episode_id,
+                "attempt": attempt,
+                "errors": why,
+                "retried": attempt < cfg.max_attempts,
+            }
+        )
         if attempt < cfg.max_attempts:
             queue.append((slot_task, attempt + 1))
         elif on_episode is not None:
             on_episode(None)
 
+    def handle(outcome: Outcome) -> None:
+        nonlocal stop
+        task, attempt = outcome.job
+        if outcome.died:  # the worker died with its SUMO: retry on a fresh one
+            fail(task, attempt, [outcome.error])
+            return
+        msg = outcome.result
+        if "stop" in msg:  # let the busy workers finish their episodes, then stop
+            stop = stop or msg["stop"]
+            queue.clear()
+            return
+        if "failed" in msg:
+            fail(task, cfg.max_attempts, msg["failed"])
+            return
+        for f in msg["failures"]:
+            log_failure({"episode": task.episode_id, "errors": [f], "retried": True})
+        record: EpisodeRecord = msg["record"]
+        if msg["trajectory"] is not None:
+            path = results.trajectory_path(task.episode_id)
+            path.write_text(json.dumps(msg["trajectory"]))
+        results.append([record])
+        new.append(record)
+        if on_episode is not None:
+            on_episode(record)
+
+    pool = None
     try:
-        slots = [spawn() for _ in range(max(1, min(workers, len(queue))))] if queue else []
-        while queue or any(s.task is not None for s in slots):
-            for s in slots:
-                if s.task is None and queue:
-                    s.task, s.attempt = queue.pop()
-                    s.conn.send((s.task, s.attempt))
-            busy = [s for s in slots if s.task is not None]
-            ready = wait([s.conn for s in busy] + [s.proc.sentinel for s in busy])
-            for i, s in enumerate(slots):
-                if s.task is None or (s.conn not in ready and s.proc.sentinel not in ready):
-                    continue
-                msg = None
-                try:
-                    if s.conn.poll():
-                        msg = s.conn.recv()
-                except (EOFError, OSError):
-                    msg = None
-                if msg is None:  # the worker died with its SUMO: retry on a fresh one
-                    code = s.proc.exitcode
-                    fail(s.task, s.attempt, [f"worker died (exit code {code})"])
-                    s.conn.close()
-                    slots[i] = spawn()
-                    continue
-                task = s.task
-                s.task = None
-                if "stop" in msg:  # let the busy workers finish their episodes, then stop
-                    stop = stop or msg["stop"]
-                    queue.clear()
-                    continue
-                if "failed" in msg:
-                    fail(task, cfg.max_attempts, msg["failed"])
-                    continue
-                for f in msg["failures"]:
-                    fail_entry = {"episode": task.episode_id, "errors": [f], "retried": True}
-                    failures.append(fail_entry)
-                    with (cfg.out / "failures.jsonl").open("a") as fh:
-                        fh.write(json.dumps(fail_entry) + "\n")
-                record: EpisodeRecord = msg["record"]
-                if msg["trajectory"] is not None:
-                    path = results.trajectory_path(task.episode_id)
-                    path.write_text(json.dumps(msg["trajectory"]))
-                results.append([record])
-                new.append(record)
-                if on_episode is not None:
-                    on_episode(record)
+        if queue:
+            sources = preload_sources([t.policy for t in todo], cfg)
+            size = max(1, min(workers, len(queue)))
+            # Absolute: a cluster's workers write collisions from another working directory.
+            shared = (replace(cfg, out=cfg.out.resolve()), scratch, sources)
+            pool = (scheduler or LocalPool(workers)).start(Worker, shared, size)
+            drain(pool, queue, handle)
         if stop is not None:
             raise UsageError(
                 f"{stop}; the batch stopped, its {len(new)} finished episodes are kept in "
                 f"{cfg.out} (rerun with --resume to finish it)"
             )
     finally:
-        for s in slots:
-            try:
-                s.conn.send(None)
-            except (OSError, BrokenPipeError):
-                pass
-        for s in slots:
-            s.proc.join(timeout=10)
-            if s.proc.is_alive():
-                s.proc.terminate()
+        if pool is not None:
+            pool.close()
         shutil.rmtree(scratch, ignore_errors=True)
     return BatchResult(new, failures, len(tasks) - len(todo), time.perf_counter() - t0)
 

@@ -198,6 +198,7 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
                 "mean_return": float(sum(r.ret for r in recs) / n),
             }
         )
+        rows[-1].update(_accounts(recs))
         rows[-1].update(_provenance(recs))
         if all("distance_km" in r.extra for r in recs):  # SUMO: per km of route driven
             km = sum(float(r.extra["distance_km"]) for r in recs)
@@ -209,6 +210,23 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
                 }
             )
     return rows
+
+
+def _accounts(records: list[EpisodeRecord]) -> dict[str, Any]:
+    """Who caused the collisions (episodes with one the ego caused, % and interval), and how
+    the supervisor (rl-shield) acted: interventions per episode, emergency brakes in all; each
+    only where every record carries it (older files do not)."""
+    n = len(records)
+    out: dict[str, Any] = {}
+    if all("collisions_at_fault" in r.extra for r in records):
+        caused = sum(int(r.extra["collisions_at_fault"]) > 0 for r in records)
+        out["at_fault_rate_pct"] = 100.0 * caused / n
+        out["at_fault_rate_ci95_pct"] = wilson_interval_pct(caused, n)
+    if all("interventions" in r.extra for r in records):
+        out["interventions_per_episode"] = sum(int(r.extra["interventions"]) for r in records) / n
+        out["emergencies"] = sum(int(r.extra["emergencies"]) for r in records)
+        out["emergency_brakes"] = sum(int(r.extra["emergency_brakes"]) for r in records)
+    return out
 
 
 #: What must agree for ``--resume`` to add episodes to a folder's run.
@@ -235,6 +253,30 @@ def rate_interval_text(row: dict[str, Any]) -> str:
     """A summary row's collision-rate interval as "lo-hi" (%), for the tables' markdown."""
     low, high = row["collision_rate_ci95_pct"]
     return f"{low:.1f}-{high:.1f}"
+
+
+def fault_text(row: dict[str, Any]) -> str:
+    """Episodes per 100 with a collision the ego caused (it hit something ahead or changed
+    lanes into a closing car); the rest were rear-ends in the lane it kept. "—" for older
+    files."""
+    return f"{row['at_fault_rate_pct']:.1f}" if "at_fault_rate_pct" in row else "—"
+
+
+def supervisor_text(row: dict[str, Any]) -> str:
+    """How the supervisor acted: interventions per episode, emergency brakes in all ("—" for
+    policies without one)."""
+    if "interventions_per_episode" not in row:
+        return "—"
+    return f"{row['interventions_per_episode']:.1f} / {row['emergency_brakes']}"
+
+
+#: The supervisor's columns, explained under each table that has them.
+SUPERVISOR_NOTE = (
+    "At fault: episodes per 100 whose collision the ego caused (it hit something ahead, or "
+    "changed lanes into a closing car); the others were rear-ends in the lane it kept. "
+    "Supervisor: rl-shield's interventions per episode (its action differs from the network's) "
+    "/ emergency brakes in all (docs/shield.md)."
+)
 
 
 def speed_text(row: dict[str, Any]) -> str:

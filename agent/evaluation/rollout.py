@@ -17,6 +17,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium.vector import AutoresetMode
 
+from agent.contract.road import RoadContext
 from agent.policy.policies import Policy
 
 
@@ -51,14 +52,17 @@ def rollout(
     next_episode = int(index.max()) + 1
     live = (index >= first_episode) & (index < last)
     ended: list[EpisodeEnd] = []
+    finish = getattr(policy, "finish", None)  # a policy's own counts of a slot's episode
+    road = RoadContext.from_info(info, env.num_envs)
     while len(ended) < episodes:
-        obs, _, terminated, truncated, info = env.step(policy.act(obs))
+        obs, _, terminated, truncated, info = env.step(_act(policy, obs, road))
+        road = road.updated(info)
         done = (terminated | truncated) & live
         final = info.get("final_info", info)
         now = [
             EpisodeEnd(
                 int(index[i]),
-                _slot(final["episode"], i),
+                {**_slot(final["episode"], i), **(finish(i) if finish else {})},
                 _slot(final["trajectory"], i) if _has(final, "trajectory", i) else None,
             )
             for i in np.nonzero(done)[0]
@@ -76,10 +80,19 @@ def rollout(
                 mask[i] = True
                 fresh, info = env.reset(options={"reset_mask": mask, "episode": next_episode})
                 obs[i] = fresh[i]
+                road = road.updated(info)
                 _started(index, info, policy, last)
                 live[i] = True
                 next_episode += 1
     return ended
+
+
+def _act(policy: Policy, obs: np.ndarray, road: RoadContext) -> np.ndarray:
+    """The policy's actions; one that reads the road beyond the grid (``rl-shield``) gets the
+    env's :class:`RoadContext`."""
+    if getattr(policy, "reads_road", False):
+        return policy.act(obs, road)
+    return policy.act(obs)
 
 
 def _started(index: np.ndarray, info: dict, policy: Policy, last: int) -> None:

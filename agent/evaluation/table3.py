@@ -9,8 +9,11 @@ from agent.evaluation.paper import TABLE3
 from agent.evaluation.results import (
     RATE_INTERVAL_NOTE,
     SPEED_INTERVAL_NOTE,
+    SUPERVISOR_NOTE,
+    fault_text,
     rate_interval_text,
     speed_text,
+    supervisor_text,
 )
 
 SLOW_SPEEDS_MPS = (18.0, 16.0)
@@ -32,9 +35,10 @@ def paper_figures(row: dict[str, Any]) -> tuple[float, float, float] | None:
 def markdown(rows: Sequence[dict[str, Any]], seed: int, command: str | None = None) -> str:
     """One line per row: ours, then the paper's figures (and the ``command`` that ran them)."""
     head = (
-        "| policy | slow m/s | sigma | episodes | collisions % (95 % interval) | lane changes / ep"
-        " | avg speed m/s | paper collisions % | paper lane changes | paper avg speed |\n"
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
+        "| policy | slow m/s | sigma | episodes | collisions % (95 % interval) | at fault %"
+        " | lane changes / ep | avg speed m/s | supervisor | paper collisions %"
+        " | paper lane changes | paper avg speed |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
     )
     lines = []
     for r in rows:
@@ -43,11 +47,12 @@ def markdown(rows: Sequence[dict[str, Any]], seed: int, command: str | None = No
         paper = " | ".join(f"{x:g}" for x in p) if p else "- | - | -"
         lines.append(
             f"| {r['policy']} | {c['slow_speed_mps']:g} | {c['sigma']:g} | {r['episodes']} | "
-            f"{r['collision_rate_pct']:.1f} ({rate_interval_text(r)}) | "
-            f"{r['lane_changes_per_episode']:.2f} | {speed_text(r)} | {paper} |"
+            f"{r['collision_rate_pct']:.1f} ({rate_interval_text(r)}) | {fault_text(r)} | "
+            f"{r['lane_changes_per_episode']:.2f} | {speed_text(r)} | {supervisor_text(r)} | "
+            f"{paper} |"
         )
     table = f"# Table 3 (SUMO), seed {seed}\n\n" + head + "\n".join(lines) + "\n"
-    table += f"\n{RATE_INTERVAL_NOTE} {SPEED_INTERVAL_NOTE}\n"
+    table += f"\n{RATE_INTERVAL_NOTE} {SPEED_INTERVAL_NOTE}\n\n{SUPERVISOR_NOTE}\n"
     return table + (f"\nProduced by `{command}`.\n" if command else "")
 
 

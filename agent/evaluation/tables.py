@@ -16,11 +16,15 @@ from agent.evaluation.paper import TABLE1, TABLE2
 from agent.evaluation.plots import COLLISION_RATE, MEAN_SPEED, Metric, plot_rows, plot_trajectory
 from agent.evaluation.results import (
     RATE_INTERVAL_NOTE,
+    SUPERVISOR_NOTE,
     ResultsDir,
+    fault_text,
     model_checksums,
     rate_interval_text,
     run_description,
+    supervisor_text,
 )
+from agent.evaluation.schedulers import Scheduler
 from agent.policy.checkpoint import git_commit
 from agent.policy.policies import Policy
 
@@ -46,10 +50,12 @@ def run_table(
     out: Path,
     command: str,
     overwrite: bool = False,
+    scheduler: Scheduler | None = None,
 ) -> dict:
     """Every condition x policy on the same scenarios; outputs as described in the module doc.
 
-    A folder that holds results is refused unless ``overwrite`` (:meth:`ResultsDir.begin`)."""
+    A folder that holds results is refused unless ``overwrite`` (:meth:`ResultsDir.begin`).
+    With a ``scheduler`` (``--ray``, ``--workers``), each cell's episodes run on its workers."""
     results = ResultsDir(out)
     run = run_description(model_checksums(policies), seed, spec.conditions, command)
     results.begin(run, overwrite=overwrite)
@@ -68,6 +74,7 @@ def run_table(
                     trajectories=1,
                     on_episodes=bar.update,
                     provenance=provenance,
+                    scheduler=scheduler,
                 )
     summary = results.write_summary(seed, command, {"table": spec.name})
     plots = {}
@@ -115,22 +122,22 @@ def render_table1(rows: list[dict], plots: dict[str, str]) -> str:
     lines = [
         f"# Table 1: RL vs DP ({n} scenarios per density)",
         "",
-        "| density | policy | collisions per 100 (95 % interval) | lane changes per 100"
-        " | desired speed (%) | paper, per 100: collisions"
+        "| density | policy | collisions per 100 (95 % interval) | at fault | lane changes per 100"
+        " | desired speed (%) | supervisor | paper, per 100: collisions"
         " / lane changes / desired speed (%) | episode 0 |",
-        "| --- | --- | --- | --- | --- | --- | --- |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for r in rows:
         interval = r["condition"]["entry_interval_s"]
         paper = TABLE1.get(interval, {}).get(r["policy"])
         paper_txt = " / ".join(map(str, paper)) if paper else "—"
         lines.append(
-            f"| 1 veh./{interval:g} s | {r['policy']} | {_per_100(r)}"
+            f"| 1 veh./{interval:g} s | {r['policy']} | {_per_100(r)} | {fault_text(r)}"
             f" | {100 * r['lane_changes_per_episode']:.0f} |"
-            f" {r['desired_speed_pct']:.1f} | {paper_txt} |"
+            f" {r['desired_speed_pct']:.1f} | {supervisor_text(r)} | {paper_txt} |"
             f" [plot]({_plot_path(plots, r)}) |"
         )
-    lines += ["", PER_100_NOTE, RATE_INTERVAL_NOTE]
+    lines += ["", PER_100_NOTE, RATE_INTERVAL_NOTE, SUPERVISOR_NOTE]
     return "\n".join(lines) + "\n"
 
 
@@ -163,11 +170,13 @@ def render_table2(rows: list[dict], plots: dict[str, str]) -> str:
             cells = [by_cell.get((policy, interval, noise)) for noise in NOISES]
             if not any(cells):
                 continue
-            ours = " | ".join(_per_100(c) if c else "—" for c in cells)
+            ours = " | ".join(
+                f"{_per_100(c)}, at fault {fault_text(c)}" if c else "—" for c in cells
+            )
             paper = " / ".join(str(TABLE2[interval][noise]) for noise in NOISES)
             lines.append(f"| 1 veh./{interval:g} s | {policy} | {ours} | {paper} |")
     links = ", ".join(f"[{_label(r)} {r['policy']}]({_plot_path(plots, r)})" for r in rows)
-    lines += ["", PER_100_NOTE, RATE_INTERVAL_NOTE]
+    lines += ["", PER_100_NOTE, RATE_INTERVAL_NOTE, SUPERVISOR_NOTE]
     lines += ["", f"Space-time plots of episode 0 of each cell: {links}."]
     return "\n".join(lines) + "\n"
 
@@ -175,7 +184,7 @@ def render_table2(rows: list[dict], plots: dict[str, str]) -> str:
 TABLE1_SPEC = TableSpec(
     name="table1",
     conditions=tuple(FreewayCondition(i) for i in ENTRY_INTERVALS_S),
-    default_policies=("rl", "dp"),
+    default_policies=("rl", "rl-shield", "dp"),
     render=render_table1,
     chart_metrics=(
         COLLISION_RATE,
@@ -189,7 +198,7 @@ TABLE1_SPEC = TableSpec(
 TABLE2_SPEC = TableSpec(
     name="table2",
     conditions=tuple(FreewayCondition(i, n) for i in ENTRY_INTERVALS_S for n in NOISES),
-    default_policies=("rl",),
+    default_policies=("rl", "rl-shield"),
     render=render_table2,
     chart_metrics=(COLLISION_RATE,),
     chart_title="Table 2: collisions under position errors",

@@ -6,6 +6,7 @@ from pathlib import Path
 
 from agent.contract.errors import UsageError
 from agent.policy.policies import KeepPolicy, Policy, QPolicy
+from agent.policy.shield import ShieldConfig, ShieldedPolicy
 from agent.policy.weights import CheckpointError
 
 _MODELS = Path(__file__).resolve().parents[2] / "models"
@@ -25,8 +26,10 @@ DEFAULT_SUMO_MODEL = SHIPPED_MODELS[SUMO_MODEL_NAME]
 #: What a model's name may be: it is a URL path segment (``/v2/models/NAME``) and a query value.
 MODEL_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,63}")
 
+#: Policies that act with a trained model: the network alone, and under its supervisor.
+MODEL_POLICIES = ("rl", "rl-shield")
 #: Policies that run on our simulator.
-FREEWAY_POLICIES = ("rl", "dp", "keep")
+FREEWAY_POLICIES = (*MODEL_POLICIES, "dp", "keep")
 
 
 def model_path(model: str | Path) -> Path:
@@ -45,18 +48,22 @@ def model_name(path: str | Path) -> str:
     return name or "model"
 
 
-def make_policy(name: str, model: str | Path = DEFAULT_MODEL) -> Policy:
+def make_policy(
+    name: str, model: str | Path = DEFAULT_MODEL, shield: ShieldConfig | None = None
+) -> Policy:
     """Build a policy; a bad checkpoint becomes a :class:`UsageError` (exit code 2). ``model``
-    may be a shipped model's name (:data:`SHIPPED_MODELS`)."""
+    may be a shipped model's name (:data:`SHIPPED_MODELS`); ``shield`` sets ``rl-shield``'s
+    supervisor (:mod:`agent.policy.shield`)."""
     if name == "keep":
         return KeepPolicy()
     if name == "dp":
         from agent.sim.dp import DPPolicy  # numba compiles on first use; only load it when asked
 
         return DPPolicy()
-    if name == "rl":
+    if name in MODEL_POLICIES:
         try:
-            return QPolicy.from_checkpoint(model_path(model))
+            q = QPolicy.from_checkpoint(model_path(model))
         except CheckpointError as exc:
             raise UsageError(str(exc)) from None
+        return q if name == "rl" else ShieldedPolicy(q, shield or ShieldConfig())
     raise UsageError(f"unknown policy {name!r}; choose from {', '.join(FREEWAY_POLICIES)}")

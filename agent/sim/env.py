@@ -137,7 +137,13 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
         info: dict[str, Any] = {}
         self._load(np.arange(self.num_envs), info)
         info["action_mask"] = self.batch.action_masks()
+        info["road"] = self.road()
         return self.batch.observe(), info
+
+    def road(self) -> dict[str, np.ndarray]:
+        """``info["road"]``: the sensor's error bound, for a supervisor (rl-shield); our road
+        has no limit and its traffic keeps its speed (:class:`agent.contract.road.RoadContext`)."""
+        return {"position_error": np.full(self.num_envs, self.batch.traffic.noise)}
 
     def action_masks(self) -> np.ndarray:
         """(N, 7) feasible actions now (the contract's rule), for maskable learners."""
@@ -176,6 +182,7 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
             self._load(slots, info)
             obs[slots] = self.batch.observe(slots=slots)  # a fresh array every step
         info["action_mask"] = self.batch.action_masks()
+        info["road"] = self.road()
         return obs, res.reward, res.terminated, res.truncated, info
 
     def _episode_info(self, done: np.ndarray) -> dict[str, np.ndarray]:
@@ -224,7 +231,11 @@ class FreewayEnv(gym.Env):
             self._seed = int(self.np_random.integers(2**31))
         self._episode = int((options or {}).get("episode", self._episode))
         (scenario,) = self.batch.load_seeded([0], self._seed, [self._episode])
-        info = {"action_mask": self.action_masks(), "episode_index": self._episode}
+        info = {
+            "action_mask": self.action_masks(),
+            "episode_index": self._episode,
+            "road": {"position_error": self.batch.traffic.noise},
+        }
         self._episode += 1
         obs = self.batch.observe()[0]
         if self.render_mode is not None:
@@ -241,6 +252,7 @@ class FreewayEnv(gym.Env):
         res = self.batch.step(np.array([int(action)]))
         info: dict[str, Any] = {
             "action_mask": self.action_masks(),
+            "road": {"position_error": self.batch.traffic.noise},
             "applied_action": int(res.applied[0]),
             "reward_terms": {k: float(v[0]) for k, v in res.terms._asdict().items()},
         }

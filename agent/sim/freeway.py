@@ -12,14 +12,13 @@ import numba
 import numpy as np
 
 from agent.contract import (
-    ACCELERATION_MPS2,
-    LANE_DELTA,
     Action,
     DrivingConfig,
     RewardTerms,
     build_grids,
     step_reward,
 )
+from agent.contract.actions import EMERGENCY_BRAKE, step_acceleration, step_lane_delta
 from agent.contract.feasible import feasible_mask
 from agent.contract.stats import EpisodeStats
 from agent.contract.streams import Stream
@@ -137,13 +136,18 @@ class FreewayBatch:
         return feasible_mask(self.ego_v, left_ok, right_ok, self.cfg)
 
     def applied_actions(self, actions: np.ndarray) -> np.ndarray:
-        """The actions as carried out: an infeasible one acts as keep."""
-        feasible = np.take_along_axis(self.action_masks(), actions[:, None], axis=1)[:, 0]
-        return np.where(feasible, actions, int(Action.KEEP))
+        """The actions as carried out: an infeasible one acts as keep; the supervisor's
+        emergency brake (:data:`agent.contract.actions.EMERGENCY_BRAKE`) always acts."""
+        emergency = actions == EMERGENCY_BRAKE
+        keep = int(Action.KEEP)
+        high_level = np.where(emergency, keep, actions)
+        feasible = np.take_along_axis(self.action_masks(), high_level[:, None], axis=1)[:, 0]
+        return np.where(emergency | feasible, actions, keep)
 
     # -- dynamics --------------------------------------------------------------------------
     def _collisions(self, x0: np.ndarray, v_e: np.ndarray, a: np.ndarray, new_lane: np.ndarray):
-        """Obstacles whose gap falls to delta0 or below at some instant of the step (N,)."""
+        """Obstacles whose gap falls to delta0 or below at some instant of the step (N,), and
+        how many of them the ego caused (N,): all but rear-ends in its lane while it kept it."""
         return _count_collisions(
             self.t,
             self.veh_t0,
@@ -163,11 +167,11 @@ class FreewayBatch:
         cfg, dt = self.cfg, self.cfg.step_s
         actions = np.asarray(actions, dtype=np.int64)
         applied = self.applied_actions(actions)
-        a = ACCELERATION_MPS2[applied]
-        new_lane = self.ego_lane + LANE_DELTA[applied]
         x0, v0 = self.ego_x.copy(), self.ego_v.copy()
+        a = step_acceleration(applied, v0, dt)
+        new_lane = self.ego_lane + step_lane_delta(applied)
 
-        collisions = self._collisions(x0, v0, a, new_lane)
+        collisions, at_fault = self._collisions(x0, v0, a, new_lane)
 
         self.ego_x = x0 + v0 * dt + 0.5 * a * dt**2
         self.ego_v = v0 + a * dt
@@ -194,7 +198,9 @@ class FreewayBatch:
         terminated = collisions > 0
         truncated = ~terminated & (steps_left <= 0)
 
-        self.stats.add_step(reward, collisions > 0, lane_changed, self.ego_v, cfg)
+        self.stats.add_step(
+            reward, collisions > 0, lane_changed, self.ego_v, cfg, (at_fault > 0) & (collisions > 0)
+        )
         return StepResult(self.observe(now), reward, terminated, truncated, terms, applied)
 
 
@@ -206,10 +212,12 @@ def _count_collisions(t, veh_t0, veh_speed, veh_lane, ego_lane, new_lane, x0, v_
     x0 + v_e tau + a tau^2 / 2; their difference d(tau) is a parabola, so the smallest |d| on the
     step is at an end point or the vertex, or 0 where d changes sign. A gap <= delta0 is a
     front-to-front distance <= length + delta0 (``reach``). During a lane change the ego occupies
-    both lanes for the whole step.
+    both lanes for the whole step. A collision is the ego's fault unless the obstacle came from
+    behind (its front behind the ego's at the step's start) in the lane the ego kept.
     """
     n, m = veh_lane.shape
     out = np.zeros(n, dtype=np.int64)
+    fault = np.zeros(n, dtype=np.int64)
     for i in range(n):
         half_a = 0.5 * a[i]
         for k in range(m):
@@ -230,4 +238,7 @@ def _count_collisions(t, veh_t0, veh_speed, veh_lane, ego_lane, new_lane, x0, v_
             crosses = np.sign(d_s) != np.sign(d_e) or np.sign(d_s) != np.sign(d_v)
             if crosses or min(abs(d_s), abs(d_e), abs(d_v)) <= reach:
                 out[i] += 1
-    return out
+                rear_ended = d_s < 0.0 and new_lane[i] == ego_lane[i]
+                if not rear_ended:
+                    fault[i] += 1
+    return out, fault

@@ -9,22 +9,21 @@ and the first one involving the ego ends the episode with the crash penalty. Why
 """
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from agent.contract import (
-    ACCELERATION_MPS2,
     ACTION_NAMES,
-    LANE_DELTA,
     Action,
     DrivingConfig,
     build_grid,
     step_reward,
 )
-from agent.contract.feasible import feasible_mask
+from agent.contract.actions import EMERGENCY_BRAKE, step_acceleration, step_lane_delta
+from agent.contract.feasible import SPEED_SLACK_MPS, feasible_mask
 from agent.contract.grid import VehicleView
 from agent.contract.stats import EpisodeStats
 from agent.contract.streams import Stream, seed_sequence
@@ -74,6 +73,8 @@ class SumoEpisodeEnd:
     distance_m: float = 0.0
     #: Why the episode ended: "time", "collision", "route_end" or "left_route" ("" while running).
     end: str = ""
+    #: Seconds that ended with the ego above its lane's speed limit.
+    speeding_s: int = 0
 
     def as_dict(self, collisions: int, lane_changes: int) -> dict[str, Any]:
         """The end, the distance and the collisions and lane changes per km of route driven."""
@@ -84,6 +85,7 @@ class SumoEpisodeEnd:
             "distance_km": round(km, 6),
             "collisions_per_km": collisions / km if km > 0 else None,
             "lane_changes_per_km": lane_changes / km if km > 0 else None,
+            "speeding_s": self.speeding_s,
         }
 
 
@@ -257,11 +259,33 @@ class SumoEpisode:
         )
         return feasible_mask(np.array([o.ego.speed_mps]), left, right, self.cfg)[0]
 
+    def road(self) -> dict[str, float]:
+        """What the bridge knows beyond the grid (:class:`agent.contract.road.RoadContext`):
+        the lowest limit within the ego's reach (a second, then braking at the contract's
+        2 m/s^2: a lower limit ahead is met at or below it) and the others' deceleration."""
+        o = self.last
+        v = o.ego.speed_mps
+        reach = v * self.cfg.step_s + v * v / (2 * 2.0)
+        return {
+            "speed_limit_mps": self.route.speed_limit(o.x_m, reach),
+            "others_decel_mps2": self.sumo_cfg.traffic.decel_mps2,
+        }
+
+    def driving_here(self) -> DrivingConfig:
+        """The contract where the ego is: its desired speed capped by the lane's limit."""
+        limit = self.route.speed_limit(self.last.x_m)
+        if limit >= self.cfg.desired_speed_mps:
+            return self.cfg
+        return replace(self.cfg, desired_speed_mps=limit)
+
     # -- one decision step -----------------------------------------------------------------------
     def applied_action(self, action: int | None) -> int | None:
-        """What :meth:`step` will do with ``action`` now: an infeasible one acts as keep."""
+        """What :meth:`step` will do with ``action`` now: an infeasible one acts as keep; the
+        supervisor's emergency brake always acts."""
         if action is None:
             return None
+        if int(action) == EMERGENCY_BRAKE:
+            return EMERGENCY_BRAKE
         return int(action) if self.action_mask()[int(action)] else int(Action.KEEP)
 
     def step(self, action: int | None) -> StepOutcome:
@@ -269,14 +293,16 @@ class SumoEpisode:
         before = self.last
         v0, lane0 = before.ego.speed_mps, before.ego.lane
         applied = self.applied_action(action)
-        accel = 0.0
+        accel, delta = 0.0, 0
         if applied is not None:
-            accel = float(ACCELERATION_MPS2[applied])
-            if LANE_DELTA[applied]:
-                self.runner.change_lane(
-                    EGO_ID, lane0 + int(LANE_DELTA[applied]), LANE_CHANGE_DURATION_S
-                )
+            accel = float(step_acceleration([applied], [v0], self.cfg.step_s)[0])
+            delta = int(step_lane_delta([applied])[0])
+            if delta:
+                self.runner.change_lane(EGO_ID, lane0 + delta, LANE_CHANGE_DURATION_S)
+        cfg = self.driving_here()
         partners: list[str] = []
+        #: partners the ego is not to blame for: it was hit from behind in the lane it kept
+        rear_ended: set[str] = set()
         route = self.route
         # Lane changes are counted in the route's lateral coordinate: crossing from A_0 onto
         # B_1 at an on-ramp is no lane change, a SUMO lane index that changes on one edge is.
@@ -289,9 +315,11 @@ class SumoEpisode:
             if accel:
                 self.runner.set_speed(EGO_ID, v0 + accel * self.cfg.step_s * k / self.substeps)
             self.runner.step()
-            partners += [
-                b if a == EGO_ID else a for a, b in self.runner.collisions() if EGO_ID in (a, b)
-            ]
+            for collider, victim in self.runner.collisions():
+                if EGO_ID in (collider, victim):
+                    partners.append(victim if collider == EGO_ID else collider)
+                    if victim == EGO_ID and departed is None and not delta:
+                        rear_ended.add(collider)
             ego = self.runner.ego(EGO_ID)
             if ego is None:  # arrived at the end of its route (teleports are off)
                 gone = "route_end"
@@ -329,6 +357,8 @@ class SumoEpisode:
             if d == 0 and self._sensed(rel, veh.length_m)
         ]
         steps_left = self.cfg.horizon_steps - (s.steps + 1)
+        if v > self.route.speed_limit(after.x_m) + SPEED_SLACK_MPS:
+            end.speeding_s += 1
         terms = step_reward(
             end_gap_m=np.array([gaps or [0.0]]),
             end_gap_valid=np.array([[True] * len(gaps) or [False]]),
@@ -336,10 +366,11 @@ class SumoEpisode:
             speed_mps=np.array([v]),
             prev_speed_mps=np.array([v0]),
             lane_changed=np.array([lane_changes > 0]),
-            cfg=self.cfg,
+            cfg=cfg,
         )
         reward = float(terms.total[0])
-        s.add_step(reward, bool(collided), lane_changes, v, self.cfg)
+        at_fault = bool(set(collided) - rear_ended)
+        s.add_step(reward, bool(collided), lane_changes, v, cfg, at_fault)
         end.collided_with += collided
         end.distance_m = max(after.x_m - self._x_start, 0.0)
         terminated = bool(collided)

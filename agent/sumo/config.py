@@ -132,3 +132,7 @@ class RunnerConfig:
     collision_dir: Path | None = None
     #: TraCI command trace (traci mode only): the bridge's best debugging aid.
     trace_file: Path | None = None
+    #: Attach mode: a folder that this process and the SUMO at ``port`` see under the same path
+    #: (a volume both containers mount). Every file SUMO is told to read or write lies in it;
+    #: None: SUMO sees this process's files (the same machine, the same temp folder).
+    shared_dir: Path | None = None

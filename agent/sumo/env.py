@@ -145,7 +145,11 @@ class SumoEnv(gym.Env):
         self._last_action = None
         if self.runner.cfg.gui:
             self.runner.follow(EGO_ID)
-        info = {"action_mask": self.action_masks(), "episode_index": index}
+        info = {
+            "action_mask": self.action_masks(),
+            "episode_index": index,
+            "road": self.episode.road(),
+        }
         return self._obs(), info
 
     def action_masks(self) -> np.ndarray:
@@ -177,6 +181,7 @@ class SumoEnv(gym.Env):
         if left:
             return np.zeros(self.observation_space.shape, np.float32), 0.0, False, True, info
         info["action_mask"] = self.action_masks()
+        info["road"] = self.episode.road()  # for a supervisor (rl-shield)
         return self._obs(), out.reward, out.terminated, out.truncated, info
 
     def render(self) -> np.ndarray | None:

@@ -184,6 +184,8 @@ class Route:
     _lateral_min: int = field(repr=False, compare=False)
     #: Lane ids (route edges only) that a lane change may target.
     _continuing: frozenset[str] = field(repr=False, compare=False)
+    #: Each route edge's speed limit (m/s): the lowest of its passenger lanes'.
+    limits_mps: tuple[float, ...] = ()
 
     def place(self, edge_id: str, lane_index: int) -> _Place | None:
         """The mapping of one lane, or None if the lane is not on (or joining) the route."""
@@ -213,6 +215,18 @@ class Route:
         """
         a, b = self.lateral_of(edge_id, lane_index), self.lateral_of(ego_edge, ego_lane)
         return None if a is None or b is None else a - b
+
+    def speed_limit(self, x_m: float, reach_m: float = 0.0) -> float:
+        """The lowest speed limit of the route's edges over ``[x_m, x_m + reach_m]``; in a
+        junction gap, the next edge's; beyond either end, the nearest edge's."""
+        starts = np.asarray(self.starts_m)
+        ends = starts + np.asarray(self.lengths_m)
+        limits = np.asarray(self.limits_mps)
+        over = (ends >= x_m) & (starts <= x_m + reach_m)
+        if not over.any():
+            over = np.zeros(len(starts), dtype=bool)
+            over[min(int(np.searchsorted(starts, x_m)), len(starts) - 1)] = True
+        return float(limits[over].min())
 
     def describe(self) -> dict:
         """The route as it goes into results files: edges and length, so runs can be reproduced."""
@@ -275,6 +289,7 @@ def _build_route(net: Net, edge_ids: Sequence[str]) -> Route:
     starts: list[float] = []
     lengths: list[float] = []
     shifts: list[int] = []
+    limits: list[float] = []
     continuing: set[str] = set()
     x = 0.0
     for k, edge in enumerate(edges):
@@ -312,6 +327,8 @@ def _build_route(net: Net, edge_ids: Sequence[str]) -> Route:
         starts.append(x)
         lengths.append(length)
         shifts.append(shift)
+        lanes = [lane for lane in edge.getLanes() if lane.allows(VCLASS)] or edge.getLanes()
+        limits.append(min(lane.getSpeed() for lane in lanes))
         x += length
     lo = min(min(s, default=0) for s in seg_lanes)
     hi = max(max(s, default=0) for s in seg_lanes)
@@ -329,6 +346,7 @@ def _build_route(net: Net, edge_ids: Sequence[str]) -> Route:
         _segment_table=table,
         _lateral_min=lo,
         _continuing=frozenset(continuing),
+        limits_mps=tuple(limits),
     )
 
 

@@ -116,6 +116,8 @@ class SumoRunner:
             raise SumoError("--gui needs a display (DISPLAY or WAYLAND_DISPLAY is not set)")
         if cfg.mode is SumoMode.ATTACH and cfg.port is None:
             raise SumoError("attach mode needs a port (--sumo-port)")
+        if cfg.shared_dir is not None and cfg.mode is not SumoMode.ATTACH:
+            raise SumoError("a folder shared with SUMO is for attach mode (--sumo-port)")
         self._sim: Any = None
         self._label = f"freeway-{os.getpid()}-{next(_labels)}"
         self.loads = 0
@@ -131,6 +133,13 @@ class SumoRunner:
     def load(self, args: Sequence[str]) -> None:
         """Start SUMO with ``args`` (first call) or reload it with them (every later call)."""
         args = list(args)
+        shared = self.cfg.shared_dir
+        outside = files_outside(args, shared) if shared is not None else []
+        if outside:  # a bug of ours: that SUMO could not open them
+            raise ValueError(
+                f"the SUMO at port {self.cfg.port} sees only {shared} of this process's files, "
+                f"not {', '.join(outside)}"
+            )
         if self.cfg.gui:  # sumo-gui runs by itself (TraCI waits for its play button otherwise)
             args += GUI_ARGS  # and closes with us (traci.close waits for the window otherwise)
         try:
@@ -351,6 +360,24 @@ class SumoRunner:
 
 def _is_libsumo_error(exc: BaseException) -> bool:
     return type(exc).__module__.startswith("libsumo") or "TraCIException" in type(exc).__name__
+
+
+#: SUMO options whose value names files (the input files' values are comma-separated lists).
+FILE_OPTIONS = frozenset(
+    "-c -n -r -a --net-file --route-files --additional-files --collision-output".split()
+)
+
+
+def files_outside(args: Sequence[str], folder: Path) -> list[str]:
+    """The files that SUMO's command line ``args`` names and that do not lie in ``folder``."""
+    root = Path(folder).resolve()
+    return [
+        name
+        for option, value in zip(args, args[1:], strict=False)
+        if option in FILE_OPTIONS
+        for name in value.split(",")
+        if not Path(name).resolve().is_relative_to(root)
+    ]
 
 
 def sumo_args(

@@ -5,6 +5,7 @@ sigma 0); every Table 3 condition writes its own variant into a scratch folder. 
 regenerates the committed files and compares them, so they can never go stale.
 """
 
+import shutil
 import subprocess
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
@@ -292,12 +293,15 @@ def write_variant(
     driving: DrivingConfig | None = None,
     route_edges: Sequence[str] | None = None,
     routes_file: Path | None = None,
+    self_contained: bool = False,
 ) -> ScenarioFiles:
     """vTypes and routes of one condition for ``cfg.net_file`` (default: our freeway).
 
     The ego's route is ``route_edges`` (checked) or the network's longest multi-lane route; the
     traffic is the user's ``routes_file`` as it is, or one Bernoulli flow per entry lane along the
     ego's route (on our one-edge freeway exactly the committed ``routes.rou.xml``).
+    ``self_contained`` copies the network and the user's routes file into ``out_dir`` too, so
+    that every file SUMO reads lies there (a folder shared with a SUMO elsewhere).
     Raises :class:`NetworkError` naming the problem.
     """
     path = Path(cfg.net_file or DEFAULT_NET)
@@ -318,11 +322,13 @@ def write_variant(
     if routes_file is not None:
         check_user_routes(net, Path(routes_file))
         rou, ego_route = Path(routes_file).resolve(), EGO_ROUTE_ID
+        if self_contained:
+            rou = _copy_into(out_dir / "routes", rou)
     else:
         rou, ego_route = out_dir / f"routes_{stem}_{info.edge_id}.rou.xml", ROUTE_ID
         rou.write_text(routes_xml(route.edges, entry, t, cfg.timing))
     return ScenarioFiles(
-        net=path.resolve(),
+        net=_copy_into(out_dir / "net", path.resolve()) if self_contained else path.resolve(),
         additional=add,
         routes=rou,
         road=info,
@@ -331,6 +337,12 @@ def write_variant(
         ego_route_id=ego_route,
         entry_speed_limit_mps=min(first.getLane(i).getSpeed() for i in entry),
     )
+
+
+def _copy_into(folder: Path, path: Path) -> Path:
+    """``path`` copied into ``folder`` under its own name (the copy's path)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    return Path(shutil.copyfile(path, folder / path.name))
 
 
 def write_committed(out_dir: Path = SCENARIO_DIR, cfg: SumoConfig | None = None) -> list[Path]:

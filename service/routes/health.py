@@ -4,15 +4,21 @@ from fastapi import APIRouter
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 from starlette.responses import Response
 
-from service.deps import MetricsDep, PolicyDep
-from service.schemas import Health
+from service.deps import MetricsDep, ModelsDep
+from service.schemas import Health, HealthModel
 
 router = APIRouter(tags=["health"])
 
 
-@router.get("/healthz", response_model=Health, summary="The model is loaded and answering")
-async def healthz(policy: PolicyDep) -> Health:
-    return Health(model_checksum=str(policy.meta.get("checksum", "")))
+@router.get(
+    "/healthz", response_model=Health, summary="The models are loaded (each name and checksum)"
+)
+async def healthz(models: ModelsDep) -> Health:
+    return Health(
+        model_checksum=models.default.checksum,
+        default=models.default_name,
+        models=[HealthModel(name=m.name, checksum=m.checksum) for m in models],
+    )
 
 
 @router.get(

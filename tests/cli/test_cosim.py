@@ -110,8 +110,16 @@ def test_compose_file_is_the_plan_make_cosim_runs():
     assert bridge[bridge.index("--service") + 1] == f"http://127.0.0.1:{plan.service_port}"
     assert services["service"]["command"][-2:] == ["--port", str(plan.service_port)]
     assert services["sumo"]["expose"] == [str(plan.sumo_port), str(plan.service_port)]
-    # What the commands read exists in the repository and is copied into the image.
+    # SUMO and the bridge share one folder, the volume where the bridge puts SUMO's files; the
+    # image makes its mount point writable for any user (compose runs it as the host's).
+    volume = f"{list(committed['volumes'])[0]}:{plan.shared}"
+    assert bridge[bridge.index("--sumo-shared") + 1] == plan.shared
+    assert services["sumo"]["volumes"] == [volume] and volume in services["bridge"]["volumes"]
+    assert "volumes" not in services["service"]
     dockerfile = (REPO / "Dockerfile").read_text()
+    assert f"mkdir -m 1777 {plan.shared}" in dockerfile
+    assert "NUMBA_CACHE_DIR=/tmp/" in dockerfile  # no home for a user the image does not know
+    # What the commands read exists in the repository and is copied into the image.
     for path in (plan.sumocfg, plan.model):
         assert f"COPY {Path(path).parts[0]} " in dockerfile
     assert (REPO / plan.sumocfg).is_file()

@@ -72,7 +72,14 @@ def test_model_health_and_metrics(
     assert info["grid"]["shape"] == [3, 175] and info["actions"] == list(ACTION_NAMES)
     assert info["provenance"] == {"command": "test", "seed": 0}
     assert info["input_encoding"] == "speed-detail"
-    assert http.get("/healthz").json() == {"status": "ok", "model_checksum": info["checksum"]}
+    served = http.get("/v1/models").json()
+    assert http.get("/healthz").json() == {
+        "status": "ok",
+        "model_checksum": info["checksum"],
+        "default": served["default"],
+        "models": [{"name": m["name"], "checksum": m["checksum"]} for m in served["models"]],
+    }
+    assert len(served["models"]) > 1  # every served model, not only the default
     http.post("/v1/act/batch", json={"grids": random_grids(5).tolist()})
     http.post("/v1/act", content=b"not json")
     text = http.get("/metrics").text

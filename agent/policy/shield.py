@@ -1,0 +1,477 @@
+"""``rl-shield``: the DDQN proposes, a supervisor disposes.
+
+Each second the supervisor keeps the network's best action if it is *safe*, else takes the best
+safe one by Q-value. An action is safe when, after it, some continuation of actions stays clear
+of every sensed vehicle for ``horizon_s`` seconds under a model of the others read from the grid
+(:mod:`agent.contract.road` says which):
+
+- **they keep their speed** (our simulator): every sensed vehicle's future is known;
+- **they may brake** (SUMO): a vehicle ahead of the ego brakes at once at the others'
+  deceleration, one behind keeps its speed for its reaction time and then brakes as hard
+  (responsibility-sensitive safety in spirit: the ego stays clear of the worst case).
+
+Positions come from the 1 m tiles (widened by a tile, and by the sensor's error bound when noise
+is on). Continuations may use the emergency brake (:data:`EMERGENCY_BRAKE`), which the
+supervisor itself takes only when no high-level action is safe; then it takes the option whose
+best continuation stays clear longest. It is also *lawful* (no acceleration past the speed limit,
+no change into a lane that does not lead along the route) and *smooth* (a lane change must buy
+``lane_change_margin`` of Q-value over the best safe action that keeps the lane). Why each
+choice: docs/shield.md.
+"""
+
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+
+from agent.contract import ACCELERATION_MPS2, LANE_DELTA, Action, DrivingConfig
+from agent.contract.actions import EMERGENCY_BRAKE, EMERGENCY_DECEL_MPS2
+from agent.contract.feasible import SPEED_SLACK_MPS, ego_speed, feasible_actions
+from agent.contract.road import RoadContext
+from agent.policy.policies import QPolicy, masked_argmax
+from agent.policy.tracking import carry_forward, track
+
+_DEFAULT = DrivingConfig()
+#: Options the search tries, most often safe first (the result does not depend on the order).
+_SEARCH_ORDER = np.array(
+    [
+        int(Action.KEEP),
+        int(Action.DECELERATE_1),
+        int(Action.ACCELERATE_1),
+        int(Action.DECELERATE_2),
+        int(Action.ACCELERATE_2),
+        int(Action.LANE_LEFT),
+        int(Action.LANE_RIGHT),
+        EMERGENCY_BRAKE,
+    ],
+    dtype=np.int64,
+)
+_OPTIONS = len(_SEARCH_ORDER)
+#: Samples per second of the collision check (0.1 s: no pass-through at freeway speeds).
+_SAMPLES = 10
+_NO_LIMIT = 1e9
+
+
+@dataclass(frozen=True)
+class ShieldConfig:
+    """The supervisor's settings (docs/shield.md explains each default and how it was chosen)."""
+
+    #: How far ahead (s) a collision-free continuation must exist.
+    horizon_s: int = 8
+    #: Q-value (reward units) a lane change must gain over the best safe in-lane action.
+    lane_change_margin: float = 5.0
+    #: A follower's reaction time (s) before it brakes, in the braking model of the others.
+    reaction_s: float = 1.0
+    #: Clearance (m) beyond delta0 a plan keeps after the present instant: a tile, by which the
+    #: next grid may show a vehicle nearer than this one did (docs/shield.md).
+    plan_margin_m: float = 1.0
+    #: Extra margin (m) on every sensed position. 0: a vehicle's run of tiles already spans
+    #: every position its tiles allow (up to a tile more than its length).
+    tile_slack_m: float = 0.0
+
+
+@dataclass(frozen=True)
+class Decision:
+    """The supervisor's choice for N grids, and why."""
+
+    actions: np.ndarray  # (N,) 0..7
+    proposed: np.ndarray  # (N,) the network's best feasible action
+    safe: np.ndarray  # (N, 8) which first options have a collision-free continuation
+    intervened: np.ndarray  # (N,) the choice differs from the proposal
+    emergency: np.ndarray  # (N,) no high-level action was safe
+
+
+class ShieldedPolicy:
+    """A :class:`QPolicy` under the supervisor. Counts, per slot of the env it drives, how
+    often it intervened, found no safe high-level action and braked in emergency; the rollout
+    adds them to each episode's record (:meth:`finish`)."""
+
+    name = "rl-shield"
+    #: The rollout hands :meth:`act` the env's :class:`RoadContext`.
+    reads_road = True
+
+    def __init__(
+        self, base: QPolicy, cfg: ShieldConfig | None = None, driving: DrivingConfig = _DEFAULT
+    ):
+        self.base = base
+        self.cfg = cfg or ShieldConfig()
+        self.driving = driving
+        self.path = base.path
+        self._counts = np.zeros((0, 3), dtype=np.int64)
+        #: Per slot: its last vehicles (ghosts included), action and ego speed; None at a start.
+        self._memory: list[tuple[np.ndarray, int, float] | None] = []
+        #: The last :meth:`act`'s decision (why each action was taken).
+        self.last_decision: Decision | None = None
+
+    def provenance(self) -> dict[str, str]:
+        return self.base.provenance()
+
+    def act(self, grids: np.ndarray, context: RoadContext | None = None) -> np.ndarray:
+        """The supervisor's actions for the grids of the env's slots, one step after another:
+        it remembers each slot's vehicles to keep track of those the next grid hides."""
+        grids = np.asarray(grids, dtype=np.float32).reshape(len(grids), -1)
+        n = len(grids)
+        ctx = context or RoadContext.open_road(n)
+        self._grow(n)
+        vehicles = [self._vehicles(i, grids[i], ctx) for i in range(n)]
+        decision = supervise(
+            grids, self.base.q_values(grids), ctx, self.cfg, self.driving, vehicles
+        )
+        self.last_decision = decision
+        speeds = ego_speed(grids, self.driving)
+        for i in range(n):
+            self._memory[i] = (vehicles[i], int(decision.actions[i]), float(speeds[i]))
+        self._counts[:n, 0] += decision.intervened
+        self._counts[:n, 1] += decision.emergency
+        self._counts[:n, 2] += decision.actions == EMERGENCY_BRAKE
+        return decision.actions
+
+    def _vehicles(self, slot: int, grid: np.ndarray, ctx: RoadContext) -> np.ndarray:
+        """The slot's sensed vehicles, and, where the others keep their speed, the ghosts of
+        those its last grid showed and this one hides (:mod:`agent.policy.tracking`)."""
+        sensed = sensed_vehicles(grid, self.driving, float(ctx.position_error[slot]))
+        memory = self._memory[slot]
+        if memory is None or not np.isnan(ctx.others_decel_mps2[slot]):
+            return sensed
+        before, action, speed_before = memory
+        now = float(ego_speed(grid[None], self.driving)[0])
+        predicted = carry_forward(before, action, speed_before, now, self.driving.step_s)
+        return track(sensed, predicted, grid, self.driving)
+
+    def _grow(self, n: int) -> None:
+        if len(self._counts) < n:
+            grow = n - len(self._counts)
+            self._counts = np.vstack([self._counts, np.zeros((grow, 3), np.int64)])
+            self._memory += [None] * grow
+
+    def start(self, slots: np.ndarray, info: dict) -> None:
+        """A new episode in each of ``slots`` (bool mask): its counts and memory start afresh."""
+        slots = np.asarray(slots, dtype=bool)
+        self._grow(len(slots))
+        self._counts[: len(slots)][slots] = 0
+        for i in np.flatnonzero(slots):
+            self._memory[i] = None
+
+    def finish(self, slot: int) -> dict[str, int]:
+        """The counts of the episode that just ended in ``slot``."""
+        c = self._counts[slot] if slot < len(self._counts) else np.zeros(3, np.int64)
+        return {"interventions": int(c[0]), "emergencies": int(c[1]), "emergency_brakes": int(c[2])}
+
+    def decide(self, grids: np.ndarray, context: RoadContext | None = None) -> Decision:
+        """The supervisor's choice for grids (N, 525), each on its own (no memory of earlier
+        grids: what the service answers), and the network's proposal beside it."""
+        grids = np.asarray(grids, dtype=np.float32).reshape(len(grids), -1)
+        return supervise(grids, self.base.q_values(grids), context, self.cfg, self.driving)
+
+
+def supervise(
+    grids: np.ndarray,
+    q: np.ndarray,
+    context: RoadContext | None = None,
+    cfg: ShieldConfig | None = None,
+    driving: DrivingConfig = _DEFAULT,
+    vehicles: list[np.ndarray] | None = None,
+) -> Decision:
+    """The supervisor on its own: grids (N, 525) and their Q-values (N, 7) in reward units;
+    ``vehicles``: each grid's vehicles, if not the ones it shows (a tracker's).
+
+    It first asks for safety with ``plan_margin_m`` of extra clearance after the present
+    instant; if no action has it, with none: the plan a step ago, seen a tile worse through the
+    grid, then still passes."""
+    cfg = cfg or ShieldConfig()
+    n = len(grids)
+    ctx = context or RoadContext.open_road(n)
+    feasible = feasible_actions(grids, driving)
+    if ctx.action_mask is not None:
+        feasible &= ctx.action_mask[:, : feasible.shape[1]]
+    proposed = masked_argmax(q, feasible)
+    strict, _ = safety(grids, ctx, cfg, driving, cfg.plan_margin_m, vehicles)
+    relaxed, depth = safety(grids, ctx, cfg, driving, 0.0, vehicles)
+    permitted = feasible & _lawful(grids, ctx, driving)
+    allowed = permitted & strict[:, :EMERGENCY_BRAKE]
+    loose = ~allowed.any(axis=1)
+    allowed[loose] = permitted[loose] & relaxed[loose, :EMERGENCY_BRAKE]
+    emergency = ~allowed.any(axis=1)
+    actions = np.empty(n, dtype=np.int64)
+    changes = LANE_DELTA != 0
+    for i in range(n):
+        if emergency[i]:
+            actions[i] = _fallback(depth[i], q[i], permitted[i])
+            continue
+        best = int(masked_argmax(q[i : i + 1], allowed[i : i + 1])[0])
+        in_lane = allowed[i] & ~changes
+        if changes[best] and in_lane.any():
+            stay = int(masked_argmax(q[i : i + 1], in_lane[None])[0])
+            if q[i, best] - q[i, stay] < cfg.lane_change_margin:
+                best = stay
+        actions[i] = best
+    safe = strict | relaxed
+    return Decision(actions, proposed, safe, actions != proposed, emergency)
+
+
+def _fallback(depth: np.ndarray, q: np.ndarray, permitted: np.ndarray) -> int:
+    """No high-level action is safe: the option that stays clear longest, by Q among the
+    high-level ones on a tie; the emergency brake where it alone stays clear longest."""
+    high = np.where(permitted, depth[:EMERGENCY_BRAKE], -1)
+    if depth[EMERGENCY_BRAKE] > high.max():
+        return EMERGENCY_BRAKE
+    return int(np.where(high == high.max(), q, -np.inf).argmax())
+
+
+def _lawful(grids: np.ndarray, ctx: RoadContext, driving: DrivingConfig) -> np.ndarray:
+    """(N, 7): actions that do not take the ego past the speed limit (above it already: only
+    the hardest high-level brake, and keep where that is not feasible, are left)."""
+    v = ego_speed(grids, driving).astype(np.float64)
+    v_next = v[:, None] + ACCELERATION_MPS2[None, :] * driving.step_s
+    limit = ctx.speed_limit_mps[:, None]
+    ok = v_next <= limit + SPEED_SLACK_MPS
+    above = (v[:, None] > limit + SPEED_SLACK_MPS)[:, 0]
+    ok[above] = v_next[above] <= (v[above] - 2.0 * driving.step_s)[:, None] + SPEED_SLACK_MPS
+    ok[above, int(Action.KEEP)] |= v[above] < 2.0 * driving.step_s
+    return ok
+
+
+def safety(
+    grids: np.ndarray,
+    ctx: RoadContext,
+    cfg: ShieldConfig,
+    driving: DrivingConfig = _DEFAULT,
+    margin_m: float = 0.0,
+    vehicles: list[np.ndarray] | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """For each grid and first option (7 actions + emergency brake): whether a continuation
+    stays clear for the horizon (N, 8), and for how many seconds the best one does (N, 8).
+    ``margin_m``: clearance beyond delta0 asked of every instant after the present."""
+    spec = driving.grid
+    g = np.asarray(grids, dtype=np.float32).reshape(-1, spec.rows, spec.tiles)
+    n = len(g)
+    depth = np.zeros((n, _OPTIONS), dtype=np.int64)
+    front = int(round(spec.behind_m / spec.tile_m))
+    for i in range(n):
+        braking = not np.isnan(ctx.others_decel_mps2[i])
+        seen = sensed_vehicles(g[i], driving, ctx.position_error[i]) if vehicles is None else None
+        depth[i, _SEARCH_ORDER] = _first_options(
+            seen if vehicles is None else vehicles[i],
+            lane_extent(g[i], driving),
+            float(g[i, 1, front - 1]),
+            cfg,
+            braking,
+            float(ctx.others_decel_mps2[i]) if braking else 1.0,
+            driving,
+            margin_m,
+            float(min(ctx.speed_limit_mps[i], _NO_LIMIT)),
+        )
+    return depth >= cfg.horizon_s, depth
+
+
+def sensed_vehicles(
+    grid: np.ndarray, driving: DrivingConfig = _DEFAULT, noise: float = 0.0
+) -> np.ndarray:
+    """The vehicles of one grid (3, 175) as rows of (grid row, rear, front, speed), positions
+    in metres relative to the ego's front: runs of equal non-zero tiles, the ego's own excluded.
+
+    A vehicle covering tiles j0..j1 has its rear in [j0, j0 + 1) and its front in (j1, j1 + 1]
+    (tile metres from the grid's rear edge); the run spans both ends. A run shorter than a
+    vehicle next to another's paint is partly hidden under it, and is stretched to a vehicle's
+    length (and a tile) under that paint. With sensor ``noise`` (a front at distance d is
+    shown at d (1 + e), |e| <= noise) the front may be anywhere in d / (1 +- noise), the rear a
+    length behind it. A stopped vehicle paints 0 and is not seen: a limit of the contract's
+    grid (docs/shield.md).
+    """
+    spec = driving.grid
+    front = int(round(spec.behind_m / spec.tile_m))
+    ego_len = int(np.ceil(driving.vehicle_length_m / spec.tile_m))
+    g = np.asarray(grid, dtype=np.float64).reshape(spec.rows, spec.tiles).copy()
+    g[1, front - ego_len : front] = 0.0  # the ego
+    out = []
+    for row in range(spec.rows):
+        values = g[row]
+        occupied = values > 0
+        starts = np.flatnonzero(
+            occupied & ~np.r_[False, (values[1:] == values[:-1]) & occupied[:-1]]
+        )
+        for j0 in starts:
+            j1 = j0
+            while j1 + 1 < spec.tiles and values[j1 + 1] == values[j0]:
+                j1 += 1
+            rear = (j0 - front) * spec.tile_m
+            end = (j1 + 1 - front) * spec.tile_m
+            if end - rear < driving.vehicle_length_m:  # partly under a neighbour's paint
+                hidden = driving.vehicle_length_m + spec.tile_m
+                if j0 > 0 and occupied[j0 - 1]:
+                    rear = min(rear, end - hidden)
+                if j1 + 1 < spec.tiles and occupied[j1 + 1]:
+                    end = max(end, rear + hidden)
+            if noise > 0:  # the shown front lies in [rear + length, end]; the true one ...
+                low = rear + driving.vehicle_length_m
+                end = max(end / (1 + noise), end / (1 - noise))
+                rear = min(low / (1 + noise), low / (1 - noise)) - driving.vehicle_length_m
+            out.append((row, rear, end, values[j0]))
+    return np.array(out, dtype=np.float64).reshape(-1, 4)
+
+
+def lane_extent(grid: np.ndarray, driving: DrivingConfig = _DEFAULT) -> np.ndarray:
+    """(3, 2) per grid row: where its road begins behind the ego and ends ahead (m from the
+    ego's front), the contiguous non-off-road tiles around the ego; +-inf to the grid's edge
+    (the road goes on beyond what is sensed) and an empty span for a row with no road beside
+    the ego."""
+    spec = driving.grid
+    front = int(round(spec.behind_m / spec.tile_m))
+    off = np.asarray(grid).reshape(spec.rows, spec.tiles) == spec.off_road_value
+    out = np.empty((spec.rows, 2))
+    for row in range(spec.rows):
+        if off[row, front - 1]:
+            out[row] = (np.inf, -np.inf)
+            continue
+        behind = np.flatnonzero(off[row, :front])
+        ahead = np.flatnonzero(off[row, front:])
+        out[row, 0] = (behind[-1] + 1 - front) * spec.tile_m if len(behind) else -np.inf
+        out[row, 1] = ahead[0] * spec.tile_m if len(ahead) else np.inf
+    return out
+
+
+@numba.njit(cache=True)
+def _offsets(vehicles, horizon, braking, decel, reaction):
+    """Each vehicle's displacement (M, horizon * samples + 1) at every sample of the horizon."""
+    m = vehicles.shape[0]
+    n_t = horizon * _SAMPLES + 1
+    off = np.zeros((m, n_t))
+    for k in range(m):
+        v = vehicles[k, 3]
+        leader = vehicles[k, 2] > 0.0
+        for j in range(n_t):
+            s = j / _SAMPLES
+            if not braking:
+                off[k, j] = v * s
+            elif leader:
+                stop = v / decel
+                off[k, j] = v * v / (2 * decel) if s >= stop else v * s - 0.5 * decel * s * s
+            elif s <= reaction:
+                off[k, j] = v * s
+            else:
+                u, stop = s - reaction, v / decel
+                tail = v * v / (2 * decel) if u >= stop else v * u - 0.5 * decel * u * u
+                off[k, j] = v * reaction + tail
+    return off
+
+
+# Scalars of the search, packed so the compiled functions take one array: the ego's length,
+# delta0, the plan margin, its speed cap and the speed limit.
+_EGO_LEN, _DELTA0, _MARGIN, _VMAX, _LIMIT = range(5)
+
+
+@numba.njit(cache=True)
+def _step_clear(t, row, new_row, x, v, a, rows, extent, off, ends, p):
+    """Whether one second from (x, v) at acceleration a keeps clear of every vehicle and on
+    the road, the ego occupying ``row`` and ``new_row`` throughout (a lane change)."""
+    ego_len = p[_EGO_LEN]
+    for j in range(_SAMPLES + 1):
+        s = j / _SAMPLES
+        xe = x + v * s + 0.5 * a * s * s
+        for r in (row, new_row):
+            if xe > ends[r, 1] or xe - ego_len < ends[r, 0]:
+                return False
+        idx = t * _SAMPLES + j
+        reach = p[_DELTA0] if idx == 0 else p[_DELTA0] + p[_MARGIN]  # later: with the margin
+        for k in range(rows.shape[0]):
+            if rows[k] != row and rows[k] != new_row:
+                continue
+            o = off[k, idx]
+            if extent[k, 0] + o - xe <= reach and xe - ego_len - (extent[k, 1] + o) <= reach:
+                return False
+    return True
+
+
+@numba.njit(cache=True)
+def _move(option, row, v, p):
+    """(feasible, new row, acceleration) of an option from speed v; infeasible or unlawful
+    options are not tried (an infeasible action would act as keep, which is tried anyway)."""
+    if option == EMERGENCY_BRAKE:
+        return True, row, -min(EMERGENCY_DECEL_MPS2, v)
+    new_row = row - LANE_DELTA[option]  # grid row 0 is the lane to the left
+    if new_row < 0 or new_row > 2:
+        return False, row, 0.0
+    a = ACCELERATION_MPS2[option]
+    v1 = v + a
+    slack = SPEED_SLACK_MPS
+    if v1 < -slack or (a > 0 and (v1 > p[_VMAX] + slack or v1 > p[_LIMIT] + slack)):
+        return False, row, 0.0
+    return True, new_row, a
+
+
+@numba.njit
+def _survive(t, row, x, v, horizon, rows, extent, off, ends, p, memo):
+    """Seconds (up to ``horizon - t``) the best continuation from this state stays clear.
+
+    Memoised on (t, row, speed to 0.5 m/s, position to 0.5 m): in our simulator every state
+    the search reaches lies on that lattice exactly; in SUMO, neighbours within it share an
+    answer. (Not cached to disk: numba's cache does not take this recursion.)"""
+    if t >= horizon:
+        return 0
+    ki = int(round(2 * v))
+    pi = int(round(2 * x))
+    known = 0 <= ki < memo.shape[2] and 0 <= pi < memo.shape[3]
+    if known and memo[t, row, ki, pi] >= 0:
+        return memo[t, row, ki, pi]
+    best = 0
+    for option in _SEARCH_ORDER:
+        ok, new_row, a = _move(option, row, v, p)
+        if not ok or not _step_clear(t, row, new_row, x, v, a, rows, extent, off, ends, p):
+            continue
+        x1, v1 = x + v + 0.5 * a, v + a
+        d = 1 + _survive(t + 1, new_row, x1, v1, horizon, rows, extent, off, ends, p, memo)
+        if d > best:
+            best = d
+            if best >= horizon - t:
+                break
+    if known:
+        memo[t, row, ki, pi] = best
+    return best
+
+
+@numba.njit
+def _first_options_core(vehicles, ends, v0, horizon, braking, decel, reaction, slack, p):
+    rows = vehicles[:, 0].astype(np.int64)
+    extent = vehicles[:, 1:3].copy()
+    extent[:, 0] -= slack
+    extent[:, 1] += slack
+    off = _offsets(vehicles, horizon, braking, decel, reaction)
+    vmax = p[_VMAX]
+    memo = np.full((horizon, 3, int(2 * (vmax + 3)) + 1, int(2 * vmax * horizon) + 3), -1, np.int64)
+    out = np.zeros(_OPTIONS, dtype=np.int64)
+    for n in range(_OPTIONS):
+        option = _SEARCH_ORDER[n]
+        ok, new_row, a = _move(option, 1, v0, p)
+        if ok and _step_clear(0, 1, new_row, 0.0, v0, a, rows, extent, off, ends, p):
+            x1, v1 = v0 + 0.5 * a, v0 + a
+            d = _survive(1, new_row, x1, v1, horizon, rows, extent, off, ends, p, memo)
+            out[n] = 1 + d
+    return out
+
+
+def _first_options(
+    vehicles: np.ndarray,
+    ends: np.ndarray,
+    v0: float,
+    cfg: ShieldConfig,
+    braking: bool,
+    decel: float,
+    driving: DrivingConfig,
+    margin_m: float,
+    limit: float,
+) -> np.ndarray:
+    """Seconds each first option (in :data:`_SEARCH_ORDER`) stays clear, at most the horizon."""
+    p = np.zeros(5)
+    p[_EGO_LEN], p[_DELTA0], p[_MARGIN] = driving.vehicle_length_m, driving.delta0_m, margin_m
+    p[_VMAX], p[_LIMIT] = driving.max_speed_mps, limit
+    return _first_options_core(
+        np.ascontiguousarray(vehicles, dtype=np.float64),
+        np.ascontiguousarray(ends, dtype=np.float64),
+        float(v0),
+        int(cfg.horizon_s),
+        bool(braking),
+        float(decel),
+        float(cfg.reaction_s),
+        float(cfg.tile_slack_m),
+        p,
+    )

@@ -1,0 +1,81 @@
+"""The supervisor's tracker: what earlier grids tell of the vehicles in this one.
+
+Our simulator's traffic keeps its speed, so each vehicle of the last grid is exactly where it
+was predicted to be one step on. That helps twice:
+
+- **precision**: a 1 m tile leaves a front anywhere in a metre; intersecting that with the
+  prediction from the grids before narrows it (to nothing, usually, after a few steps), so the
+  next grid does not show a vehicle a tile nearer than the plan assumed;
+- **hidden vehicles**: the grid paints one speed per tile, so where two vehicles of a lane
+  overlap (the manual vehicles never interact and drive through one another) the one painted
+  last hides the other; a predicted vehicle that did not reappear although the tiles where it
+  must be are occupied is kept, as a *ghost*.
+
+Vehicles are rows of (grid row, rear, front, speed), positions in metres relative to the ego's
+front, extents that contain the vehicle (:func:`agent.policy.shield.sensed_vehicles`).
+"""
+
+import numpy as np
+
+from agent.contract import DrivingConfig
+from agent.contract.actions import EMERGENCY_BRAKE, LANE_DELTA
+
+_DEFAULT = DrivingConfig()
+#: A predicted and a sensed vehicle are the same if their speeds agree to this (m/s; a grid
+#: carries speeds exactly, as float32) and their extents overlap by a vehicle length, less this.
+SPEED_MATCH_MPS = 1e-3
+OVERLAP_SLACK_M = 1e-6
+
+
+def carry_forward(
+    vehicles: np.ndarray, action: int, ego_speed_before: float, ego_speed_now: float, dt: float
+) -> np.ndarray:
+    """Where last step's vehicles are now, seen from the ego after its ``action``: each at its
+    own speed, the ego at its constant acceleration, rows shifted by the ego's lane change."""
+    out = np.array(vehicles, dtype=np.float64).reshape(-1, 4)
+    delta = 0 if action == EMERGENCY_BRAKE else int(LANE_DELTA[action])
+    ego_moved = 0.5 * (ego_speed_before + ego_speed_now) * dt
+    out[:, 0] += delta  # the ego went left (+1): what was on its left is now in its row
+    out[:, 1:3] += out[:, 3:4] * dt - ego_moved
+    return out[(out[:, 0] >= 0) & (out[:, 0] <= 2)]
+
+
+def track(
+    sensed: np.ndarray,
+    predicted: np.ndarray,
+    grid: np.ndarray,
+    driving: DrivingConfig = _DEFAULT,
+) -> np.ndarray:
+    """The sensed vehicles, each narrowed to its prediction where one matches it, plus the
+    predicted ones that are hidden: unmatched, inside the window, on another's paint."""
+    spec = driving.grid
+    length = driving.vehicle_length_m
+    g = np.asarray(grid).reshape(spec.rows, spec.tiles)
+    front = int(round(spec.behind_m / spec.tile_m))
+    out = sensed.copy()
+    matched = np.zeros(len(sensed), dtype=bool)
+    ghosts = []
+    for row, rear, fr, speed in predicted:
+        rears, fronts = np.maximum(out[:, 1], rear), np.minimum(out[:, 2], fr)
+        same = (
+            (out[:, 0] == row)
+            & (np.abs(out[:, 3] - speed) < SPEED_MATCH_MPS)
+            & (fronts - rears >= length - OVERLAP_SLACK_M)
+            & ~matched
+        )
+        if same.any():
+            k = int(np.argmax(np.where(same, fronts - rears, -np.inf)))
+            out[k, 1], out[k, 2] = rears[k], fronts[k]
+            matched[k] = True
+            continue
+        if rear < -spec.behind_m + spec.tile_m or fr > spec.ahead_m - spec.tile_m:
+            continue  # at or beyond the window's edge: it may simply have left it
+        # Wherever in [rear, fr] it lies, it covers [fr - length, rear + length]: hidden if
+        # another's paint covers all of that.
+        j0 = int(np.floor((fr - length) / spec.tile_m)) + front
+        j1 = int(np.ceil((rear + length) / spec.tile_m)) + front
+        if j1 > j0 and np.all(g[int(row), max(j0, 0) : min(j1, spec.tiles)] > 0):
+            ghosts.append((row, rear, fr, speed))
+    if not ghosts:
+        return out
+    return np.vstack([out, np.array(ghosts, dtype=np.float64)])
