@@ -21,6 +21,8 @@ import numpy as np
 import orjson
 
 from agent.contract import ACTION_NAMES
+from agent.contract.feasible import feasible_actions
+from agent.contract.road import RoadContext
 from agent.policy.policies import QPolicy
 from service.grids import (
     ROWS,
@@ -31,6 +33,7 @@ from service.grids import (
     check_range,
     parse_json,
 )
+from service.shielding import asks_for_road, road_from, shielded
 
 HEADER_LENGTH = "inference-header-content-length"
 INPUT = "grid"
@@ -40,7 +43,12 @@ OUTPUTS: dict[str, tuple[str, tuple[int, ...], str]] = {
     "action": ("INT64", (), "<i8"),
     "q_values": ("FP32", (N_ACTIONS,), "<f4"),
     "feasible": ("BOOL", (N_ACTIONS,), "|b1"),
+    # with parameters.shield: the network's own action, and which of the 8 options are safe
+    "proposed": ("INT64", (), "<i8"),
+    "safe": ("BOOL", (N_ACTIONS + 1,), "|b1"),
 }
+#: The outputs that only a shielded request has.
+SHIELD_OUTPUTS = ("proposed", "safe")
 INPUT_SHAPES = f"[N, {ROWS}, {TILES}] or [N, {SIZE}]"
 
 
@@ -71,6 +79,8 @@ class InferRequest:
     #: The outputs to give, in order, each with whether it goes as binary data.
     outputs: tuple[tuple[str, bool], ...]
     id: str | None
+    #: ``parameters.shield``: the supervisor's context (:mod:`service.shielding`); None: off.
+    road: RoadContext | None = None
 
 
 def parse_request(body: bytes, header_length: str | None, limit: int) -> InferRequest:
@@ -88,7 +98,10 @@ def parse_request(body: bytes, header_length: str | None, limit: int) -> InferRe
     if not isinstance(document, dict):
         raise ProtocolError("the body must be a JSON object with key 'inputs'")
     parameters = _object(document.get("parameters"), "parameters")
-    _check_parameters(parameters)
+    shield = _flag(parameters, "shield", "parameters")
+    extra = asks_for_road(parameters)
+    if extra and not shield:
+        raise ProtocolError(f"parameters {', '.join(extra)} need parameters.shield = true")
     inputs = document.get("inputs")
     if not isinstance(inputs, list) or len(inputs) != 1:
         count = len(inputs) if isinstance(inputs, list) else "no"
@@ -105,7 +118,9 @@ def parse_request(body: bytes, header_length: str | None, limit: int) -> InferRe
     request_id = document.get("id")
     if request_id is not None and not isinstance(request_id, str):
         raise ProtocolError("'id' must be a string")
-    return InferRequest(grids, _outputs(document.get("outputs"), binary_default), request_id)
+    outputs = _outputs(document.get("outputs"), binary_default, shield)
+    road = road_from(parameters, len(grids), "parameters") if shield else None
+    return InferRequest(grids, outputs, request_id, road)
 
 
 def _object(value: Any, where: str) -> dict[str, Any]:
@@ -121,12 +136,6 @@ def _flag(parameters: dict[str, Any], key: str, where: str) -> bool:
     if not isinstance(value, bool):
         raise ProtocolError(f"{where}.{key} must be true or false")
     return value
-
-
-def _check_parameters(parameters: dict[str, Any]) -> None:
-    """Known switches; other parameters (priority, timeout, ...) are accepted and ignored."""
-    if _flag(parameters, "shield", "parameters"):
-        raise ProtocolError("shield is not available yet")
 
 
 def _input(
@@ -213,9 +222,11 @@ def _has_bool(data: list) -> bool:
     return False
 
 
-def _outputs(requested: Any, binary_default: bool) -> tuple[tuple[str, bool], ...]:
+def _outputs(requested: Any, binary_default: bool, shield: bool) -> tuple[tuple[str, bool], ...]:
+    """The outputs asked for (all the request has by default: the shield's only with it)."""
     if requested is None:
-        return tuple((name, binary_default) for name in OUTPUTS)
+        names = [n for n in OUTPUTS if shield or n not in SHIELD_OUTPUTS]
+        return tuple((name, binary_default) for name in names)
     if not isinstance(requested, list) or not requested:
         raise ProtocolError("'outputs' must be a non-empty array of {\"name\": ...} objects")
     chosen: list[tuple[str, bool]] = []
@@ -225,6 +236,8 @@ def _outputs(requested: Any, binary_default: bool) -> tuple[tuple[str, bool], ..
             raise ProtocolError(
                 f"unknown output {_show(name)}; the model's outputs are {', '.join(OUTPUTS)}"
             )
+        if name in SHIELD_OUTPUTS and not shield:
+            raise ProtocolError(f"output {name} needs parameters.shield = true")
         if any(name == c for c, _ in chosen):
             raise ProtocolError(f"output {name} is asked for twice")
         parameters = _object(item.get("parameters"), f"output {name}'s parameters")
@@ -237,13 +250,25 @@ def _outputs(requested: Any, binary_default: bool) -> tuple[tuple[str, bool], ..
     return tuple(chosen)
 
 
-def infer(policy: QPolicy, grids: np.ndarray) -> dict[str, np.ndarray]:
-    """The three outputs from one forward pass: exactly what the policy chooses in-process."""
-    actions, q_values, feasible = policy.evaluate(grids)
+def infer(
+    policy: QPolicy, grids: np.ndarray, road: RoadContext | None = None
+) -> dict[str, np.ndarray]:
+    """The outputs from one forward pass: exactly what the policy chooses in-process, or with
+    ``road`` what its supervisor chooses (rl-shield, without the in-process tracker)."""
+    if road is None:
+        actions, q_values, feasible = policy.evaluate(grids)
+        return {
+            "action": actions.astype(np.int64, copy=False),
+            "q_values": q_values.astype(np.float32, copy=False),
+            "feasible": feasible.astype(bool, copy=False),
+        }
+    decision, q_values = shielded(policy, grids, road)
     return {
-        "action": actions.astype(np.int64, copy=False),
+        "action": decision.actions.astype(np.int64, copy=False),
         "q_values": q_values.astype(np.float32, copy=False),
-        "feasible": feasible.astype(bool, copy=False),
+        "feasible": feasible_actions(grids),
+        "proposed": decision.proposed.astype(np.int64, copy=False),
+        "safe": decision.safe.astype(bool, copy=False),
     }
 
 

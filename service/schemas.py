@@ -10,6 +10,7 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 from agent.contract import ACTION_NAMES, GridSpec
+from agent.contract.actions import SUPERVISOR_ACTION_NAMES
 
 SPEC = GridSpec()
 ROWS, TILES = SPEC.shape
@@ -21,6 +22,8 @@ Grid = (
     | Annotated[list[Tile], Field(min_length=SPEC.size, max_length=SPEC.size)]
 )
 ActionName = Literal[ACTION_NAMES]  # type: ignore[valid-type]
+#: With ``shield=true``: the 7, or the supervisor's emergency brake.
+SupervisedName = Literal[SUPERVISOR_ACTION_NAMES]  # type: ignore[valid-type]
 
 
 def example_grid() -> list[list[float]]:
@@ -46,12 +49,20 @@ class ActRequest(BaseModel):
 
 
 class ActResponse(BaseModel):
-    """The best feasible action (``agent.contract.feasible``) and the Q-values of all seven."""
+    """The best feasible action (``agent.contract.feasible``) and the Q-values of all seven;
+    with ``shield=true`` the supervisor's action (7: the emergency brake), the network's own
+    choice and which of the 8 options it found safe."""
 
-    action: int = Field(ge=0, lt=len(ACTION_NAMES), description="index into the action names")
-    name: ActionName
+    action: int = Field(
+        ge=0, lt=len(SUPERVISOR_ACTION_NAMES), description="index into the action names"
+    )
+    name: SupervisedName
     q_values: list[float] = Field(
         min_length=len(ACTION_NAMES), max_length=len(ACTION_NAMES), description="one per action"
+    )
+    proposed: int | None = Field(None, description="shield=true: the network's best action")
+    safe: list[bool] | None = Field(
+        None, description="shield=true: each of the 7 actions and the emergency brake is safe"
     )
     model_config = ConfigDict(
         json_schema_extra={
@@ -76,10 +87,14 @@ class BatchActRequest(BaseModel):
 
 
 class BatchActResponse(BaseModel):
-    """One action per grid, in request order."""
+    """One action per grid, in request order (``shield=true``: and the network's own)."""
 
     actions: list[int]
-    names: list[ActionName]
+    names: list[SupervisedName]
+    proposed: list[int] | None = Field(None, description="shield=true: the network's actions")
+    emergency: list[bool] | None = Field(
+        None, description="shield=true: no high-level action was safe"
+    )
     model_config = ConfigDict(
         json_schema_extra={"examples": [{"actions": [6, 2], "names": ["keep", "accelerate_1"]}]}
     )
@@ -273,7 +288,9 @@ class InferRequestedOutput(BaseModel):
 
 class InferRequestBody(BaseModel):
     """A v2 infer request. ``parameters``: ``binary_data_output`` (bool, every output as binary
-    data), ``shield`` (only false for now); other parameters are ignored."""
+    data), ``shield`` (bool: rl-shield's supervisor decides) and, with it, the road's values
+    (``speed_limit_mps``, ``others_decel_mps2``, ``position_error``, ``feasible``:
+    :mod:`service.shielding`); other parameters are ignored."""
 
     id: str | None = None
     parameters: dict[str, Any] | None = None

@@ -66,3 +66,7 @@ def step_lane_delta(actions: np.ndarray) -> np.ndarray:
     """The lane change (N,) of each applied action (the emergency brake keeps the lane)."""
     actions = np.asarray(actions, dtype=np.int64)
     return LANE_DELTA[np.where(actions == EMERGENCY_BRAKE, int(Action.KEEP), actions)]
+
+
+#: The names of the actions a supervised policy may take: the 7, then the emergency brake.
+SUPERVISOR_ACTION_NAMES: tuple[str, ...] = (*ACTION_NAMES, "emergency_brake")

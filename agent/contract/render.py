@@ -14,7 +14,7 @@ import os
 
 import numpy as np
 
-from agent.contract.actions import ACTION_NAMES, Action
+from agent.contract.actions import SUPERVISOR_ACTION_NAMES, Action
 from agent.contract.config import DrivingConfig, GridSpec
 
 _DEFAULT = DrivingConfig()
@@ -268,7 +268,7 @@ def render_tiles(
     # the status line: the action, the ego's speed (from its own tile), ``text``; the scale
     status = img[rows * LANE_PX :]
     status[:] = _status_template(spec)
-    label = ACTION_NAMES[int(action)] if action is not None else "-"
+    label = SUPERVISOR_ACTION_NAMES[int(action)] if action is not None else "-"
     line = f"{label}  v {float(g[ego_row, front - 1]):.1f} m/s" + (f"  {text}" if text else "")
     draw_text(status, line, 7, 6)
     return img

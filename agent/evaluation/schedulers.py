@@ -6,6 +6,9 @@ thread-safe, so every worker is its own process). A worker runs one job at a tim
 ``serve(job)``; :func:`drain` hands queued jobs to idle workers and passes each outcome back as it
 finishes. A worker that dies mid-job is replaced (a fresh process here, a fresh actor on a
 cluster) and its job comes back as an :class:`Outcome` without a result, for the caller to retry.
+A worker gets jobs only once it says it is ready; one that dies as it starts (or is not ready
+within ``start_timeout_s``) is started again, :data:`START_ATTEMPTS` times in a row at most,
+and a pool whose every worker failed so fails with a :class:`WorkerStartError`, never a hang.
 
 - :class:`LocalPool`: ``spawn``-ed processes on this machine (the default).
 - :class:`RayPool`: Ray actors on a running cluster (``--ray auto`` or ``--ray HOST:PORT``); the
@@ -16,12 +19,27 @@ Ray is imported only here and only when a :class:`RayPool` connects (``pip insta
 
 import multiprocessing as mp
 import socket
+import threading
+import time
+import traceback
 from collections.abc import Callable, Sequence
+from contextlib import suppress
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection, wait
+from multiprocessing.reduction import ForkingPickler
 from typing import Any, Protocol
 
 from agent.contract.errors import UsageError
+
+#: A worker that has not said it is ready this long after it was started counts as dead.
+START_TIMEOUT_S = 300.0
+#: Starts in a row that one worker's place may fail (its process or actor dies, or does not get
+#: ready in time) before it is given up; with every place given up the pool fails.
+START_ATTEMPTS = 3
+
+
+class WorkerStartError(UsageError):
+    """Every worker died as it started, attempt after attempt: no job can run."""
 
 
 class PoolWorker(Protocol):
@@ -89,87 +107,207 @@ def drain(workers: Workers, queue: list[Any], handle: Callable[[Outcome], None])
 
 
 # -- this machine ------------------------------------------------------------------------------
-def _serve(conn: Connection, make: Callable[..., PoolWorker], args: Sequence[Any]) -> None:
-    """A worker process: build the worker, serve jobs until told to stop (None)."""
-    worker = make(*args)
+_READY, _FAILED = "ready", "failed"
+
+
+def _serve(conn: Connection, make: Callable[..., PoolWorker]) -> None:
+    """A worker process: take its args, build the worker and say so (or why not), then serve
+    jobs until told to stop (None)."""
     try:
+        payload = conn.recv_bytes()
+    except (EOFError, OSError, KeyboardInterrupt):  # the pool closed before this one started
+        return
+    try:
+        worker = make(*ForkingPickler.loads(payload))
+    except BaseException:
+        with suppress(OSError):
+            conn.send((_FAILED, traceback.format_exc()))
+        raise
+    try:
+        conn.send((_READY, None))
         while True:
             job = conn.recv()
             if job is None:
                 break
             conn.send(worker.serve(job))
-    except (EOFError, KeyboardInterrupt):
+    except (EOFError, BrokenPipeError, KeyboardInterrupt):
         pass
     finally:
         worker.close()
+
+
+def _send_args(conn: Connection, payload: bytes) -> None:
+    """A worker's args, in a thread: it blocks until the worker has started and reads them, and
+    fails when the worker died first, which :meth:`_Processes.wait` sees for itself."""
+    with suppress(OSError, ValueError, TypeError):
+        conn.send_bytes(payload)
+
+
+def _receive(conn: Connection) -> tuple[bool, Any]:
+    """(True, the message) if one came, (False, None) if the worker's end is gone."""
+    try:
+        if conn.poll():
+            return True, conn.recv()
+    except (EOFError, OSError):
+        pass
+    return False, None
 
 
 @dataclass
 class _Slot:
     proc: Any
     conn: Connection
+    sender: threading.Thread
+    #: It must say it is ready by then (``time.monotonic()``), or it counts as dead.
+    deadline: float
+    #: Failed starts in a row of this place before this one.
+    failed_starts: int = 0
+    ready: bool = False
     job: Any = None
     busy: bool = False
 
 
 class _Processes:
-    """:class:`LocalPool`'s workers: one ``spawn``-ed process each, replaced when it dies."""
+    """:class:`LocalPool`'s workers: one ``spawn``-ed process each, replaced when it dies.
 
-    def __init__(self, make: Callable[..., PoolWorker], args: Sequence[Any], size: int):
+    A worker's args (the models, megabytes) go through its pipe once it runs, not with the
+    process's start-up data: ``spawn`` writes that while it holds the read end of its pipe too,
+    so a child that dies before it read it all (one that re-ran a script without a main guard)
+    left the parent blocked in ``Process.start()`` for ever. A worker says when it is ready; one
+    that dies first, or is not ready within ``start_timeout_s``, is started again, up to
+    ``start_attempts`` times in a row; when every place is given up, :meth:`wait` raises
+    :class:`WorkerStartError`. No job goes to a worker before it is ready.
+    """
+
+    def __init__(
+        self,
+        make: Callable[..., PoolWorker],
+        args: Sequence[Any],
+        size: int,
+        start_timeout_s: float = START_TIMEOUT_S,
+        start_attempts: int = START_ATTEMPTS,
+    ):
         self._ctx = mp.get_context("spawn")
-        self._make, self._args = make, tuple(args)
+        self._make = make
+        self._args = bytes(ForkingPickler.dumps(tuple(args)))  # once; one that won't, fails here
+        self._timeout_s, self._attempts = start_timeout_s, start_attempts
+        #: Why each given-up place's last start failed.
+        self.given_up: list[str] = []
+        self._hint = ""
         self.slots = [self._spawn() for _ in range(size)]
 
-    def _spawn(self) -> _Slot:
+    def _spawn(self, failed_starts: int = 0) -> _Slot:
         parent, child = self._ctx.Pipe()
-        proc = self._ctx.Process(target=_serve, args=(child, self._make, self._args), daemon=True)
+        proc = self._ctx.Process(target=_serve, args=(child, self._make), daemon=True)
         proc.start()
         child.close()
-        return _Slot(proc, parent)
+        sender = threading.Thread(target=_send_args, args=(parent, self._args), daemon=True)
+        sender.start()
+        deadline = time.monotonic() + self._timeout_s
+        return _Slot(proc, parent, sender, deadline, failed_starts)
 
     def idle(self) -> bool:
-        return any(not s.busy for s in self.slots)
+        return any(s.ready and not s.busy for s in self.slots)
 
     def busy(self) -> int:
         return sum(s.busy for s in self.slots)
 
     def submit(self, job: Any) -> None:
-        slot = next(s for s in self.slots if not s.busy)
+        slot = next(s for s in self.slots if s.ready and not s.busy)
         slot.job, slot.busy = job, True
-        slot.conn.send(job)
+        with suppress(OSError):  # it died idle: wait() sees it gone and hands the job back
+            slot.conn.send(job)
 
     def wait(self) -> list[Outcome]:
-        busy = [s for s in self.slots if s.busy]
-        ready = wait([s.conn for s in busy] + [s.proc.sentinel for s in busy])
+        """Finished jobs (and jobs whose worker died); also takes in workers as they start."""
+        watched = [s for s in self.slots if s.busy or not s.ready]
+        if not watched:
+            return []
+        deadlines = [s.deadline for s in watched if not s.ready]
+        timeout = max(0.0, min(deadlines) - time.monotonic()) if deadlines else None
+        fired = wait([s.conn for s in watched] + [s.proc.sentinel for s in watched], timeout)
         out = []
-        for i, s in enumerate(self.slots):
-            if not s.busy or (s.conn not in ready and s.proc.sentinel not in ready):
+        for s in watched:
+            if s.conn not in fired and s.proc.sentinel not in fired:
+                if not s.ready and time.monotonic() >= s.deadline:
+                    self._start_failed(s, f"not ready after {self._timeout_s:g} s", kill=True)
                 continue
-            msg, got = None, False
-            try:
-                if s.conn.poll():
-                    msg, got = s.conn.recv(), True
-            except (EOFError, OSError):
-                got = False
+            got, msg = _receive(s.conn)
+            if not s.ready:
+                if got and msg[0] == _READY:
+                    s.ready, s.failed_starts = True, 0
+                    s.sender.join()
+                elif got:  # make() raised: its exception's last line
+                    self._start_failed(s, msg[1].strip().splitlines()[-1])
+                else:
+                    self._start_failed(s, None)
+                continue
             if not got:  # the worker died (with its SUMO): a fresh one takes its place
+                self._retire(s)
                 out.append(Outcome(s.job, error=f"worker died (exit code {s.proc.exitcode})"))
-                s.conn.close()
-                self.slots[i] = self._spawn()
+                self.slots[self.slots.index(s)] = self._spawn()
                 continue
             out.append(Outcome(s.job, msg))
             s.job, s.busy = None, False
         return out
 
+    def _retire(self, s: _Slot, kill: bool = False) -> None:
+        """A worker that is gone or going: its pipe closed, its process reaped."""
+        s.conn.close()
+        if kill:
+            s.proc.terminate()
+        s.proc.join(timeout=5)
+        if s.proc.is_alive():
+            s.proc.kill()
+            s.proc.join(timeout=5)
+
+    def _start_failed(self, s: _Slot, why: str | None, kill: bool = False) -> None:
+        """A worker died (or hung) before it was ready: start another in its place, or give the
+        place up after ``start_attempts`` in a row; none left is a :class:`WorkerStartError`."""
+        self._retire(s, kill)
+        if why is None:  # it said nothing: it died before it could (likely a main guard missing)
+            why, self._hint = f"exit code {s.proc.exitcode}", MAIN_GUARD_HINT
+        i = self.slots.index(s)
+        if s.failed_starts + 1 < self._attempts:
+            self.slots[i] = self._spawn(s.failed_starts + 1)
+            return
+        del self.slots[i]
+        self.given_up.append(why)
+        if not self.slots:
+            n = len(self.given_up)
+            raise WorkerStartError(_start_error(n, self._attempts, self.given_up, self._hint))
+
     def close(self) -> None:
         for s in self.slots:
-            try:
-                s.conn.send(None)
-            except (OSError, BrokenPipeError):
-                pass
+            if s.ready:
+                with suppress(OSError):
+                    s.conn.send(None)
+            elif s.sender.is_alive():  # still to take its args: nothing built yet
+                s.proc.terminate()
+            else:  # building its worker: it stops once it finds the pipe closed
+                s.conn.close()
         for s in self.slots:
             s.proc.join(timeout=10)
             if s.proc.is_alive():
                 s.proc.terminate()
+            s.conn.close()
+
+
+#: What a worker that died as it started without saying why most likely ran into.
+MAIN_GUARD_HINT = (
+    "a worker process imports the main module again (multiprocessing's spawn): a script that "
+    'starts a batch must do so under `if __name__ == "__main__":`'
+)
+
+
+def _start_error(workers: int, attempts: int, why: Sequence[str], hint: str = "") -> str:
+    """Why a pool failed: every one of its ``workers`` places failed ``attempts`` starts."""
+    reasons = "; ".join(dict.fromkeys(why))
+    who = "the worker died as it" if workers == 1 else f"all {workers} workers died as they"
+    text = f"no worker could start: {who} started, {attempts} times in a row ({reasons})"
+    if hint:
+        text += f"; {hint}"
+    return text
 
 
 @dataclass(frozen=True)
@@ -177,9 +315,11 @@ class LocalPool:
     """Worker processes on this machine."""
 
     workers: int = 1
+    start_timeout_s: float = START_TIMEOUT_S
+    start_attempts: int = START_ATTEMPTS
 
     def start(self, make: Callable[..., PoolWorker], args: Sequence[Any], size: int) -> Workers:
-        return _Processes(make, args, size)
+        return _Processes(make, args, size, self.start_timeout_s, self.start_attempts)
 
     def describe(self) -> str:
         return "local"
@@ -197,6 +337,10 @@ class _Host:
 
         self.worker = make(*ray.get(refs))
 
+    def ready(self) -> bool:
+        """Answered once the constructor has built the worker."""
+        return True
+
     def serve(self, job: Any) -> Any:
         return self.worker.serve(job)
 
@@ -204,66 +348,139 @@ class _Host:
         self.worker.close()
 
 
+@dataclass
+class _Place:
+    """One of :class:`_Actors`' places: its actor, and what it does."""
+
+    actor: Any
+    #: The actor's ``ready()`` call while it starts; None once it has answered.
+    starting: Any
+    #: It must be ready by then (``time.monotonic()``), or it counts as dead.
+    deadline: float
+    #: Failed starts in a row of this place before this one.
+    failed_starts: int = 0
+    job: Any = None
+    #: Its ``serve(job)`` call while it runs one.
+    call: Any = None
+
+
+def _ray_error(exc: Exception) -> str:
+    """A Ray error in a line: its kind, and the first line of what it says (or, where that
+    names its creation task, the line of the exception the constructor raised)."""
+    lines = [x.strip() for x in str(exc).strip().splitlines() if x.strip()]
+    raised = [x for x in lines if x.split(":")[0].endswith(("Error", "Exception"))]
+    if "creation task" in (lines or [""])[0] and raised:
+        return raised[-1]
+    return f"{type(exc).__name__}: {(lines or [''])[0]}"
+
+
 class _Actors:
     """:class:`RayPool`'s workers: one actor each, replaced by a fresh one when its process dies
     (as the local pool replaces a process; Ray's own restarts would re-run a constructor that
-    fails for good forever, and warn on every start about arguments in the object store)."""
+    fails for good forever, and warn on every start about arguments in the object store).
 
-    def __init__(self, make: Callable[..., PoolWorker], args: Sequence[Any], size: int):
+    As locally, no job goes to an actor before it is ready; one whose constructor fails, or that
+    is not ready within ``start_timeout_s`` (e.g. no free CPU for it), is started again, up to
+    ``start_attempts`` times in a row, and with every place given up :meth:`wait` raises
+    :class:`WorkerStartError`."""
+
+    def __init__(
+        self,
+        make: Callable[..., PoolWorker],
+        args: Sequence[Any],
+        size: int,
+        start_timeout_s: float = START_TIMEOUT_S,
+        start_attempts: int = START_ATTEMPTS,
+    ):
         import ray
 
         #: Put once, read by every actor, the replacements too (so kept alive here).
         self.refs = [ray.put(a) for a in args]
         self._host = ray.remote(_Host).options(num_cpus=1, max_restarts=0, max_task_retries=0)
         self._make = make
-        self.actors = [self._spawn() for _ in range(size)]
-        self.jobs: list[Any] = [None] * size
-        self.busy_at: list[bool] = [False] * size
-        self.pending: dict[Any, int] = {}  # ObjectRef of a serve call -> its actor's index
+        self._timeout_s, self._attempts = start_timeout_s, start_attempts
+        #: Why each given-up place's last start failed.
+        self.given_up: list[str] = []
+        self.places = [self._spawn() for _ in range(size)]
 
-    def _spawn(self) -> Any:
-        return self._host.remote(self._make, self.refs)
+    def _spawn(self, failed_starts: int = 0) -> _Place:
+        actor = self._host.remote(self._make, self.refs)
+        deadline = time.monotonic() + self._timeout_s
+        return _Place(actor, actor.ready.remote(), deadline, failed_starts)
 
     def idle(self) -> bool:
-        return not all(self.busy_at)
+        return any(p.starting is None and p.call is None for p in self.places)
 
     def busy(self) -> int:
-        return sum(self.busy_at)
+        return sum(p.call is not None for p in self.places)
 
     def submit(self, job: Any) -> None:
-        i = self.busy_at.index(False)
-        self.jobs[i], self.busy_at[i] = job, True
-        self.pending[self.actors[i].serve.remote(job)] = i
+        place = next(p for p in self.places if p.starting is None and p.call is None)
+        place.job, place.call = job, place.actor.serve.remote(job)
 
     def wait(self) -> list[Outcome]:
+        """Finished jobs (and jobs whose actor died); also takes in actors as they start."""
         import ray
 
-        refs = list(self.pending)
-        ray.wait(refs, num_returns=1)
-        ready, _ = ray.wait(refs, num_returns=len(refs), timeout=0)
+        starting = [p for p in self.places if p.starting is not None]
+        refs = [p.call for p in self.places if p.call is not None] + [p.starting for p in starting]
+        if not refs:
+            return []
+        timeout = None
+        if starting:
+            timeout = max(0.0, min(p.deadline for p in starting) - time.monotonic())
+        ray.wait(refs, num_returns=1, timeout=timeout)
+        done = set(ray.wait(refs, num_returns=len(refs), timeout=0)[0])
         out = []
-        for ref in sorted(ready, key=self.pending.__getitem__):  # in worker order, as locally
-            i = self.pending.pop(ref)
+        for p in list(self.places):  # in worker order, as locally
+            if p.starting is not None:
+                if p.starting in done:
+                    try:
+                        ray.get(p.starting)
+                        p.starting, p.failed_starts = None, 0
+                    except ray.exceptions.RayError as exc:
+                        self._start_failed(p, _ray_error(exc))
+                elif time.monotonic() >= p.deadline:
+                    self._start_failed(p, f"not ready after {self._timeout_s:g} s")
+                continue
+            if p.call is None or p.call not in done:
+                continue
             try:
-                outcome = Outcome(self.jobs[i], ray.get(ref))
+                outcome = Outcome(p.job, ray.get(p.call))
             except ray.exceptions.RayError as exc:  # the actor is gone: a fresh one
-                why = f"{type(exc).__name__}: {(str(exc).strip().splitlines() or [''])[0]}"
-                outcome = Outcome(self.jobs[i], error=f"worker died ({why})")
-                ray.kill(self.actors[i])
-                self.actors[i] = self._spawn()
+                outcome = Outcome(p.job, error=f"worker died ({_ray_error(exc)})")
+                ray.kill(p.actor)
+                self.places[self.places.index(p)] = self._spawn()
+            p.job, p.call = None, None
             out.append(outcome)
-            self.jobs[i], self.busy_at[i] = None, False
         return out
+
+    def _start_failed(self, p: _Place, why: str) -> None:
+        """An actor died (or never got ready) as it started: another in its place, or the place
+        given up after ``start_attempts`` in a row; none left is a :class:`WorkerStartError`."""
+        import ray
+
+        ray.kill(p.actor)
+        i = self.places.index(p)
+        if p.failed_starts + 1 < self._attempts:
+            self.places[i] = self._spawn(p.failed_starts + 1)
+            return
+        del self.places[i]
+        self.given_up.append(why)
+        if not self.places:
+            n = len(self.given_up)
+            raise WorkerStartError(_start_error(n, self._attempts, self.given_up))
 
     def close(self) -> None:
         import ray
 
         try:
-            ray.get([a.close.remote() for a in self.actors], timeout=30)
+            ready = [p.actor for p in self.places if p.starting is None]
+            ray.get([a.close.remote() for a in ready], timeout=30)
         except ray.exceptions.RayError:
             pass
-        for a in self.actors:
-            ray.kill(a)
+        for p in self.places:
+            ray.kill(p.actor)
 
 
 @dataclass
@@ -273,6 +490,8 @@ class RayPool:
 
     address: str
     workers: int = 0
+    start_timeout_s: float = START_TIMEOUT_S
+    start_attempts: int = START_ATTEMPTS
     _connected: bool = field(default=False, repr=False)
 
     def connect(self) -> "RayPool":
@@ -305,7 +524,7 @@ class RayPool:
 
     def start(self, make: Callable[..., PoolWorker], args: Sequence[Any], size: int) -> Workers:
         self.connect()
-        return _Actors(make, args, size)
+        return _Actors(make, args, size, self.start_timeout_s, self.start_attempts)
 
     def describe(self) -> str:
         return f"ray {self.address}"

@@ -23,6 +23,8 @@ import orjson
 
 from agent.contract import ACTION_NAMES, GridSpec
 from agent.contract.errors import UsageError
+from agent.contract.road import RoadContext
+from agent.policy.shield import SupervisorCounts
 
 #: Header the service reads the key from (``service.deps.API_KEY_HEADER``; not imported so that
 #: the bridge's workers do not pay for importing FastAPI).
@@ -286,6 +288,8 @@ class ServicePolicy:
         source: str | None = None,
     ):
         self.name = name
+        #: ``rl-shield``'s counts, from the service's answers.
+        self.counts = SupervisorCounts()
         base, url_model, url_checksum = split_service_url(url)
         self.url = base
         self.model, self.checksum = model or url_model, checksum or url_checksum
@@ -301,17 +305,47 @@ class ServicePolicy:
             raise
         self._query = f"?model={quote(self.info.name, safe='')}" if self.info.name else ""
 
+    @property
+    def reads_road(self) -> bool:
+        """``rl-shield`` asks the service's supervisor (``?shield=true``), which needs the road."""
+        return self.name == "rl-shield"
+
     # -- the Policy protocol -------------------------------------------------------------------
-    def act(self, grids: np.ndarray) -> np.ndarray:
-        """Actions (N,) for grids (N, 525), as the service's model chooses them."""
+    def act(self, grids: np.ndarray, context: RoadContext | None = None) -> np.ndarray:
+        """Actions (N,) for grids (N, 525), as the service's model chooses them (``rl-shield``:
+        its supervisor, told ``context``, one request per distinct road)."""
         grids = np.asarray(grids, dtype=np.float32).reshape(len(grids), -1)
+        if not self.reads_road:
+            return self._act(grids, self._query)
+        road = context or RoadContext.open_road(len(grids))
+        sep = "&" if self._query else "?"
+        queries = [self._query + sep + _shield_query(road, i) for i in range(len(grids))]
+        actions = np.empty(len(grids), dtype=np.int64)
+        proposed, emergency = actions.copy(), np.zeros(len(grids), dtype=bool)
+        for query in dict.fromkeys(queries):
+            rows = np.array([q == query for q in queries])
+            actions[rows], proposed[rows], emergency[rows] = self._act(grids[rows], query, True)
+        self.counts.add(actions, proposed, emergency)
+        return actions
+
+    def start(self, slots: np.ndarray, info: dict) -> None:
+        """A new episode in each of ``slots``: the supervisor's counts start afresh."""
+        self.counts.start(slots)
+
+    def finish(self, slot: int) -> dict[str, int]:
+        """The supervisor's counts of the episode that just ended in ``slot`` (``rl-shield``)."""
+        return self.counts.finish(slot) if self.reads_road else {}
+
+    def _act(self, grids: np.ndarray, query: str, shielded: bool = False) -> Any:
+        """The answer's actions; ``shielded``: and the network's proposals and which decisions
+        found no safe high-level action."""
         if self.binary:
             body = np.ascontiguousarray(grids, dtype="<f4").tobytes()
             headers = _OCTETS
         else:
             body = orjson.dumps({"grids": grids}, option=orjson.OPT_SERIALIZE_NUMPY)
             headers = _JSON
-        answer = self._request("POST", f"/v1/act/batch{self._query}", body, headers)
+        answer = self._request("POST", f"/v1/act/batch{query}", body, headers)
         actions = answer.get("actions")
         # type() is int, as isinstance() would take true and false (1.0 is not an action either).
         if not isinstance(actions, list) or not all(type(a) is int for a in actions):
@@ -319,12 +353,25 @@ class ServicePolicy:
                 f"the service at {self.url} answered actions that are not a list of integers: "
                 f"{orjson.dumps(actions)[:100].decode('utf-8', 'replace')}"
             )
-        if len(actions) != len(grids) or not all(0 <= a < N_ACTIONS for a in actions):
+        n_actions = N_ACTIONS + 1 if self.reads_road else N_ACTIONS  # + the emergency brake
+        if len(actions) != len(grids) or not all(0 <= a < n_actions for a in actions):
             raise ServiceError(
                 f"the service at {self.url} answered {len(actions)} actions for {len(grids)} "
-                f"grids (or an action outside 0..{N_ACTIONS - 1})"
+                f"grids (or an action outside 0..{n_actions - 1})"
             )
-        return np.array(actions, dtype=np.int64)
+        if not shielded:
+            return np.array(actions, dtype=np.int64)
+        proposed, emergency = answer.get("proposed"), answer.get("emergency")
+        if not (
+            isinstance(proposed, list)
+            and isinstance(emergency, list)
+            and len(proposed) == len(emergency) == len(grids)
+        ):
+            raise ServiceError(
+                f"the service at {self.url} answered a shielded batch without one proposal and "
+                "one emergency flag per grid: is it older than the shield?"
+            )
+        return np.array(actions), np.array(proposed), np.array(emergency, dtype=bool)
 
     def provenance(self) -> dict[str, str]:
         """The weights the service acts with: its URL and the checksum it reports."""
@@ -441,6 +488,21 @@ class ServicePolicy:
         tb: TracebackType | None,
     ) -> None:
         self.close()
+
+
+def _shield_query(road: RoadContext, i: int) -> str:
+    """The query values that tell the service's supervisor row ``i``'s road."""
+    parts = ["shield=true"]
+    if np.isfinite(road.speed_limit_mps[i]):
+        parts.append(f"speed_limit_mps={float(road.speed_limit_mps[i])!r}")
+    if not np.isnan(road.others_decel_mps2[i]):
+        parts.append(f"others_decel_mps2={float(road.others_decel_mps2[i])!r}")
+    if road.position_error[i] > 0:
+        parts.append(f"position_error={float(road.position_error[i])!r}")
+    if road.action_mask is not None:
+        bits = "".join("1" if f else "0" for f in road.action_mask[i][:N_ACTIONS])
+        parts.append(f"feasible={bits}")
+    return "&".join(parts)
 
 
 def _describe(status: int, content: bytes) -> str:

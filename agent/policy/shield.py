@@ -81,6 +81,41 @@ class Decision:
     emergency: np.ndarray  # (N,) no high-level action was safe
 
 
+class SupervisorCounts:
+    """Per slot of an env: how often the supervisor intervened, found no safe high-level
+    action, and braked in emergency, this episode (the in-process supervisor's and the
+    service's client's alike)."""
+
+    KEYS = ("interventions", "emergencies", "emergency_brakes")
+
+    def __init__(self) -> None:
+        self._counts = np.zeros((0, len(self.KEYS)), dtype=np.int64)
+
+    def add(self, actions: np.ndarray, proposed: np.ndarray, emergency: np.ndarray) -> None:
+        """One decision of the first ``len(actions)`` slots."""
+        n = len(actions)
+        self._grow(n)
+        self._counts[:n, 0] += actions != proposed
+        self._counts[:n, 1] += emergency
+        self._counts[:n, 2] += actions == EMERGENCY_BRAKE
+
+    def start(self, slots: np.ndarray) -> None:
+        """A new episode in each of ``slots`` (bool mask)."""
+        slots = np.asarray(slots, dtype=bool)
+        self._grow(len(slots))
+        self._counts[: len(slots)][slots] = 0
+
+    def finish(self, slot: int) -> dict[str, int]:
+        """The counts of the episode that just ended in ``slot``."""
+        self._grow(slot + 1)
+        return {key: int(c) for key, c in zip(self.KEYS, self._counts[slot], strict=True)}
+
+    def _grow(self, n: int) -> None:
+        if len(self._counts) < n:
+            more = np.zeros((n - len(self._counts), len(self.KEYS)), dtype=np.int64)
+            self._counts = np.vstack([self._counts, more])
+
+
 class ShieldedPolicy:
     """A :class:`QPolicy` under the supervisor. Counts, per slot of the env it drives, how
     often it intervened, found no safe high-level action and braked in emergency; the rollout
@@ -97,7 +132,7 @@ class ShieldedPolicy:
         self.cfg = cfg or ShieldConfig()
         self.driving = driving
         self.path = base.path
-        self._counts = np.zeros((0, 3), dtype=np.int64)
+        self.counts = SupervisorCounts()
         #: Per slot: its last vehicles (ghosts included), action and ego speed; None at a start.
         self._memory: list[tuple[np.ndarray, int, float] | None] = []
         #: The last :meth:`act`'s decision (why each action was taken).
@@ -121,9 +156,7 @@ class ShieldedPolicy:
         speeds = ego_speed(grids, self.driving)
         for i in range(n):
             self._memory[i] = (vehicles[i], int(decision.actions[i]), float(speeds[i]))
-        self._counts[:n, 0] += decision.intervened
-        self._counts[:n, 1] += decision.emergency
-        self._counts[:n, 2] += decision.actions == EMERGENCY_BRAKE
+        self.counts.add(decision.actions, decision.proposed, decision.emergency)
         return decision.actions
 
     def _vehicles(self, slot: int, grid: np.ndarray, ctx: RoadContext) -> np.ndarray:
@@ -139,23 +172,19 @@ class ShieldedPolicy:
         return track(sensed, predicted, grid, self.driving)
 
     def _grow(self, n: int) -> None:
-        if len(self._counts) < n:
-            grow = n - len(self._counts)
-            self._counts = np.vstack([self._counts, np.zeros((grow, 3), np.int64)])
-            self._memory += [None] * grow
+        self._memory += [None] * (n - len(self._memory))
 
     def start(self, slots: np.ndarray, info: dict) -> None:
         """A new episode in each of ``slots`` (bool mask): its counts and memory start afresh."""
         slots = np.asarray(slots, dtype=bool)
         self._grow(len(slots))
-        self._counts[: len(slots)][slots] = 0
+        self.counts.start(slots)
         for i in np.flatnonzero(slots):
             self._memory[i] = None
 
     def finish(self, slot: int) -> dict[str, int]:
         """The counts of the episode that just ended in ``slot``."""
-        c = self._counts[slot] if slot < len(self._counts) else np.zeros(3, np.int64)
-        return {"interventions": int(c[0]), "emergencies": int(c[1]), "emergency_brakes": int(c[2])}
+        return self.counts.finish(slot)
 
     def decide(self, grids: np.ndarray, context: RoadContext | None = None) -> Decision:
         """The supervisor's choice for grids (N, 525), each on its own (no memory of earlier

@@ -15,7 +15,8 @@ import numpy as np
 from gymnasium import spaces
 from gymnasium.vector import AutoresetMode
 
-from agent.contract import ACTION_NAMES, Action, DrivingConfig
+from agent.contract import Action, DrivingConfig
+from agent.contract.actions import SUPERVISOR_ACTION_NAMES
 from agent.contract.render import Window, render_grid, require_display
 from agent.contract.spaces import observation_space
 from agent.contract.streams import Stream
@@ -158,7 +159,7 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
         now = self.batch.positions() if tracked else None
         for slot in tracked:
             track = self._tracks[slot]
-            track[-1]["ego"]["action"] = ACTION_NAMES[int(res.applied[slot])]
+            track[-1]["ego"]["action"] = SUPERVISOR_ACTION_NAMES[int(res.applied[slot])]
             track.append(snapshot(self.batch, slot, now))
         if done.any():
             slots = np.nonzero(done)[0]

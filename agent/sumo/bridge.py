@@ -16,13 +16,17 @@ from typing import Any
 import numpy as np
 
 from agent.contract import (
-    ACTION_NAMES,
     Action,
     DrivingConfig,
     build_grid,
     step_reward,
 )
-from agent.contract.actions import EMERGENCY_BRAKE, step_acceleration, step_lane_delta
+from agent.contract.actions import (
+    EMERGENCY_BRAKE,
+    SUPERVISOR_ACTION_NAMES,
+    step_acceleration,
+    step_lane_delta,
+)
 from agent.contract.feasible import SPEED_SLACK_MPS, feasible_mask
 from agent.contract.grid import VehicleView
 from agent.contract.stats import EpisodeStats
@@ -414,7 +418,7 @@ class SumoEpisode:
                 "x": o.x_m,
                 "lane": o.ego.lane,
                 "v": o.ego.speed_mps,
-                "action": None if action is None else ACTION_NAMES[action],
+                "action": None if action is None else SUPERVISOR_ACTION_NAMES[action],
             },
             "vehicles": [
                 {

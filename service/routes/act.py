@@ -1,6 +1,9 @@
 """POST /v1/act and /v1/act/batch: grids in, the best feasible actions out (QPolicy.act).
 
 ``?model=NAME`` picks one of the served models (``GET /v1/models``); without it, the default.
+``?shield=true`` (with the road's values, :mod:`service.shielding`) puts rl-shield's supervisor
+over it: the action may then be 7, the emergency brake, and the answer adds the network's own
+choice (``proposed``).
 """
 
 from collections.abc import Callable, Coroutine
@@ -13,11 +16,14 @@ from fastapi.routing import APIRoute
 from pydantic import BaseModel
 
 from agent.contract import ACTION_NAMES
+from agent.contract.actions import SUPERVISOR_ACTION_NAMES
+from agent.contract.road import RoadContext
 from agent.policy.policies import QPolicy
 from service.deps import REQUIRES_API_KEY, action_call
 from service.errors import ERROR_RESPONSES, NumpyJSONResponse
 from service.grids import SIZE, grid_from_body, grids_from_body, grids_from_octets
 from service.schemas import ActRequest, ActResponse, BatchActRequest, BatchActResponse
+from service.shielding import QUERY_PARAMETERS, query_road, shielded
 
 OCTET_STREAM = "application/octet-stream"
 #: Bodies above this are decoded and evaluated in a worker thread, keeping the event loop free.
@@ -57,7 +63,7 @@ def _body_doc(model: type[BaseModel], binary: bool = False) -> dict[str, Any]:
             }
         }
     return {
-        "parameters": [MODEL_PARAMETER],
+        "parameters": [MODEL_PARAMETER, *QUERY_PARAMETERS],
         "requestBody": {"required": True, "content": content},
         **REQUIRES_API_KEY,
     }
@@ -83,14 +89,42 @@ MODEL_PARAMETER: dict[str, Any] = {
 async def act(request: Request) -> NumpyJSONResponse:
     call = await action_call(request)
     grids = grid_from_body(call.body)[None]
-    actions, q = call.policy.decide(grids)  # the best *feasible* action, as in-process
-    action = int(actions[0])
-    return NumpyJSONResponse({"action": action, "name": ACTION_NAMES[action], "q_values": q[0]})
+    road = _road(request, 1)
+    if road is None:
+        actions, q = call.policy.decide(grids)  # the best *feasible* action, as in-process
+        action = int(actions[0])
+        return NumpyJSONResponse({"action": action, "name": ACTION_NAMES[action], "q_values": q[0]})
+    d, q = shielded(call.policy, grids, road)
+    action = int(d.actions[0])
+    return NumpyJSONResponse(
+        {
+            "action": action,
+            "name": SUPERVISOR_ACTION_NAMES[action],
+            "q_values": q[0],
+            "proposed": int(d.proposed[0]),
+            "safe": d.safe[0].tolist(),
+        }
+    )
 
 
-def _batch_actions(body: bytes, binary: bool, limit: int, policy: QPolicy) -> np.ndarray:
+def _road(request: Request, n: int) -> RoadContext | None:
+    """The supervisor's context from the query (``?shield=true&...``), None without it."""
+    if not request.scope.get("query_string"):
+        return None
+    return query_road(request.query_params, n)
+
+
+def _batch_actions(
+    body: bytes, binary: bool, limit: int, policy: QPolicy, request: Request
+) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """The actions, and where the supervisor decided the network's proposals and which
+    decisions found no safe high-level action."""
     grids = grids_from_octets(body, limit) if binary else grids_from_body(body, limit)
-    return policy.act(grids)
+    road = _road(request, len(grids))
+    if road is None:
+        return policy.act(grids), {}
+    d, _ = shielded(policy, grids, road)
+    return d.actions, {"proposed": d.proposed, "emergency": d.emergency}
 
 
 @router.post(
@@ -102,11 +136,11 @@ def _batch_actions(body: bytes, binary: bool, limit: int, policy: QPolicy) -> np
 async def act_batch(request: Request) -> NumpyJSONResponse:
     call = await action_call(request)
     binary = call.content_type.startswith(OCTET_STREAM)
-    job = (call.body, binary, call.settings.max_batch_grids, call.policy)
+    job = (call.body, binary, call.settings.max_batch_grids, call.policy, request)
     if len(call.body) <= INLINE_BODY_BYTES:
-        actions = _batch_actions(*job)
+        actions, why = _batch_actions(*job)
     else:
-        actions = await run_in_threadpool(_batch_actions, *job)
+        actions, why = await run_in_threadpool(_batch_actions, *job)
     call.metrics.batch_grids.observe(len(actions))
-    names = [ACTION_NAMES[a] for a in actions.tolist()]
-    return NumpyJSONResponse({"actions": actions, "names": names})
+    names = [SUPERVISOR_ACTION_NAMES[a] for a in actions.tolist()]
+    return NumpyJSONResponse({"actions": actions, "names": names, **why})

@@ -202,7 +202,7 @@ def _infer(
     model: ServedModel, body: bytes, header_length: str | None, limit: int
 ) -> tuple[bytes, int | None, int]:
     request = parse_request(body, header_length, limit)
-    results = infer(model.policy, request.grids)
+    results = infer(model.policy, request.grids, request.road)
     content, length = encode_response(model.name, model.version, request, results)
     return content, length, len(request.grids)
 

@@ -108,6 +108,23 @@ def test_service_gives_the_in_process_episodes(tmp_path, model_path, service):
     assert summary["service"]["model_checksum"] == local[0][0]["model_sha256"]
 
 
+def test_shielded_service_gives_the_in_process_episodes(tmp_path, model_path, service):
+    """``--policy rl-shield --service URL``: the service's supervisor (``?shield=true``, told
+    the bridge's road) drives SUMO's episodes exactly as the in-process one (SUMO's model of
+    the others needs no memory, so the stateless service decides the same)."""
+    shield = ("--model", str(model_path), "--policy", "rl-shield")
+    assert freeway(_scenario(tmp_path / "local", *shield)) == 0
+    assert freeway(_scenario(tmp_path / "http", "--service", service, *shield)) == 0
+    (local, local_actions), (http, http_actions) = (
+        _episodes(tmp_path / where) for where in ("local", "http")
+    )
+    for records in (local, http):
+        for r in records:
+            r.pop("model"), r.pop("command")
+    assert len(local) == 2 and local == http and local_actions == http_actions
+    assert all(r["policy"] == "rl-shield" and "interventions" in r for r in local)
+
+
 def test_scenario_asks_for_the_sumo_model_and_refuses_other_weights(tmp_path, model_path):
     """Without --model the service must serve the shipped ``sumo`` model; a service whose
     ``sumo`` has other weights, or that lacks the weights of --model PATH, is refused (exit 2)

@@ -13,7 +13,7 @@ import pytest
 import tritonclient.http as triton
 from tritonclient.utils import InferenceServerException
 
-from agent.contract.feasible import feasible_actions
+from agent.contract.feasible import ego_speed, feasible_actions
 from agent.policy.policies import QPolicy
 from agent.policy.registry import SHIPPED_MODELS, model_name
 from service.app import create_app
@@ -67,6 +67,8 @@ def test_health_and_metadata(client: triton.InferenceServerClient, model_path: P
             {"name": "action", "datatype": "INT64", "shape": [-1]},
             {"name": "q_values", "datatype": "FP32", "shape": [-1, 7]},
             {"name": "feasible", "datatype": "BOOL", "shape": [-1, 7]},
+            {"name": "proposed", "datatype": "INT64", "shape": [-1]},  # with parameters.shield
+            {"name": "safe", "datatype": "BOOL", "shape": [-1, 8]},
         ]
     sumo = client.get_model_metadata("sumo")["versions"]
     assert sumo == [POLICIES["sumo"].meta["checksum"][:12]]
@@ -155,8 +157,18 @@ def test_bad_requests_are_a_400_naming_the_problem(
 def test_protocol_errors_over_the_socket(address: str, client: triton.InferenceServerClient):
     base = f"http://{address}/v2/models"
     one = {"inputs": [{"name": "grid", "shape": [1, 525], "datatype": "FP32", "data": [0] * 525}]}
-    shield = httpx.post(f"{base}/sumo/infer", json={**one, "parameters": {"shield": True}})
-    assert (shield.status_code, shield.json()) == (400, {"error": "shield is not available yet"})
+    # the shield's road values: checked, and only with the shield on
+    for parameters, problem in (
+        ({"shield": True, "speed_limit_mps": -3}, "speed_limit_mps is '-3'"),
+        ({"shield": True, "position_error": 1.5}, "position_error is '1.5'"),
+        ({"shield": True, "feasible": [True] * 6}, "feasible is"),
+        ({"speed_limit_mps": 13.9}, "speed_limit_mps need parameters.shield = true"),
+    ):
+        r = httpx.post(f"{base}/sumo/infer", json={**one, "parameters": parameters})
+        assert r.status_code == 400 and problem in r.json()["error"], r.text
+    unshielded = {**one, "outputs": [{"name": "proposed"}]}
+    r = httpx.post(f"{base}/sumo/infer", json=unshielded)
+    assert r.status_code == 400 and "needs parameters.shield" in r.json()["error"], r.text
     assert httpx.post(f"{base}/nope/infer", json=one).status_code == 404
     wrong_version = httpx.post(f"{base}/sumo/versions/0/infer", json=one)
     assert (
@@ -188,8 +200,12 @@ def test_protocol_errors_over_the_socket(address: str, client: triton.InferenceS
     )
     assert ok.status_code == 200, ok.text
     assert ok.headers["content-type"] == "application/json"
-    with pytest.raises(InferenceServerException, match="shield is not available yet"):
-        client.infer("sumo", [_grid_input(np.zeros((1, 525)), True)], parameters={"shield": True})
+    with pytest.raises(InferenceServerException, match="position_error"):
+        client.infer(
+            "sumo",
+            [_grid_input(np.zeros((1, 525)), True)],
+            parameters={"shield": True, "position_error": -1},
+        )
 
 
 def test_the_key_guards_infer_but_not_health(model_path: Path) -> None:
@@ -208,3 +224,39 @@ def test_the_key_guards_infer_but_not_health(model_path: Path) -> None:
         metrics = httpx.get(f"http://{address}/metrics").text
         assert 'route="/v2/models/{name}/infer",status="401"' in metrics
         assert 'freeway_v2_infer_grids_bucket{le="1.0"} 1.0' in metrics
+
+
+def test_shielded_infer_equals_the_in_process_supervisor(
+    client: triton.InferenceServerClient, random_grids: Callable[..., np.ndarray]
+) -> None:
+    """parameters.shield: the service's action, proposal and safe options are the supervisor's
+    in-process (SUMO's model of the others, a speed limit, the route's lanes)."""
+    from agent.contract.road import RoadContext
+    from agent.policy.shield import ShieldConfig, supervise
+
+    grids = random_grids(6, seed=3).reshape(6, -1).astype(np.float32)
+    feasible = [True, False, True, True, True, True, True]
+    parameters = {
+        "shield": True,
+        "speed_limit_mps": 13.9,
+        "others_decel_mps2": 4.5,
+        "feasible": feasible,
+    }
+    result = client.infer("sumo", [_grid_input(grids, True)], parameters=parameters)
+    policy = POLICIES["sumo"]
+    road = RoadContext(
+        np.full(6, 13.9), np.full(6, 4.5), np.zeros(6), np.tile(np.array(feasible), (6, 1))
+    )
+    d = supervise(grids, policy.q_values(grids), road, ShieldConfig())
+    np.testing.assert_array_equal(result.as_numpy("action"), d.actions)
+    np.testing.assert_array_equal(result.as_numpy("proposed"), d.proposed)
+    np.testing.assert_array_equal(result.as_numpy("safe"), d.safe)
+    assert result.as_numpy("safe").shape == (6, 8)
+    # lawful: no acceleration past the limit, no change to the right the route forbids
+    speeds, chosen = ego_speed(grids), result.as_numpy("action")
+    assert not np.any(chosen == 1)
+    gain = np.array([0, 0, 1, 2, -1, -2, 0, -4])[chosen]
+    below = speeds <= 13.9
+    assert below.any() and (~below).any()
+    assert np.all(speeds[below] + gain[below] <= 13.9 + 1e-3)
+    assert np.all(gain[~below] < 0)  # above the limit already: it brakes
