@@ -70,7 +70,7 @@ serve: setup
 	$(BIN)/freeway serve
 
 cosim: setup
-	$(BIN)/freeway cosim --episodes $(or $(COSIM_EPISODES),2) --seed $(SEED)
+	$(BIN)/freeway cosim --episodes $(or $(COSIM_EPISODES),2) --seed $(SEED) --policy $(POLICY)
 
 bench: setup
 	$(BIN)/pip install --quiet -e '.[dev,ray,bench]'

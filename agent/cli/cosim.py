@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from agent.cli.common import int_at_least
-from agent.policy.registry import DEFAULT_SUMO_MODEL
+from agent.policy.registry import DEFAULT_SUMO_MODEL, MODEL_POLICIES
 
 REPO = Path(__file__).resolve().parents[2]
 COMPOSE_FILE = REPO / "docker-compose.yml"
@@ -380,6 +380,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--episodes", type=int_at_least(1), default=2)
     p.add_argument("--seed", type=int_at_least(0), default=0)
     p.add_argument("--model", default=None, help="checkpoint (default: the shipped SUMO model)")
+    p.add_argument(
+        "--policy",
+        choices=MODEL_POLICIES,
+        default="rl",
+        help="rl, or rl-shield: the service's supervisor, told the bridge's road (docs/shield.md)",
+    )
     p.add_argument("--out", default="runs/cosim", help="results and logs (relative: to here)")
     p.add_argument("--health-timeout", type=float, default=60.0, help="seconds")
     inner = p.add_subparsers(dest="cosim_command")
@@ -403,6 +409,7 @@ def main(args: argparse.Namespace) -> int:
         model=str(Path(args.model).resolve() if args.model else DEFAULT_SUMO_MODEL),
         sumocfg=str(REPO / CosimPlan().sumocfg),
         out=args.out,
+        policy=args.policy,
         episodes=args.episodes,
         seed=args.seed,
     )
