@@ -134,3 +134,10 @@ def test_registering_the_envs_loads_no_simulator():
 def test_inference_does_not_import_the_trainer_or_torch():
     modules = "agent.policy.registry, agent.policy.policies, agent.policy.remote"
     assert _loaded_after(f"import {modules}", (*HEAVY, "torch")) == []
+
+
+def test_ray_is_loaded_only_to_use_a_cluster():
+    """``--ray`` is an extra (``pip install '.[ray]'``): the commands, the trainer and the
+    schedulers import it only when they connect to a cluster."""
+    statement = "import agent.cli.train, agent.cli.sumo, agent.learn.train, agent.evaluation.batch"
+    assert _loaded_after(statement, ("ray",)) == []

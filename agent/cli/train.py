@@ -4,11 +4,11 @@ import argparse
 import json
 from dataclasses import fields, replace
 
-from agent.cli.common import command_line, float_in, int_at_least, writable_dir
+from agent.cli.common import command_line, float_in, int_at_least, ray_address, writable_dir
 from agent.contract.errors import UsageError
 from agent.learn.ddqn import LearnerConfig
 from agent.learn.simulators import SIMULATORS
-from agent.learn.train import NOT_SYMMETRIC, TrainConfig, train
+from agent.learn.train import NOT_ON_RAY, NOT_SYMMETRIC, TrainConfig, train
 from agent.policy.checkpoint import CheckpointError, load_checkpoint
 from agent.policy.model import ENCODINGS, extends
 
@@ -31,6 +31,15 @@ def register(sub: argparse._SubParsersAction) -> None:
         help=f"environment steps in all (default {DEFAULTS.total_env_steps})",
     )
     p.add_argument("--num-envs", type=int_at_least(1), default=DEFAULTS.num_envs)
+    p.add_argument(
+        "--ray",
+        type=ray_address,
+        default=None,
+        metavar="ADDRESS",
+        help="with --sim sumo: run the --num-envs SUMO envs as actors on a running Ray cluster, "
+        "one CPU each (the learner and the validation stay here): auto or HOST:PORT of its "
+        "head; needs pip install '.[ray]' on every node (default: subprocesses here)",
+    )
     p.add_argument("--learning-starts", type=int_at_least(0), default=DEFAULTS.learning_starts)
     p.add_argument("--eval-every", type=int_at_least(1), default=DEFAULTS.eval_every_steps)
     p.add_argument("--eval-episodes", type=int_at_least(1), default=DEFAULTS.eval_episodes)
@@ -166,6 +175,8 @@ def conditions_arg(text: str) -> tuple[tuple[float, float], ...]:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.ray is not None and not SIMULATORS[args.sim].on_ray:
+        raise UsageError(f"--ray with --sim {args.sim}: {NOT_ON_RAY}")
     symmetric = SIMULATORS[args.sim].symmetric
     if args.mirror and not symmetric:
         raise UsageError(f"--mirror: {NOT_SYMMETRIC}")
@@ -203,7 +214,8 @@ def run(args: argparse.Namespace) -> int:
         per_alpha=args.per_alpha,
         conditions=args.conditions or DEFAULTS.conditions,
         learner=replace(DEFAULTS.learner, **learner),
+        ray=args.ray,
     )
-    result = train(cfg, args.out, command_line())
+    result = train(cfg, args.out, command_line())  # --ray: a cluster not there is exit 2 now
     print(json.dumps({"out": str(args.out), "selected": result["best"]}, indent=2, default=float))
     return 0

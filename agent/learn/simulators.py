@@ -7,6 +7,7 @@ imported only when a SUMO simulator builds its envs.
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 from typing import TYPE_CHECKING
 
 import gymnasium as gym
@@ -40,6 +41,8 @@ class Simulator:
     validation: Callable[["TrainConfig"], list[Validation]]
     #: Left-right symmetric traffic, so mirrored replay is sound.
     symmetric: bool
+    #: Its envs can run as Ray actors (``TrainConfig.ray``); ours step in one numpy batch.
+    on_ray: bool = False
 
 
 def _freeway_envs(cfg: "TrainConfig", delta0_m: float) -> list[gym.vector.VectorEnv]:
@@ -67,9 +70,15 @@ def _freeway_validation(cfg: "TrainConfig") -> list[Validation]:
 
 
 def _sumo_envs(cfg: "TrainConfig", delta0_m: float) -> list[gym.vector.VectorEnv]:
+    """One libsumo per subprocess, or per Ray actor on the cluster at ``cfg.ray``."""
     from agent.sumo.env import make_vector_env
 
-    return [make_vector_env(cfg.num_envs, seed=cfg.seed, delta0_m=delta0_m)]
+    vectorise = None
+    if cfg.ray is not None:
+        from agent.evaluation.schedulers import RayVectorEnv
+
+        vectorise = partial(RayVectorEnv, address=cfg.ray)
+    return [make_vector_env(cfg.num_envs, seed=cfg.seed, delta0_m=delta0_m, vectorise=vectorise)]
 
 
 def _sumo_validation(cfg: "TrainConfig") -> list[Validation]:
@@ -90,5 +99,5 @@ def _sumo_validation(cfg: "TrainConfig") -> list[Validation]:
 
 SIMULATORS: dict[str, Simulator] = {
     "freeway": Simulator("freeway", _freeway_envs, _freeway_validation, symmetric=True),
-    "sumo": Simulator("sumo", _sumo_envs, _sumo_validation, symmetric=False),
+    "sumo": Simulator("sumo", _sumo_envs, _sumo_validation, symmetric=False, on_ray=True),
 }

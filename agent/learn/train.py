@@ -92,18 +92,26 @@ class TrainConfig:
     #: Start from this checkpoint's weights (fine-tuning, e.g. in SUMO from our simulator's model).
     init_model: str | None = None
     learner: LearnerConfig = field(default_factory=LearnerConfig)
+    #: ``auto`` or ``HOST:PORT`` of a Ray cluster: the envs run there, one actor each (SUMO
+    #: only); the learner and the validation stay in this process. None: subprocesses here.
+    ray: str | None = None
 
     def __post_init__(self) -> None:
         if self.sim not in SIMULATORS:
             raise ValueError(f"unknown simulator {self.sim!r}; choose from {', '.join(SIMULATORS)}")
         if self.learner.mirror and not SIMULATORS[self.sim].symmetric:
             raise ValueError(f"{self.sim}: {NOT_SYMMETRIC}")
+        if self.ray is not None and not SIMULATORS[self.sim].on_ray:
+            raise ValueError(f"{self.sim}: {NOT_ON_RAY}")
 
 
 NOT_SYMMETRIC = (
     "mirrored replay needs left-right symmetric traffic, and SUMO's drivers keep right and "
     "overtake on the left"
 )
+
+
+NOT_ON_RAY = "our simulator steps its envs in one numpy batch in this process: --ray is for SUMO"
 
 
 LOG_FIELDS = [

@@ -19,7 +19,7 @@ no change into a lane that does not lead along the route) and *smooth* (a lane c
 choice: docs/shield.md.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numba
 import numpy as np
@@ -221,11 +221,18 @@ def supervise(
     loose = ~allowed.any(axis=1)
     allowed[loose] = permitted[loose] & relaxed[loose, :EMERGENCY_BRAKE]
     emergency = ~allowed.any(axis=1)
+    hopeful = np.zeros_like(depth)
+    if emergency.any():  # the grid's middle reading, to break the fallback's ties
+        rows = np.flatnonzero(emergency)
+        middle = replace(cfg, tile_slack_m=-0.5 * driving.grid.tile_m)
+        subset = None if vehicles is None else [vehicles[i] for i in rows]
+        road = _rows(ctx, rows)
+        hopeful[rows] = safety(grids[rows], road, middle, driving, 0.0, subset)[1]
     actions = np.empty(n, dtype=np.int64)
     changes = LANE_DELTA != 0
     for i in range(n):
         if emergency[i]:
-            actions[i] = _fallback(depth[i], q[i], permitted[i])
+            actions[i] = _fallback(depth[i], hopeful[i], q[i], permitted[i])
             continue
         best = int(masked_argmax(q[i : i + 1], allowed[i : i + 1])[0])
         in_lane = allowed[i] & ~changes
@@ -238,13 +245,23 @@ def supervise(
     return Decision(actions, proposed, safe, actions != proposed, emergency)
 
 
-def _fallback(depth: np.ndarray, q: np.ndarray, permitted: np.ndarray) -> int:
-    """No high-level action is safe: the option that stays clear longest, by Q among the
-    high-level ones on a tie; the emergency brake where it alone stays clear longest."""
-    high = np.where(permitted, depth[:EMERGENCY_BRAKE], -1)
-    if depth[EMERGENCY_BRAKE] > high.max():
+def _fallback(depth: np.ndarray, hopeful: np.ndarray, q: np.ndarray, permitted: np.ndarray) -> int:
+    """No high-level action is safe: the option that stays clear longest; on a tie, the one
+    that does in the grid's middle reading (each vehicle half a tile smaller at both ends),
+    then the best high-level one by Q; the emergency brake where it alone is best."""
+    score = depth * (hopeful.max() + 1) + hopeful  # (depth, hopeful), in that order
+    high = np.where(permitted, score[:EMERGENCY_BRAKE], -1)
+    if score[EMERGENCY_BRAKE] > high.max():
         return EMERGENCY_BRAKE
     return int(np.where(high == high.max(), q, -np.inf).argmax())
+
+
+def _rows(ctx: RoadContext, rows: np.ndarray) -> RoadContext:
+    """The context of some scenes only."""
+    mask = None if ctx.action_mask is None else ctx.action_mask[rows]
+    return RoadContext(
+        ctx.speed_limit_mps[rows], ctx.others_decel_mps2[rows], ctx.position_error[rows], mask
+    )
 
 
 def _lawful(grids: np.ndarray, ctx: RoadContext, driving: DrivingConfig) -> np.ndarray:
@@ -325,7 +342,7 @@ def sensed_vehicles(
                 j1 += 1
             rear = (j0 - front) * spec.tile_m
             end = (j1 + 1 - front) * spec.tile_m
-            if end - rear < driving.vehicle_length_m:  # partly under a neighbour's paint
+            if end - rear <= driving.vehicle_length_m:  # maybe partly under a neighbour's paint
                 hidden = driving.vehicle_length_m + spec.tile_m
                 if j0 > 0 and occupied[j0 - 1]:
                     rear = min(rear, end - hidden)

@@ -245,22 +245,30 @@ TRAIN_CONDITIONS: tuple[tuple[float, float], ...] = (
 
 
 def make_vector_env(
-    num_envs: int, seed: int = 0, delta0_m: float = DrivingConfig.delta0_m
+    num_envs: int,
+    seed: int = 0,
+    delta0_m: float = DrivingConfig.delta0_m,
+    vectorise: Callable[[list[Callable[[], gym.Env]]], gym.vector.VectorEnv] | None = None,
 ) -> gym.vector.VectorEnv:
     """``num_envs`` Sumo-v0 envs, one libsumo per subprocess, cycling through the conditions.
 
     Autoreset in the same step and episode statistics in ``info["episode"]``, as
     :class:`agent.sim.env.FreewayVectorEnv` gives them, so the trainer drives either unchanged.
+    ``vectorise`` runs the envs' makers elsewhere, with the same autoreset (``freeway train
+    --ray``: :class:`agent.evaluation.schedulers.RayVectorEnv`, one Ray actor each); default an
+    ``AsyncVectorEnv`` of spawned subprocesses.
     """
     from functools import partial
 
     from gymnasium.vector import AsyncVectorEnv, AutoresetMode
     from gymnasium.wrappers.vector import RecordEpisodeStatistics
 
-    fns = [
+    fns: list[Callable[[], gym.Env]] = [
         # partial is spawn-picklable, unlike gym.make
         partial(SumoEnv, slow_speed_mps=slow, sigma=sigma, delta0_m=delta0_m)
         for slow, sigma in (TRAIN_CONDITIONS[k % len(TRAIN_CONDITIONS)] for k in range(num_envs))
     ]
+    if vectorise is not None:
+        return RecordEpisodeStatistics(vectorise(fns))
     env = AsyncVectorEnv(fns, autoreset_mode=AutoresetMode.SAME_STEP, context="spawn")
     return RecordEpisodeStatistics(env)

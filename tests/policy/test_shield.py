@@ -1,0 +1,638 @@
+"""rl-shield on hand-made situations: each scene is a grid from the contract's own builder (the
+ego in lane 1 of 3, its front at x = 0; lanes numbered as SUMO numbers them, grid row 0 = the
+lane left of the ego) and Q-values chosen to prefer the dangerous action, so that every test
+shows the supervisor overriding the network, and, beside it, the same scene without the threat,
+where the network's choice stands."""
+
+import numpy as np
+import pytest
+
+from agent.contract import ACCELERATION_MPS2, LANE_DELTA, Action, DrivingConfig
+from agent.contract.actions import EMERGENCY_BRAKE
+from agent.contract.feasible import feasible_actions
+from agent.contract.grid import VehicleView, build_grid
+from agent.contract.road import RoadContext
+from agent.policy.policies import masked_argmax
+from agent.policy.shield import (
+    ShieldConfig,
+    ShieldedPolicy,
+    _fallback,
+    lane_extent,
+    safety,
+    sensed_vehicles,
+    supervise,
+)
+from agent.policy.tracking import carry_forward, track
+from agent.sim.freeway import FreewayBatch
+from agent.sim.scenario import TrafficConfig
+
+DRIVING = DrivingConfig()
+CFG = ShieldConfig()
+#: SUMO's passenger car brakes at 4.5 m/s^2: the bridge's model of the others.
+SUMO_DECEL = 4.5
+LEFT, RIGHT = int(Action.LANE_LEFT), int(Action.LANE_RIGHT)
+ACC1, ACC2 = int(Action.ACCELERATE_1), int(Action.ACCELERATE_2)
+DEC1, DEC2 = int(Action.DECELERATE_1), int(Action.DECELERATE_2)
+KEEP = int(Action.KEEP)
+IN_LANE = (ACC1, ACC2, DEC1, DEC2, KEEP)
+#: A network that always wants to go faster: accelerate hard, then keep; never brake.
+RECKLESS = np.array([0.0, 0.0, 5.0, 10.0, -5.0, -10.0, 1.0])
+
+
+def V(lane: int, front_m: float, speed_mps: float, length_m: float = 5.0) -> VehicleView:
+    return VehicleView(lane, front_m, length_m, speed_mps)
+
+
+def scene(ego_speed: float, vehicles=(), ego_lane: int = 1, n_lanes: int = 3, road_mask=None):
+    """One grid (1, 525): the ego's front at 0 in ``ego_lane``."""
+    grid = build_grid(ego_lane, 0.0, ego_speed, list(vehicles), n_lanes, road_mask=road_mask)
+    return grid.reshape(1, -1)
+
+
+def road(
+    n: int = 1,
+    limit: float = np.inf,
+    decel: float = np.nan,
+    noise: float = 0.0,
+    mask: np.ndarray | None = None,
+) -> RoadContext:
+    """A context for n scenes: our simulator's by default (no limit, others keep their speed)."""
+    return RoadContext(np.full(n, limit), np.full(n, decel), np.full(n, noise), mask)
+
+
+def prefer(*order: int, low: float = -50.0) -> np.ndarray:
+    """Q-values (1, 7) ranking ``order`` first (10 apart: beyond any lane-change margin)."""
+    q = np.full((1, 7), low)
+    for rank, action in enumerate(order):
+        q[0, action] = 100.0 - 10.0 * rank
+    return q
+
+
+def safe_set(grid, ctx=None, margin_m: float = 0.0) -> set[int]:
+    ok, _ = safety(grid, ctx or road(), CFG, DRIVING, margin_m)
+    return set(np.flatnonzero(ok[0]).tolist())
+
+
+def decide(grid, q, ctx=None, cfg: ShieldConfig = CFG):
+    d = supervise(grid, q, ctx, cfg, DRIVING)
+    return int(d.actions[0]), d
+
+
+def lane_end_mask(rows, end_m: int) -> np.ndarray:
+    """Road everywhere but in ``rows`` from ``end_m`` ahead of the ego's front on."""
+    mask = np.ones(DRIVING.grid.shape, dtype=bool)
+    front = DRIVING.grid.behind_m
+    for row in rows:
+        mask[row, front + end_m :] = False
+    return mask
+
+
+def truth(vehicles, ego_lane: int = 1) -> np.ndarray:
+    """Exact (row, rear, front, speed) rows of hand-placed vehicles: what the grid bounds."""
+    return np.array(
+        [(ego_lane + 1 - v.lane, v.front_m - v.length_m, v.front_m, v.speed_mps) for v in vehicles],
+        dtype=np.float64,
+    ).reshape(-1, 4)
+
+
+class FixedQ:
+    """A stand-in for the network: the same Q-values (7,) for every grid, or per call."""
+
+    path = "fixed"
+
+    def __init__(self, *q):
+        self.qs = [np.asarray(x, dtype=np.float64).reshape(7) for x in q]
+        self.calls = 0
+
+    def q_values(self, grids):
+        q = self.qs[min(self.calls, len(self.qs) - 1)]
+        self.calls += 1
+        return np.tile(q, (len(grids), 1))
+
+    def provenance(self):
+        return {"model": self.path, "model_sha256": "none"}
+
+
+# -- the supervisor keeps what is safe -----------------------------------------------------------
+
+
+def test_open_road_everything_is_safe_and_the_proposal_stands():
+    grid = scene(15.0)
+    assert safe_set(grid, margin_m=CFG.plan_margin_m) == set(range(8))
+    for action in range(7):
+        chosen, d = decide(grid, prefer(action))
+        assert chosen == action and not d.intervened[0] and not d.emergency[0]
+
+
+# -- a cut-in at a short gap ---------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("ctx", [road(), road(decel=SUMO_DECEL)], ids=["keeps-speed", "brakes"])
+def test_cut_in_at_short_gap_is_refused(ctx):
+    """A car in the left lane, its rear 1 m ahead of the ego's front, as fast as the ego:
+    changing into it is a collision; everything else is fine."""
+    grid = scene(15.0, [V(2, 6.0, 15.0)])
+    assert LEFT not in safe_set(grid, ctx)
+    assert {RIGHT, KEEP, DEC1, DEC2} <= safe_set(grid, ctx)
+    chosen, d = decide(grid, prefer(LEFT, KEEP), ctx)
+    assert d.proposed[0] == LEFT and chosen == KEEP and d.intervened[0]
+
+
+def test_cut_in_with_room_is_taken():
+    """The same car 15 m further on: the change is safe and the network's choice stands."""
+    grid = scene(15.0, [V(2, 21.0, 15.0)])
+    assert LEFT in safe_set(grid, margin_m=CFG.plan_margin_m)
+    chosen, d = decide(grid, prefer(LEFT, KEEP))
+    assert chosen == LEFT and not d.intervened[0]
+
+
+def test_lane_delta_and_rows_agree():
+    """The supervisor's row arithmetic: a left change (+1 lane) moves the ego to grid row 0."""
+    grid = scene(15.0, [V(2, 6.0, 15.0)])  # left lane = row 0, blocked
+    assert LANE_DELTA[LEFT] == 1 and LEFT not in safe_set(grid)
+    grid = scene(15.0, [V(0, 6.0, 15.0)])  # right lane = row 2, blocked
+    assert RIGHT not in safe_set(grid) and LEFT in safe_set(grid)
+
+
+# -- a leader braking hard (SUMO's model of the others) ------------------------------------------
+
+
+def one_lane(ego_speed: float, vehicles=()):
+    """The ego on a one-lane road (no lane beside it to escape to)."""
+    return scene(ego_speed, vehicles, ego_lane=0, n_lanes=1)
+
+
+def test_leader_braking_hard_keep_and_accelerate_unsafe_braking_allowed():
+    """15 m behind a leader as fast as the ego, which may brake at 4.5 m/s^2 at once: keeping
+    speed or accelerating cannot stop in time; braking hard now still can."""
+    grid = one_lane(15.0, [V(0, 20.0, 15.0)])
+    braking = road(decel=SUMO_DECEL)
+    ok = safe_set(grid, braking)
+    assert not ok & {KEEP, ACC1, ACC2, LEFT, RIGHT}
+    assert DEC2 in ok
+    chosen, d = decide(grid, prefer(ACC2, KEEP, DEC1, DEC2), braking)
+    assert chosen == DEC2 and d.intervened[0] and not d.emergency[0]
+    # The same scene where the leader keeps its speed (our simulator): keeping is safe.
+    assert KEEP in safe_set(grid, road(), CFG.plan_margin_m)
+    assert decide(grid, prefer(KEEP, DEC2))[0] == KEEP
+
+
+def test_leader_braking_hard_at_a_short_gap_emergency_brake():
+    """8 m behind it, none of the 7 actions can stop in time; the emergency brake (4 m/s^2)
+    can: the supervisor takes it and says so."""
+    grid = one_lane(15.0, [V(0, 13.0, 15.0)])
+    braking = road(decel=SUMO_DECEL)
+    assert safe_set(grid, braking) == {EMERGENCY_BRAKE}
+    chosen, d = decide(grid, prefer(KEEP, DEC2), braking)
+    assert chosen == EMERGENCY_BRAKE and d.emergency[0] and d.intervened[0]
+    assert d.proposed[0] == KEEP  # the network never proposes the emergency brake
+
+
+def test_leader_braking_with_lanes_beside_changes_lane():
+    """6 m behind the braking leader on three lanes: no in-lane action is safe, both changes
+    are, so the supervisor changes lanes whatever the margin asks (no in-lane action to prefer)."""
+    grid = scene(15.0, [V(1, 11.0, 15.0)])
+    braking = road(decel=SUMO_DECEL)
+    ok = safe_set(grid, braking, CFG.plan_margin_m)
+    assert not ok & set(IN_LANE) and {LEFT, RIGHT} <= ok
+    chosen, d = decide(grid, prefer(KEEP, DEC2, RIGHT, LEFT), braking)
+    assert chosen == RIGHT and not d.emergency[0]
+
+
+def test_too_close_to_stop_the_longest_surviving_option():
+    """4 m behind the braking leader on one lane nothing stays clear for the horizon; the
+    emergency brake stays clear longest, so it is the fallback."""
+    grid = one_lane(15.0, [V(0, 9.0, 15.0)])
+    braking = road(decel=SUMO_DECEL)
+    _, depth = safety(grid, braking, CFG)
+    assert depth[0, EMERGENCY_BRAKE] > depth[0, :EMERGENCY_BRAKE].max()
+    chosen, d = decide(grid, prefer(KEEP), braking)
+    assert chosen == EMERGENCY_BRAKE and d.emergency[0]
+
+
+def test_fallback_takes_the_longest_surviving_option():
+    permitted = np.ones(7, dtype=bool)
+    q = prefer(KEEP, DEC1)[0]
+    none = np.zeros(8, dtype=np.int64)
+    # A high-level option outlasts the brake: it is taken, whatever Q prefers.
+    depth = np.array([0, 0, 0, 0, 0, 5, 2, 3])
+    assert _fallback(depth, none, q, permitted) == DEC2
+    # The brake alone lasts longest.
+    assert _fallback(np.array([0, 0, 0, 0, 0, 2, 2, 3]), none, q, permitted) == EMERGENCY_BRAKE
+    # A tie among high-level ones (the brake no longer): Q decides.
+    assert _fallback(np.array([0, 0, 0, 0, 3, 3, 3, 3]), none, q, permitted) == KEEP
+    # A tie broken by the grid's middle reading, before Q.
+    hopeful = np.array([0, 0, 0, 0, 6, 0, 2, 0])
+    assert _fallback(np.array([0, 0, 0, 0, 3, 3, 3, 3]), hopeful, q, permitted) == DEC1
+    # An option not permitted (unlawful or infeasible) is never the fallback.
+    permitted[DEC2] = False
+    assert _fallback(depth, none, q, permitted) == EMERGENCY_BRAKE
+
+
+# -- a lane change into a fast car closing from behind -------------------------------------------
+
+
+def test_lane_change_into_a_fast_car_from_behind_is_refused():
+    """A car 20 m behind in the left lane at 25 m/s against the ego's 15: changing in front of
+    it is hit from behind; the same car at the ego's speed leaves room."""
+    fast = scene(15.0, [V(2, -20.0, 25.0)])
+    assert LEFT not in safe_set(fast) and RIGHT in safe_set(fast)
+    chosen, d = decide(fast, prefer(LEFT, KEEP))
+    assert chosen == KEEP and d.intervened[0]
+    slow = scene(15.0, [V(2, -20.0, 15.0)])
+    assert LEFT in safe_set(slow, margin_m=CFG.plan_margin_m)
+    assert decide(slow, prefer(LEFT, KEEP))[0] == LEFT
+
+
+# -- a sandwich forming ahead --------------------------------------------------------------------
+
+
+def test_sandwich_forming_ahead():
+    """A slower car (10 m/s) 40 m ahead, a faster one (21 m/s) 20 m behind, in the ego's lane:
+    braking for the one ahead gets the ego rear-ended, keeping speed runs into it; the way out
+    (go, then change lanes) is safe. The network wants to brake: the supervisor does not."""
+    ahead, behind = V(1, 45.0, 10.0), V(1, -20.0, 21.0)
+    grid = scene(15.0, [ahead, behind])
+    strict = safe_set(grid, margin_m=CFG.plan_margin_m)
+    assert not strict & {KEEP, DEC1, DEC2}
+    assert {LEFT, RIGHT, ACC1, ACC2} <= strict
+    chosen, d = decide(grid, prefer(DEC2, DEC1, KEEP, ACC1, LEFT))
+    assert chosen == ACC1 and d.intervened[0] and not d.emergency[0]
+    # No one behind: braking for the car ahead is what it should do.
+    alone = scene(15.0, [ahead])
+    assert {KEEP, DEC1, DEC2} <= safe_set(alone, margin_m=CFG.plan_margin_m)
+    assert decide(alone, prefer(DEC2, DEC1))[0] == DEC2
+
+
+def test_sandwich_already_closed_is_an_emergency():
+    """Closer in (15 m ahead, 5 m behind at 21 m/s), no option stays clear: an emergency."""
+    grid = scene(15.0, [V(1, 20.0, 10.0), V(1, -10.0, 21.0)])
+    assert safe_set(grid) == set()
+    _, d = decide(grid, prefer(DEC2))
+    assert d.emergency[0]
+
+
+# -- 15 % position noise -------------------------------------------------------------------------
+
+
+def test_position_noise_makes_a_marginal_gap_unsafe():
+    """7 m behind a car 2 m/s slower: keeping speed clears it by the plan's margin when the
+    positions are exact; with +-15 % noise the car may be up to 15 % nearer, and it does not."""
+    grid = scene(15.0, [V(1, 12.0, 13.0)])
+    assert KEEP in safe_set(grid, road(), CFG.plan_margin_m)
+    assert KEEP not in safe_set(grid, road(noise=0.15), CFG.plan_margin_m)
+    assert decide(grid, prefer(KEEP, DEC1), road())[0] == KEEP
+    chosen, d = decide(grid, prefer(KEEP, DEC1), road(noise=0.15))
+    assert chosen == DEC1 and d.intervened[0]
+
+
+@pytest.mark.parametrize("front", [30.4, 62.0, -12.3, -40.7])
+@pytest.mark.parametrize("error", [-0.15, -0.07, 0.0, 0.15])
+def test_noisy_extent_contains_the_true_vehicle(front, error):
+    """A front at d shown at d (1 + e), |e| <= 15 % (as our simulator draws it): the sensed
+    extent still contains where the vehicle really is."""
+    grid = build_grid(1, 0.0, 15.0, [V(2, front * (1 + error), 14.0)])
+    seen = sensed_vehicles(grid, DRIVING, 0.15)
+    assert len(seen) == 1
+    _, rear, end, speed = seen[0]
+    assert rear <= front - 5.0 and front <= end and speed == pytest.approx(14.0)
+    # Without the error bound the shown position is all the supervisor believes.
+    if abs(error) >= 0.07:
+        _, rear0, end0, _ = sensed_vehicles(grid, DRIVING, 0.0)[0]
+        assert not (rear0 <= front - 5.0 and front <= end0)
+
+
+# -- a speed limit below 21 m/s ------------------------------------------------------------------
+
+
+def test_speed_limit_no_acceleration_past_it():
+    grid = scene(13.0)
+    q = prefer(ACC2, ACC1, KEEP)
+    assert decide(grid, q, road())[0] == ACC2  # no limit: the network's choice
+    assert decide(grid, q, road(limit=15.0))[0] == ACC2  # exactly on the limit is lawful
+    assert decide(grid, q, road(limit=14.5))[0] == ACC1
+    chosen, d = decide(grid, q, road(limit=13.89))  # the grid network's 50 km/h
+    assert chosen == KEEP and d.intervened[0]
+
+
+def test_speed_limit_above_it_the_supervisor_brakes():
+    """17.9 m/s on a 13.89 m/s road (what the plain policy drove on the grid network): only the
+    hardest high-level brake is left, whatever the network prefers."""
+    grid = scene(17.9)
+    chosen, d = decide(grid, prefer(ACC2, KEEP, LEFT, DEC1), road(limit=13.89))
+    assert chosen == DEC2 and d.intervened[0] and not d.emergency[0]
+    assert decide(grid, prefer(KEEP), road(limit=20.0))[0] == KEEP
+
+
+def test_speed_limit_holds_on_real_grids():
+    """Many scenes of our simulator at 1 veh./s, a network that always wants to accelerate and
+    a 15 m/s limit: no decision takes the ego past the limit from at or below it."""
+    n = 64
+    batch = FreewayBatch(n, TrafficConfig(entry_interval_s=1.0))
+    batch.load_seeded(range(n), 3, range(n))
+    grids = np.concatenate([batch.step(np.full(n, KEEP)).obs for _ in range(3)])
+    speeds = grids[:, DRIVING.grid.tiles + DRIVING.grid.behind_m - 1].astype(np.float64)
+    q = np.tile(RECKLESS, (len(grids), 1))
+    plain = masked_argmax(q, feasible_actions(grids))
+    limit = 15.0
+    ctx = road(len(grids), limit=limit)
+    actions = supervise(grids, q, ctx, CFG, DRIVING).actions
+    accel = np.where(actions == EMERGENCY_BRAKE, -1.0, ACCELERATION_MPS2[actions % 7])
+    below = speeds <= limit
+    assert below.sum() > 100
+    assert np.all(speeds[below] + accel[below] <= limit + 1e-3)
+    assert np.any(speeds[below] + ACCELERATION_MPS2[plain[below]] > limit)  # it would
+
+
+# -- a lane that ends ----------------------------------------------------------------------------
+
+
+def test_lane_extent_reads_where_a_lane_ends():
+    grid = scene(15.0, road_mask=lane_end_mask([1], 20))
+    ext = lane_extent(grid[0])
+    assert ext[1, 1] == 20.0 and ext[1, 0] == -np.inf
+    assert np.all(np.isinf(ext[[0, 2]])) and ext[0, 1] == np.inf
+    # A row without road beside the ego has an empty span.
+    edge = lane_extent(scene(15.0, ego_lane=2)[0])
+    assert edge[0, 0] > edge[0, 1]
+
+
+def test_lane_that_ends_change_lanes():
+    """The ego's lane ends 20 m ahead at 15 m/s: no in-lane action stops in time, changing
+    lanes does; the network wants to keep going."""
+    grid = scene(15.0, road_mask=lane_end_mask([1], 20))
+    ok = safe_set(grid, margin_m=CFG.plan_margin_m)
+    assert not ok & set(IN_LANE) and {LEFT, RIGHT} <= ok
+    assert decide(grid, prefer(KEEP, LEFT, RIGHT))[0] == LEFT
+    # The route does not continue on the left: the right it is.
+    no_left = np.ones((1, 7), dtype=bool)
+    no_left[0, LEFT] = False
+    assert decide(grid, prefer(KEEP, LEFT, RIGHT), road(mask=no_left))[0] == RIGHT
+    # 60 m ahead there is time to keep going a second and change later.
+    far = scene(15.0, road_mask=lane_end_mask([1], 60))
+    assert decide(far, prefer(KEEP, LEFT))[0] == KEEP
+
+
+def test_road_that_ends_brake():
+    """Every lane ends 40 m ahead: keeping speed drives off the road; braking stops before."""
+    grid = scene(15.0, road_mask=lane_end_mask([0, 1, 2], 40))
+    ok = safe_set(grid, margin_m=CFG.plan_margin_m)
+    assert not ok & {KEEP, ACC1, ACC2, LEFT, RIGHT} and {DEC1, DEC2} <= ok
+    chosen, d = decide(grid, prefer(KEEP, ACC1, LEFT, DEC2))
+    assert chosen == DEC2 and d.intervened[0]
+    open_road = scene(15.0)
+    assert decide(open_road, prefer(KEEP, DEC2))[0] == KEEP
+
+
+# -- the lane-change margin ----------------------------------------------------------------------
+
+
+def test_lane_change_margin():
+    grid = scene(15.0)
+    q = np.zeros((1, 7))
+    q[0, KEEP] = 10.0
+    q[0, LEFT] = 10.0 + CFG.lane_change_margin - 0.1
+    chosen, d = decide(grid, q)
+    assert chosen == KEEP and d.proposed[0] == LEFT and d.intervened[0]
+    assert decide(grid, q, cfg=ShieldConfig(lane_change_margin=0.0))[0] == LEFT
+    q[0, LEFT] = 10.0 + CFG.lane_change_margin + 0.1
+    assert decide(grid, q)[0] == LEFT
+
+
+def test_lane_change_margin_is_over_the_best_safe_in_lane_action():
+    """Keeping is unsafe (10 m behind a braking leader), braking hard and both changes are
+    safe: the change must beat the hard brake's Q by the margin, not keep's."""
+    grid = scene(15.0, [V(1, 15.0, 15.0)])
+    braking = road(decel=SUMO_DECEL)
+    ok = safe_set(grid, braking, CFG.plan_margin_m)
+    assert KEEP not in ok and {DEC2, LEFT} <= ok
+    q = np.full((1, 7), -50.0)
+    q[0, KEEP], q[0, LEFT], q[0, DEC2] = 20.0, 12.0, 8.0  # left gains 4 over the safe brake
+    assert decide(grid, q, braking)[0] == DEC2
+    q[0, DEC2] = 6.0  # now it gains 6
+    assert decide(grid, q, braking)[0] == LEFT
+
+
+# -- what the grid tells: sensed vehicles --------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "vehicle",
+    [V(1, 20.3, 14.5), V(1, 20.0, 14.5), V(2, 55.75, 12.25), V(0, -30.6, 16.5), V(2, -0.4, 15.5)],
+    ids=lambda v: f"lane{v.lane}@{v.front_m}",
+)
+def test_sensed_vehicles_read_back_within_a_tile(vehicle):
+    grid = build_grid(1, 0.0, 15.0, [vehicle])
+    seen = sensed_vehicles(grid, DRIVING)
+    assert seen.shape == (1, 4)
+    row, rear, end, speed = seen[0]
+    true_rear, true_front = vehicle.front_m - vehicle.length_m, vehicle.front_m
+    assert row == 2 - vehicle.lane and speed == vehicle.speed_mps
+    assert rear <= true_rear < rear + 1.0
+    assert end - 1.0 < true_front <= end
+
+
+def test_sensed_vehicles_exclude_the_ego():
+    assert sensed_vehicles(scene(15.0)[0], DRIVING).shape == (0, 4)
+
+
+def test_partly_hidden_vehicle_is_stretched_under_the_paint():
+    """A car whose front 3 m lie under a faster one painted over it shows 2 tiles: its extent
+    is stretched under the other's paint, so it still contains the car."""
+    slow, fast = V(2, 20.3, 14.0), V(2, 22.6, 16.0)
+    seen = sensed_vehicles(build_grid(1, 0.0, 15.0, [slow, fast]), DRIVING)
+    hidden = seen[seen[:, 3] == 14.0][0]
+    assert hidden[2] - hidden[1] > 5.0  # the run itself is 2 m
+    assert hidden[1] <= 15.3 and 20.3 <= hidden[2]
+
+
+def test_vehicle_with_one_tile_hidden_is_still_contained():
+    slow, fast = V(2, 20.3, 14.0), V(2, 25.1, 16.0)  # the fast one's rear at 20.1 covers 20..21
+    seen = sensed_vehicles(build_grid(1, 0.0, 15.0, [slow, fast]), DRIVING)
+    hidden = seen[seen[:, 3] == 14.0][0]
+    assert hidden[1] <= 15.3 and 20.3 <= hidden[2]
+
+
+# -- what earlier grids tell: the tracker --------------------------------------------------------
+
+
+def test_carry_forward_moves_each_vehicle_at_its_speed():
+    vehicles = np.array([[0.0, 10.0, 15.0, 20.0], [1.0, -20.0, -15.0, 11.0]])
+    # The ego kept 15 m/s: the left car gains 5 m, the one behind loses 4.
+    out = carry_forward(vehicles, KEEP, 15.0, 15.0, 1.0)
+    np.testing.assert_allclose(out, [[0, 15, 20, 20], [1, -24, -19, 11]])
+    # The ego braked in emergency from 15 to 11 (13 m): rows unchanged.
+    out = carry_forward(vehicles, EMERGENCY_BRAKE, 15.0, 11.0, 1.0)
+    np.testing.assert_allclose(out, [[0, 17, 22, 20], [1, -22, -17, 11]])
+    # The ego went left: the left car is now in its row, the one in its row on its right.
+    out = carry_forward(vehicles, LEFT, 15.0, 15.0, 1.0)
+    assert out[:, 0].tolist() == [1.0, 2.0]
+    # ... and right: the left car is two rows away, out of the grid.
+    assert carry_forward(vehicles, RIGHT, 15.0, 15.0, 1.0)[:, 0].tolist() == [0.0]
+
+
+def ghost_scene():
+    """Two cars in the left lane, 17 m/s behind 12 m/s, the ego at 12 keeping its speed; one
+    second on the fast one has caught up and lies exactly under the slow one's paint."""
+    before = [V(2, -20.0, 17.0), V(2, -15.0, 12.0)]
+    after = [V(2, -15.0, 17.0), V(2, -15.0, 12.0)]  # the slow one painted over the fast one
+    return scene(12.0, before), scene(12.0, after)
+
+
+def test_tracker_keeps_a_hidden_vehicle_as_a_ghost():
+    g0, g1 = ghost_scene()
+    s0, s1 = sensed_vehicles(g0[0], DRIVING), sensed_vehicles(g1[0], DRIVING)
+    assert len(s0) == 2 and len(s1) == 1  # the fast one is not in the second grid
+    tracked = track(s1, carry_forward(s0, KEEP, 12.0, 12.0, 1.0), g1[0], DRIVING)
+    assert len(tracked) == 2
+    ghost = tracked[tracked[:, 3] == 17.0][0]
+    assert ghost[0] == 0 and ghost[1] <= -20.0 and ghost[2] >= -15.0
+    # The ghost is what makes the change left unsafe (the grid alone says it is safe).
+    assert LEFT in safe_set(g1)
+    ok, _ = safety(g1, road(), CFG, DRIVING, 0.0, [tracked])
+    assert not ok[0, LEFT]
+    # Where the tiles they must cover are free, they have left: no ghosts.
+    empty = scene(12.0)
+    pred = carry_forward(s0, KEEP, 12.0, 12.0, 1.0)
+    assert len(track(sensed_vehicles(empty[0], DRIVING), pred, empty[0], DRIVING)) == 0
+
+
+def test_shielded_policy_remembers_the_hidden_vehicle():
+    """The same two grids through ShieldedPolicy: after the first it knows the fast car is
+    under the slow one's paint and refuses the change left the network wants; the stateless
+    supervisor (what the service answers) on the second grid alone takes it."""
+    g0, g1 = ghost_scene()
+    base = FixedQ(prefer(KEEP)[0], prefer(LEFT, KEEP)[0], prefer(LEFT, KEEP)[0])
+    policy = ShieldedPolicy(base)
+    policy.start(np.ones(1, dtype=bool), {})
+    assert policy.act(g0).tolist() == [KEEP]
+    assert policy.act(g1).tolist() == [KEEP]
+    assert policy.last_decision.proposed.tolist() == [LEFT]
+    assert policy.decide(g1).actions.tolist() == [LEFT]
+    # A new episode forgets: the first grid of it is taken on its own.
+    policy.start(np.ones(1, dtype=bool), {})
+    assert policy.act(g1).tolist() == [LEFT]
+
+
+def test_tracker_narrows_a_vehicle_over_two_steps():
+    """A car 0.4 m/s faster than the ego, its front at 20.3: the grid bounds it to 6 m; the
+    prediction from the last grid intersected with the new one narrows it, step by step, and
+    it always contains the car."""
+    fronts = [20.3, 20.7, 21.1]
+    widths, vehicles = [], None
+    for k, front in enumerate(fronts):
+        grid = build_grid(1, 0.0, 15.0, [V(2, front, 15.4)])
+        sensed = sensed_vehicles(grid, DRIVING)
+        if k == 0:
+            vehicles = sensed
+        else:
+            vehicles = track(sensed, carry_forward(vehicles, KEEP, 15.0, 15.0, 1.0), grid)
+        assert len(vehicles) == 1
+        _, rear, end, _ = vehicles[0]
+        assert rear <= front - 5.0 + 1e-9 and front <= end + 1e-9
+        widths.append(end - rear)
+    assert widths[0] == pytest.approx(6.0)
+    assert widths[0] > widths[1] > widths[2] >= 5.0
+    np.testing.assert_allclose(widths, [6.0, 5.6, 5.4], atol=1e-9)
+
+
+# -- ShieldedPolicy's counts ---------------------------------------------------------------------
+
+
+def test_counts_per_slot_start_and_finish():
+    """Three slots: a cut-in the network wants (an intervention), an open road (none), a
+    braking leader too close on one lane (an emergency, braked)."""
+    grids = np.concatenate(
+        [scene(15.0, [V(2, 6.0, 15.0)]), scene(15.0), one_lane(15.0, [V(0, 13.0, 15.0)])]
+    )
+    ctx = RoadContext(np.full(3, np.inf), np.array([np.nan, np.nan, SUMO_DECEL]), np.zeros(3))
+    policy = ShieldedPolicy(FixedQ(prefer(LEFT, KEEP)[0]))
+    policy.start(np.ones(3, dtype=bool), {})
+    for _ in range(2):
+        actions = policy.act(grids, ctx)
+        assert actions.tolist() == [KEEP, LEFT, EMERGENCY_BRAKE]
+    assert policy.finish(0) == {"interventions": 2, "emergencies": 0, "emergency_brakes": 0}
+    assert policy.finish(1) == {"interventions": 0, "emergencies": 0, "emergency_brakes": 0}
+    assert policy.finish(2) == {"interventions": 2, "emergencies": 2, "emergency_brakes": 2}
+    policy.start(np.array([False, False, True]), {})  # slot 2 starts a new episode
+    assert policy.finish(2) == {"interventions": 0, "emergencies": 0, "emergency_brakes": 0}
+    assert policy.finish(0)["interventions"] == 2  # the others keep counting
+    assert policy.finish(7) == {"interventions": 0, "emergencies": 0, "emergency_brakes": 0}
+
+
+# -- closed loop in our simulator ----------------------------------------------------------------
+
+
+def drive(policy, interval: float, seed: int, episodes) -> np.ndarray:
+    """Whole 60 s episodes of our simulator; which of them collided."""
+    n = len(episodes)
+    batch = FreewayBatch(n, TrafficConfig(entry_interval_s=interval))
+    batch.load_seeded(range(n), seed, episodes)
+    obs, alive = batch.observe(), np.ones(n, dtype=bool)
+    if hasattr(policy, "start"):
+        policy.start(np.ones(n, dtype=bool), {})
+    for _ in range(DRIVING.horizon_steps):
+        res = batch.step(policy.act(obs))
+        obs, alive = res.obs, alive & ~res.terminated
+    return ~alive
+
+
+class Plain:
+    def __init__(self, q):
+        self.q = q
+
+    def act(self, grids):
+        return masked_argmax(np.tile(self.q, (len(grids), 1)), feasible_actions(grids))
+
+
+def test_supervisor_keeps_a_reckless_network_collision_free():
+    """16 scenarios at 1 veh./2 s: a network that only ever accelerates collides in every one;
+    under the supervisor (tracker included) in none."""
+    episodes = range(16)
+    assert drive(Plain(RECKLESS), 2.0, 0, episodes).all()
+    assert not drive(ShieldedPolicy(FixedQ(RECKLESS)), 2.0, 0, episodes).any()
+
+
+def test_fallback_never_accelerates_into_a_leader():
+    """2.21 m behind a car as fast as the ego (not a collision; the gap opens): keeping speed
+    is fine, and accelerating is a crash. The network wants to accelerate."""
+    grid = scene(13.0, [V(1, 7.21, 13.01)])
+    chosen, _ = decide(grid, RECKLESS[None])
+    assert ACCELERATION_MPS2[chosen % 7] <= 0 or chosen == EMERGENCY_BRAKE
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="safety asks for a continuation clear for horizon_s seconds only, so a first option "
+    "judged safe may lead, one step on with the others exactly where predicted, to a state "
+    "from which no option stays clear for the horizon (no recursive feasibility)",
+)
+def test_a_safe_option_leaves_a_safe_option_next_step():
+    """Our simulator (known futures), exact positions: the ego at 14 m/s in the left lane, 2.5 m
+    behind a car at 12.93, one at 12.96 alongside on its right, a faster one (14.99) coming
+    from behind. Braking hard is judged safe; one second after braking hard, nothing is."""
+    before = [V(2, 7.47, 12.93), V(1, -4.07, 12.96), V(2, -23.69, 14.99), V(1, 6.58, 16.33)]
+    g0 = scene(14.0, before, ego_lane=2)
+    ok, _ = safety(g0, road(), CFG, DRIVING, 0.0, [truth(before, 2)])
+    assert ok[0, DEC2]
+    moved = 14.0 - 1.0  # 1 s at -2 m/s^2 from 14 m/s
+    after = [V(v.lane, v.front_m + v.speed_mps - moved, v.speed_mps) for v in before]
+    g1 = scene(12.0, after, ego_lane=2)
+    ok, depth = safety(g1, road(), CFG, DRIVING, 0.0, [truth(after, 2)])
+    assert ok[0].any(), f"nothing safe one step later; best depth {depth[0].max()}"
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="the horizon without recursive feasibility (the xfail above) in closed loop: seed 0 "
+    "at 1 veh./s, episode 8 still collides; episodes 5 and 11 collided before the 5-tile run "
+    "was stretched and the fallback broke ties by the grid's middle reading",
+)
+def test_supervisor_collision_free_where_it_now_collides():
+    """Seed 0 at 1 veh./s, episodes 5 and 8, and seed 1 at 1 veh./2 s, episode 11 (train
+    stream), under the reckless network: each collides under the supervisor today."""
+    policy = ShieldedPolicy(FixedQ(RECKLESS))
+    collided = np.concatenate(
+        [drive(policy, 1.0, 0, [5, 8]), drive(ShieldedPolicy(FixedQ(RECKLESS)), 2.0, 1, [11])]
+    )
+    assert not collided.any(), f"collided: {collided.tolist()}"
