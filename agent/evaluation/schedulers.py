@@ -274,15 +274,9 @@ class _Processes:
         self._retire(s, kill)
         if why is None:  # it said nothing: it died before it could (likely a main guard missing)
             why, self._hint = f"exit code {s.proc.exitcode}", MAIN_GUARD_HINT
-        i = self.slots.index(s)
-        if s.failed_starts + 1 < self._attempts:
-            self.slots[i] = self._spawn(s.failed_starts + 1)
-            return
-        del self.slots[i]
-        self.given_up.append(why)
-        if not self.slots:
-            n = len(self.given_up)
-            raise WorkerStartError(_start_error(n, self._attempts, self.given_up, self._hint))
+        _restart_or_give_up(
+            self.slots, s, why, self._attempts, self.given_up, self._spawn, self._hint
+        )
 
     def close(self) -> None:
         for s in self.slots:
@@ -306,6 +300,27 @@ MAIN_GUARD_HINT = (
     'batch under `if __name__ == "__main__":`, as each worker process imports the main module '
     "again (multiprocessing's spawn)"
 )
+
+
+def _restart_or_give_up(
+    places: list[Any],
+    place: Any,
+    why: str,
+    attempts: int,
+    given_up: list[str],
+    spawn: Callable[[int], Any],
+    hint: str = "",
+) -> None:
+    """A worker that failed to start: another in its place, or (after ``attempts`` in a row)
+    the place given up; none left is a :class:`WorkerStartError`. Both pools' rule."""
+    i = places.index(place)
+    if place.failed_starts + 1 < attempts:
+        places[i] = spawn(place.failed_starts + 1)
+        return
+    del places[i]
+    given_up.append(why)
+    if not places:
+        raise WorkerStartError(_start_error(len(given_up), attempts, given_up, hint))
 
 
 def _start_error(workers: int, attempts: int, why: Sequence[str], hint: str = "") -> str:
@@ -469,15 +484,7 @@ class _Actors:
         import ray
 
         ray.kill(p.actor)
-        i = self.places.index(p)
-        if p.failed_starts + 1 < self._attempts:
-            self.places[i] = self._spawn(p.failed_starts + 1)
-            return
-        del self.places[i]
-        self.given_up.append(why)
-        if not self.places:
-            n = len(self.given_up)
-            raise WorkerStartError(_start_error(n, self._attempts, self.given_up))
+        _restart_or_give_up(self.places, p, why, self._attempts, self.given_up, self._spawn)
 
     def close(self) -> None:
         import ray
