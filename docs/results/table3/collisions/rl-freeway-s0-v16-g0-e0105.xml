@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-16T20:18:32.140837+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-19T00:45:36.576549+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-6nb1f8t8/freeway-sumo-htrv98kz/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-6nb1f8t8/freeway-sumo-htrv98kz/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-rgdq15mr/freeway-sumo-5sawfgix/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-rgdq15mr/freeway-sumo-5sawfgix/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
-        <collision-output value="docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0105.xml"/>
+        <collision-output value="/work/main/docs/results/table3/collisions/rl-freeway-s0-v16-g0-e0105.xml"/>
     </output>
 
     <time>
