@@ -156,11 +156,14 @@ def test_table3_end_to_end(tmp_path, model_path):
         timeout=300,
     )
     rows = _rows(out)
-    assert len(rows) == 12
+    assert len(rows) == 16  # rl, rl-shield and SUMO's two drivers, 4 conditions
     assert {r["condition"]["net"] for r in rows} == {"freeway.net.xml"}
+    shielded = [r for r in rows if r["policy"] == "rl-shield"]
+    assert len(shielded) == 4 and all("interventions_per_episode" in r for r in shielded)
     assert all(r["lane_changes"] == 0 for r in rows if r["policy"] == "sumo-manual")
     assert (out / "table3.png").stat().st_size > 0
     # sumo-manual never crashes; no collision in 3 episodes still allows 56.1 % (Wilson).
-    assert "| sumo-manual | 18 | 0 | 3 | 0.0 (0.0-56.1) | 0.00 |" in (out / "table.md").read_text()
+    manual = "| sumo-manual | 18 | 0 | 3 | 0.0 (0.0-56.1) | 0.0 | 0.00 |"
+    assert manual in (out / "table.md").read_text()
     traj = json.loads(next((out / "trajectories").glob("rl-*.json")).read_text())
     assert traj["header"]["delta"] == "gap" and traj["steps"][0]["ego"]["action"] is not None
