@@ -42,6 +42,8 @@ ACTION_NAMES: tuple[str, ...] = (
 ACCELERATION_MPS2 = np.array([0.0, 0.0, 1.0, 2.0, -1.0, -2.0, 0.0])
 #: Lane index change, indexed by action: left is +1 because SUMO counts lanes from the right.
 LANE_DELTA = np.array([1, -1, 0, 0, 0, 0, 0])
+#: The hardest brake of the 7 (m/s^2, positive).
+MAX_BRAKE_MPS2 = float(-ACCELERATION_MPS2.min())
 
 #: The supervisor's emergency brake (``rl-shield``), beyond the paper's 7: index 7, taken only
 #: when no high-level action is safe. Both simulators carry it out; the network never outputs it.

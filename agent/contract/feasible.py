@@ -11,7 +11,7 @@ are learned from few samples.
 
 import numpy as np
 
-from agent.contract.actions import ACCELERATION_MPS2, LANE_DELTA, Action
+from agent.contract.actions import ACCELERATION_MPS2, EMERGENCY_BRAKE, LANE_DELTA, Action
 from agent.contract.config import DrivingConfig
 
 _DEFAULT = DrivingConfig()
@@ -37,15 +37,26 @@ def feasible_mask(
     return feasible
 
 
-def _front_tile(cfg: DrivingConfig) -> int:
-    """Index of the first tile ahead of the ego's front (the ego covers the tiles before it)."""
+def applied_actions(actions: np.ndarray, feasible: np.ndarray) -> np.ndarray:
+    """The actions (N,) as carried out under ``feasible`` (N, 7): an infeasible one acts as
+    keep; the supervisor's emergency brake always acts. Both simulators apply this."""
+    actions = np.asarray(actions, dtype=np.int64)
+    emergency = actions == EMERGENCY_BRAKE
+    high_level = np.where(emergency, KEEP, actions)
+    ok = np.take_along_axis(np.asarray(feasible), high_level[:, None], axis=1)[:, 0]
+    return np.where(emergency | ok, actions, KEEP)
+
+
+def front_tile(cfg: DrivingConfig = _DEFAULT) -> int:
+    """Index of the first tile ahead of the ego's front (the ego covers the tiles before it);
+    a tile's distance from the ego's front is (its index - this) tile lengths."""
     return int(round(cfg.grid.behind_m / cfg.grid.tile_m))
 
 
 def ego_tile(cfg: DrivingConfig = _DEFAULT) -> int:
     """Flat index, in a (525,) grid, of the tile that carries the ego's speed: the one just
     behind its front in the middle row, which the ego is painted over."""
-    return cfg.grid.tiles + _front_tile(cfg) - 1
+    return cfg.grid.tiles + front_tile(cfg) - 1
 
 
 def ego_speed(grids: np.ndarray, cfg: DrivingConfig = _DEFAULT) -> np.ndarray:
@@ -60,7 +71,7 @@ def feasible_actions(grids: np.ndarray, cfg: DrivingConfig = _DEFAULT) -> np.nda
     """
     spec = cfg.grid
     g = np.asarray(grids).reshape(-1, spec.rows, spec.tiles)
-    front = _front_tile(cfg)
+    front = front_tile(cfg)
     rear = max(front - int(np.ceil(cfg.vehicle_length_m / spec.tile_m)), 0)
     beside = g[:, :, rear:front]  # the tiles alongside the ego, each row
     road = ~np.any(beside == spec.off_road_value, axis=2)  # (N, 3): row 0 left, row 2 right

@@ -53,10 +53,11 @@ def rollout(
     live = (index >= first_episode) & (index < last)
     ended: list[EpisodeEnd] = []
     finish = getattr(policy, "finish", None)  # a policy's own counts of a slot's episode
-    road = RoadContext.from_info(info, env.num_envs)
+    # The road beyond the grid, kept only for a policy that reads it (rl-shield).
+    road = RoadContext.from_info(info, env.num_envs) if _reads_road(policy) else None
     while len(ended) < episodes:
         obs, _, terminated, truncated, info = env.step(_act(policy, obs, road))
-        road = road.updated(info)
+        road = None if road is None else road.updated(info)
         done = (terminated | truncated) & live
         final = info.get("final_info", info)
         now = [
@@ -80,19 +81,21 @@ def rollout(
                 mask[i] = True
                 fresh, info = env.reset(options={"reset_mask": mask, "episode": next_episode})
                 obs[i] = fresh[i]
-                road = road.updated(info)
+                road = None if road is None else road.updated(info)
                 _started(index, info, policy, last)
                 live[i] = True
                 next_episode += 1
     return ended
 
 
-def _act(policy: Policy, obs: np.ndarray, road: RoadContext) -> np.ndarray:
+def _reads_road(policy: Policy) -> bool:
+    return bool(getattr(policy, "reads_road", False))
+
+
+def _act(policy: Policy, obs: np.ndarray, road: RoadContext | None) -> np.ndarray:
     """The policy's actions; one that reads the road beyond the grid (``rl-shield``) gets the
     env's :class:`RoadContext`."""
-    if getattr(policy, "reads_road", False):
-        return policy.act(obs, road)
-    return policy.act(obs)
+    return policy.act(obs) if road is None else policy.act(obs, road)
 
 
 def _started(index: np.ndarray, info: dict, policy: Policy, last: int) -> None:

@@ -25,8 +25,8 @@ import numba
 import numpy as np
 
 from agent.contract import ACCELERATION_MPS2, LANE_DELTA, Action, DrivingConfig
-from agent.contract.actions import EMERGENCY_BRAKE, EMERGENCY_DECEL_MPS2
-from agent.contract.feasible import SPEED_SLACK_MPS, ego_speed, feasible_actions
+from agent.contract.actions import EMERGENCY_BRAKE, EMERGENCY_DECEL_MPS2, MAX_BRAKE_MPS2
+from agent.contract.feasible import SPEED_SLACK_MPS, ego_speed, feasible_actions, front_tile
 from agent.contract.road import RoadContext
 from agent.policy.policies import QPolicy, masked_argmax
 from agent.policy.tracking import carry_forward, track
@@ -69,6 +69,10 @@ class ShieldConfig:
     #: every position its tiles allow (up to a tile more than its length).
     tile_slack_m: float = 0.0
 
+    def __post_init__(self) -> None:
+        if not 1 <= self.horizon_s <= 120:  # the search's table holds depths as int8
+            raise ValueError(f"horizon_s must be 1 to 120 s, got {self.horizon_s}")
+
 
 @dataclass(frozen=True)
 class Decision:
@@ -77,8 +81,12 @@ class Decision:
     actions: np.ndarray  # (N,) 0..7
     proposed: np.ndarray  # (N,) the network's best feasible action
     safe: np.ndarray  # (N, 8) which first options have a collision-free continuation
-    intervened: np.ndarray  # (N,) the choice differs from the proposal
     emergency: np.ndarray  # (N,) no high-level action was safe
+
+    @property
+    def intervened(self) -> np.ndarray:
+        """(N,) the choice differs from the proposal."""
+        return self.actions != self.proposed
 
 
 class SupervisorCounts:
@@ -148,18 +156,18 @@ class ShieldedPolicy:
         n = len(grids)
         ctx = context or RoadContext.open_road(n)
         self._grow(n)
-        vehicles = [self._vehicles(i, grids[i], ctx) for i in range(n)]
+        speeds = ego_speed(grids, self.driving)
+        vehicles = [self._vehicles(i, grids[i], float(speeds[i]), ctx) for i in range(n)]
         decision = supervise(
             grids, self.base.q_values(grids), ctx, self.cfg, self.driving, vehicles
         )
         self.last_decision = decision
-        speeds = ego_speed(grids, self.driving)
         for i in range(n):
             self._memory[i] = (vehicles[i], int(decision.actions[i]), float(speeds[i]))
         self.counts.add(decision.actions, decision.proposed, decision.emergency)
         return decision.actions
 
-    def _vehicles(self, slot: int, grid: np.ndarray, ctx: RoadContext) -> np.ndarray:
+    def _vehicles(self, slot: int, grid: np.ndarray, now: float, ctx: RoadContext) -> np.ndarray:
         """The slot's sensed vehicles, and, where the others keep their speed, the ghosts of
         those its last grid showed and this one hides (:mod:`agent.policy.tracking`)."""
         sensed = sensed_vehicles(grid, self.driving, float(ctx.position_error[slot]))
@@ -167,7 +175,6 @@ class ShieldedPolicy:
         if memory is None or not np.isnan(ctx.others_decel_mps2[slot]):
             return sensed
         before, action, speed_before = memory
-        now = float(ego_speed(grid[None], self.driving)[0])
         predicted = carry_forward(before, action, speed_before, now, self.driving.step_s)
         return track(sensed, predicted, grid, self.driving)
 
@@ -214,6 +221,10 @@ def supervise(
     if ctx.action_mask is not None:
         feasible &= ctx.action_mask[:, : feasible.shape[1]]
     proposed = masked_argmax(q, feasible)
+    if vehicles is None:  # read once for the passes below
+        spec = driving.grid
+        g = grids.reshape(n, spec.rows, spec.tiles)
+        vehicles = [sensed_vehicles(g[i], driving, ctx.position_error[i]) for i in range(n)]
     strict, _ = safety(grids, ctx, cfg, driving, cfg.plan_margin_m, vehicles)
     relaxed, depth = safety(grids, ctx, cfg, driving, 0.0, vehicles)
     permitted = feasible & _lawful(grids, ctx, driving)
@@ -225,9 +236,8 @@ def supervise(
     if emergency.any():  # the grid's middle reading, to break the fallback's ties
         rows = np.flatnonzero(emergency)
         middle = replace(cfg, tile_slack_m=-0.5 * driving.grid.tile_m)
-        subset = None if vehicles is None else [vehicles[i] for i in rows]
-        road = _rows(ctx, rows)
-        hopeful[rows] = safety(grids[rows], road, middle, driving, 0.0, subset)[1]
+        subset = [vehicles[i] for i in rows]
+        hopeful[rows] = safety(grids[rows], _rows(ctx, rows), middle, driving, 0.0, subset)[1]
     actions = np.empty(n, dtype=np.int64)
     changes = LANE_DELTA != 0
     for i in range(n):
@@ -242,7 +252,7 @@ def supervise(
                 best = stay
         actions[i] = best
     safe = strict | relaxed
-    return Decision(actions, proposed, safe, actions != proposed, emergency)
+    return Decision(actions, proposed, safe, emergency)
 
 
 def _fallback(depth: np.ndarray, hopeful: np.ndarray, q: np.ndarray, permitted: np.ndarray) -> int:
@@ -272,8 +282,9 @@ def _lawful(grids: np.ndarray, ctx: RoadContext, driving: DrivingConfig) -> np.n
     limit = ctx.speed_limit_mps[:, None]
     ok = v_next <= limit + SPEED_SLACK_MPS
     above = (v[:, None] > limit + SPEED_SLACK_MPS)[:, 0]
-    ok[above] = v_next[above] <= (v[above] - 2.0 * driving.step_s)[:, None] + SPEED_SLACK_MPS
-    ok[above, int(Action.KEEP)] |= v[above] < 2.0 * driving.step_s
+    hardest = MAX_BRAKE_MPS2 * driving.step_s
+    ok[above] = v_next[above] <= (v[above] - hardest)[:, None] + SPEED_SLACK_MPS
+    ok[above, int(Action.KEEP)] |= v[above] < hardest
     return ok
 
 
@@ -292,12 +303,15 @@ def safety(
     g = np.asarray(grids, dtype=np.float32).reshape(-1, spec.rows, spec.tiles)
     n = len(g)
     depth = np.zeros((n, _OPTIONS), dtype=np.int64)
-    front = int(round(spec.behind_m / spec.tile_m))
+    front = front_tile(driving)
     for i in range(n):
         braking = not np.isnan(ctx.others_decel_mps2[i])
-        seen = sensed_vehicles(g[i], driving, ctx.position_error[i]) if vehicles is None else None
+        if vehicles is None:
+            seen = sensed_vehicles(g[i], driving, ctx.position_error[i])
+        else:
+            seen = vehicles[i]
         depth[i, _SEARCH_ORDER] = _first_options(
-            seen if vehicles is None else vehicles[i],
+            seen,
             lane_extent(g[i], driving),
             float(g[i, 1, front - 1]),
             cfg,
@@ -325,7 +339,7 @@ def sensed_vehicles(
     grid (docs/shield.md).
     """
     spec = driving.grid
-    front = int(round(spec.behind_m / spec.tile_m))
+    front = front_tile(driving)
     ego_len = int(np.ceil(driving.vehicle_length_m / spec.tile_m))
     g = np.asarray(grid, dtype=np.float64).reshape(spec.rows, spec.tiles).copy()
     g[1, front - ego_len : front] = 0.0  # the ego
@@ -362,7 +376,7 @@ def lane_extent(grid: np.ndarray, driving: DrivingConfig = _DEFAULT) -> np.ndarr
     (the road goes on beyond what is sensed) and an empty span for a row with no road beside
     the ego."""
     spec = driving.grid
-    front = int(round(spec.behind_m / spec.tile_m))
+    front = front_tile(driving)
     off = np.asarray(grid).reshape(spec.rows, spec.tiles) == spec.off_road_value
     out = np.empty((spec.rows, 2))
     for row in range(spec.rows):
@@ -374,6 +388,13 @@ def lane_extent(grid: np.ndarray, driving: DrivingConfig = _DEFAULT) -> np.ndarr
         out[row, 0] = (behind[-1] + 1 - front) * spec.tile_m if len(behind) else -np.inf
         out[row, 1] = ahead[0] * spec.tile_m if len(ahead) else np.inf
     return out
+
+
+@numba.njit(cache=True)
+def _braked(v, decel, s):
+    """How far a vehicle at speed v gets in s seconds braking at decel until it stops."""
+    stop = v / decel
+    return v * v / (2 * decel) if s >= stop else v * s - 0.5 * decel * s * s
 
 
 @numba.njit(cache=True)
@@ -390,14 +411,11 @@ def _offsets(vehicles, horizon, braking, decel, reaction):
             if not braking:
                 off[k, j] = v * s
             elif leader:
-                stop = v / decel
-                off[k, j] = v * v / (2 * decel) if s >= stop else v * s - 0.5 * decel * s * s
+                off[k, j] = _braked(v, decel, s)
             elif s <= reaction:
                 off[k, j] = v * s
             else:
-                u, stop = s - reaction, v / decel
-                tail = v * v / (2 * decel) if u >= stop else v * u - 0.5 * decel * u * u
-                off[k, j] = v * reaction + tail
+                off[k, j] = v * reaction + _braked(v, decel, s - reaction)
     return off
 
 
@@ -458,7 +476,7 @@ def _survive(t, row, x, v, horizon, rows, extent, off, ends, p, memo):
     pi = int(round(2 * x))
     known = 0 <= ki < memo.shape[2] and 0 <= pi < memo.shape[3]
     if known and memo[t, row, ki, pi] >= 0:
-        return memo[t, row, ki, pi]
+        return int(memo[t, row, ki, pi])
     best = 0
     for option in _SEARCH_ORDER:
         ok, new_row, a = _move(option, row, v, p)
@@ -483,7 +501,8 @@ def _first_options_core(vehicles, ends, v0, horizon, braking, decel, reaction, s
     extent[:, 1] += slack
     off = _offsets(vehicles, horizon, braking, decel, reaction)
     vmax = p[_VMAX]
-    memo = np.full((horizon, 3, int(2 * (vmax + 3)) + 1, int(2 * vmax * horizon) + 3), -1, np.int64)
+    # int8: a depth is at most the horizon; a smaller table to clear on every decision
+    memo = np.full((horizon, 3, int(2 * (vmax + 3)) + 1, int(2 * vmax * horizon) + 3), -1, np.int8)
     out = np.zeros(_OPTIONS, dtype=np.int64)
     for n in range(_OPTIONS):
         option = _SEARCH_ORDER[n]

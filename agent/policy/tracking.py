@@ -19,6 +19,7 @@ import numpy as np
 
 from agent.contract import DrivingConfig
 from agent.contract.actions import EMERGENCY_BRAKE, LANE_DELTA
+from agent.contract.feasible import front_tile
 
 _DEFAULT = DrivingConfig()
 #: A predicted and a sensed vehicle are the same if their speeds agree to this (m/s; a grid
@@ -51,7 +52,7 @@ def track(
     spec = driving.grid
     length = driving.vehicle_length_m
     g = np.asarray(grid).reshape(spec.rows, spec.tiles)
-    front = int(round(spec.behind_m / spec.tile_m))
+    front = front_tile(driving)
     out = sensed.copy()
     matched = np.zeros(len(sensed), dtype=bool)
     ghosts = []

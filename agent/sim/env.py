@@ -235,7 +235,7 @@ class FreewayEnv(gym.Env):
         info = {
             "action_mask": self.action_masks(),
             "episode_index": self._episode,
-            "road": {"position_error": self.batch.traffic.noise},
+            "road": self.road(),
         }
         self._episode += 1
         obs = self.batch.observe()[0]
@@ -249,11 +249,15 @@ class FreewayEnv(gym.Env):
         """The 7 actions' feasibility now (the contract's rule)."""
         return self.batch.action_masks()[0]
 
+    def road(self) -> dict[str, float]:
+        """``info["road"]``: the sensor's error bound, as the vector env gives it."""
+        return {"position_error": self.batch.traffic.noise}
+
     def step(self, action):
         res = self.batch.step(np.array([int(action)]))
         info: dict[str, Any] = {
             "action_mask": self.action_masks(),
-            "road": {"position_error": self.batch.traffic.noise},
+            "road": self.road(),
             "applied_action": int(res.applied[0]),
             "reward_terms": {k: float(v[0]) for k, v in res.terms._asdict().items()},
         }

@@ -12,14 +12,13 @@ import numba
 import numpy as np
 
 from agent.contract import (
-    Action,
     DrivingConfig,
     RewardTerms,
     build_grids,
     step_reward,
 )
-from agent.contract.actions import EMERGENCY_BRAKE, step_acceleration, step_lane_delta
-from agent.contract.feasible import feasible_mask
+from agent.contract.actions import step_acceleration, step_lane_delta
+from agent.contract.feasible import applied_actions, feasible_mask
 from agent.contract.stats import EpisodeStats
 from agent.contract.streams import Stream
 from agent.sim.scenario import Scenario, TrafficConfig, draw_scenario, episode_rng, n_manual
@@ -136,13 +135,8 @@ class FreewayBatch:
         return feasible_mask(self.ego_v, left_ok, right_ok, self.cfg)
 
     def applied_actions(self, actions: np.ndarray) -> np.ndarray:
-        """The actions as carried out: an infeasible one acts as keep; the supervisor's
-        emergency brake (:data:`agent.contract.actions.EMERGENCY_BRAKE`) always acts."""
-        emergency = actions == EMERGENCY_BRAKE
-        keep = int(Action.KEEP)
-        high_level = np.where(emergency, keep, actions)
-        feasible = np.take_along_axis(self.action_masks(), high_level[:, None], axis=1)[:, 0]
-        return np.where(emergency | feasible, actions, keep)
+        """The actions as carried out (:func:`agent.contract.feasible.applied_actions`)."""
+        return applied_actions(actions, self.action_masks())
 
     # -- dynamics --------------------------------------------------------------------------
     def _collisions(self, x0: np.ndarray, v_e: np.ndarray, a: np.ndarray, new_lane: np.ndarray):

@@ -16,18 +16,17 @@ from typing import Any
 import numpy as np
 
 from agent.contract import (
-    Action,
     DrivingConfig,
     build_grid,
     step_reward,
 )
 from agent.contract.actions import (
-    EMERGENCY_BRAKE,
+    MAX_BRAKE_MPS2,
     SUPERVISOR_ACTION_NAMES,
     step_acceleration,
     step_lane_delta,
 )
-from agent.contract.feasible import SPEED_SLACK_MPS, feasible_mask
+from agent.contract.feasible import SPEED_SLACK_MPS, applied_actions, feasible_mask
 from agent.contract.grid import VehicleView
 from agent.contract.stats import EpisodeStats
 from agent.contract.streams import Stream, seed_sequence
@@ -269,7 +268,7 @@ class SumoEpisode:
         2 m/s^2: a lower limit ahead is met at or below it) and the others' deceleration."""
         o = self.last
         v = o.ego.speed_mps
-        reach = v * self.cfg.step_s + v * v / (2 * 2.0)
+        reach = v * self.cfg.step_s + v * v / (2 * MAX_BRAKE_MPS2)
         return {
             "speed_limit_mps": self.route.speed_limit(o.x_m, reach),
             "others_decel_mps2": self.sumo_cfg.traffic.decel_mps2,
@@ -288,9 +287,7 @@ class SumoEpisode:
         supervisor's emergency brake always acts."""
         if action is None:
             return None
-        if int(action) == EMERGENCY_BRAKE:
-            return EMERGENCY_BRAKE
-        return int(action) if self.action_mask()[int(action)] else int(Action.KEEP)
+        return int(applied_actions([int(action)], self.action_mask()[None])[0])
 
     def step(self, action: int | None) -> StepOutcome:
         """Apply ``action`` over one second (``None``: SUMO drives the ego) and score it."""
