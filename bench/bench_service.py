@@ -10,10 +10,11 @@ default threads stall beside a busy core; our service limits them itself):
   general path (``orjson.loads`` + ``np.array``, ``service/grids.py``);
 - ``plain``: pydantic lists in, a numpy MLP of the served net's shape, a dict out.
 
-Clients, keep-alive, the same on every server: ``remote`` (``agent.policy.remote.Connection``, a
-socket and httptools: what ``freeway scenario --service`` uses), ``http.client`` and ``urllib3``
-(the well-kept libraries it stands in for), ``httpx`` and a bare socket that trusts the answer's
-content-length (the least a client can add).
+Clients, keep-alive, the same on every server: ``remote`` (``agent.policy.remote.Connection``,
+``http.client`` with one deadline per exchange and a size limit: what ``freeway scenario
+--service`` uses), plain ``http.client`` and ``urllib3`` (the cost of the deadline, and the other
+well-kept library), ``httpx`` and a bare socket that trusts the answer's content-length (the
+least a client can add).
 
 Single-grid requests alternate between the servers in blocks, so that a noisy machine slows all
 alike; each rate is the best of ``--rounds`` rounds of ``--seconds``, the servers alternating;
@@ -187,7 +188,7 @@ def _ok(status: int, body: bytes) -> bytes:
 
 
 class ProductClient:
-    """``agent.policy.remote.Connection``: a socket and httptools."""
+    """``agent.policy.remote.Connection``: ``http.client`` read through a deadline."""
 
     def __init__(self, url: str):
         self.conn = Connection(url, timeout_s=30)
@@ -200,7 +201,7 @@ class ProductClient:
 
 
 class StdlibClient:
-    """``http.client.HTTPConnection`` (TCP_NODELAY, head and body in one send), reopened once
+    """``http.client.HTTPConnection`` (TCP_NODELAY; head and body in two sends), reopened once
     when the server has closed it while idle (uvicorn: after 5 s)."""
 
     def __init__(self, url: str):

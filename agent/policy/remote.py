@@ -4,10 +4,12 @@ A client policy rather than a special case in the bridge: the bridge only needs 
 :class:`Policy` protocol, so the same episode code runs with the model in-process or behind
 HTTP, and the two give identical episodes (the float32 grids travel as raw bytes). Failures are
 retried briefly, then :class:`ServiceError` stops the batch. The client (:class:`Connection`)
-is one keep-alive socket with httptools parsing the answers, because a decision waits for one
-round trip and httpx's layers cost more than the service itself (docs/benchmarks.md).
+is one keep-alive ``http.client`` connection, cut at one deadline per exchange: a decision waits
+for one round trip, and httpx's layers cost more than the service itself (docs/benchmarks.md).
 """
 
+import http.client
+import io
 import socket
 import ssl
 import time
@@ -17,7 +19,6 @@ from types import TracebackType
 from typing import Any
 from urllib.parse import parse_qs, quote, urlencode, urlsplit, urlunsplit
 
-import httptools
 import numpy as np
 import orjson
 
@@ -51,60 +52,89 @@ class ServiceError(UsageError):
     """
 
 
-class Disconnected(ConnectionResetError):
-    """The server closed the connection before (all of) its answer."""
-
-
 #: What a request can fail with before an answer: refused, reset, timed out, garbled.
-TRANSPORT_ERRORS = (OSError, httptools.HttpParserError)
-#: How a server shows that it closed an idle keep-alive connection (uvicorn: after 5 s).
+TRANSPORT_ERRORS = (OSError, http.client.HTTPException)
+#: How a server shows that it closed an idle keep-alive connection (uvicorn: after 5 s): the
+#: next request's answer is the end of the stream (``http.client.RemoteDisconnected``, a
+#: ``ConnectionResetError``) or its write fails.
 _STALE = (ConnectionResetError, BrokenPipeError)
 
 
-class _Answer:
-    """httptools' callbacks for one response (keep-alive is only known until it completes)."""
+class _OneWrite:
+    """Mixin for ``http.client``'s connections: a request's head and its body go out in one
+    write. ``http.client`` writes them in two, and on loopback the second write doubles a
+    one-grid round trip (about 0.9 against 0.45 ms p50; ``bench/bench_service.py``, ``remote``
+    against ``http.client``). Whatever order ``http.client`` writes in, everything held is
+    written, in order, before :meth:`request` returns."""
 
-    __slots__ = ("body", "complete", "keep_alive", "parser")
+    _holding = False
+    _head: bytes | None = None
 
-    def __init__(self) -> None:
-        self.body: list[bytes] = []
-        self.complete = self.keep_alive = False
-        self.parser = httptools.HttpResponseParser(self)
+    def request(self, method: str, url: str, body: Any = None, headers: Any = None, **kw: Any):
+        self._holding = isinstance(body, bytes) and bool(body)
+        try:
+            super().request(method, url, body, headers or {}, **kw)  # type: ignore[misc]
+            if self._head is not None:  # never followed by a body: written as it is
+                super().send(self._head)  # type: ignore[misc]
+        finally:
+            self._holding, self._head = False, None
 
-    def on_headers_complete(self) -> None:
-        self.keep_alive = self.parser.should_keep_alive()
+    def send(self, data: Any) -> None:
+        if self._holding and isinstance(data, bytes):
+            if self._head is None:
+                self._head = data
+                return
+            data, self._head, self._holding = self._head + data, None, False
+        super().send(data)  # type: ignore[misc]
 
-    def on_body(self, body: bytes) -> None:
-        self.body.append(body)
 
-    def on_message_complete(self) -> None:
-        self.complete = True
+class _HTTP(_OneWrite, http.client.HTTPConnection):
+    pass
+
+
+class _HTTPS(_OneWrite, http.client.HTTPSConnection):
+    pass
 
 
 class Connection:
     """One keep-alive HTTP/1.1 connection to ``url`` (``http`` or ``https``), reopened as needed.
 
-    The request is written in one piece and the answer parsed by httptools (uvicorn's C parser:
-    content-length, chunked, keep-alive), which adds little to a bare socket, where httpx costs
-    more than the service itself (``bench/bench_service.py``). A request on a connection that the
-    server closed while idle is repeated at once on a new one (the action routes are pure
-    functions, so repeating is safe); other failures raise :data:`TRANSPORT_ERRORS` and close the
-    connection, which the next request opens again. ``timeout_s`` bounds the whole exchange, not
-    each read, and an answer over :data:`MAX_ANSWER_BYTES` is a :class:`ServiceError`.
+    ``http.client`` does the protocol (content-length, chunked, keep-alive or close; TLS with
+    the system's trust store; TCP_NODELAY), writing each request in one piece (:class:`_OneWrite`).
+    What it lacks is a bound on the answer as a whole: its timeout is per read, so a server that
+    trickles its answer could take ``timeout_s`` per byte. The answer is therefore read through
+    :class:`_AnswerReader`, which cuts every read at one deadline, ``timeout_s`` after the
+    request began, and refuses an answer over :data:`MAX_ANSWER_BYTES` (a :class:`ServiceError`).
+    A request on a connection that the server closed while idle is repeated at once on a new
+    one (the action routes are pure functions, so repeating is safe); other failures raise
+    :data:`TRANSPORT_ERRORS` and close the connection, which the next request opens again.
     """
 
     def __init__(self, url: str, headers: Mapping[str, str] | None = None, timeout_s: float = 5.0):
         parts = urlsplit(url)
         if parts.scheme not in ("http", "https") or not parts.hostname:
             raise ServiceError(f"the service URL {url!r} is not http://HOST[:PORT]")
-        default_port = 443 if parts.scheme == "https" else 80
         self._url = url
-        self._address = (parts.hostname, parts.port or default_port)
-        self._tls = ssl.create_default_context() if parts.scheme == "https" else None
         self._timeout_s = timeout_s
         self._prefix = parts.path.rstrip("/")
-        self._head = _header_lines({"Host": parts.netloc, **(headers or {})})
-        self._sock: socket.socket | None = None
+        self._headers = dict(headers or {})
+        for name, value in self._headers.items():
+            _check_header(name, value)
+        host, port = parts.hostname, parts.port
+        if parts.scheme == "https":
+            tls = ssl.create_default_context()
+            self._http: http.client.HTTPConnection = _HTTPS(
+                host, port, timeout=timeout_s, context=tls
+            )
+        else:
+            self._http = _HTTP(host, port, timeout=timeout_s)
+        self._deadline = 0.0
+        self._http.response_class = self._response  # type: ignore[assignment]
+
+    @property
+    def connected(self) -> bool:
+        """Whether a socket is open (kept alive from the last answer)."""
+        return self._http.sock is not None
 
     def request(
         self,
@@ -114,20 +144,10 @@ class Connection:
         headers: Mapping[str, str] | None = None,
     ) -> tuple[int, bytes]:
         """``(status, body)`` of one exchange."""
-        body = body or b""
-        message = b"".join(
-            (
-                f"{method} {self._prefix}{path} HTTP/1.1\r\n".encode("ascii"),
-                self._head,
-                _header_lines(headers or {}),
-                b"Content-Length: %d\r\n\r\n" % len(body) if body or method == "POST" else b"\r\n",
-                body,
-            )
-        )
         for attempt in (0, 1):
-            reused = self._sock is not None
+            reused = self.connected
             try:
-                return self._exchange(message)
+                return self._exchange(method, self._prefix + path, body, headers or {})
             except _STALE:
                 self.close()
                 if not reused or attempt:
@@ -137,74 +157,77 @@ class Connection:
                 raise
         raise AssertionError("unreachable")
 
-    def _exchange(self, message: bytes) -> tuple[int, bytes]:
-        """One request and its whole answer within ``timeout_s`` (the socket's timeout alone would
-        let a server that trickles its answer take ``timeout_s`` per byte)."""
-        deadline = time.perf_counter() + self._timeout_s
-        if self._sock is None:
-            self._sock = self._connect()
-        sock = self._sock
-        answer = _Answer()
-        size = 0
-        try:
-            sock.settimeout(self._left_s(deadline))
-            sock.sendall(message)
-            while not answer.complete:
-                sock.settimeout(self._left_s(deadline))
-                data = sock.recv(65536)
-                if not data:
-                    raise Disconnected("the server closed the connection before its answer")
-                size += len(data)
-                if size > MAX_ANSWER_BYTES:
-                    raise ServiceError(
-                        f"the service at {self._url} answered more than "
-                        f"{MAX_ANSWER_BYTES / 2**20:g} MiB: not the freeway service"
-                    )
-                answer.parser.feed_data(data)
-        except TimeoutError:  # each wait is cut at the deadline, so this is the deadline
-            raise TimeoutError(f"no complete answer within {self._timeout_s:g} s") from None
-        if not answer.keep_alive:
-            self.close()
-        return answer.parser.get_status_code(), b"".join(answer.body)
+    def _exchange(
+        self, method: str, path: str, body: bytes | None, headers: Mapping[str, str]
+    ) -> tuple[int, bytes]:
+        """One request and its whole answer within ``timeout_s``."""
+        self._deadline = time.perf_counter() + self._timeout_s
+        if self._http.sock is not None:
+            self._http.sock.settimeout(self._timeout_s)
+        self._http.request(method, path, body, {**self._headers, **headers})
+        with self._http.getresponse() as answer:
+            return answer.status, answer.read()
 
-    @staticmethod
-    def _left_s(deadline: float) -> float:
-        """Seconds to ``deadline``; past it, the :class:`TimeoutError` of a socket's timeout."""
-        left_s = deadline - time.perf_counter()
-        if left_s <= 0:
-            raise TimeoutError
-        return left_s
-
-    def _connect(self) -> socket.socket:
-        sock = socket.create_connection(self._address, timeout=self._timeout_s)
-        try:
-            sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-            if self._tls is not None:  # a certificate refused, say: the socket must not leak
-                return self._tls.wrap_socket(sock, server_hostname=self._address[0])
-        except BaseException:
-            sock.close()
-            raise
-        return sock
+    def _response(self, sock: socket.socket, **kwargs: Any) -> http.client.HTTPResponse:
+        """``http.client``'s answer, read through a deadline (its ``response_class``)."""
+        reader = _AnswerReader(sock, self._deadline, self._url, self._timeout_s)
+        return http.client.HTTPResponse(reader, **kwargs)  # type: ignore[arg-type]
 
     def close(self) -> None:
-        if self._sock is not None:
-            self._sock.close()
-            self._sock = None
+        self._http.close()
 
 
-def _header_lines(headers: Mapping[str, str]) -> bytes:
-    """``Name: value\\r\\n`` lines; a CR or LF in a value (an API key from the environment, say)
-    would smuggle in headers of its own, and is refused."""
-    lines = []
-    for name, value in headers.items():
-        line = f"{name}: {value}"
-        if any(c in line for c in "\r\n\0") or not name.isascii() or not line.isprintable():
-            raise ServiceError(f"the header {name!r} has a line break or another control in it")
+class _AnswerReader(io.RawIOBase):
+    """The socket as ``http.client`` reads an answer from it (it asks for ``makefile``): each
+    read waits at most until ``deadline``, and all of them together bring at most
+    :data:`MAX_ANSWER_BYTES`, head and body."""
+
+    def __init__(self, sock: socket.socket, deadline: float, url: str, timeout_s: float):
+        super().__init__()
+        self._sock, self._deadline, self._url, self._timeout_s = sock, deadline, url, timeout_s
+        # the socket's own raw reader: it counts as a user of the socket, so that
+        # http.client's closing of a connection that ends with this answer waits for it
+        self._raw = sock.makefile("rb", buffering=0)
+        self._size = 0
+
+    def makefile(self, mode: str) -> io.BufferedReader:
+        return io.BufferedReader(self, 65536)
+
+    def readable(self) -> bool:
+        return True
+
+    def readinto(self, buffer: Any) -> int:
+        left_s = self._deadline - time.perf_counter()
         try:
-            lines.append(line.encode("latin-1") + b"\r\n")
-        except UnicodeEncodeError:
-            raise ServiceError(f"the header {name!r} is not latin-1 text") from None
-    return b"".join(lines)
+            if left_s <= 0:
+                raise TimeoutError
+            self._sock.settimeout(left_s)
+            n = self._raw.readinto(buffer) or 0
+        except TimeoutError:  # each wait is cut at the deadline, so this is the deadline
+            raise TimeoutError(f"no complete answer within {self._timeout_s:g} s") from None
+        self._size += n
+        if self._size > MAX_ANSWER_BYTES:
+            raise ServiceError(
+                f"the service at {self._url} answered more than "
+                f"{MAX_ANSWER_BYTES / 2**20:g} MiB: not the freeway service"
+            )
+        return n
+
+    def close(self) -> None:
+        self._raw.close()
+        super().close()
+
+
+def _check_header(name: str, value: str) -> None:
+    """A CR or LF in a value (an API key from the environment, say) would smuggle in headers of
+    its own: refused, as is what HTTP cannot carry, before any connection is made."""
+    line = f"{name}: {value}"
+    if any(c in line for c in "\r\n\0") or not name.isascii() or not line.isprintable():
+        raise ServiceError(f"the header {name!r} has a line break or another control in it")
+    try:
+        line.encode("latin-1")
+    except UnicodeEncodeError:
+        raise ServiceError(f"the header {name!r} is not latin-1 text") from None
 
 
 @dataclass(frozen=True)

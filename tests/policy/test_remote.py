@@ -1,6 +1,7 @@
 """The bridge over HTTP: the service's actions give the in-process policy's episodes exactly;
 a service that is gone stops the batch with a message, keeping the finished episodes."""
 
+import http.client
 import json
 import socket
 import ssl
@@ -24,7 +25,7 @@ from agent.evaluation.batch import BatchConfig, make_tasks, run_batch
 from agent.evaluation.conditions import SumoCondition
 from agent.evaluation.results import ResultsDir
 from agent.policy.policies import QPolicy
-from agent.policy.remote import Connection, Disconnected, ServiceError, ServicePolicy
+from agent.policy.remote import Connection, ServiceError, ServicePolicy
 
 SPEC = GridSpec()
 
@@ -338,22 +339,22 @@ def test_client_refuses_a_service_with_other_actions(stub):
 def test_connection_closed_while_idle_is_reopened_at_once(stub, monkeypatch):
     """uvicorn closes idle keep-alive connections after 5 s: no retry, no back-off, no error.
 
-    The client learns of it only after writing its next request, which succeeds: the read then
-    finds the end of the stream (:class:`Disconnected`), and the request goes again on a new
-    connection.
+    The client learns of it only on its next request: writing its body finds the pipe broken,
+    or reading finds the end of the stream (``RemoteDisconnected``); either way the request goes
+    again on a new connection.
     """
     server = stub([(200, {"actions": [1]}), (200, {"actions": [2]})], hang_up=True)
     sleeps: list[float] = []
     policy = ServicePolicy(server.url, sleep=sleeps.append)
     assert policy.act(np.zeros((1, SPEC.size))).tolist() == [1]
     assert server.hung_up.wait(5), "the stub kept the connection open"
-    assert policy._connection._sock is not None  # the answer said keep-alive: the client kept it
+    assert policy._connection.connected  # the answer said keep-alive: the client kept it
     failures: list[BaseException] = []
     exchange = Connection._exchange
 
-    def recorded(self: Connection, message: bytes) -> tuple[int, bytes]:
+    def recorded(self: Connection, *args: object) -> tuple[int, bytes]:
         try:
-            return exchange(self, message)
+            return exchange(self, *args)
         except BaseException as exc:
             failures.append(exc)
             raise
@@ -361,8 +362,30 @@ def test_connection_closed_while_idle_is_reopened_at_once(stub, monkeypatch):
     monkeypatch.setattr(Connection, "_exchange", recorded)
     assert policy.act(np.zeros((1, SPEC.size))).tolist() == [2]
     assert sleeps == []
-    assert [type(e) for e in failures] == [Disconnected]
+    assert len(failures) == 1
+    assert isinstance(failures[0], (http.client.RemoteDisconnected, BrokenPipeError))
     assert [r.path for r in server.seen] == ["/v1/model", "/v1/act/batch", "/v1/act/batch"]
+
+
+def test_each_request_goes_out_in_one_write(stub, monkeypatch):
+    """Head and body in one write (``http.client`` alone writes two, which doubles a one-grid
+    round trip); a GET without a body is one write too."""
+    server = stub([(200, {"actions": [2]})])
+    policy = ServicePolicy(server.url)
+    writes: list[bytes] = []
+    sendall = socket.socket.sendall
+
+    def recorded(self: socket.socket, data: bytes, *args: object) -> None:
+        if self.getpeername()[1] == server.server.server_port:  # the client's, not the stub's
+            writes.append(bytes(data))
+        sendall(self, data, *args)
+
+    monkeypatch.setattr(socket.socket, "sendall", recorded)
+    assert policy.act(np.zeros((1, SPEC.size))).tolist() == [2]
+    assert len(writes) == 1 and writes[0].startswith(b"POST /v1/act/batch HTTP/1.1\r\n")
+    assert writes[0].endswith(b"\r\n\r\n" + bytes(SPEC.size * 4))
+    policy._check_model()
+    assert len(writes) == 2 and writes[1].startswith(b"GET /v1/model HTTP/1.1\r\n")
 
 
 def test_bad_service_url_or_key_is_a_message():
@@ -411,8 +434,8 @@ def test_client_reads_chunked_answers_and_a_server_that_closes(stub):
 def test_a_refused_tls_handshake_closes_each_socket(stub, monkeypatch):
     """A certificate the client refuses fails every try; none of the sockets may be left open."""
 
-    class Refusing:
-        def wrap_socket(self, sock: socket.socket, server_hostname: str) -> socket.socket:
+    class Refusing(ssl.SSLContext):
+        def wrap_socket(self, sock: socket.socket, **kwargs: object) -> ssl.SSLSocket:
             raise ssl.SSLCertVerificationError("certificate verify failed: self-signed")
 
     opened: list[socket.socket] = []
@@ -422,13 +445,35 @@ def test_a_refused_tls_handshake_closes_each_socket(stub, monkeypatch):
         opened.append(create(*args, **kwargs))
         return opened[-1]
 
-    monkeypatch.setattr(ssl, "create_default_context", Refusing)
+    monkeypatch.setattr(ssl, "create_default_context", lambda: Refusing(ssl.PROTOCOL_TLS_CLIENT))
     monkeypatch.setattr(socket, "create_connection", recorded)
     server = stub([])
     url = server.url.replace("http://", "https://")
     with pytest.raises(ServiceError, match="after 4 tries.*SSLCertVerificationError.*self-signed"):
         ServicePolicy(url, sleep=lambda s: None)
     assert len(opened) == 4 and [s.fileno() for s in opened] == [-1] * 4
+
+
+def test_https_with_a_trusted_certificate_and_a_refused_one(stub, tmp_path, monkeypatch):
+    """A real TLS server: the client verifies its certificate against the system's trust store
+    (``SSL_CERT_FILE`` here), keeps the connection alive, and refuses an untrusted one."""
+    import trustme
+
+    authority = trustme.CA()
+    server = stub([(200, {"actions": [4]}), (200, {"actions": [6]})])
+    context = ssl.SSLContext(ssl.PROTOCOL_TLS_SERVER)
+    authority.issue_cert("127.0.0.1").configure_cert(context)
+    server.server.socket = context.wrap_socket(server.server.socket, server_side=True)
+    url = server.url.replace("http://", "https://")
+    trusted = tmp_path / "ca.pem"
+    authority.cert_pem.write_to_path(str(trusted))
+    monkeypatch.setenv("SSL_CERT_FILE", str(trusted))
+    with ServicePolicy(url) as policy:
+        assert [policy.act(np.zeros((1, SPEC.size)))[0] for _ in range(2)] == [4, 6]
+        assert policy._connection.connected
+    monkeypatch.setenv("SSL_CERT_FILE", str(tmp_path / "none.pem"))
+    with pytest.raises(ServiceError, match="after 1 try.*CERTIFICATE_VERIFY_FAILED"):
+        ServicePolicy(url, retries=0)
 
 
 def test_an_answer_over_the_size_limit_is_a_service_error(stub, monkeypatch):
@@ -439,7 +484,7 @@ def test_an_answer_over_the_size_limit_is_a_service_error(stub, monkeypatch):
     with pytest.raises(ServiceError, match=f"{server.url} answered more than 0.00390625 MiB"):
         policy.act(np.zeros((1, SPEC.size)))
     assert sleeps == [] and len(server.seen) == 2  # not retried: another try gets the same
-    assert policy._connection._sock is None
+    assert not policy._connection.connected
 
 
 def test_an_answer_trickling_past_the_timeout_is_cut_at_the_deadline():
