@@ -60,54 +60,18 @@ TRANSPORT_ERRORS = (OSError, http.client.HTTPException)
 _STALE = (ConnectionResetError, BrokenPipeError)
 
 
-class _OneWrite:
-    """Mixin for ``http.client``'s connections: a request's head and its body go out in one
-    write. ``http.client`` writes them in two, and on loopback the second write doubles a
-    one-grid round trip (about 0.9 against 0.45 ms p50; ``bench/bench_service.py``, ``remote``
-    against ``http.client``). Whatever order ``http.client`` writes in, everything held is
-    written, in order, before :meth:`request` returns."""
-
-    _holding = False
-    _head: bytes | None = None
-
-    def request(self, method: str, url: str, body: Any = None, headers: Any = None, **kw: Any):
-        self._holding = isinstance(body, bytes) and bool(body)
-        try:
-            super().request(method, url, body, headers or {}, **kw)  # type: ignore[misc]
-            if self._head is not None:  # never followed by a body: written as it is
-                super().send(self._head)  # type: ignore[misc]
-        finally:
-            self._holding, self._head = False, None
-
-    def send(self, data: Any) -> None:
-        if self._holding and isinstance(data, bytes):
-            if self._head is None:
-                self._head = data
-                return
-            data, self._head, self._holding = self._head + data, None, False
-        super().send(data)  # type: ignore[misc]
-
-
-class _HTTP(_OneWrite, http.client.HTTPConnection):
-    pass
-
-
-class _HTTPS(_OneWrite, http.client.HTTPSConnection):
-    pass
-
-
 class Connection:
     """One keep-alive HTTP/1.1 connection to ``url`` (``http`` or ``https``), reopened as needed.
 
     ``http.client`` does the protocol (content-length, chunked, keep-alive or close; TLS with
-    the system's trust store; TCP_NODELAY), writing each request in one piece (:class:`_OneWrite`).
-    What it lacks is a bound on the answer as a whole: its timeout is per read, so a server that
-    trickles its answer could take ``timeout_s`` per byte. The answer is therefore read through
-    :class:`_AnswerReader`, which cuts every read at one deadline, ``timeout_s`` after the
-    request began, and refuses an answer over :data:`MAX_ANSWER_BYTES` (a :class:`ServiceError`).
-    A request on a connection that the server closed while idle is repeated at once on a new
-    one (the action routes are pure functions, so repeating is safe); other failures raise
-    :data:`TRANSPORT_ERRORS` and close the connection, which the next request opens again.
+    the system's trust store; TCP_NODELAY). What it lacks is a bound on the answer as a whole:
+    its timeout is per read, so a server that trickles its answer could take ``timeout_s`` per
+    byte. The answer is therefore read through :class:`_AnswerReader`, which cuts every read at
+    one deadline, ``timeout_s`` after the request began, and refuses an answer over
+    :data:`MAX_ANSWER_BYTES` (a :class:`ServiceError`). A request on a connection that the
+    server closed while idle is repeated at once on a new one (the action routes are pure
+    functions, so repeating is safe); other failures raise :data:`TRANSPORT_ERRORS` and close
+    the connection, which the next request opens again.
     """
 
     def __init__(self, url: str, headers: Mapping[str, str] | None = None, timeout_s: float = 5.0):
@@ -123,11 +87,11 @@ class Connection:
         host, port = parts.hostname, parts.port
         if parts.scheme == "https":
             tls = ssl.create_default_context()
-            self._http: http.client.HTTPConnection = _HTTPS(
+            self._http: http.client.HTTPConnection = http.client.HTTPSConnection(
                 host, port, timeout=timeout_s, context=tls
             )
         else:
-            self._http = _HTTP(host, port, timeout=timeout_s)
+            self._http = http.client.HTTPConnection(host, port, timeout=timeout_s)
         self._deadline = 0.0
         self._http.response_class = self._response  # type: ignore[assignment]
 

@@ -367,27 +367,6 @@ def test_connection_closed_while_idle_is_reopened_at_once(stub, monkeypatch):
     assert [r.path for r in server.seen] == ["/v1/model", "/v1/act/batch", "/v1/act/batch"]
 
 
-def test_each_request_goes_out_in_one_write(stub, monkeypatch):
-    """Head and body in one write (``http.client`` alone writes two, which doubles a one-grid
-    round trip); a GET without a body is one write too."""
-    server = stub([(200, {"actions": [2]})])
-    policy = ServicePolicy(server.url)
-    writes: list[bytes] = []
-    sendall = socket.socket.sendall
-
-    def recorded(self: socket.socket, data: bytes, *args: object) -> None:
-        if self.getpeername()[1] == server.server.server_port:  # the client's, not the stub's
-            writes.append(bytes(data))
-        sendall(self, data, *args)
-
-    monkeypatch.setattr(socket.socket, "sendall", recorded)
-    assert policy.act(np.zeros((1, SPEC.size))).tolist() == [2]
-    assert len(writes) == 1 and writes[0].startswith(b"POST /v1/act/batch HTTP/1.1\r\n")
-    assert writes[0].endswith(b"\r\n\r\n" + bytes(SPEC.size * 4))
-    policy._check_model()
-    assert len(writes) == 2 and writes[1].startswith(b"GET /v1/model HTTP/1.1\r\n")
-
-
 def test_bad_service_url_or_key_is_a_message():
     with pytest.raises(ServiceError, match="is not http://HOST"):
         ServicePolicy("127.0.0.1:8000")
@@ -487,8 +466,10 @@ def test_an_answer_over_the_size_limit_is_a_service_error(stub, monkeypatch):
     assert not policy._connection.connected
 
 
-def test_an_answer_trickling_past_the_timeout_is_cut_at_the_deadline():
-    """Each byte comes well within the timeout, the answer as a whole does not."""
+@pytest.mark.parametrize("part", ["head", "body"])
+def test_an_answer_trickling_past_the_timeout_is_cut_at_the_deadline(part):
+    """Each byte comes well within the timeout, the answer as a whole does not: in its head
+    (``http.client`` reads headers line by line) or in its body."""
 
     class Trickle(BaseHTTPRequestHandler):
         protocol_version = "HTTP/1.1"
@@ -506,8 +487,12 @@ def test_an_answer_trickling_past_the_timeout_is_cut_at_the_deadline():
         def do_POST(self) -> None:
             self.rfile.read(int(self.headers["content-length"]))
             self.send_response(200)
-            self.send_header("content-length", "1000")
-            self.end_headers()
+            if part == "head":
+                self.flush_headers()
+                self.wfile.write(b"x-padding: ")
+            else:
+                self.send_header("content-length", "1000")
+                self.end_headers()
             try:
                 for _ in range(1000):
                     self.wfile.write(b" ")
