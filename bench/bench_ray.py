@@ -50,7 +50,7 @@ def driver_seconds_per_episode(out: Path, n: int = 200) -> float:
 
 
 def main(episodes: int = 96, cores_per_node: int = 16) -> None:
-    ray.init(num_cpus=2, include_dashboard=False, logging_level="WARNING")
+    ray.init(address="local", num_cpus=2, include_dashboard=False, logging_level="WARNING")
     address = ray.get_runtime_context().gcs_address
     walls: dict[tuple[str, int], float] = {}
     driver = []

@@ -128,8 +128,6 @@ class RunnerConfig:
     mode: SumoMode = SumoMode.LIBSUMO
     port: int | None = None
     gui: bool = False
-    #: Where SUMO's --collision-output files of this worker go (kept with the results).
-    collision_dir: Path | None = None
     #: TraCI command trace (traci mode only): the bridge's best debugging aid.
     trace_file: Path | None = None
     #: Attach mode: a folder that this process and the SUMO at ``port`` see under the same path

@@ -37,6 +37,10 @@ class SumoEnv(gym.Env):
     :param sigma: driver imperfection of the manual drivers.
     :param net_file: network; ``None`` is our 3-lane freeway.
     :param sumo_mode: ``"libsumo"`` (one env per process) or ``"traci"``.
+    :param sumo_port: attach to a SUMO already listening there (``sumo --remote-port``).
+    :param sumo_shared_dir: with ``sumo_port``, a folder that SUMO sees under the same path (a
+        volume both containers mount): the env's scenario files are written there, as
+        ``--sumo-shared`` does for a batch; ``None``: SUMO sees this process's files.
     :param driver: ``"policy"`` (the actions drive the ego) or one of SUMO's own drivers
         (``"sumo-default"``, ``"sumo-manual"``), which ignore the actions: the baselines.
     :param record_trajectories: record the trajectory of every episode whose index is below this.
@@ -64,6 +68,7 @@ class SumoEnv(gym.Env):
         net_file: str | Path | None = None,
         sumo_mode: str = "libsumo",
         sumo_port: int | None = None,
+        sumo_shared_dir: str | Path | None = None,
         delta0_m: float = DrivingConfig.delta0_m,
         driver: str = EgoDriver.POLICY.value,
         record_trajectories: int = 0,
@@ -85,6 +90,8 @@ class SumoEnv(gym.Env):
         self.gui = gui = (gui or render_mode == "human") and episode is None
         if gui and sumo_port is not None:
             raise ValueError("gui with sumo_port: start the SUMO you attach to in sumo-gui")
+        if sumo_shared_dir is not None and sumo_port is None:
+            raise ValueError("sumo_shared_dir is the folder shared with the SUMO of sumo_port")
         if gui:
             require_display("sumo-gui (gui=True or render_mode='human')")
         self._last_action: int | None = None
@@ -99,7 +106,8 @@ class SumoEnv(gym.Env):
             base = SumoConfig()
             traffic = replace(base.traffic, slow_speed_mps=slow_speed_mps, sigma=sigma)
             sumo_cfg = replace(base, traffic=traffic, net_file=Path(net_file or DEFAULT_NET))
-            self._tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-env-"))
+            shared = Path(sumo_shared_dir) if sumo_shared_dir is not None else None
+            self._tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-env-", dir=shared))
             edges = parse_route_option(route) if isinstance(route, str) else route
             files = write_variant(
                 self._tmp,
@@ -107,12 +115,13 @@ class SumoEnv(gym.Env):
                 cfg,
                 route_edges=list(edges) if edges else None,
                 routes_file=Path(routes) if routes else None,
+                self_contained=shared is not None,
             )
             mode = SumoMode.ATTACH if sumo_port is not None else SumoMode(sumo_mode)
             if gui:
                 runner = SumoRunner(RunnerConfig(mode=SumoMode.TRACI, gui=True))
             else:
-                runner = SumoRunner(RunnerConfig(mode=mode, port=sumo_port))
+                runner = SumoRunner(RunnerConfig(mode=mode, port=sumo_port, shared_dir=shared))
             # an env that is never closed (gymnasium leaves that to the user) still frees its
             # SUMO (libsumo holds one a process) and its scenario files
             self._cleanup = weakref.finalize(self, _release, runner, self._tmp)

@@ -92,3 +92,28 @@ def test_sumo_shared_is_checked_before_any_sumo_starts(
         main([*cmd, "--out", "out", *extra])
     assert exc.value.code == 2
     assert message in capsys.readouterr().err
+
+
+def test_sumo_v0_on_a_sumo_that_sees_only_the_shared_folder(tmp_path, remote_sumo):
+    """``Sumo-v0(sumo_port=, sumo_shared_dir=)`` gives the in-process env's observations."""
+    import numpy as np
+
+    from agent.sumo.env import SumoEnv
+
+    shared = tmp_path / "shared"
+    shared.mkdir()
+    runs = []
+    for kwargs in ({"sumo_port": remote_sumo, "sumo_shared_dir": shared}, {}):
+        env = SumoEnv(**kwargs)
+        try:
+            obs, _ = env.reset(seed=3)
+            seen = [obs]
+            for action in (4, 4, 0, 6, 6):
+                seen.append(env.step(action)[0])
+            runs.append(np.stack(seen))
+        finally:
+            env.close()
+    assert np.array_equal(runs[0], runs[1]) and runs[0].any()
+    assert list(shared.iterdir()) == []  # the env's scenario files went with it
+    with pytest.raises(ValueError, match="sumo_shared_dir is the folder shared"):
+        SumoEnv(sumo_shared_dir=shared)

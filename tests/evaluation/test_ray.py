@@ -23,7 +23,7 @@ COND = SumoCondition(16.0, 0.5)
 @pytest.fixture(scope="module")
 def cluster() -> str:
     """A Ray head in this process (two CPUs, no dashboard); its address, for other drivers."""
-    ray.init(num_cpus=2, include_dashboard=False, logging_level="WARNING")
+    ray.init(address="local", num_cpus=2, include_dashboard=False, logging_level="WARNING")
     try:
         yield ray.get_runtime_context().gcs_address
     finally:

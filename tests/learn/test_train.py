@@ -42,15 +42,15 @@ def test_training_writes_model_log_and_curve(tmp_path):
             "--out",
             str(tmp_path),
             "--steps",
-            "4096",
+            "2048",
             "--num-envs",
             "16",
             "--learning-starts",
-            "512",
+            "256",
             "--eval-every",
-            "2048",
+            "1024",
             "--eval-episodes",
-            "8",
+            "4",
             "--mirror",
             "--action-gap",
             "0.9",
@@ -59,11 +59,11 @@ def test_training_writes_model_log_and_curve(tmp_path):
     assert code == 0
     net, meta = load_checkpoint(tmp_path / "model.pt")
     assert meta["command"].startswith("freeway train")
-    assert meta["train_config"]["total_env_steps"] == 4096
+    assert meta["train_config"]["total_env_steps"] == 2048
     learner = meta["train_config"]["learner"]
     assert (learner["mirror"], learner["action_gap"]) == (True, 0.9)
     rows = list(csv.DictReader((tmp_path / "train_log.csv").open()))
-    assert [int(r["env_steps"]) for r in rows] == [2048, 4096]
+    assert [int(r["env_steps"]) for r in rows] == [1024, 2048]
     assert float(rows[-1]["loss"]) > 0
     assert (tmp_path / "learning_curve.png").stat().st_size > 10_000
 

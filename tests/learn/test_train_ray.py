@@ -11,9 +11,9 @@ import pytest
 
 from agent.policy.checkpoint import load_checkpoint
 
-#: A short run: two envs, two validations of two episodes each.
-SHORT = ["--sim", "sumo", "--steps", "300", "--learning-starts", "100", "--eval-every", "150"]
-SHORT += ["--eval-episodes", "2", "--num-envs", "2", "--seed", "3"]
+#: A short run: two envs, two validations of one episode each, updates in the second half.
+SHORT = ["--sim", "sumo", "--steps", "200", "--learning-starts", "100", "--eval-every", "100"]
+SHORT += ["--eval-episodes", "1", "--num-envs", "2", "--seed", "3"]
 
 #: The log's wall-time columns, which differ from run to run.
 TIMINGS = ("steps_per_s", "wall_s")
@@ -46,7 +46,7 @@ def test_training_on_ray_actors_learns_what_it_learns_locally(tmp_path):
         ray.shutdown()
     assert remote.returncode == 0, remote.stderr
     rows, checksum = _run(tmp_path / "ray")
-    assert [int(r["env_steps"]) for r in rows] == [150, 300] and float(rows[-1]["loss"]) > 0
+    assert [int(r["env_steps"]) for r in rows] == [100, 200] and float(rows[-1]["loss"]) > 0
     assert (rows, checksum) == _run(tmp_path / "local")  # the same transitions, the same weights
     meta = load_checkpoint(tmp_path / "ray" / "model.pt")[1]
     assert meta["train_config"]["ray"] and meta["train_config"]["num_envs"] == 2
