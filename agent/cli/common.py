@@ -55,6 +55,9 @@ def choice_list(allowed: Sequence[str]) -> Callable[[str], list[str]]:
             raise argparse.ArgumentTypeError(
                 f"unknown {', '.join(map(repr, bad))}; choose from {', '.join(allowed)}"
             )
+        twice = sorted({n for n in names if names.count(n) > 1})
+        if twice:
+            raise argparse.ArgumentTypeError(f"{', '.join(map(repr, twice))} given twice")
         return names
 
     parse.__name__ = "list"

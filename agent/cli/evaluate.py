@@ -15,7 +15,7 @@ from agent.cli.common import (
     writable_dir,
 )
 from agent.evaluation.conditions import FreewayCondition
-from agent.evaluation.evaluate import run_condition
+from agent.evaluation.evaluate import cell_keys, run_condition
 from agent.evaluation.results import ResultsDir, model_checksums, run_description
 from agent.policy.checkpoint import git_commit
 from agent.policy.registry import DEFAULT_MODEL, FREEWAY_POLICIES, make_policy
@@ -71,6 +71,7 @@ def run(args: argparse.Namespace) -> int:
         finally:
             if scheduler is not None:
                 scheduler.close()
-    summary = results.write_summary(args.seed, command_line())
+    order = cell_keys([(policy, cond)], args.episodes, args.seed)
+    summary = results.write_summary(args.seed, command_line(), order=order)
     print(json.dumps(summary["rows"], indent=2))
     return 0

@@ -11,7 +11,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from agent.evaluation.conditions import FreewayCondition
-from agent.evaluation.evaluate import run_condition
+from agent.evaluation.evaluate import cell_keys, run_cells
 from agent.evaluation.paper import TABLE1, TABLE2
 from agent.evaluation.plots import COLLISION_RATE, MEAN_SPEED, Metric, plot_rows, plot_trajectory
 from agent.evaluation.results import (
@@ -55,28 +55,24 @@ def run_table(
     """Every condition x policy on the same scenarios; outputs as described in the module doc.
 
     A folder that holds results is refused unless ``overwrite`` (:meth:`ResultsDir.begin`).
-    With a ``scheduler`` (``--ray``, ``--workers``), each cell's episodes run on its workers."""
+    With a ``scheduler`` (``--ray``, ``--workers``), the workers start once and every cell's
+    episodes run on them (:func:`run_cells`)."""
     results = ResultsDir(out)
     run = run_description(model_checksums(policies), seed, spec.conditions, command)
     results.begin(run, overwrite=overwrite)
     provenance = {"commit": git_commit(), "command": command}
-    total = len(spec.conditions) * len(policies) * episodes
-    with tqdm(total=total, desc=spec.name, unit="ep") as bar:
-        for cond in spec.conditions:
-            for policy in policies:
+    cells = [(policy, cond) for cond in spec.conditions for policy in policies]
+    each = {"results": results, "trajectories": 1, "provenance": provenance}
+    with tqdm(total=len(cells) * episodes, desc=spec.name, unit="ep") as bar:
+        if scheduler is None:  # cell by cell, the bar naming the one running
+            for policy, cond in cells:
                 bar.set_postfix_str(f"{policy.name} {cond.as_dict()}")
-                run_condition(
-                    policy,
-                    cond,
-                    episodes,
-                    seed,
-                    results=results,
-                    trajectories=1,
-                    on_episodes=bar.update,
-                    provenance=provenance,
-                    scheduler=scheduler,
-                )
-    summary = results.write_summary(seed, command, {"table": spec.name})
+                run_cells([(policy, cond)], episodes, seed, on_episodes=bar.update, **each)
+        else:  # every cell's chunks on one start of the workers
+            bar.set_postfix_str(f"{len(cells)} cells on {scheduler.workers} workers")
+            run_cells(cells, episodes, seed, on_episodes=bar.update, scheduler=scheduler, **each)
+    order = cell_keys(cells, episodes, seed)
+    summary = results.write_summary(seed, command, {"table": spec.name}, order=order)
     plots = {}
     for traj in sorted((out / "trajectories").glob("*.json")):
         png = plot_trajectory(traj, out / "plots" / f"{traj.stem}.png")

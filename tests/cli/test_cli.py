@@ -139,6 +139,7 @@ def test_same_seed_same_scenarios_for_every_policy(tmp_path, model):
         (["evaluate", "--out", "/etc/passwd/x"], "--out: cannot create"),
         (["table1", "--episodes", "0"], "--episodes: must be >= 1"),
         (["table1", "--policies", "rl,fast"], "--policies: unknown 'fast'"),
+        (["table2", "--policies", "rl,keep,rl"], "--policies: 'rl' given twice"),
         (["train", "--steps", "-1"], "--steps: must be >= 1"),
         (["train", "--sim", "carla"], "--sim: invalid choice"),
         (["train", "--conditions", "2:0,0:0"], "the interval must be > 0 s"),

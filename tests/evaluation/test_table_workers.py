@@ -1,0 +1,67 @@
+"""A table on worker processes: one start of the workers for all its cells, and the same
+episodes, trajectories and table as in-process."""
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pytest
+
+from agent.evaluation.schedulers import LocalPool
+from agent.evaluation.tables import TABLE1_SPEC, run_table
+from agent.policy.registry import DEFAULT_MODEL, make_policy
+
+
+@dataclass
+class CountingPool:
+    """The real local pool, counting how often its workers are started."""
+
+    workers: int
+    starts: list[int] = field(default_factory=list)
+
+    def start(self, make, args, size):
+        self.starts.append(size)
+        return LocalPool(self.workers).start(make, args, size)
+
+    def describe(self) -> str:
+        return "local"
+
+    def close(self) -> None:
+        pass
+
+
+def _episodes(out: Path) -> list[str]:
+    return sorted((out / "episodes.jsonl").read_text().splitlines())
+
+
+@pytest.mark.slow
+def test_table1_on_two_workers_starts_them_once_and_gives_the_in_process_table(tmp_path):
+    policies = [make_policy(name, str(DEFAULT_MODEL)) for name in ("rl", "keep")]
+    here, pool_out = tmp_path / "here", tmp_path / "pool"
+    run_table(TABLE1_SPEC, policies, 6, 3, here, "freeway table1 (test)")
+    pool = CountingPool(workers=2)
+    run_table(TABLE1_SPEC, policies, 6, 3, pool_out, "freeway table1 (test)", scheduler=pool)
+
+    assert pool.starts == [2]  # 4 conditions x 2 policies, 16 chunks, one start of 2 workers
+    assert _episodes(pool_out) == _episodes(here) and len(_episodes(here)) == 4 * 2 * 6
+    trajectories = sorted(p.name for p in (here / "trajectories").glob("*.json"))
+    assert len(trajectories) == 4 * 2  # each cell's first episode
+    for name in trajectories:
+        assert (pool_out / "trajectories" / name).read_text() == (
+            here / "trajectories" / name
+        ).read_text()
+    rows = [json.loads((out / "summary.json").read_text())["rows"] for out in (here, pool_out)]
+    assert rows[0] == rows[1]  # in cell order, summed in episode order: not the end order
+    assert [(r["policy"], r["condition"]["entry_interval_s"]) for r in rows[1]] == [
+        (p, i) for i in (8.0, 4.0, 2.0, 1.0) for p in ("rl", "keep")
+    ]
+    assert (pool_out / "table.md").read_text() == (here / "table.md").read_text()
+
+
+def test_two_policies_of_one_name_are_refused_before_any_episode(tmp_path):
+    from agent.evaluation.evaluate import run_cells
+
+    a, b = make_policy("keep", str(DEFAULT_MODEL)), make_policy("keep", str(DEFAULT_MODEL))
+    cond = TABLE1_SPEC.conditions[0]
+    with pytest.raises(ValueError, match="two policies are named 'keep'"):
+        run_cells([(a, cond), (b, cond)], 1, 0)
