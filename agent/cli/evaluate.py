@@ -15,7 +15,7 @@ from agent.cli.common import (
     writable_dir,
 )
 from agent.evaluation.conditions import FreewayCondition
-from agent.evaluation.evaluate import cell_keys, run_condition
+from agent.evaluation.evaluate import cell_keys, run_cells
 from agent.evaluation.results import ResultsDir, model_checksums, run_description
 from agent.policy.checkpoint import git_commit
 from agent.policy.registry import DEFAULT_MODEL, FREEWAY_POLICIES, make_policy
@@ -57,9 +57,8 @@ def run(args: argparse.Namespace) -> int:
     results.begin(run, overwrite=args.overwrite)
     with tqdm(total=args.episodes, desc=f"{args.policy} {cond.as_dict()}", unit="ep") as bar:
         try:
-            run_condition(
-                policy,
-                cond,
+            run_cells(
+                [(policy, cond)],
                 args.episodes,
                 args.seed,
                 results=results,

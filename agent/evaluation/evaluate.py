@@ -200,28 +200,7 @@ def cell_keys(
 
 
 def run_condition(
-    policy: Policy,
-    condition: Condition,
-    episodes: int,
-    seed: int,
-    results: ResultsDir | None = None,
-    trajectories: bool | int = False,
-    on_episodes: Callable[[int], None] | None = None,
-    chunk: int = 256,
-    stream: Stream = Stream.EVALUATE,
-    provenance: dict[str, Any] | None = None,
-    scheduler: Scheduler | None = None,
+    policy: Policy, condition: Condition, episodes: int, seed: int, stream: Stream = Stream.EVALUATE
 ) -> list[EpisodeRecord]:
-    """One cell of :func:`run_cells`: ``episodes`` scenarios of ``condition`` for ``policy``."""
-    return run_cells(
-        [(policy, condition)],
-        episodes,
-        seed,
-        results=results,
-        trajectories=trajectories,
-        on_episodes=on_episodes,
-        chunk=chunk,
-        stream=stream,
-        provenance=provenance,
-        scheduler=scheduler,
-    )
+    """One cell in-process, nothing written: what validation and the benchmarks ask for."""
+    return run_cells([(policy, condition)], episodes, seed, stream=stream)
