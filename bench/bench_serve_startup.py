@@ -1,5 +1,7 @@
-"""What serving costs to start: ``freeway serve`` until ``/healthz`` answers, and what
-``import service.app`` loads (modules, their files' size, the import's time). Measures only.
+"""What serving costs to start: ``freeway serve`` until ``/healthz`` answers, then until its
+first shielded answer (``/v1/act?shield=true``: the supervisor's search compiled or loaded from
+numba's cache), and what ``import service.app`` loads (modules, their files' size, the import's
+time). Measures only.
 
     .venv/bin/python bench/bench_serve_startup.py --runs 3
 """
@@ -14,6 +16,7 @@ import urllib.request
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+GRID_SIZE = 3 * 175  # the contract's grid (not imported: the bench times the service alone)
 
 _IMPORTS = """
 import json, os, sys, time
@@ -32,8 +35,9 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-def until_healthy(timeout_s: float = 60.0) -> float:
-    """Seconds from starting ``freeway serve`` to the first 200 from ``/healthz``."""
+def until_answers(timeout_s: float = 60.0) -> tuple[float, float]:
+    """Seconds from starting ``freeway serve`` to the first 200 from ``/healthz``, and to the
+    first answer of ``/v1/act?shield=true`` asked right after it."""
     port = free_port()
     freeway = Path(sys.executable).parent / "freeway"
     start = time.perf_counter()
@@ -43,15 +47,25 @@ def until_healthy(timeout_s: float = 60.0) -> float:
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
     )
+    url = f"http://127.0.0.1:{port}"
     try:
         while time.perf_counter() - start < timeout_s:
             try:
-                with urllib.request.urlopen(f"http://127.0.0.1:{port}/healthz", timeout=1) as r:
+                with urllib.request.urlopen(f"{url}/healthz", timeout=1) as r:
                     if r.status == 200:
-                        return time.perf_counter() - start
+                        break
             except OSError:
                 time.sleep(0.02)
-        raise RuntimeError(f"freeway serve did not answer /healthz within {timeout_s:g} s")
+        else:
+            raise RuntimeError(f"freeway serve did not answer /healthz within {timeout_s:g} s")
+        healthy = time.perf_counter() - start
+        body = json.dumps({"grid": [0.0] * GRID_SIZE}).encode()
+        ask = urllib.request.Request(
+            f"{url}/v1/act?shield=true", body, {"content-type": "application/json"}
+        )
+        with urllib.request.urlopen(ask, timeout=timeout_s) as r:
+            r.read()
+        return healthy, time.perf_counter() - start
     finally:
         proc.terminate()
         proc.wait(10)
@@ -61,15 +75,14 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--runs", type=int, default=3)
     args = p.parse_args()
-    ready = [until_healthy() for _ in range(args.runs)]
+    runs = [until_answers() for _ in range(args.runs)]
     out = subprocess.run(
         [sys.executable, "-c", _IMPORTS], cwd=REPO, capture_output=True, text=True, check=True
     )
     imports = json.loads(out.stdout)
     print("| what | figure |\n| --- | --- |")
-    print(
-        f"| `freeway serve` until `/healthz` answers (s) | {', '.join(f'{t:.2f}' for t in ready)} |"
-    )
+    for i, what in enumerate(("`/healthz` answers", "its first `/v1/act?shield=true` answer")):
+        print(f"| `freeway serve` until {what} (s) | {', '.join(f'{r[i]:.2f}' for r in runs)} |")
     print(f"| `import service.app` (s) | {imports['seconds']:.2f} |")
     print(f"| modules loaded by `import service.app` | {imports['modules']:,} |")
     print(f"| their files' sizes (MB) | {imports['bytes'] / 1e6:.1f} |")

@@ -11,6 +11,7 @@ from fastapi import FastAPI
 from threadpoolctl import threadpool_limits
 
 from agent.policy.policies import QPolicy
+from agent.policy.shield import warm_up as warm_up_shield
 from service.deps import document_api_key
 from service.errors import InternalErrorMiddleware, install_error_handlers
 from service.fastjson import warm_up
@@ -45,6 +46,7 @@ def create_app(
         app.state.models = models or load_models(settings, policy)
         app.state.policy = app.state.models.default.policy  # the default model's
         warm_up()  # the JSON parser compiled (or loaded from numba's cache) before any request
+        warm_up_shield()  # and the supervisor's search: seconds to compile, not per request
         # OpenBLAS's default threads stall a batch badly beside a busy core.
         with threadpool_limits(limits=settings.blas_threads, user_api="blas"):
             yield

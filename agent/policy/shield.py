@@ -200,6 +200,13 @@ class ShieldedPolicy:
         return supervise(grids, self.base.q_values(grids), context, self.cfg, self.driving)
 
 
+def warm_up(driving: DrivingConfig = _DEFAULT) -> None:
+    """Compile the search (or load it from numba's cache, a fraction of a second) now, so that
+    the first decision does not wait seconds for it: a service's first shielded request."""
+    grids = np.zeros((1, driving.grid.size), np.float32)  # free road at speed 0
+    supervise(grids, np.zeros((1, len(Action))), RoadContext.open_road(1), driving=driving)
+
+
 def supervise(
     grids: np.ndarray,
     q: np.ndarray,
@@ -463,37 +470,77 @@ def _move(option, row, v, p):
     return True, new_row, a
 
 
-@numba.njit
+@numba.njit(cache=True)
+def _known(t, row, x, v, horizon, memo):
+    """A state's answer without searching: 0 at the horizon, else the memo's (-1: not known).
+
+    The memo is keyed on (t, row, speed to 0.5 m/s, position to 0.5 m): in our simulator every
+    state the search reaches lies on that lattice exactly; in SUMO, neighbours within it share
+    an answer."""
+    if t >= horizon:
+        return 0
+    ki, pi = int(round(2 * v)), int(round(2 * x))
+    if 0 <= ki < memo.shape[2] and 0 <= pi < memo.shape[3]:
+        return int(memo[t, row, ki, pi])
+    return -1
+
+
+@numba.njit(cache=True)
 def _survive(t, row, x, v, horizon, rows, extent, off, ends, p, memo):
     """Seconds (up to ``horizon - t``) the best continuation from this state stays clear.
 
-    Memoised on (t, row, speed to 0.5 m/s, position to 0.5 m): in our simulator every state
-    the search reaches lies on that lattice exactly; in SUMO, neighbours within it share an
-    answer. (Not cached to disk: numba's cache does not take this recursion.)"""
-    if t >= horizon:
-        return 0
-    ki = int(round(2 * v))
-    pi = int(round(2 * x))
-    known = 0 <= ki < memo.shape[2] and 0 <= pi < memo.shape[3]
-    if known and memo[t, row, ki, pi] >= 0:
-        return int(memo[t, row, ki, pi])
-    best = 0
-    for option in _SEARCH_ORDER:
-        ok, new_row, a = _move(option, row, v, p)
-        if not ok or not _step_clear(t, row, new_row, x, v, a, rows, extent, off, ends, p):
-            continue
-        x1, v1 = x + v + 0.5 * a, v + a
-        d = 1 + _survive(t + 1, new_row, x1, v1, horizon, rows, extent, off, ends, p, memo)
-        if d > best:
-            best = d
-            if best >= horizon - t:
+    A depth-first search over :data:`_SEARCH_ORDER`, memoised (:func:`_known`), that stops at
+    the first continuation reaching the horizon. It keeps its own stack, one frame a second,
+    instead of recursing, so that numba caches it to disk (its cache does not take recursion)
+    and a new process does not compile it again."""
+    found = _known(t, row, x, v, horizon, memo)
+    if found >= 0:
+        return found
+    size = horizon - t + 1
+    ts, rs = np.empty(size, np.int64), np.empty(size, np.int64)
+    xs, vs = np.empty(size), np.empty(size)
+    nexts, bests = np.zeros(size, np.int64), np.zeros(size, np.int64)
+    ts[0], rs[0], xs[0], vs[0] = t, row, x, v
+    top = 0
+    while True:
+        i = top
+        pushed = False
+        while nexts[i] < _OPTIONS:
+            option = _SEARCH_ORDER[nexts[i]]
+            nexts[i] += 1
+            ok, new_row, a = _move(option, rs[i], vs[i], p)
+            if not ok or not _step_clear(
+                ts[i], rs[i], new_row, xs[i], vs[i], a, rows, extent, off, ends, p
+            ):
+                continue
+            x1, v1 = xs[i] + vs[i] + 0.5 * a, vs[i] + a
+            found = _known(ts[i] + 1, new_row, x1, v1, horizon, memo)
+            if found < 0:  # search it: a frame above this one
+                top = i + 1
+                ts[top], rs[top], xs[top], vs[top] = ts[i] + 1, new_row, x1, v1
+                nexts[top], bests[top] = 0, 0
+                pushed = True
                 break
-    if known:
-        memo[t, row, ki, pi] = best
-    return best
+            if 1 + found > bests[i]:
+                bests[i] = 1 + found
+                if bests[i] >= horizon - ts[i]:
+                    nexts[i] = _OPTIONS  # the horizon is reached: no better continuation
+        if pushed:
+            continue
+        # frame i is done: remember it, hand its answer to the frame below
+        ki, pi = int(round(2 * vs[i])), int(round(2 * xs[i]))
+        if 0 <= ki < memo.shape[2] and 0 <= pi < memo.shape[3]:
+            memo[ts[i], rs[i], ki, pi] = bests[i]
+        if i == 0:
+            return bests[0]
+        top = i - 1
+        if 1 + bests[i] > bests[top]:
+            bests[top] = 1 + bests[i]
+            if bests[top] >= horizon - ts[top]:
+                nexts[top] = _OPTIONS
 
 
-@numba.njit
+@numba.njit(cache=True)
 def _first_options_core(vehicles, ends, v0, horizon, braking, decel, reaction, slack, p):
     rows = vehicles[:, 0].astype(np.int64)
     extent = vehicles[:, 1:3].copy()
