@@ -82,3 +82,4 @@ bench: setup
 
 clean:
 	rm -rf runs .pytest_cache
+	find agent service -name '*.nbi' -o -name '*.nbc' | xargs rm -f  # numba's cached code

@@ -64,7 +64,9 @@ def until_answers(timeout_s: float = 60.0) -> tuple[float, float]:
             f"{url}/v1/act?shield=true", body, {"content-type": "application/json"}
         )
         with urllib.request.urlopen(ask, timeout=timeout_s) as r:
-            r.read()
+            answer = json.loads(r.read())
+        if "proposed" not in answer:  # only a shielded answer says what the network proposed
+            raise RuntimeError(f"/v1/act?shield=true did not answer as the supervisor: {answer}")
         return healthy, time.perf_counter() - start
     finally:
         proc.terminate()

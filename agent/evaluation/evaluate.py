@@ -110,10 +110,12 @@ def cell_chunks(
 ) -> list[Chunk]:
     """One cell's episodes as chunks: ``chunk`` envs side by side in ours, one SUMO with its
     episodes one after another in SUMO; with ``workers``, small enough that each gets a share."""
+    if episodes < 1:
+        return []
     one_env = condition.max_envs == 1
     span = episodes if one_env else min(chunk, condition.max_envs)
     if workers is not None:
-        span = min(span, -(-episodes // workers))
+        span = min(span, -(-episodes // max(workers, 1)))
     return [
         Chunk(policy, condition, start, min(span, episodes - start), seed, tracked, stream)
         for start in range(0, episodes, span)
@@ -148,9 +150,14 @@ def run_cells(
     cfg = DrivingConfig()
     records: list[EpisodeRecord] = []
     by_name: dict[str, Policy] = {}
-    for policy, _ in cells:
+    seen: set[tuple[str, str]] = set()
+    for policy, condition in cells:
         if by_name.setdefault(policy.name, policy) is not policy:
             raise ValueError(f"two policies are named {policy.name!r}: a cell's records would mix")
+        cell = (policy.name, condition_key(condition.as_dict()))
+        if cell in seen:
+            raise ValueError(f"the cell {policy.name} {condition.as_dict()} is given twice")
+        seen.add(cell)
     extras = {
         name: {**policy_provenance(policy), "stream": str(stream), **(provenance or {})}
         for name, policy in by_name.items()
@@ -176,7 +183,7 @@ def run_cells(
             policy.name, condition, episodes, seed, n_tracked, stream, workers, chunk
         )
     ]
-    if scheduler is not None:
+    if scheduler is not None:  # every worker holds every policy: any chunk may come its way
         run_chunks(scheduler, by_name, jobs, finished)
     else:
         for job in jobs:

@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from agent.evaluation.evaluate import cell_keys, run_cells
+from agent.evaluation.results import ResultsDir
 from agent.evaluation.schedulers import LocalPool
 from agent.evaluation.tables import TABLE1_SPEC, run_table
 from agent.policy.registry import DEFAULT_MODEL, make_policy
@@ -45,7 +47,8 @@ def test_table1_on_two_workers_starts_them_once_and_gives_the_in_process_table(t
     assert pool.starts == [2]  # 4 conditions x 2 policies, 16 chunks, one start of 2 workers
     assert _episodes(pool_out) == _episodes(here) and len(_episodes(here)) == 4 * 2 * 6
     trajectories = sorted(p.name for p in (here / "trajectories").glob("*.json"))
-    assert len(trajectories) == 4 * 2  # each cell's first episode
+    assert len(trajectories) == 4 * 2  # each cell's first episode, not each chunk's
+    assert sorted(p.name for p in (pool_out / "trajectories").glob("*.json")) == trajectories
     for name in trajectories:
         assert (pool_out / "trajectories" / name).read_text() == (
             here / "trajectories" / name
@@ -58,10 +61,29 @@ def test_table1_on_two_workers_starts_them_once_and_gives_the_in_process_table(t
     assert (pool_out / "table.md").read_text() == (here / "table.md").read_text()
 
 
-def test_two_policies_of_one_name_are_refused_before_any_episode(tmp_path):
-    from agent.evaluation.evaluate import run_cells
-
+def test_two_policies_of_one_name_or_a_cell_twice_are_refused_before_any_episode():
     a, b = make_policy("keep", str(DEFAULT_MODEL)), make_policy("keep", str(DEFAULT_MODEL))
     cond = TABLE1_SPEC.conditions[0]
     with pytest.raises(ValueError, match="two policies are named 'keep'"):
         run_cells([(a, cond), (b, cond)], 1, 0)
+    with pytest.raises(ValueError, match="given twice"):
+        run_cells([(a, cond), (a, cond)], 1, 0)
+
+
+def test_a_summary_sums_in_episode_order_whatever_order_the_episodes_ended_in(tmp_path):
+    """A cell's records appended in order and reversed: without an order their float sums
+    differ in the last digits (this cell is one where they do); with it, the summaries agree."""
+    keep = make_policy("keep", str(DEFAULT_MODEL))
+    cells = [(keep, TABLE1_SPEC.conditions[0])]
+    records = run_cells(cells, 40, 0)
+    summaries: dict[str, list] = {}
+    for name, ordered in (("in", records), ("reversed", records[::-1])):
+        results = ResultsDir(tmp_path / name)
+        results.begin({"seed": 0})
+        results.append(ordered)
+        summaries[name] = results.write_summary(0, "test")["rows"]
+        summaries[f"{name}, ordered"] = results.write_summary(
+            0, "test", order=cell_keys(cells, 40, 0)
+        )["rows"]
+    assert summaries["in"][0]["mean_return"] != summaries["reversed"][0]["mean_return"]
+    assert summaries["in, ordered"] == summaries["reversed, ordered"]
