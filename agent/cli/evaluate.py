@@ -52,13 +52,14 @@ def run(args: argparse.Namespace) -> int:
     policy = make_policy(args.policy, args.model)
     results = ResultsDir(args.out)
     cond = FreewayCondition(args.entry_interval, args.noise)
+    cells = [(policy, cond)]
     run = run_description(model_checksums([policy]), args.seed, [cond], command_line())
     scheduler = chunk_scheduler(args)  # --ray: a cluster that cannot be reached fails here
     results.begin(run, overwrite=args.overwrite)
     with tqdm(total=args.episodes, desc=f"{args.policy} {cond.as_dict()}", unit="ep") as bar:
         try:
             run_cells(
-                [(policy, cond)],
+                cells,
                 args.episodes,
                 args.seed,
                 results=results,
@@ -70,7 +71,7 @@ def run(args: argparse.Namespace) -> int:
         finally:
             if scheduler is not None:
                 scheduler.close()
-    order = cell_keys([(policy, cond)], args.episodes, args.seed)
+    order = cell_keys(cells, args.episodes, args.seed)
     summary = results.write_summary(args.seed, command_line(), order=order)
     print(json.dumps(summary["rows"], indent=2))
     return 0

@@ -27,7 +27,7 @@ from agent.evaluation.conditions import SUMO_DRIVERS, SumoCondition, single_env,
 from agent.evaluation.results import (
     EpisodeRecord,
     ResultsDir,
-    condition_key,
+    episode_key,
     episode_record,
     trajectory_file,
 )
@@ -59,7 +59,7 @@ class Task:
         return self.condition.episode_id(self.policy, self.seed, self.index)
 
     def key(self) -> tuple[str, str, str]:
-        return (self.policy, condition_key(self.condition.as_dict()), self.episode_id)
+        return episode_key(self.policy, self.condition, self.seed, self.index)
 
 
 @dataclass(frozen=True)

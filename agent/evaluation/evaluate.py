@@ -12,7 +12,13 @@ from typing import Any
 from agent.contract import DrivingConfig
 from agent.contract.streams import Stream
 from agent.evaluation.conditions import Condition
-from agent.evaluation.results import EpisodeRecord, ResultsDir, condition_key, episode_record
+from agent.evaluation.results import (
+    EpisodeRecord,
+    ResultsDir,
+    condition_key,
+    episode_key,
+    episode_record,
+)
 from agent.evaluation.rollout import EpisodeEnd, rollout
 from agent.evaluation.schedulers import Outcome, Scheduler, drain
 from agent.policy.policies import Policy, policy_provenance
@@ -200,9 +206,7 @@ def cell_keys(
     :meth:`ResultsDir.write_summary` sums in, so that a table's rows and figures do not depend
     on the order its chunks ended in (the float sums would differ in the last digits)."""
     return [
-        (policy.name, condition_key(cond.as_dict()), cond.episode_id(policy.name, seed, i))
-        for policy, cond in cells
-        for i in range(episodes)
+        episode_key(policy.name, cond, seed, i) for policy, cond in cells for i in range(episodes)
     ]
 
 

@@ -58,6 +58,11 @@ def condition_key(condition: dict[str, Any]) -> str:
     return json.dumps(condition, sort_keys=True)
 
 
+def episode_key(policy: str, condition: Condition, seed: int, index: int) -> tuple[str, str, str]:
+    """The key (:func:`record_key`) that episode ``index`` of ``seed`` will have."""
+    return (policy, condition_key(condition.as_dict()), condition.episode_id(policy, seed, index))
+
+
 def record_key(record: EpisodeRecord) -> tuple[str, str, str]:
     """What makes an episode unique in an output folder (``--resume`` skips finished keys)."""
     return (record.policy, condition_key(record.condition), record.episode)

@@ -471,18 +471,33 @@ def _move(option, row, v, p):
 
 
 @numba.njit(cache=True)
-def _known(t, row, x, v, horizon, memo):
-    """A state's answer without searching: 0 at the horizon, else the memo's (-1: not known).
-
-    The memo is keyed on (t, row, speed to 0.5 m/s, position to 0.5 m): in our simulator every
-    state the search reaches lies on that lattice exactly; in SUMO, neighbours within it share
-    an answer."""
-    if t >= horizon:
-        return 0
+def _slot(x, v, memo):
+    """A state's (speed, position) indices in the memo, to 0.5 m/s and 0.5 m; (-1, -1) outside
+    its table. In our simulator every state the search reaches lies on that lattice exactly; in
+    SUMO, neighbours within it share an answer."""
     ki, pi = int(round(2 * v)), int(round(2 * x))
     if 0 <= ki < memo.shape[2] and 0 <= pi < memo.shape[3]:
-        return int(memo[t, row, ki, pi])
-    return -1
+        return ki, pi
+    return -1, -1
+
+
+@numba.njit(cache=True)
+def _known(t, row, x, v, horizon, memo):
+    """A state's answer without searching: 0 at the horizon, else the memo's (-1: not known)."""
+    if t >= horizon:
+        return 0
+    ki, pi = _slot(x, v, memo)
+    return int(memo[t, row, ki, pi]) if ki >= 0 else -1
+
+
+@numba.njit(cache=True)
+def _credit(i, depth, left, bests, nexts):
+    """Frame ``i`` has a continuation ``depth`` s long: keep the best, and once it reaches the
+    horizon (``left`` s away) search no further option there."""
+    if depth > bests[i]:
+        bests[i] = depth
+        if depth >= left:
+            nexts[i] = _OPTIONS
 
 
 @numba.njit(cache=True)
@@ -490,54 +505,45 @@ def _survive(t, row, x, v, horizon, rows, extent, off, ends, p, memo):
     """Seconds (up to ``horizon - t``) the best continuation from this state stays clear.
 
     A depth-first search over :data:`_SEARCH_ORDER`, memoised (:func:`_known`), that stops at
-    the first continuation reaching the horizon. It keeps its own stack, one frame a second,
-    instead of recursing, so that numba caches it to disk (its cache does not take recursion)
-    and a new process does not compile it again."""
+    the first continuation reaching the horizon. It keeps its own stack, frame ``i`` the state
+    at ``t + i``, instead of recursing, so that numba caches it to disk (its cache does not take
+    recursion) and a new process does not compile it again."""
     found = _known(t, row, x, v, horizon, memo)
     if found >= 0:
         return found
-    size = horizon - t + 1
-    ts, rs = np.empty(size, np.int64), np.empty(size, np.int64)
+    size = horizon - t  # frames at t .. horizon - 1: a state at the horizon is known (0)
+    rs = np.empty(size, np.int64)
     xs, vs = np.empty(size), np.empty(size)
     nexts, bests = np.zeros(size, np.int64), np.zeros(size, np.int64)
-    ts[0], rs[0], xs[0], vs[0] = t, row, x, v
+    rs[0], xs[0], vs[0] = row, x, v
     top = 0
     while True:
         i = top
-        pushed = False
-        while nexts[i] < _OPTIONS:
+        while nexts[i] < _OPTIONS and top == i:
             option = _SEARCH_ORDER[nexts[i]]
             nexts[i] += 1
             ok, new_row, a = _move(option, rs[i], vs[i], p)
             if not ok or not _step_clear(
-                ts[i], rs[i], new_row, xs[i], vs[i], a, rows, extent, off, ends, p
+                t + i, rs[i], new_row, xs[i], vs[i], a, rows, extent, off, ends, p
             ):
                 continue
             x1, v1 = xs[i] + vs[i] + 0.5 * a, vs[i] + a
-            found = _known(ts[i] + 1, new_row, x1, v1, horizon, memo)
-            if found < 0:  # search it: a frame above this one
+            found = _known(t + i + 1, new_row, x1, v1, horizon, memo)
+            if found >= 0:
+                _credit(i, 1 + found, horizon - t - i, bests, nexts)
+            else:  # search it: a frame above this one
                 top = i + 1
-                ts[top], rs[top], xs[top], vs[top] = ts[i] + 1, new_row, x1, v1
-                nexts[top], bests[top] = 0, 0
-                pushed = True
-                break
-            if 1 + found > bests[i]:
-                bests[i] = 1 + found
-                if bests[i] >= horizon - ts[i]:
-                    nexts[i] = _OPTIONS  # the horizon is reached: no better continuation
-        if pushed:
+                rs[top], xs[top], vs[top], nexts[top], bests[top] = new_row, x1, v1, 0, 0
+        if top > i:
             continue
         # frame i is done: remember it, hand its answer to the frame below
-        ki, pi = int(round(2 * vs[i])), int(round(2 * xs[i]))
-        if 0 <= ki < memo.shape[2] and 0 <= pi < memo.shape[3]:
-            memo[ts[i], rs[i], ki, pi] = bests[i]
+        ki, pi = _slot(xs[i], vs[i], memo)
+        if ki >= 0:
+            memo[t + i, rs[i], ki, pi] = bests[i]
         if i == 0:
             return bests[0]
         top = i - 1
-        if 1 + bests[i] > bests[top]:
-            bests[top] = 1 + bests[i]
-            if bests[top] >= horizon - ts[top]:
-                nexts[top] = _OPTIONS
+        _credit(top, 1 + bests[i], horizon - t - top, bests, nexts)
 
 
 @numba.njit(cache=True)
