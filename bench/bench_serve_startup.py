@@ -15,8 +15,9 @@ import time
 import urllib.request
 from pathlib import Path
 
+from agent.contract import GridSpec
+
 REPO = Path(__file__).resolve().parents[1]
-GRID_SIZE = 3 * 175  # the contract's grid (not imported: the bench times the service alone)
 
 _IMPORTS = """
 import json, os, sys, time
@@ -59,7 +60,7 @@ def until_answers(timeout_s: float = 60.0) -> tuple[float, float]:
         else:
             raise RuntimeError(f"freeway serve did not answer /healthz within {timeout_s:g} s")
         healthy = time.perf_counter() - start
-        body = json.dumps({"grid": [0.0] * GRID_SIZE}).encode()
+        body = json.dumps({"grid": [0.0] * GridSpec().size}).encode()
         ask = urllib.request.Request(
             f"{url}/v1/act?shield=true", body, {"content-type": "application/json"}
         )
