@@ -63,8 +63,10 @@ tables: setup
 	$(BIN)/freeway table3 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table3 --overwrite
 	$(BIN)/freeway report $(RESULTS)/table1 $(RESULTS)/table2 $(RESULTS)/table3
 
+# A folder that holds results is refused, as by the command, unless RESUME=1 (finish the same run)
+# or OVERWRITE=1 (replace its results).
 scenario: setup
-	$(BIN)/freeway scenario $(if $(NET),--net $(NET)) --policy $(POLICY) --episodes $(EPISODES) --seed $(SEED) --out $(or $(OUT),runs/scenario) $(if $(RESUME),--resume,--overwrite)
+	$(BIN)/freeway scenario $(if $(NET),--net $(NET)) --policy $(POLICY) --episodes $(EPISODES) --seed $(SEED) --out $(or $(OUT),runs/scenario) $(if $(RESUME),--resume) $(if $(OVERWRITE),--overwrite)
 
 serve: setup
 	$(BIN)/freeway serve
