@@ -5,6 +5,7 @@ The action routes are the hot path and take the bare ``Request`` instead, callin
 share of a single-grid request. ``document_api_key`` puts the key back into the OpenAPI schema.
 """
 
+import asyncio
 import secrets
 from dataclasses import dataclass
 from typing import Annotated
@@ -77,7 +78,7 @@ async def action_call(request: Request) -> ActionCall:
     state = request.app.state
     check_api_key(state.settings, request.headers.get(API_KEY_HEADER))
     model = model_of(request)
-    body = await read_body(request, state.settings.max_body_bytes)
+    body = await read_body(request, state.settings.max_body_bytes, state.settings.body_timeout_s)
     content_type = request.headers.get("content-type", "")
     return ActionCall(model.policy, state.settings, state.metrics, body, content_type, model)
 
@@ -107,15 +108,30 @@ def check_api_key(settings: Settings, key: str | None) -> None:
         )
 
 
-async def read_body(request: Request, limit: int) -> bytes:
-    """The body, refused once it passes ``limit`` bytes (declared or streamed)."""
+async def read_body(request: Request, limit: int, timeout_s: float) -> bytes:
+    """The body, refused once it passes ``limit`` bytes (declared or streamed), or 408 when it
+    has not all arrived ``timeout_s`` seconds after the route began to read it (a client that
+    stops sending, or trickles, would otherwise hold its connection and its memory for ever).
+
+    A client that hangs up meanwhile raises starlette's ``ClientDisconnect``, which
+    ``InternalErrorMiddleware`` logs at info as the client's doing.
+    """
     declared = request.headers.get("content-length", "")
     if declared.isdigit() and int(declared) > limit:
         raise InputError(f"the body has {declared} bytes; the limit is {limit}", 413)
     chunks, size = [], 0
-    async for chunk in request.stream():
-        size += len(chunk)
-        if size > limit:
-            raise InputError(f"the body exceeds the limit of {limit} bytes", 413)
-        chunks.append(chunk)
+    try:
+        async with asyncio.timeout(timeout_s):
+            async for chunk in request.stream():
+                size += len(chunk)
+                if size > limit:
+                    raise InputError(f"the body exceeds the limit of {limit} bytes", 413)
+                chunks.append(chunk)
+    except TimeoutError:
+        raise InputError(
+            f"the body did not arrive within {timeout_s:g} s ({size} bytes came); "
+            "the limit is FREEWAY_BODY_TIMEOUT_S",
+            408,
+            headers={"Connection": "close"},
+        ) from None
     return b"".join(chunks)

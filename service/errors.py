@@ -15,10 +15,12 @@ from typing import Any
 import orjson
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
+from starlette.requests import ClientDisconnect
 from starlette.responses import Response
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from service.grids import InputError
+from service.metrics import CLIENT_GONE
 from service.schemas import ErrorResponse, InternalErrorResponse
 
 log = logging.getLogger("service")
@@ -34,6 +36,7 @@ ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
         400: "the body is not JSON",
         401: "missing or wrong X-API-Key",
         404: "no served model of that name (GET /v1/models lists them)",
+        408: "the body did not all arrive within body_timeout_s (the connection is closed)",
         413: "body or batch over its limit",
         422: "wrong shape, type or value; detail names the position",
     }.items()
@@ -53,13 +56,15 @@ class NumpyJSONResponse(Response):
         return orjson.dumps(content, option=orjson.OPT_SERIALIZE_NUMPY)
 
 
-def error(status_code: int, detail: str) -> NumpyJSONResponse:
-    return NumpyJSONResponse({"detail": detail}, status_code=status_code)
+def error(
+    status_code: int, detail: str, headers: dict[str, str] | None = None
+) -> NumpyJSONResponse:
+    return NumpyJSONResponse({"detail": detail}, status_code=status_code, headers=headers)
 
 
 async def _input_error(_: Request, exc: Exception) -> Response:
     assert isinstance(exc, InputError)
-    return error(exc.status_code, exc.message)
+    return error(exc.status_code, exc.message, exc.headers)
 
 
 async def _validation_error(_: Request, exc: Exception) -> Response:
@@ -82,6 +87,11 @@ def request_id(scope: Scope) -> str:
     return uuid.uuid4().hex
 
 
+def _peer(scope: Scope) -> str:
+    client = scope.get("client")
+    return f"{client[0]}:{client[1]}" if client else "an unknown peer"
+
+
 class InternalErrorMiddleware:
     """Pure ASGI, inside the metrics middleware (which then counts the 500): an exception that
     no handler claimed is a bug of ours, logged with its traceback and answered 500.
@@ -89,6 +99,10 @@ class InternalErrorMiddleware:
     The 4xx handlers run further in (Starlette's ``ExceptionMiddleware``), so what reaches this
     is never the client's fault. Once a response has started it cannot be replaced: the bug is
     logged and re-raised, and the server drops the connection.
+
+    Except starlette's ``ClientDisconnect``: the client hung up before its body had all come,
+    which is its own doing, not a bug. It is logged at info, nothing is answered (no one is
+    there), and ``/metrics`` counts it under ``499``, never as a 5xx.
     """
 
     def __init__(self, app: ASGIApp):
@@ -108,6 +122,14 @@ class InternalErrorMiddleware:
 
         try:
             await self.app(scope, receive, send_and_note)
+        except ClientDisconnect:
+            scope[CLIENT_GONE] = True
+            log.info(
+                "client hung up before its request was read, on %s %s from %s",
+                scope["method"],
+                scope["path"],
+                _peer(scope),
+            )
         except Exception:
             rid = request_id(scope)
             log.exception(

@@ -28,9 +28,9 @@ EXPECTED = f"{ROWS} x {TILES} or {SIZE} numbers"
 class InputError(ValueError):
     """A request the client must fix; ``status_code`` is the 4xx to answer with."""
 
-    def __init__(self, message: str, status_code: int = 422):
+    def __init__(self, message: str, status_code: int = 422, headers: dict[str, str] | None = None):
         super().__init__(message)
-        self.message, self.status_code = message, status_code
+        self.message, self.status_code, self.headers = message, status_code, headers
 
 
 def parse_json(body: bytes) -> Any:

@@ -9,6 +9,11 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 LATENCY_BUCKETS_S = (0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 1.0, 5.0)
 BATCH_BUCKETS = tuple(float(2**k) for k in range(13))
+#: The scope key ``service.errors.InternalErrorMiddleware`` sets when the client hung up before
+#: its answer; the request is then counted under status ``CLIENT_CLOSED``.
+CLIENT_GONE = "freeway.client_gone"
+#: nginx's code for "the client closed the request": nothing was answered, and it is no 5xx.
+CLIENT_CLOSED = "499"
 
 
 @dataclass
@@ -95,4 +100,6 @@ class MetricsMiddleware:
         try:
             await self.app(scope, receive, send_and_record)
         finally:
+            if scope.get(CLIENT_GONE) and status == "error":
+                status = CLIENT_CLOSED
             self.metrics.observe(route, status, time.perf_counter() - start)

@@ -46,6 +46,13 @@ class Settings(BaseSettings):
         ge=4096,
         description="largest request body (bytes); a JSON batch of 4096 grids needs ~20 MiB",
     )
+    body_timeout_s: float = Field(
+        30.0,
+        gt=0,
+        le=3600,
+        description="seconds a request's whole body may take to arrive once its headers have; "
+        "a body still incomplete then is answered 408 and the connection closed",
+    )
     api_key: SecretStr | None = Field(
         None, description="when set, the action endpoints require header X-API-Key"
     )

@@ -4,7 +4,7 @@
 ``GET /v2/models/{name}/ready``, ``POST /v2/models/{name}/infer`` (each model path also under
 ``/versions/{version}``); the protocol itself is in :mod:`service.inference`. Errors are
 ``{"error": "..."}``: 400 for a request to fix, 404 for a model (or version) not served, 401
-without the key, 413 over a limit.
+without the key, 408 for a body that did not arrive in time, 413 over a limit.
 """
 
 import zlib
@@ -39,6 +39,7 @@ NOT_FOUND = {404: {"model": V2Error, "description": "no served model (or version
 INFER_ERRORS: dict[int | str, dict[str, Any]] = {
     400: {"model": V2Error, "description": "a request to fix: the error names the problem"},
     401: {"model": V2Error, "description": "missing or wrong X-API-Key"},
+    408: {"model": V2Error, "description": "the body did not all arrive within body_timeout_s"},
     413: {"model": V2Error, "description": "body or batch over its limit"},
     **NOT_FOUND,
 }
@@ -177,7 +178,7 @@ async def infer_endpoint(request: Request) -> Response:
     try:
         check_api_key(settings, request.headers.get(API_KEY_HEADER))
         model = _model(request)
-        body = await read_body(request, settings.max_body_bytes)
+        body = await read_body(request, settings.max_body_bytes, settings.body_timeout_s)
         body = _decoded(body, request.headers.get("content-encoding"), settings.max_body_bytes)
         job = (model, body, request.headers.get(HEADER_LENGTH), settings.max_batch_grids)
         if len(body) <= INLINE_BODY_BYTES:
@@ -185,7 +186,8 @@ async def infer_endpoint(request: Request) -> Response:
         else:
             content, header_length, n = await run_in_threadpool(_infer, *job)
     except InputError as exc:
-        return v2_error(400 if exc.status_code == 422 else exc.status_code, exc.message)
+        status = 400 if exc.status_code == 422 else exc.status_code
+        return v2_error(status, exc.message, exc.headers)
     except HTTPException as exc:  # the key
         return v2_error(exc.status_code, str(exc.detail), exc.headers)
     state.metrics.infer_grids.observe(n)
