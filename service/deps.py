@@ -17,11 +17,16 @@ from service.grids import InputError
 from service.metrics import Metrics
 from service.models import ServedModel, ServedModels
 from service.settings import Settings
+from service.shielding import ROAD_FIELDS
 
 API_KEY_HEADER = "X-API-Key"
 API_KEY_SCHEME = "APIKeyHeader"
 #: ``openapi_extra`` of a route that ``action_call`` guards.
 REQUIRES_API_KEY = {"security": [{API_KEY_SCHEME: []}]}
+#: The query parameters a route reads; any other, or one given twice, is a 400 naming it.
+MODEL_QUERY = frozenset({"model"})
+ACT_QUERY = frozenset({"model", "shield", *ROAD_FIELDS})
+NO_QUERY: frozenset[str] = frozenset()
 
 
 async def get_app_settings(request: Request) -> Settings:
@@ -65,19 +70,63 @@ class ActionCall:
     model: ServedModel
 
 
-def model_of(request: Request) -> ServedModel:
-    """``?model=NAME``'s model (404 for a name not served), the default without one."""
+def model_of(request: Request, allowed: frozenset[str] = MODEL_QUERY) -> ServedModel:
+    """``?model=NAME``'s model (404 for a name not served), the default without one; the
+    query may hold only the ``allowed`` parameters, each once."""
     models: ServedModels = request.app.state.models
     if not request.scope.get("query_string"):  # the usual request: no parsing at all
         return models.default
+    check_query(request, allowed)
     return models.get(request.query_params.get("model"))
+
+
+def check_query(request: Request, allowed: frozenset[str]) -> None:
+    """A 400 naming a query parameter the route does not read, or one given more than once
+    (``shield=true&shield=false`` would otherwise mean whichever the parser kept)."""
+    if not request.scope.get("query_string"):
+        return
+    names = [name for name, _ in request.query_params.multi_items()]
+    unknown = sorted({name for name in names if name not in allowed})
+    if unknown:
+        takes = ", ".join(sorted(allowed)) if allowed else "none"
+        raise InputError(
+            f"unknown query parameter {', '.join(repr(n[:40]) for n in unknown[:5])}; "
+            f"this route takes {takes}",
+            400,
+        )
+    repeated = sorted({name for name in names if names.count(name) > 1})
+    if repeated:
+        raise InputError(
+            f"query parameter {', '.join(map(repr, repeated))} is given more than once; "
+            "give each once",
+            400,
+        )
+
+
+def check_encoding(request: Request, accepted: tuple[str, ...] = ()) -> str | None:
+    """The body's ``Content-Encoding`` (None for none or ``identity``); one not in ``accepted``
+    is a 415 that names it, rather than its bytes being read as JSON."""
+    encoding = request.headers.get("content-encoding")
+    if encoding is None or encoding.strip().lower() in ("", "identity"):
+        return None
+    if encoding.strip().lower() not in accepted:
+        takes = (
+            f"this route takes {', '.join(accepted)} or none"
+            if accepted
+            else (
+                "send the body uncompressed (POST /v2/models/{name}/infer takes gzip and deflate)"
+            )
+        )
+        raise InputError(f"Content-Encoding {encoding[:20]!r} is not supported: {takes}", 415)
+    return encoding.strip().lower()
 
 
 async def action_call(request: Request) -> ActionCall:
     """Check the key, pick the model, then read the body within its limit."""
     state = request.app.state
     check_api_key(state.settings, request.headers.get(API_KEY_HEADER))
-    model = model_of(request)
+    model = model_of(request, ACT_QUERY)
+    check_encoding(request)
     body = await read_body(request, state.settings.max_body_bytes, state.settings.body_timeout_s)
     content_type = request.headers.get("content-type", "")
     return ActionCall(model.policy, state.settings, state.metrics, body, content_type, model)

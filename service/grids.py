@@ -50,8 +50,17 @@ def field(document: Any, key: str) -> Any:
     if not isinstance(document, dict):
         raise InputError(f"body must be a JSON object with key {key!r}, got {_kind(document)}")
     if key not in document:
-        raise InputError(f"body has no key {key!r}; it has {sorted(document)[:5]}")
+        raise InputError(f"body has no key {key!r}; it has {_keys(document)}")
+    if len(document) > 1:
+        others = _keys({k: None for k in document if k != key})
+        raise InputError(f"body has keys besides {key!r}: {others}; send {key!r} alone")
     return document[key]
+
+
+def _keys(document: dict) -> str:
+    """A body's keys as a client wrote them: JSON strings, at most five."""
+    shown = ", ".join(orjson.dumps(k[:40]).decode() for k in list(document)[:5])
+    return (shown + (", ..." if len(document) > 5 else "")) or "none"
 
 
 def only_numbers(body: bytes) -> bool:

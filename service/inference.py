@@ -1,10 +1,13 @@
 """The Open Inference Protocol (KServe v2) for our model: requests in, checked grids out, and
-the answer's three outputs as JSON or with the binary tensor extension.
+the answer's outputs (three, five with the shield) as JSON or with the binary tensor extension.
 
 The model takes one input, ``grid`` (FP32, ``[N, 3, 175]`` or ``[N, 525]``), and gives
 ``action`` (INT64 ``[N]``: the best feasible action), ``q_values`` (FP32 ``[N, 7]``, in reward
 units, as ``/v1/act`` gives them) and ``feasible`` (BOOL ``[N, 7]``: which actions
-``agent.contract.feasible`` allows, so a client sees why the best Q-value was not taken).
+``agent.contract.feasible`` allows, so a client sees why the best Q-value was not taken);
+with ``parameters.shield`` also ``proposed`` (INT64 ``[N]``: the network's own action) and
+``safe`` (BOOL ``[N, 8]``: which of the 7 actions and the emergency brake the supervisor found
+clear).
 
 Binary tensor extension: with the ``Inference-Header-Content-Length: H`` header, the body's first
 H bytes are the JSON header and the rest the inputs' raw bytes (little-endian), in input order,
@@ -50,6 +53,12 @@ OUTPUTS: dict[str, tuple[str, tuple[int, ...], str]] = {
 #: The outputs that only a shielded request has.
 SHIELD_OUTPUTS = ("proposed", "safe")
 INPUT_SHAPES = f"[N, {ROWS}, {TILES}] or [N, {SIZE}]"
+#: The keys the protocol gives a request, an input and a requested output; any other is a 400
+#: (a misspelt "output" would otherwise be ignored). ``parameters`` stay open: the protocol
+#: lets a client send any, and those the model does not read are ignored.
+REQUEST_KEYS = ("id", "parameters", "inputs", "outputs")
+INPUT_KEYS = ("name", "shape", "datatype", "parameters", "data")
+OUTPUT_KEYS = ("name", "parameters")
 
 
 class ProtocolError(InputError):
@@ -97,6 +106,7 @@ def parse_request(body: bytes, header_length: str | None, limit: int) -> InferRe
     document = parse_json(header)
     if not isinstance(document, dict):
         raise ProtocolError("the body must be a JSON object with key 'inputs'")
+    _only_keys(document, REQUEST_KEYS, "the request")
     parameters = _object(document.get("parameters"), "parameters")
     shield = _flag(parameters, "shield", "parameters")
     extra = asks_for_road(parameters)
@@ -104,8 +114,13 @@ def parse_request(body: bytes, header_length: str | None, limit: int) -> InferRe
         raise ProtocolError(f"parameters {', '.join(extra)} need parameters.shield = true")
     inputs = document.get("inputs")
     if not isinstance(inputs, list) or len(inputs) != 1:
-        count = len(inputs) if isinstance(inputs, list) else "no"
-        raise ProtocolError(f"'inputs' must hold one input, {INPUT!r}; the request has {count}")
+        if inputs is None:
+            has = "the request has no 'inputs'"
+        elif isinstance(inputs, list):
+            has = f"the request has {len(inputs)}"
+        else:
+            has = f"the request's 'inputs' is {_kind(inputs)}, not an array"
+        raise ProtocolError(f"'inputs' must be an array of one input, {INPUT!r}; {has}")
     # numpy reads JSON's true as 1 beside numbers: only a header that holds one is scanned
     bools = b"true" in header or b"false" in header
     grids, used = _input(inputs[0], binary, limit, header_length is not None, bools)
@@ -144,6 +159,7 @@ def _input(
     """The one input as (N, 525) float32, and how many binary bytes it took."""
     if not isinstance(item, dict):
         raise ProtocolError("each input must be a JSON object with name, shape, datatype, data")
+    _only_keys(item, INPUT_KEYS, "the input")
     if item.get("name") != INPUT:
         raise ProtocolError(
             f"unknown input {_show(item.get('name'))}; the model's input is {INPUT}"
@@ -236,6 +252,7 @@ def _outputs(requested: Any, binary_default: bool, shield: bool) -> tuple[tuple[
             raise ProtocolError(
                 f"unknown output {_show(name)}; the model's outputs are {', '.join(OUTPUTS)}"
             )
+        _only_keys(item, OUTPUT_KEYS, f"output {name}")
         if name in SHIELD_OUTPUTS and not shield:
             raise ProtocolError(f"output {name} needs parameters.shield = true")
         if any(name == c for c, _ in chosen):
@@ -300,6 +317,19 @@ def encode_response(
     if not chunks:
         return header, None
     return b"".join([header, *chunks]), len(header)
+
+
+def _only_keys(item: dict[str, Any], keys: tuple[str, ...], where: str) -> None:
+    unknown = [key for key in item if key not in keys]
+    if unknown:
+        names = ", ".join(_show(key) for key in unknown[:5])
+        what = "an unknown key" if len(unknown) == 1 else "unknown keys"
+        raise ProtocolError(f"{where} has {what} {names}; it may have {', '.join(keys)}")
+
+
+def _kind(value: Any) -> str:
+    kinds = {bool: "a boolean", int: "a number", float: "a number", str: "a string"}
+    return "null" if value is None else kinds.get(type(value), "an object")
 
 
 def _show(value: Any) -> str:

@@ -45,7 +45,9 @@ class ActRequest(BaseModel):
     """One tile grid."""
 
     grid: Grid = Field(description=GRID_DOC)
-    model_config = ConfigDict(json_schema_extra={"examples": [{"grid": example_grid()}]})
+    model_config = ConfigDict(
+        extra="forbid", json_schema_extra={"examples": [{"grid": example_grid()}]}
+    )
 
 
 class ActResponse(BaseModel):
@@ -83,7 +85,9 @@ class BatchActRequest(BaseModel):
     grids: list[Grid] = Field(
         min_length=1, description="1 to max_batch_grids grids (see GET /v1/model)"
     )
-    model_config = ConfigDict(json_schema_extra={"examples": [{"grids": [example_grid()]}]})
+    model_config = ConfigDict(
+        extra="forbid", json_schema_extra={"examples": [{"grids": [example_grid()]}]}
+    )
 
 
 class BatchActResponse(BaseModel):
@@ -259,7 +263,8 @@ class TensorMetadata(BaseModel):
 
 
 class ModelMetadata(BaseModel):
-    """``GET /v2/models/{name}``: one input ``grid``, three outputs."""
+    """``GET /v2/models/{name}``: one input ``grid``, five outputs (``proposed`` and ``safe``
+    only with ``parameters.shield``)."""
 
     name: str
     versions: list[str] = Field(description="the first 12 hex digits of the weights' checksum")
@@ -277,13 +282,17 @@ class InferInput(BaseModel):
     datatype: Literal["FP32"]
     parameters: dict[str, Any] | None = None
     data: list[Any] | None = None
+    model_config = ConfigDict(extra="forbid")
 
 
 class InferRequestedOutput(BaseModel):
-    name: Literal["action", "q_values", "feasible"]
+    name: Literal["action", "q_values", "feasible", "proposed", "safe"] = Field(
+        description="proposed and safe need parameters.shield"
+    )
     parameters: dict[str, Any] | None = Field(
         None, description='{"binary_data": true}: this output as raw bytes after the header'
     )
+    model_config = ConfigDict(extra="forbid")
 
 
 class InferRequestBody(BaseModel):
@@ -296,9 +305,12 @@ class InferRequestBody(BaseModel):
     parameters: dict[str, Any] | None = None
     inputs: list[InferInput] = Field(min_length=1, max_length=1)
     outputs: list[InferRequestedOutput] | None = Field(
-        None, description="the outputs to give, in this order (default: all three)"
+        None,
+        description="the outputs to give, in this order (default: action, q_values, "
+        "feasible, and with parameters.shield proposed and safe)",
     )
     model_config = ConfigDict(
+        extra="forbid",
         json_schema_extra={
             "examples": [
                 {
@@ -312,7 +324,7 @@ class InferRequestBody(BaseModel):
                     ]
                 }
             ]
-        }
+        },
     )
 
 
@@ -326,7 +338,8 @@ class InferOutput(BaseModel):
 
 class InferResponseBody(BaseModel):
     """``action`` INT64 [N] (the best feasible action), ``q_values`` FP32 [N, 7] (reward units),
-    ``feasible`` BOOL [N, 7] (``agent.contract.feasible``)."""
+    ``feasible`` BOOL [N, 7] (``agent.contract.feasible``); with ``parameters.shield`` also
+    ``proposed`` INT64 [N] and ``safe`` BOOL [N, 8]."""
 
     model_name: str
     model_version: str

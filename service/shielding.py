@@ -15,6 +15,7 @@ The service keeps no state between requests, so it has no tracker: a vehicle our
 hides under another's paint is seen only by the in-process supervisor (docs/shield.md).
 """
 
+import json
 import math
 from collections.abc import Mapping
 from typing import Any
@@ -108,7 +109,7 @@ def _number(
         bound = f"{'at least' if inclusive else 'above'} {low:g}" + (
             f" and below {high:g}" if math.isfinite(high) else ""
         )
-        raise InputError(f"{where} {key} is {str(raw)[:40]!r}; it must be a number {bound}", 400)
+        raise InputError(f"{where} {key} is {_show(raw)}; it must be a number {bound}", 400)
     return value
 
 
@@ -121,13 +122,25 @@ def _feasible(raw: Any, n: int, where: str) -> np.ndarray | None:
         bits = list(raw)
     else:
         raise InputError(
-            f"{where} feasible is {str(raw)[:40]!r}; it must be {_N} flags, one per action in "
+            f"{where} feasible is {_show(raw)}; it must be {_N} flags, one per action in "
             f"the order {', '.join(ACTION_NAMES)} (v1: {_N} characters 0/1; v2: booleans)",
             400,
         )
     if not bits[ACTION_NAMES.index("keep")]:
         raise InputError(f"{where} feasible must allow keep: it always is", 400)
     return np.tile(np.array(bits, dtype=bool), (n, 1))
+
+
+def _show(raw: Any) -> str:
+    """A value as the client wrote it: query text quoted, a v2 parameter as JSON (not Python's
+    ``[True, False]``), at most 40 characters."""
+    if isinstance(raw, str):
+        return repr(raw[:40])
+    try:
+        text = json.dumps(raw)
+    except (TypeError, ValueError):
+        text = str(raw)
+    return text if len(text) <= 40 else text[:37] + "..."
 
 
 def query_road(query: Mapping[str, str], n: int) -> RoadContext | None:

@@ -15,7 +15,15 @@ from fastapi import APIRouter, HTTPException, Request
 from fastapi.concurrency import run_in_threadpool
 from starlette.responses import Response
 
-from service.deps import API_KEY_HEADER, REQUIRES_API_KEY, check_api_key, read_body
+from service.deps import (
+    API_KEY_HEADER,
+    NO_QUERY,
+    REQUIRES_API_KEY,
+    check_api_key,
+    check_encoding,
+    check_query,
+    read_body,
+)
 from service.errors import NumpyJSONResponse
 from service.grids import InputError
 from service.inference import HEADER_LENGTH, encode_response, infer, metadata, parse_request
@@ -178,8 +186,10 @@ async def infer_endpoint(request: Request) -> Response:
     try:
         check_api_key(settings, request.headers.get(API_KEY_HEADER))
         model = _model(request)
+        check_query(request, NO_QUERY)
+        encoding = check_encoding(request, tuple(_DECOMPRESS))
         body = await read_body(request, settings.max_body_bytes, settings.body_timeout_s)
-        body = _decoded(body, request.headers.get("content-encoding"), settings.max_body_bytes)
+        body = _decoded(body, encoding, settings.max_body_bytes)
         job = (model, body, request.headers.get(HEADER_LENGTH), settings.max_batch_grids)
         if len(body) <= INLINE_BODY_BYTES:
             content, header_length, n = _infer(*job)
@@ -210,15 +220,11 @@ def _infer(
 
 
 def _decoded(body: bytes, encoding: str | None, limit: int) -> bytes:
-    """A gzip or deflate body (tritonclient's ``request_compression_algorithm``), bounded."""
-    if encoding is None or encoding.strip().lower() in ("", "identity"):
+    """A gzip or deflate body (tritonclient's ``request_compression_algorithm``), bounded;
+    ``encoding`` as ``check_encoding`` gives it (None: as it came)."""
+    if encoding is None:
         return body
-    wbits = _DECOMPRESS.get(encoding.strip().lower())
-    if wbits is None:
-        raise InputError(
-            f"Content-Encoding {encoding[:20]!r} is not supported (gzip, deflate)", 400
-        )
-    decompressor = zlib.decompressobj(wbits)
+    decompressor = zlib.decompressobj(_DECOMPRESS[encoding])
     try:
         out = decompressor.decompress(body, limit + 1)
     except zlib.error as exc:

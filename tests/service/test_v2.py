@@ -159,8 +159,8 @@ def test_protocol_errors_over_the_socket(address: str, client: triton.InferenceS
     one = {"inputs": [{"name": "grid", "shape": [1, 525], "datatype": "FP32", "data": [0] * 525}]}
     # the shield's road values: checked, and only with the shield on
     for parameters, problem in (
-        ({"shield": True, "speed_limit_mps": -3}, "speed_limit_mps is '-3'"),
-        ({"shield": True, "position_error": 1.5}, "position_error is '1.5'"),
+        ({"shield": True, "speed_limit_mps": -3}, "speed_limit_mps is -3; it must"),
+        ({"shield": True, "position_error": 1.5}, "position_error is 1.5; it must"),
         ({"shield": True, "feasible": [True] * 6}, "feasible is"),
         ({"speed_limit_mps": 13.9}, "speed_limit_mps need parameters.shield = true"),
     ):
