@@ -134,8 +134,9 @@ class Scene:
         net_file: Path | None = None,
         route_edges: tuple[str, ...] | None = None,
         driving: DrivingConfig | None = None,
+        instant_lane_changes: bool = False,
     ):
-        cfg = SumoConfig(net_file=net_file)
+        cfg = SumoConfig(net_file=net_file, instant_lane_changes=instant_lane_changes)
         self.cfg = replace(cfg, traffic=replace(cfg.traffic, flow_veh_per_lane_h=0.0))
         self.files = write_variant(tmp, self.cfg, driving, route_edges=route_edges)
         self.route = self.files.route
@@ -148,6 +149,7 @@ class Scene:
                 1,
                 self.cfg.timing.step_length_s,
                 tmp / "collisions.xml",
+                0.0 if instant_lane_changes else 1.0,
             )
         )
         self.episode = SumoEpisode(self.runner, self.files, EgoDriver.POLICY, self.cfg, driving)
@@ -200,12 +202,26 @@ def scene(tmp_path):
 
 @pytest.fixture
 def scene_on(tmp_path):
-    """``scene_on(net_file, route_edges=None, driving=None)``: a :class:`Scene` on another
-    network (None: our freeway) or with another contract (a training margin's delta0)."""
+    """``scene_on(net_file, route_edges=None, driving=None, instant_lane_changes=False)``: a
+    :class:`Scene` on another network (None: our freeway), with another contract (a training
+    margin's delta0) or with the paper's instantaneous lane changes."""
     scenes = []
 
-    def make(net: Path | None, route_edges=None, driving: DrivingConfig | None = None) -> Scene:
-        scenes.append(Scene(tmp_path, net_file=net, route_edges=route_edges, driving=driving))
+    def make(
+        net: Path | None,
+        route_edges=None,
+        driving: DrivingConfig | None = None,
+        instant_lane_changes: bool = False,
+    ) -> Scene:
+        scenes.append(
+            Scene(
+                tmp_path,
+                net_file=net,
+                route_edges=route_edges,
+                driving=driving,
+                instant_lane_changes=instant_lane_changes,
+            )
+        )
         return scenes[-1]
 
     yield make

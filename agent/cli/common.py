@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from agent.evaluation.schedulers import Scheduler
+    from agent.sumo.config import SumoConfig
 
 
 def int_at_least(low: int) -> Callable[[str], int]:
@@ -151,3 +152,38 @@ def set_argv(argv: list[str] | None) -> None:
 def command_line() -> str:
     """The command line that is running, as recorded in summaries and checkpoints."""
     return "freeway " + shlex.join(sys.argv[1:] if _argv is None else _argv)
+
+
+def add_sumo_options(p: argparse.ArgumentParser) -> None:
+    """``--instant-lane-changes`` and ``--sumo-args``: how SUMO runs, for batches and cosim."""
+    p.add_argument(
+        "--instant-lane-changes",
+        action="store_true",
+        help="the paper's SUMO: every lane change is instantaneous (default: SUMO's own "
+        "continuous lane change lasting the contract's second, for every vehicle, so that "
+        "SUMO's drivers see a changing car in both lanes and SUMO detects its collisions)",
+    )
+    p.add_argument(
+        "--sumo-args",
+        type=_sumo_options,
+        default=(),
+        metavar='"OPTIONS"',
+        help="your own SUMO options, appended to every episode's command line, e.g. "
+        '--sumo-args="--max-depart-delay 5" (the records name the command that ran)',
+    )
+
+
+def _sumo_options(text: str) -> tuple[str, ...]:
+    from agent.sumo.config import check_sumo_options
+
+    try:
+        return check_sumo_options(shlex.split(text))
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def sumo_config(args: argparse.Namespace) -> "SumoConfig":
+    """The SUMO set-up :func:`add_sumo_options` asked for."""
+    from agent.sumo.config import SumoConfig
+
+    return SumoConfig(instant_lane_changes=args.instant_lane_changes, sumo_options=args.sumo_args)

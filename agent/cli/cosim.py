@@ -11,6 +11,7 @@ health checks and the commands: docs/service.md.
 import argparse
 import ctypes
 import json
+import shlex
 import signal
 import socket
 import subprocess
@@ -24,7 +25,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
 
-from agent.cli.common import int_at_least
+from agent.cli.common import add_sumo_options, int_at_least
 from agent.policy.registry import DEFAULT_SUMO_MODEL, MODEL_POLICIES
 
 REPO = Path(__file__).resolve().parents[2]
@@ -388,6 +389,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--out", default="runs/cosim", help="results and logs (relative: to here)")
     p.add_argument("--health-timeout", type=float, default=60.0, help="seconds")
+    add_sumo_options(p)
     inner = p.add_subparsers(dest="cosim_command")
     h = inner.add_parser("health", help="exit 0 when healthy (the compose health checks)")
     h.add_argument("kind", choices=["listen", "http"])
@@ -395,6 +397,15 @@ def register(sub: argparse._SubParsersAction) -> None:
     c = inner.add_parser("compose", help="write docker-compose.yml from the plan")
     c.add_argument("--out", dest="compose_out", default=str(COMPOSE_FILE))
     p.set_defaults(func=main)
+
+
+def bridge_sumo_args(args: argparse.Namespace) -> tuple[str, ...]:
+    """The bridge's share of ``--instant-lane-changes`` and ``--sumo-args``: SUMO itself is
+    started with the scenario's .sumocfg and reloaded by the bridge with the episode's options."""
+    extra: tuple[str, ...] = ("--instant-lane-changes",) if args.instant_lane_changes else ()
+    if args.sumo_args:
+        extra += (f"--sumo-args={shlex.join(args.sumo_args)}",)
+    return extra
 
 
 def main(args: argparse.Namespace) -> int:
@@ -412,6 +423,7 @@ def main(args: argparse.Namespace) -> int:
         policy=args.policy,
         episodes=args.episodes,
         seed=args.seed,
+        extra=bridge_sumo_args(args),
     )
     signal.signal(signal.SIGTERM, _interrupt)  # `kill` and `docker stop` clean up like Ctrl-C
     try:

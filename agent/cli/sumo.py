@@ -7,7 +7,6 @@ import argparse
 import json
 import os
 import sys
-from dataclasses import replace
 from pathlib import Path
 
 from tqdm import tqdm
@@ -15,10 +14,12 @@ from tqdm import tqdm
 from agent.cli.common import (
     add_overwrite,
     add_ray,
+    add_sumo_options,
     choice_list,
     command_line,
     float_in,
     int_at_least,
+    sumo_config,
     writable_dir,
 )
 from agent.contract.errors import UsageError
@@ -36,7 +37,7 @@ from agent.evaluation.schedulers import scheduler
 from agent.evaluation.table3 import chart, conditions, markdown
 from agent.policy.checkpoint import CheckpointError, git_commit
 from agent.policy.policies import policy_provenance
-from agent.sumo.config import RunnerConfig, SumoConfig, SumoMode
+from agent.sumo.config import RunnerConfig, SumoMode
 from agent.sumo.network import choose_route, load_network, parse_route_option
 from agent.sumo.runner import display_available
 from agent.sumo.scenario import DEFAULT_NET, NetworkError, check_user_routes
@@ -107,13 +108,7 @@ def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
     p.add_argument(
         "--max-attempts", type=int_at_least(1), default=3, help="tries per episode when SUMO dies"
     )
-    p.add_argument(
-        "--instant-lane-changes",
-        action="store_true",
-        help="count collisions as SUMO does, a changing ego being in its new lane at once (by "
-        "default it occupies both lanes for the second of its change, as in the contract and "
-        "our simulator)",
-    )
+    add_sumo_options(p)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -225,7 +220,7 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
         route_edges=route.edges,
         routes_file=routes_file.resolve() if routes_file else None,
         provenance={"commit": git_commit(), "command": command_line()},
-        sumo=replace(SumoConfig(), ego_in_both_lanes=not args.instant_lane_changes),
+        sumo=sumo_config(args),
     )
     return cfg, net_path.name
 

@@ -11,6 +11,7 @@ from typing import Any
 
 import numpy as np
 
+from agent.contract.blame import CollisionClass
 from agent.contract.config import DrivingConfig
 
 #: The metrics of one episode, as every results file names them.
@@ -23,10 +24,11 @@ class EpisodeStats:
 
     steps: Any = 0
     collisions: Any = 0
-    #: Collisions the ego caused (it hit something ahead, or changed lanes into a closing car);
-    #: the others are rear-ends in its own lane. Not in :data:`METRICS`: records carry it as
-    #: an extra, so older results files still read.
+    #: Collisions the ego caused, by :mod:`agent.contract.blame`. Not in :data:`METRICS`:
+    #: records carry it as an extra, so older results files still read.
     collisions_at_fault: Any = 0
+    #: The first collision's :class:`CollisionClass`, as its index + 1 (0: none yet).
+    collision_kind: Any = 0
     lane_changes: Any = 0
     at_desired_speed: Any = 0
     speed_sum: Any = 0.0
@@ -50,12 +52,18 @@ class EpisodeStats:
         speed_mps: Any,
         cfg: DrivingConfig,
         at_fault: Any = None,
+        kind: Any = 0,
     ) -> None:
         """Count one driven second: its reward, a collision (``at_fault``: whether the ego
-        caused it; by default it did), its lane changes (a bool counts one), the speed reached."""
+        caused it, by default it did; ``kind``: its class, :func:`kind_code`), its lane changes
+        (a bool counts one), the speed reached."""
         self.steps += 1
         self.collisions += collided
-        self.collisions_at_fault += collided if at_fault is None else at_fault
+        self.collisions_at_fault += collided if at_fault is None else (collided & at_fault)
+        first = (self.collision_kind == 0) & (np.asarray(collided) > 0)
+        self.collision_kind = np.where(first, kind, self.collision_kind)
+        if np.ndim(self.collision_kind) == 0:
+            self.collision_kind = int(self.collision_kind)
         self.lane_changes += lane_changes
         self.at_desired_speed += (
             np.abs(speed_mps - cfg.desired_speed_mps) <= cfg.desired_speed_tolerance_mps
@@ -76,8 +84,24 @@ class EpisodeStats:
             "steps": at("steps"),
             "collisions": at("collisions"),
             "collisions_at_fault": at("collisions_at_fault"),
+            "collision_class": _class_name(at("collision_kind")),
             "lane_changes": at("lane_changes"),
             "desired_speed_pct": 100.0 * at("at_desired_speed") / driven,
             "mean_speed_mps": at("speed_sum") / driven,
             "ret": at("ret"),
         }
+
+
+_CLASSES = tuple(CollisionClass)
+
+
+def kind_code(kind: CollisionClass | None) -> int:
+    """A collision class as :attr:`EpisodeStats.collision_kind` holds it (0: none)."""
+    return 0 if kind is None else _CLASSES.index(kind) + 1
+
+
+def _class_name(code: Any) -> Any:
+    """The class's name (None: no collision), per episode where ``code`` is an array."""
+    if np.ndim(code):
+        return np.array([_class_name(c) for c in code], dtype=object)
+    return _CLASSES[int(code) - 1].value if code else None

@@ -227,6 +227,9 @@ def _accounts(records: list[EpisodeRecord]) -> dict[str, Any]:
         caused = sum(int(r.extra["collisions_at_fault"]) > 0 for r in records)
         out["at_fault_rate_pct"] = 100.0 * caused / n
         out["at_fault_rate_ci95_pct"] = wilson_interval_pct(caused, n)
+    if all("collision_class" in r.extra for r in records):  # how many of each class
+        kinds = [r.extra["collision_class"] for r in records if r.extra["collision_class"]]
+        out["collision_classes"] = {k: kinds.count(k) for k in sorted(set(kinds))}
     if all("interventions" in r.extra for r in records):
         out["interventions_per_episode"] = sum(int(r.extra["interventions"]) for r in records) / n
         out["emergencies"] = sum(int(r.extra["emergencies"]) for r in records)

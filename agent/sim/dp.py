@@ -15,6 +15,7 @@ import numba
 import numpy as np
 
 from agent.contract import ACCELERATION_MPS2, LANE_DELTA, DrivingConfig, crash_penalty
+from agent.contract.collision import step_range
 from agent.sim.scenario import Scenario, TrafficConfig
 
 
@@ -153,8 +154,9 @@ def _danger_table(
 @numba.njit(cache=True, nogil=True)
 def _collision_table(t, lanes, vspeed, t0, n_lanes, speeds, base, phase, n_pos, reach, accels):
     """Obstacles hit during step t for the ego in lane l with speed index k, acceleration a and
-    position p: an obstacle is hit iff the ego's start x lies in [min g - reach, max g + reach],
-    g(tau) = x_m(t + tau) - (v tau + a tau^2 / 2) over the part of the step the obstacle exists."""
+    position p: :func:`agent.contract.collision.meets`, the ego's start x within reach of the
+    range of g(tau) = x_m(t + tau) - (v tau + a tau^2 / 2) over the part of the step the
+    obstacle exists, here as the lattice positions that lie in it."""
     n_speeds = speeds.shape[0]
     n_acc = accels.shape[0]
     diff = np.zeros((n_lanes, n_speeds, n_acc, n_pos + 1), dtype=np.int32)
@@ -168,16 +170,7 @@ def _collision_table(t, lanes, vspeed, t0, n_lanes, speeds, base, phase, n_pos, 
             v = speeds[k]
             for ia in range(n_acc):
                 a = accels[ia]
-                g_s = vm * (age + tau_s) - (v * tau_s + 0.5 * a * tau_s * tau_s)
-                g_e = vm * (age + 1.0) - (v + 0.5 * a)
-                lo = min(g_s, g_e)
-                hi = max(g_s, g_e)
-                if a != 0:
-                    tv = (vm - v) / a
-                    if tau_s < tv < 1.0:
-                        g_v = vm * (age + tv) - (v * tv + 0.5 * a * tv * tv)
-                        lo = min(lo, g_v)
-                        hi = max(hi, g_v)
+                lo, hi = step_range(vm * age, vm, v, a, tau_s, 1.0)  # the contract's test
                 # x = p / 2 + phase  =>  p = 2 (x - phase)
                 p_lo = int(np.ceil(2.0 * (lo - reach - phase[t])))
                 p_hi = int(np.floor(2.0 * (hi + reach - phase[t])))

@@ -18,10 +18,23 @@ from agent.contract import (
     step_reward,
 )
 from agent.contract.actions import step_acceleration, step_lane_delta
+from agent.contract.blame import RSS, CollisionClass, safe_distance
+from agent.contract.collision import meets, step_range
 from agent.contract.feasible import applied_actions, feasible_mask
 from agent.contract.stats import EpisodeStats
 from agent.contract.streams import Stream
 from agent.sim.scenario import Scenario, TrafficConfig, draw_scenario, episode_rng, n_manual
+
+#: RSS's parameters as the compiled collision count takes them.
+_RSS_ARRAY = np.array(
+    [
+        RSS.ego_response_s,
+        RSS.other_response_s,
+        RSS.max_accel_mps2,
+        RSS.min_brake_mps2,
+        RSS.max_brake_mps2,
+    ]
+)
 
 
 @dataclass
@@ -140,8 +153,9 @@ class FreewayBatch:
 
     # -- dynamics --------------------------------------------------------------------------
     def _collisions(self, x0: np.ndarray, v_e: np.ndarray, a: np.ndarray, new_lane: np.ndarray):
-        """Obstacles whose gap falls to delta0 or below at some instant of the step (N,), and
-        how many of them the ego caused (N,): all but rear-ends in its lane while it kept it."""
+        """Obstacles whose gap falls to delta0 or below at some instant of the step (N,), the
+        first one's class (index into :class:`CollisionClass` + 1; 0: none) and whether the ego
+        caused it (N,), by :mod:`agent.contract.blame`."""
         return _count_collisions(
             self.t,
             self.veh_t0,
@@ -154,6 +168,8 @@ class FreewayBatch:
             a,
             self.cfg.step_s,
             self.cfg.vehicle_length_m + self.cfg.delta0_m,
+            self.cfg.vehicle_length_m,
+            _RSS_ARRAY,
         )
 
     def step(self, actions: np.ndarray) -> StepResult:
@@ -165,7 +181,7 @@ class FreewayBatch:
         a = step_acceleration(applied, v0, dt)
         new_lane = self.ego_lane + step_lane_delta(applied)
 
-        collisions, at_fault = self._collisions(x0, v0, a, new_lane)
+        collisions, kind, at_fault = self._collisions(x0, v0, a, new_lane)
 
         self.ego_x = x0 + v0 * dt + 0.5 * a * dt**2
         self.ego_v = v0 + a * dt
@@ -192,47 +208,73 @@ class FreewayBatch:
         terminated = collisions > 0
         truncated = ~terminated & (steps_left <= 0)
 
-        self.stats.add_step(
-            reward, collisions > 0, lane_changed, self.ego_v, cfg, (at_fault > 0) & (collisions > 0)
-        )
+        self.stats.add_step(reward, collisions > 0, lane_changed, self.ego_v, cfg, at_fault, kind)
         return StepResult(self.observe(now), reward, terminated, truncated, terms, applied)
 
 
 @numba.njit(cache=True, nogil=True)
-def _count_collisions(t, veh_t0, veh_speed, veh_lane, ego_lane, new_lane, x0, v_e, a, dt, reach):
-    """Continuous-time collision count of every scene (compiled: it runs every step).
+def _count_collisions(
+    t, veh_t0, veh_speed, veh_lane, ego_lane, new_lane, x0, v_e, a, dt, reach, length, rss
+):
+    """Continuous-time collisions of every scene (compiled: it runs every step): how many
+    obstacles the ego meets (:mod:`agent.contract.collision`), and the first one's class and
+    blame (:mod:`agent.contract.blame`; class index + 1, 0 = none).
 
-    An obstacle's front is at v_m (t + tau - t_entry) from its entry on, the ego's at
-    x0 + v_e tau + a tau^2 / 2; their difference d(tau) is a parabola, so the smallest |d| on the
-    step is at an end point or the vertex, or 0 where d changes sign. A gap <= delta0 is a
-    front-to-front distance <= length + delta0 (``reach``). During a lane change the ego occupies
-    both lanes for the whole step. A collision is the ego's fault unless the obstacle came from
-    behind (its front behind the ego's at the step's start) in the lane the ego kept.
+    An obstacle's front is at v_m (t + tau - t_entry) from its entry on. During a lane change
+    the ego occupies both lanes for the whole step. Our traffic never changes lanes, so the
+    classes are: the ego changing (at fault if the gap was unsafe by RSS at the step's start),
+    appeared (entered the road within the step), rear-ended (came from behind in the lane the
+    ego kept), ahead (at fault).
     """
     n, m = veh_lane.shape
     out = np.zeros(n, dtype=np.int64)
-    fault = np.zeros(n, dtype=np.int64)
+    kind = np.zeros(n, dtype=np.int64)
+    fault = np.zeros(n, dtype=np.bool_)
     for i in range(n):
-        half_a = 0.5 * a[i]
+        changing = new_lane[i] != ego_lane[i]
         for k in range(m):
             lane = veh_lane[i, k]
             age = t[i] - veh_t0[i, k]  # at the start of the step; < 0 before entry
             if age <= -dt or (lane != ego_lane[i] and lane != new_lane[i]):
                 continue
             tau_s = min(max(-age, 0.0), dt)  # newcomers exist from their entry instant on
-            base = veh_speed[i, k] * age - x0[i]
-            dv = veh_speed[i, k] - v_e[i]
-            d_s = base + dv * tau_s - half_a * tau_s * tau_s
-            d_e = base + dv * dt - half_a * dt * dt
-            d_v = d_s
-            if half_a != 0.0:
-                tau_v = dv / (2.0 * half_a)
-                if tau_s < tau_v < dt:
-                    d_v = base + dv * tau_v - half_a * tau_v * tau_v
-            crosses = np.sign(d_s) != np.sign(d_e) or np.sign(d_s) != np.sign(d_v)
-            if crosses or min(abs(d_s), abs(d_e), abs(d_v)) <= reach:
-                out[i] += 1
-                rear_ended = d_s < 0.0 and new_lane[i] == ego_lane[i]
-                if not rear_ended:
-                    fault[i] += 1
-    return out, fault
+            v_m = veh_speed[i, k]
+            lo, hi = step_range(v_m * age, v_m, v_e[i], a[i], tau_s, dt)
+            if not meets(x0[i], lo, hi, reach):
+                continue
+            out[i] += 1
+            if kind[i]:
+                continue  # the first collision's class only
+            rel = v_m * age - x0[i]  # its front relative to the ego's, at the step's start
+            ahead = rel > 0.0
+            if changing and lane != new_lane[i]:  # in the lane it was leaving
+                kind[i] = _EGO_CHANGING
+                fault[i] = ahead
+            elif changing:  # into the lane it changed to: its fault if the gap was unsafe
+                kind[i] = _EGO_CHANGING
+                gap = rel - length if ahead else -rel - length
+                if ahead:
+                    need = safe_distance(v_e[i], v_m, rss[0], rss[2], rss[3], rss[4])
+                else:
+                    need = safe_distance(v_m, v_e[i], rss[1], rss[2], rss[3], rss[4])
+                fault[i] = gap < need
+            elif age < 0.0:
+                kind[i] = _APPEARED
+            elif not ahead:
+                kind[i] = _REAR_ENDED
+            else:
+                kind[i] = _AHEAD
+                fault[i] = True
+    return out, kind, fault
+
+
+_CLASSES = tuple(CollisionClass)
+_EGO_CHANGING, _APPEARED, _REAR_ENDED, _AHEAD = (
+    _CLASSES.index(c) + 1
+    for c in (
+        CollisionClass.EGO_CHANGING,
+        CollisionClass.APPEARED,
+        CollisionClass.REAR_ENDED,
+        CollisionClass.AHEAD,
+    )
+)

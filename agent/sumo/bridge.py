@@ -3,9 +3,12 @@
 It places every sensed vehicle in the ego's route coordinates (:mod:`agent.sumo.network`), so
 any network looks like the straight road the policy knows, builds the grid with the contract's
 builder, and applies the action as a lane change or as ten speed set-points (SUMO step 0.1 s,
-ballistic), so that the ego moves exactly as in our simulator. Collisions are SUMO's own: with
+ballistic), so that the ego moves exactly as in our simulator. A lane change is SUMO's own
+continuous change lasting the contract's step (``--lanechange.duration``, for every vehicle), so
+SUMO's drivers and insertions see a changing car in both lanes. Collisions are SUMO's own: with
 every minGap = delta0 and ``--collision.mingap-factor 1`` it flags exactly the contract's f > 1,
-and the first one involving the ego ends the episode with the crash penalty. Why: docs/sumo.md.
+and the first one involving the ego ends the episode with the crash penalty; the contract's
+blame (:mod:`agent.contract.blame`) classifies it on the true scene. Why: docs/sumo.md.
 """
 
 import math
@@ -26,9 +29,10 @@ from agent.contract.actions import (
     step_acceleration,
     step_lane_delta,
 )
+from agent.contract.blame import Blame, CollisionScene, classify
 from agent.contract.feasible import SPEED_SLACK_MPS, applied_actions, feasible_mask
 from agent.contract.grid import VehicleView
-from agent.contract.stats import EpisodeStats
+from agent.contract.stats import EpisodeStats, kind_code
 from agent.contract.streams import Stream, seed_sequence
 from agent.sumo.config import EgoDriver, SumoConfig
 from agent.sumo.network import GRID_EGO_LANE, GRID_LANES, lane_change_target_ok, road_mask
@@ -46,8 +50,11 @@ SPEED_MODE_UNCHECKED = 0
 #: changes lanes, and it may change into a gap that is too small, as the paper's RL ego can.
 #: The sumo-manual ego uses it too, to make no lane changes at all.
 LANE_CHANGE_MODE_TRACI_ONLY = 0
-#: changeLane keeps its request this long; the change itself happens in the next 0.1 s step.
+#: changeLane keeps its request this long; the change itself starts in the next 0.1 s step and
+#: lasts the contract's step (SUMO's ``--lanechange.duration``), or is instant (the paper's).
 LANE_CHANGE_DURATION_S = 1.0
+#: A vehicle this far (m) off its lane's centre is between lanes (SUMO's continuous change).
+BETWEEN_LANES_M = 0.01
 
 
 @dataclass(frozen=True)
@@ -78,6 +85,8 @@ class SumoEpisodeEnd:
     end: str = ""
     #: Seconds that ended with the ego above its lane's speed limit.
     speeding_s: int = 0
+    #: The first collision's blame (:mod:`agent.contract.blame`), None without one.
+    blame: Blame | None = None
 
     def as_dict(self, collisions: int, lane_changes: int) -> dict[str, Any]:
         """The end, the distance and the collisions and lane changes per km of route driven."""
@@ -89,6 +98,7 @@ class SumoEpisodeEnd:
             "collisions_per_km": collisions / km if km > 0 else None,
             "lane_changes_per_km": lane_changes / km if km > 0 else None,
             "speeding_s": self.speeding_s,
+            "collision_entered": self.blame.entered if self.blame else None,
         }
 
 
@@ -100,6 +110,9 @@ class Observation:
     #: (vehicle, front relative to the ego's along the route, lane relative to the ego's: +1 left)
     #: for the vehicles in the ego's lane and its two neighbours.
     vehicles: tuple[tuple[VehicleState, float, int], ...]
+    #: The same for every vehicle of the context subscription on the route (two lanes each
+    #: side, 85 m behind, 110 m ahead): the true scene the blame of a collision is judged on.
+    scene: dict[str, tuple[VehicleState, float, int]] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -164,6 +177,8 @@ class SumoEpisode:
                 spec.sumo_seed,
                 self.dt,
                 self.collision_file(spec.episode_id),
+                0.0 if self.sumo_cfg.instant_lane_changes else self.cfg.step_s,
+                self.sumo_cfg.sumo_options,
             )
         )
         for _ in range(int(round(t.warmup_s / self.dt))):
@@ -219,13 +234,13 @@ class SumoEpisode:
         if x is None:
             raise SumoError(f"the ego is off its route (lane {ego.edge_id}_{ego.lane})")
         route = self.route
-        vehicles = []
+        scene = {}
         for v in self.runner.neighbours(EGO_ID):
             d = route.lateral_index(v.edge_id, v.lane, ego.edge_id, ego.lane)
             vx = route.route_x(v.edge_id, v.lane, v.lane_pos_m)
-            if d is None or vx is None or abs(d) > 1:  # off the route, or outside the 3 rows
-                continue
-            vehicles.append((v, vx - x, d))
+            if d is not None and vx is not None:  # else off the route
+                scene[v.veh_id] = (v, vx - x, d)
+        vehicles = [entry for entry in scene.values() if abs(entry[2]) <= 1]  # the 3 rows
         views = [
             VehicleView(GRID_EGO_LANE + d, x + rel, v.length_m, v.speed_mps)
             for v, rel, d in vehicles
@@ -242,7 +257,7 @@ class SumoEpisode:
             road_mask=road_mask(route, x, ego.lane, ego.edge_id, spec=self.cfg.grid),
             spec=self.cfg.grid,
         )
-        self._obs = Observation(grid, ego, x, tuple(vehicles))
+        self._obs = Observation(grid, ego, x, tuple(vehicles), scene)
         return self._obs
 
     @property
@@ -302,14 +317,11 @@ class SumoEpisode:
                 self.runner.change_lane(EGO_ID, lane0 + delta, LANE_CHANGE_DURATION_S)
         cfg = self.driving_here()
         partners: list[str] = []
-        #: partners the ego is not to blame for: it was hit from behind in the lane it kept
-        rear_ended: set[str] = set()
         route = self.route
         # Lane changes are counted in the route's lateral coordinate: crossing from A_0 onto
         # B_1 at an on-ramp is no lane change, a SUMO lane index that changes on one edge is.
         lateral = route.lateral_of(before.ego.edge_id, lane0)
         lane_changes = 0
-        departed: int | None = None
         gone = ""
         last_x = before.x_m
         for k in range(1, self.substeps + 1):
@@ -319,8 +331,6 @@ class SumoEpisode:
             for collider, victim in self.runner.collisions():
                 if EGO_ID in (collider, victim):
                     partners.append(victim if collider == EGO_ID else collider)
-                    if victim == EGO_ID and departed is None and not delta:
-                        rear_ended.add(collider)
             ego = self.runner.ego(EGO_ID)
             if ego is None:  # arrived at the end of its route (teleports are off)
                 gone = "route_end"
@@ -333,11 +343,7 @@ class SumoEpisode:
             lat = route.lateral_of(ego.edge_id, ego.lane)
             if lat != lateral:
                 lane_changes += 1
-                departed = lateral
                 lateral = lat
-            if departed is not None and self.sumo_cfg.ego_in_both_lanes:
-                # the rest of the second, the lane it left is the ego's too
-                partners += self._closing_in(departed, ego, x)
             if partners:
                 break
         s, end = self.stats, self.end
@@ -350,6 +356,10 @@ class SumoEpisode:
             s.lane_changes += lane_changes
             end.end = gone
             return StepOutcome(0.0, {}, False, True, applied, ())
+        blame = None
+        if collided:
+            changing = bool(delta or lane_changes) or self._between_lanes(EGO_ID)
+            blame = self._blame(collided[0], before, changing)
         after = self.observe()
         v = after.ego.speed_mps
         gaps = [
@@ -370,8 +380,11 @@ class SumoEpisode:
             cfg=cfg,
         )
         reward = float(terms.total[0])
-        at_fault = bool(set(collided) - rear_ended)
-        s.add_step(reward, bool(collided), lane_changes, v, cfg, at_fault)
+        at_fault = blame is not None and blame.at_fault
+        kind = kind_code(blame.kind if blame else None)
+        s.add_step(reward, bool(collided), lane_changes, v, cfg, at_fault, kind)
+        if blame is not None and end.blame is None:
+            end.blame = blame
         end.collided_with += collided
         end.distance_m = max(after.x_m - self._x_start, 0.0)
         terminated = bool(collided)
@@ -381,24 +394,36 @@ class SumoEpisode:
         named = {k: float(val[0]) for k, val in terms._asdict().items()}
         return StepOutcome(reward, named, terminated, truncated, applied, tuple(collided))
 
-    def _closing_in(self, lane: int, ego: EgoState, x_m: float) -> list[str]:
-        """Vehicles in ``lane`` (route lateral coordinate) closer than delta0 to the ego.
+    def _between_lanes(self, veh_id: str) -> bool:
+        return abs(self.runner.lateral_offset(veh_id)) > BETWEEN_LANES_M
 
-        SUMO moves a changing vehicle to its new lane at once; our simulator, and the contract,
-        have the ego occupy both lanes for the whole second of a change, so a car closing in
-        the lane it left is a collision there. This counts it in SUMO too (checked every 0.1 s
-        for the rest of that second, the gap measured as SUMO measures it: bumper to bumper,
-        below delta0)."""
-        out = []
-        for v in self.runner.neighbours(EGO_ID):
-            vx = self.route.route_x(v.edge_id, v.lane, v.lane_pos_m)
-            if vx is None or self.route.lateral_of(v.edge_id, v.lane) != lane:
-                continue
-            rel = vx - x_m
-            gap = rel - v.length_m if rel > 0 else -rel - ego.length_m
-            if gap < self.cfg.delta0_m:
-                out.append(v.veh_id)
-        return out
+    def _blame(self, partner: str, before: Observation, ego_changing: bool) -> Blame:
+        """The contract's blame of a collision with ``partner``, judged on the true scene at
+        the start of the second (the subscription's, wider than the grid): where each was, how
+        fast, who was between lanes, and whether the partner was there at all."""
+        seen = before.scene.get(partner)
+        if seen is None:  # inserted since the last decision, or beyond the subscription
+            # the lane was free where the ego went when it began any change of this second
+            speed = before.ego.speed_mps
+            scene = CollisionScene(math.inf, True, speed, 0.0, ego_changing, False, True)
+            return classify(scene)
+        veh, rel, d = seen
+        now = {v.veh_id: v for v in self.runner.neighbours(EGO_ID)}.get(partner)
+        lane_now = None if now is None else self.route.lateral_of(now.edge_id, now.lane)
+        lane_then = self.route.lateral_of(veh.edge_id, veh.lane)
+        other_changing = lane_now != lane_then or self._between_lanes(partner)
+        ahead = rel > 0
+        gap = rel - veh.length_m if ahead else -rel - before.ego.length_m
+        scene = CollisionScene(
+            gap,
+            ahead,
+            before.ego.speed_mps,
+            veh.speed_mps,
+            ego_changing,
+            other_changing,
+            other_in_new_lane=d != 0,  # when the ego changes: not in the lane it is leaving
+        )
+        return classify(scene)
 
     def _sensed(self, rel_m: float, length_m: float) -> bool:
         g = self.cfg.grid

@@ -5,9 +5,34 @@ files, the bridge, the batch runner and ``freeway/Sumo-v0`` cannot drift apart. 
 explains each choice.
 """
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from enum import StrEnum
 from pathlib import Path
+
+#: Options of ours that the bridge's measurements depend on: a user's SUMO options may not set
+#: them (the files, seed and collision output are the episode's; ``--lanechange.duration`` is
+#: the contract's step, or 0 with ``--instant-lane-changes``).
+RESERVED_OPTIONS = frozenset(
+    "-n --net-file -r --route-files -a --additional-files -c --configuration-file --seed "
+    "--step-length --step-method.ballistic --collision.action --collision.mingap-factor "
+    "--collision-output --lanechange.duration --lateral-resolution --remote-port".split()
+)
+
+
+def check_sumo_options(options: Sequence[str]) -> tuple[str, ...]:
+    """A user's extra SUMO options, refused (ValueError naming it) where one is ours to set."""
+    out = tuple(str(o) for o in options)
+    for option in out:
+        name = option.split("=", 1)[0]
+        if name in RESERVED_OPTIONS:
+            hint = " (--instant-lane-changes: the paper's instantaneous changes)"
+            raise ValueError(
+                f"the SUMO option {name} is the bridge's to set"
+                f"{hint if name == '--lanechange.duration' else ''}; reserved: "
+                f"{', '.join(sorted(RESERVED_OPTIONS))}"
+            )
+    return out
 
 
 class SumoMode(StrEnum):
@@ -110,15 +135,22 @@ class SumoConfig:
     timing: EpisodeTiming = field(default_factory=EpisodeTiming)
     #: Network file; ``None`` is our freeway in ``sumo_scenarios/``.
     net_file: Path | None = None
-    #: The contract's lane change: for the second of a change the ego occupies both lanes, so a
-    #: car closing in (or passed) in the lane it left is a collision, as in our simulator.
-    #: False counts as SUMO does, whose changes are instantaneous.
-    ego_in_both_lanes: bool = True
+    #: The paper's SUMO: every lane change (the ego's and the manual drivers') is instantaneous.
+    #: By default (False) every vehicle's change is SUMO's own continuous lane change, lasting
+    #: the contract's step (``--lanechange.duration``): a changing car is in both lanes for that
+    #: second, SUMO's drivers and insertions respect it there, and SUMO detects its collisions.
+    instant_lane_changes: bool = False
+    #: The user's own SUMO options, appended to every episode's command line (after ours, so
+    #: that they win where SUMO takes the last value).
+    sumo_options: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "sumo_options", check_sumo_options(self.sumo_options))
 
     @property
     def lane_changes_counted(self) -> str:
-        """How a run counted lane-change collisions, as its run.json and summary say."""
-        return "in both lanes" if self.ego_in_both_lanes else "instant"
+        """How a run's lane changes happened, as its run.json and summary say."""
+        return "instant (the paper's)" if self.instant_lane_changes else "continuous (SUMO, 1 step)"
 
 
 @dataclass(frozen=True)

@@ -7,6 +7,7 @@ libsumo allows one simulation per process: vectorise with ``AsyncVectorEnv`` or 
 ``sumo_mode="traci"`` (docs/sumo.md).
 """
 
+import shlex
 import shutil
 import tempfile
 import weakref
@@ -54,6 +55,11 @@ class SumoEnv(gym.Env):
     :param routes: your own traffic (a SUMO routes file), as ``--routes``; ``None``: flows along
         the ego's route.
     :param gui: run sumo-gui (in traci mode: libsumo has no GUI); needs a display.
+    :param instant_lane_changes: the paper's SUMO, whose lane changes are instantaneous;
+        default: SUMO's continuous lane change lasting the contract's second, for every vehicle.
+    :param sumo_options: your own SUMO options (a list, or one string as a shell would split
+        it), appended to every episode's command line; each episode's ``info["episode"]``
+        names the command that ran (``sumo_command``).
     :param render_mode: ``"human"``: sumo-gui, following the ego (``gui=True``);
         ``"rgb_array"``: :meth:`render` returns the frame of the grid the policy sees and the
         last action, as ``freeway/Freeway-v0`` draws it (:mod:`agent.contract.render`).
@@ -80,6 +86,8 @@ class SumoEnv(gym.Env):
         routes: str | Path | None = None,
         gui: bool = False,
         render_mode: str | None = None,
+        instant_lane_changes: bool = False,
+        sumo_options: str | Sequence[str] = (),
     ):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None")
@@ -103,7 +111,11 @@ class SumoEnv(gym.Env):
             # delta0_m: the ego's collision gap and the danger term's delta0, wider than the
             # contract's for a training margin (the manual drivers keep their own minGap)
             cfg = replace(DrivingConfig(), delta0_m=delta0_m)
-            base = SumoConfig()
+            if isinstance(sumo_options, str):
+                sumo_options = shlex.split(sumo_options)
+            base = SumoConfig(
+                instant_lane_changes=instant_lane_changes, sumo_options=tuple(sumo_options)
+            )
             traffic = replace(base.traffic, slow_speed_mps=slow_speed_mps, sigma=sigma)
             sumo_cfg = replace(base, traffic=traffic, net_file=Path(net_file or DEFAULT_NET))
             shared = Path(sumo_shared_dir) if sumo_shared_dir is not None else None
@@ -220,6 +232,7 @@ class SumoEnv(gym.Env):
             "ego_lane0": ep.spec.ego_lane,
             "ego_depart_s": ep.depart_time_s,
             **ep.end.as_dict(s.collisions, s.lane_changes),
+            "sumo_command": shlex.join(ep.runner.command),
         }
 
     def trajectory_header(self) -> dict[str, Any]:

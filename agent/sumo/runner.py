@@ -23,7 +23,7 @@ import traci
 import traci.constants as tc
 
 from agent.contract.errors import UsageError
-from agent.sumo.config import RunnerConfig, SumoMode
+from agent.sumo.config import RunnerConfig, SumoMode, check_sumo_options
 
 #: Variables of the ego read each step through a plain subscription.
 EGO_VARS = (
@@ -121,6 +121,7 @@ class SumoRunner:
         self._sim: Any = None
         self._label = f"freeway-{os.getpid()}-{next(_labels)}"
         self.loads = 0
+        self.command: list[str] = []
 
     # -- life cycle ----------------------------------------------------------------------------
     @property
@@ -142,6 +143,8 @@ class SumoRunner:
             )
         if self.cfg.gui:  # sumo-gui runs by itself (TraCI waits for its play button otherwise)
             args += GUI_ARGS  # and closes with us (traci.close waits for the window otherwise)
+        #: The SUMO command line this episode ran (what the records name).
+        self.command = [Path(self.binary()).name, *args]
         try:
             if self._sim is None:
                 self._start(args)
@@ -291,6 +294,11 @@ class SumoRunner:
     def change_lane(self, veh_id: str, lane: int, duration_s: float) -> None:
         self._call(self.sim.vehicle.changeLane, veh_id, int(lane), float(duration_s))
 
+    def lateral_offset(self, veh_id: str) -> float:
+        """How far (m) a vehicle is off its lane's centre: non-zero while it changes lanes
+        (SUMO's continuous lane change), the sign telling which way."""
+        return float(self._call(self.sim.vehicle.getLateralLanePosition, veh_id))
+
     def follow(self, veh_id: str) -> None:
         """Keep sumo-gui's view on a vehicle (gui only)."""
         self._call(self.sim.gui.trackVehicle, "View #0", veh_id)
@@ -387,6 +395,8 @@ def sumo_args(
     seed: int,
     step_length_s: float,
     collision_output: Path | None,
+    lane_change_s: float = 1.0,
+    extra: Sequence[str] = (),
 ) -> list[str]:
     """The SUMO command line of one episode, as an explicit list (sumo-rl's habit).
 
@@ -395,6 +405,10 @@ def sumo_args(
     - ``--collision.action warn`` keeps the vehicles where they are (the episode ends anyway);
       ``--collision.mingap-factor 1`` counts any gap below minGap (= delta0) as a collision.
     - ``--time-to-teleport -1``: no vehicle jumps away from a jam behind the ego.
+    - ``--lanechange.duration`` (``lane_change_s``; 0: the paper's instantaneous changes):
+      SUMO's own continuous lane change for every vehicle. A car changing lanes is in both for
+      that long; SUMO's drivers and insertions respect it there and SUMO detects its collisions.
+    - ``extra``: the user's own options (:func:`check_sumo_options`), last.
     """
     args = [
         "-n",
@@ -424,6 +438,8 @@ def sumo_args(
         "--duration-log.disable",
         "true",
     ]
+    if lane_change_s > 0:
+        args += ["--lanechange.duration", f"{lane_change_s:g}"]
     if collision_output is not None:
         args += ["--collision-output", str(collision_output)]
-    return args
+    return args + list(check_sumo_options(extra))

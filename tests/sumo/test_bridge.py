@@ -98,23 +98,30 @@ def test_a_training_margin_is_the_egos_collision_gap(scene_on, delta0, steps):
 
 
 @pytest.mark.parametrize(
-    ("behind_front_m", "both_lanes", "crash"),
-    [(88.0, True, True), (40.0, True, False), (88.0, False, False)],
+    ("behind_front_m", "instant", "crash"),
+    [(88.0, False, True), (40.0, False, False), (88.0, True, False)],
 )
-def test_a_car_closing_in_the_lane_the_ego_left_is_a_collision(
-    scene, behind_front_m, both_lanes, crash
+def test_a_car_closing_in_the_lane_the_ego_left_hits_it_there(
+    scene_on, behind_front_m, instant, crash
 ):
-    """SUMO moves a changing car to its new lane at once; the contract (and our simulator) has
-    the ego occupy both lanes for the whole second, so a faster car closing in behind it in the
-    lane it left hits it: 7 m behind at 10 m/s more, the gap is below 2 m after 0.5 s. Counted
-    as SUMO counts (``--instant-lane-changes``), it does not."""
-    scene.episode.sumo_cfg = replace(scene.episode.sumo_cfg, ego_in_both_lanes=both_lanes)
+    """SUMO's continuous lane change: for the second of its change the ego is in both lanes,
+    so a faster car closing in behind it in the lane it left hits it there (7 m behind at
+    10 m/s more, the gap is below 2 m after 0.5 s), and SUMO itself detects it. It came from
+    behind in the lane the ego was leaving: not the ego's fault. With the paper's instantaneous
+    change (``--instant-lane-changes``) the ego is gone from that lane at once."""
+    scene = scene_on(None, instant_lane_changes=instant)
     scene.place("closer", 1, 5.0, 25.0)  # far enough behind for SUMO to insert the ego
     scene.start(lane=1, front_m=100.0, speed_mps=15.0)
     scene.runner.move_to("closer", "road_1", behind_front_m)
     scene.runner.set_speed("closer", 25.0)
     scene.episode.observe()
     out = scene.episode.step(int(Action.LANE_LEFT))
-    assert out.applied == Action.LANE_LEFT and scene.episode.last.ego.lane == 2
+    assert out.applied == Action.LANE_LEFT
     assert out.terminated is crash
     assert out.collided_with == (("closer",) if crash else ())
+    if crash:
+        blame = scene.episode.end.blame
+        assert blame.kind == "ego_changing" and not blame.at_fault
+        assert scene.episode.stats.collisions_at_fault == 0
+    else:
+        assert scene.episode.last.ego.lane == 2
