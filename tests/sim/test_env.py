@@ -1,5 +1,12 @@
 """The gymnasium faces of our simulator: the API, rendering, action masks, and the RL libraries
-that users drive them with (stable-baselines3, sb3-contrib, RLlib where Ray is installed)."""
+that users drive them with (stable-baselines3, sb3-contrib, RLlib: the `ray` extra installs what
+it imports, and `make setup` installs that extra, so none of them skips)."""
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -177,9 +184,9 @@ def test_sb3_dqn_learns_a_few_hundred_steps():
     assert env.action_space.contains(int(model.predict(env.reset(seed=0)[0])[0]))
 
 
+@pytest.mark.slow
 def test_rllib_config_builds_and_samples_a_batch():
-    pytest.importorskip("ray.rllib")
-    import ray
+    import ray  # no importorskip: the ray extra must install what ray.rllib imports
     from ray.rllib.algorithms.ppo import PPOConfig
 
     config = (
@@ -195,3 +202,39 @@ def test_rllib_config_builds_and_samples_a_batch():
     finally:
         algo.stop()
         ray.shutdown()
+
+
+README = Path(__file__).resolve().parents[2] / "README.md"
+
+
+def _readme_python_blocks() -> list[str]:
+    return re.findall(r"^```python\n(.*?)^```", README.read_text(), flags=re.S | re.M)
+
+
+def test_the_readme_names_the_masks_the_way_that_works():
+    """``gym.make`` wraps the env (OrderEnforcing, ...): the masks are on ``env.unwrapped``."""
+    text = README.read_text()
+    assert "env.unwrapped.action_masks()" in text
+    assert re.search(r"(?<!unwrapped\.)\benv\.action_masks\(\)", text) is None
+    env = gym.make("freeway/Freeway-v0")
+    _, info = env.reset(seed=0)
+    assert np.array_equal(env.unwrapped.action_masks(), info["action_mask"])
+
+
+@pytest.mark.slow
+def test_the_readme_python_blocks_run_as_written(tmp_path):
+    """Every ``python`` block of the README, verbatim, in a fresh process with a fresh HOME."""
+    blocks = _readme_python_blocks()
+    assert blocks, "the README has no python block"
+    env = {k: v for k, v in os.environ.items() if not k.startswith("RAY_")}
+    env["HOME"] = str(tmp_path)
+    for block in blocks:
+        done = subprocess.run(
+            [sys.executable, "-c", block],
+            cwd=README.parent,
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
+        assert done.returncode == 0, f"{block}\n{done.stderr[-3000:]}"
