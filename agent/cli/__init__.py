@@ -3,10 +3,13 @@
 import argparse
 import copy
 import importlib
+import importlib.metadata
 import signal
+import subprocess
 import sys
 import threading
-from typing import Any
+from pathlib import Path
+from typing import Any, NoReturn
 
 from agent.cli.common import set_argv
 from agent.contract.errors import UsageError
@@ -56,10 +59,44 @@ class Parser(argparse.ArgumentParser):
         super().__init__(*args, **kwargs)
 
 
+def version() -> str:
+    """``freeway 0.1.0 (commit abc1234)``: the installed package's version, and the commit of
+    the code where it runs from a git checkout (an editable install, as ``make setup`` makes)."""
+    try:
+        text = f"freeway {importlib.metadata.version('freeway-ddqn')}"
+    except importlib.metadata.PackageNotFoundError:
+        text = "freeway (not installed)"
+    try:
+        commit = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"],
+            capture_output=True,
+            text=True,
+            cwd=Path(__file__).parent,
+            timeout=5,
+        ).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        commit = ""
+    return f"{text} (commit {commit})" if commit else text
+
+
+class _Version(argparse.Action):
+    """``--version``: prints :func:`version` and exits; git runs only when asked."""
+
+    def __init__(self, option_strings: list[str], dest: str = argparse.SUPPRESS, **kw: Any):
+        super().__init__(option_strings, dest, nargs=0, default=argparse.SUPPRESS, **kw)
+
+    def __call__(self, parser: argparse.ArgumentParser, *_: Any) -> NoReturn:
+        sys.stdout.write(version() + "\n")  # on stdout, as argparse's own version action
+        parser.exit(0)
+
+
 def build_parser(modules: tuple[str, ...] = COMMANDS) -> argparse.ArgumentParser:
     parser = Parser(
         prog="freeway",
         description="Double-DQN driving policy for a freeway, co-simulated with SUMO.",
+    )
+    parser.add_argument(
+        "--version", action=_Version, help="print the version (and git commit) and exit"
     )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in modules:
@@ -73,6 +110,8 @@ def _terminate(signum: int, frame: object) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     given = sys.argv[1:] if argv is None else argv
+    if given[:1] == ["--version"]:  # no command module needed (nor torch, nor SUMO)
+        build_parser(()).parse_args(given)
     parser = build_parser((given[0],) if given[:1] and given[0] in STANDALONE else COMMANDS)
     args = parser.parse_args(argv)
     set_argv(argv)

@@ -18,6 +18,13 @@ from agent.evaluation.results import (
 
 SLOW_SPEEDS_MPS = (18.0, 16.0)
 SIGMAS = (0.0, 0.5)
+#: What a row's condition means (the legend under the table).
+CONDITION_NOTE = (
+    "Slow m/s: the desired speed of the slow drivers, 90 % of the traffic (the other 10 % want "
+    "25 m/s). Sigma: SUMO's driver imperfection (Krauss' sigma, 0 to 1) of the manual drivers "
+    "and of SUMO's own egos (sumo-default, sumo-manual): 0 drives perfectly, 0.5 dawdles, "
+    "slowing down at random once a second (docs/sumo.md, Decisions)."
+)
 
 
 def conditions(net: str) -> list[SumoCondition]:
@@ -52,7 +59,9 @@ def markdown(rows: Sequence[dict[str, Any]], seed: int, command: str | None = No
             f"{paper} |"
         )
     table = f"# Table 3 (SUMO), seed {seed}\n\n" + head + "\n".join(lines) + "\n"
-    table += f"\n{RATE_INTERVAL_NOTE} {SPEED_INTERVAL_NOTE}\n\n{SUPERVISOR_NOTE}\n"
+    table += (
+        f"\n{CONDITION_NOTE}\n\n{RATE_INTERVAL_NOTE} {SPEED_INTERVAL_NOTE}\n\n{SUPERVISOR_NOTE}\n"
+    )
     return table + (f"\nProduced by `{command}`.\n" if command else "")
 
 

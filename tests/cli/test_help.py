@@ -56,3 +56,19 @@ def test_train_and_scenario_help_from_the_command_line() -> None:
     scenario = help_of("scenario")
     assert "--episodesEPISODES(default:100)" in scenario
     assert "--outOUT(default:runs/scenario)" in scenario
+
+
+def test_version_names_the_package_and_the_commit_without_the_commands() -> None:
+    code = (
+        "import sys\nfrom agent.cli import main\n"
+        "try:\n    main(['--version'])\nexcept SystemExit as exc:\n    code = exc.code\n"
+        "print(code, 'torch' in sys.modules, 'agent.cli.train' in sys.modules)"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    printed, exited = done.stdout.splitlines()
+    commit = subprocess.run(
+        ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, timeout=10
+    ).stdout.strip()
+    assert printed == f"freeway 0.1.0 (commit {commit})"
+    assert exited == "0 False False"  # exit 0, and neither torch nor a command module loaded
+    assert "--version" in build_parser().format_help()
