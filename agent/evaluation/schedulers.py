@@ -522,6 +522,11 @@ class RayPool:
             _reachable(self.address)
             try:
                 ray.init(address=self.address, logging_level="WARNING", configure_logging=True)
+            except ray.exceptions.AuthenticationError as exc:
+                raise UsageError(
+                    f"--ray {self.address}: the cluster wants its auth token on this machine "
+                    f"(README, 'Running a sweep on a cluster'): {exc}"
+                ) from None
             except (ConnectionError, RuntimeError, ValueError) as exc:
                 raise UsageError(f"--ray {self.address}: no Ray cluster there ({exc})") from None
             self._connected = True

@@ -127,5 +127,5 @@ def test_a_driver_without_the_token_is_refused_naming_the_address(
     start = time.monotonic()
     done = _evaluate(tmp_path / "out", _fresh_env(other_home), model_path, "--ray", address)
     assert done.returncode == 2, done.stderr[-2000:]
-    assert f"--ray {address}" in done.stderr and "token" in done.stderr
+    assert f"--ray {address}: the cluster wants its auth token on this machine" in done.stderr
     assert time.monotonic() - start < 60
