@@ -7,6 +7,7 @@ average speed) per episode, the supervisor's interventions and emergency brakes,
 docs/shield.md quotes its output.
 
     python scripts/shield_validate.py --margins 0,2,5,10,20 --intervals 1,4 --episodes 200
+    python scripts/shield_validate.py --margins default --purposes 3,5,8 --episodes 100
     python scripts/shield_validate.py --margins 5 --sumo --episodes 50
 """
 
@@ -44,17 +45,28 @@ def line(name: str, records: list) -> str:
     )
 
 
-def freeway(margins: list[float], intervals: list[float], episodes: int) -> None:
+def freeway(
+    margins: list[float], purposes: list[float], intervals: list[float], episodes: int
+) -> None:
     base = make_policy("rl")
     for interval in intervals:
         cond = FreewayCondition(interval)
-        records = run_condition(base, cond, episodes, VALIDATION_SEED, stream=Stream.VALIDATE)
-        print(line(f"freeway 1 veh./{interval:g} s  rl", [r.to_json() for r in records]))
-        for margin in margins:
-            shield = ShieldedPolicy(base, ShieldConfig(lane_change_margin=margin))
-            records = run_condition(shield, cond, episodes, VALIDATION_SEED, stream=Stream.VALIDATE)
-            name = f"freeway 1 veh./{interval:g} s  rl-shield margin {margin:g}"
+        for baseline in (base, make_policy("dp")):
+            records = run_condition(
+                baseline, cond, episodes, VALIDATION_SEED, stream=Stream.VALIDATE
+            )
+            name = f"freeway 1 veh./{interval:g} s  {baseline.name}"
             print(line(name, [r.to_json() for r in records]))
+        for margin in margins:
+            for purpose in purposes:
+                cfg = ShieldConfig(lane_change_margin=margin, purpose_s=purpose)
+                shield = ShieldedPolicy(base, cfg)
+                records = run_condition(
+                    shield, cond, episodes, VALIDATION_SEED, stream=Stream.VALIDATE
+                )
+                name = f"freeway 1 veh./{interval:g} s  rl-shield margin {margin:g}"
+                name += f" purpose {purpose:g} s"
+                print(line(name, [r.to_json() for r in records]), flush=True)
 
 
 def sumo(margins: list[float], episodes: int) -> None:
@@ -86,6 +98,7 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--margins", default="0,5", help="lane-change margins, or 'default'")
     p.add_argument("--intervals", default="1,2,4,8", help="seconds between entries")
+    p.add_argument("--purposes", default="default", help="purpose_s values, or 'default'")
     p.add_argument("--episodes", type=int, default=200)
     p.add_argument("--sumo", action="store_true", help="SUMO's Table 3 conditions instead")
     args = p.parse_args()
@@ -96,7 +109,11 @@ def main() -> None:
     if args.sumo:
         sumo(margins, args.episodes)
     else:
-        freeway(margins, [float(i) for i in args.intervals.split(",")], args.episodes)
+        if args.purposes == "default":
+            purposes = [ShieldConfig().purpose_s]
+        else:
+            purposes = [float(x) for x in args.purposes.split(",")]
+        freeway(margins, purposes, [float(i) for i in args.intervals.split(",")], args.episodes)
 
 
 if __name__ == "__main__":

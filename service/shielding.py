@@ -7,7 +7,14 @@ RoadContext`); a request sends it, for all its grids, as ``/v1/act`` query value
 - ``speed_limit_mps``: the lowest limit ahead within the ego's reach (default: none);
 - ``others_decel_mps2``: how hard the others may brake (default: they keep their speed, as in
   our simulator; SUMO's bridge sends its drivers' 4.5);
+- ``leaders_decel_mps2``: how hard a vehicle ahead may brake (default: ``others_decel_mps2``;
+  SUMO's bridge sends its drivers' emergency brake, 9);
+- ``others_accel_mps2``: how hard a follower may accelerate during its reaction time (default
+  0; SUMO's bridge sends its drivers' 2.6);
 - ``position_error``: the sensor's error bound, a fraction of distance (default 0);
+- ``recent_lane_change``: the supervisor's state, which the client keeps: the lane change the
+  ego made within the last ``reversal_s`` seconds, 1 (left), -1 (right) or 0 (none; default),
+  which a smooth supervisor does not reverse unless safety needs it;
 - ``feasible``: the env's 7 feasible actions (in SUMO: lanes that lead along the route), as
   seven 0/1 (v1: ``1111111``; v2: a list of booleans); default: the grid's own rule.
 
@@ -23,13 +30,13 @@ from typing import Any
 import numpy as np
 
 from agent.contract.actions import ACTION_NAMES
-from agent.contract.road import RoadContext
+from agent.contract.road import NUMBERS, RoadContext
 from agent.policy.policies import QPolicy
 from agent.policy.shield import Decision, ShieldConfig, supervise
 from service.grids import InputError
 
 #: The request fields the supervisor reads, besides ``shield`` itself.
-ROAD_FIELDS = ("speed_limit_mps", "others_decel_mps2", "position_error", "feasible")
+ROAD_FIELDS = (*NUMBERS, "feasible")
 _N = len(ACTION_NAMES)
 
 
@@ -40,11 +47,19 @@ def road_from(values: Mapping[str, Any], n: int, where: str) -> RoadContext:
     limit = _number(values, "speed_limit_mps", where, low=0.0, inclusive=False)
     decel = _number(values, "others_decel_mps2", where, low=0.0, inclusive=False)
     error = _number(values, "position_error", where, low=0.0, high=1.0)
+    leaders = _number(values, "leaders_decel_mps2", where, low=0.0, inclusive=False)
+    accel = _number(values, "others_accel_mps2", where, low=0.0)
+    recent = _number(values, "recent_lane_change", where, low=-1.0, high=1.0 + 1e-9)
+    if recent is not None and recent not in (-1.0, 0.0, 1.0):
+        raise InputError(f"{where} recent_lane_change is {recent:g}; it must be -1, 0 or 1", 400)
     return RoadContext(
         road.speed_limit_mps if limit is None else np.full(n, limit),
         road.others_decel_mps2 if decel is None else np.full(n, decel),
         road.position_error if error is None else np.full(n, error),
         _feasible(values.get("feasible"), n, where),
+        None if leaders is None else np.full(n, leaders),
+        None if accel is None else np.full(n, accel),
+        None if recent is None else np.full(n, recent),
     )
 
 
@@ -80,6 +95,9 @@ QUERY_PARAMETERS: list[dict[str, Any]] = [
         for key, text in (
             ("speed_limit_mps", "the lowest speed limit within the ego's reach (m/s)"),
             ("others_decel_mps2", "how hard the others may brake (default: they keep speed)"),
+            ("leaders_decel_mps2", "how hard a vehicle ahead may brake (default: as the others)"),
+            ("others_accel_mps2", "how hard a follower may accelerate as it reacts (default 0)"),
+            ("recent_lane_change", "the ego's lane change of the last seconds: 1, -1 or 0"),
             ("position_error", "the sensor's error bound, a fraction of distance (0 to 1)"),
             ("feasible", "the env's feasible actions, 7 characters 0/1 in action order"),
         )

@@ -263,7 +263,9 @@ def _begin(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig) -> Non
 def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: str) -> dict:
     _begin(args, tasks, cfg)
     done_before = 0
-    with tqdm(total=len(tasks), desc=desc, unit="ep") as bar:
+    done = ResultsDir(cfg.out).done_keys() if args.resume else set()
+    resumed = sum(t.key() in done for t in tasks)  # a finished --resume shows a full bar
+    with tqdm(total=len(tasks), initial=resumed, desc=desc, unit="ep") as bar:
 
         def tick(_record) -> None:
             bar.update(1)

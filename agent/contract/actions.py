@@ -48,10 +48,13 @@ MAX_BRAKE_MPS2 = float(-ACCELERATION_MPS2.min())
 #: The supervisor's emergency brake (``rl-shield``), beyond the paper's 7: index 7, taken only
 #: when no high-level action is safe. Both simulators carry it out; the network never outputs it.
 EMERGENCY_BRAKE = len(ACTION_NAMES)
-#: Its deceleration (m/s^2), held for the whole step (less if the ego stops first). A whole
-#: number keeps the ego's speeds on whole m/s in our simulator; SUMO's passenger car brakes at
-#: 4.5 by default, so a leader can out-brake it: the shield's model of others accounts for that.
-EMERGENCY_DECEL_MPS2 = 4.0
+#: Its deceleration (m/s^2), held for the whole step (less if the ego stops first): a car's
+#: emergency brake, not a comfort brake. 9 m/s^2 is SUMO's ``emergencyDecel`` of its default
+#: passenger car (vClass passenger; sumo.dlr.de/docs/Vehicle_Type_Parameter_Defaults.html),
+#: the ego's type and every manual driver's, and about what a passenger car's brakes give on dry
+#: asphalt (ad-rss-lib names modern cars' 12 m/s^2 as the physical upper end). A whole number
+#: keeps the ego's speeds on whole m/s in our simulator.
+EMERGENCY_DECEL_MPS2 = 9.0
 
 
 def step_acceleration(actions: np.ndarray, speed_mps: np.ndarray, step_s: float) -> np.ndarray:

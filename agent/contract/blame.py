@@ -72,7 +72,8 @@ def rss_gap(v_rear: float, v_front: float, rear_is_ego: bool, p: RssParams = RSS
 class CollisionClass(StrEnum):
     """What a collision was, the first of these that matches."""
 
-    #: The ego was changing lanes: at fault if it changed into an unsafe gap.
+    #: The ego was changing lanes, or had come into the other's lane within that one's
+    #: response time (RSS's cut-in): at fault if it changed into an unsafe gap.
     EGO_CHANGING = "ego_changing"
     #: The other was changing into the ego's lane: at fault only if the gap was safe when it
     #: came in and the ego then ran into it from behind.
@@ -88,12 +89,15 @@ class CollisionClass(StrEnum):
 @dataclass(frozen=True)
 class CollisionScene:
     """A collision's partner as it was at the start of the second it happened in (the last
-    decision), in the ego's route coordinates.
+    decision; with ``ego_changing``, the decision its lane change began at), in the ego's
+    route coordinates.
 
-    :param gap_m: the bumper-to-bumper gap along the road then (negative: overlapping).
-    :param other_ahead: its front was ahead of the ego's.
+    :param gap_m: the bumper-to-bumper gap along the road then (negative: overlapping); with
+        ``ego_changing``, when the ego's change began.
+    :param other_ahead: its front was ahead of the ego's (then).
     :param ego_speed_mps, other_speed_mps: both speeds then.
-    :param ego_changing: the ego was between lanes when they hit (its change of this second).
+    :param ego_changing: the ego was between lanes when they hit, or had come into the
+        other's lane less than the other's response time (``RssParams.other_response_s``) ago.
     :param other_in_new_lane: with ``ego_changing``: the other was in the lane the ego changed
         into (else in the lane it was leaving).
     :param other_changing: the other was changing lanes (SUMO: its lane changed this second, or

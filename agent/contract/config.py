@@ -32,6 +32,10 @@ class GridSpec:
     off_road_value: float = -1.0
     #: Largest speed a tile may carry (m/s); the service rejects grids outside [-1, max].
     max_value: float = 60.0
+    #: What a vehicle slower than this paints (m/s): a stopped car is not free road. The paper
+    #: paints speed, so a car at a standstill would read 0, free road, to the policy and to its
+    #: supervisor alike; this one deviation makes a queue visible (docs/decisions.md).
+    stopped_value: float = 0.01
 
     @property
     def tiles(self) -> int:
@@ -55,6 +59,7 @@ class GridSpec:
             "free_value": self.free_value,
             "off_road_value": self.off_road_value,
             "max_value": self.max_value,
+            "stopped_value": self.stopped_value,
         }
 
 

@@ -42,7 +42,8 @@ def build_grids(
 
     Lanes are SUMO's (0 = rightmost); row 0 of the grid is the lane left of the ego (ego + 1).
     A tile gets the speed of the vehicle covering part of it (where two overlap, the one later in
-    the arrays), 0 if it is free road and -1 if there is no road: rows beyond the outermost lanes,
+    the arrays; a stopped one ``spec.stopped_value``), 0 if it is free road and -1 if there is
+    no road: rows beyond the outermost lanes,
     and wherever ``road_mask`` (N, 3, 175, True = road) says so, e.g. at a lane drop. The
     painting is one compiled loop (numba): the builder runs once per step of every environment.
     """
@@ -65,6 +66,7 @@ def build_grids(
         np.ascontiguousarray(veh_valid, dtype=np.bool_),
         float(spec.behind_m),
         float(spec.tile_m),
+        float(spec.stopped_value),
     )
     grids[~on_road_row] = spec.off_road_value
     if road_mask is not None:
@@ -97,8 +99,10 @@ def _rasterize(
     veh_valid,
     behind,
     tile,
+    stopped,
 ) -> None:
-    """All scenes in one compiled loop: others in array order, then the ego on top."""
+    """All scenes in one compiled loop: others in array order (a stopped one paints
+    ``stopped``, not free road's 0), then the ego on top."""
     rows = grids.shape[1]
     for n in range(grids.shape[0]):
         for m in range(veh_lane.shape[1]):
@@ -110,7 +114,7 @@ def _rasterize(
                     row,
                     veh_front[n, m],
                     veh_length[n, m],
-                    veh_speed[n, m],
+                    max(veh_speed[n, m], stopped),
                     ego_front[n],
                     behind,
                     tile,

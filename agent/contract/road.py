@@ -12,6 +12,18 @@ from typing import Any
 
 import numpy as np
 
+#: The context's numbers, one per scene, as envs' ``info["road"]`` and the service name them.
+NUMBERS = (
+    "speed_limit_mps",
+    "others_decel_mps2",
+    "position_error",
+    "leaders_decel_mps2",
+    "others_accel_mps2",
+    "recent_lane_change",
+)
+#: The optional numbers' values where nobody gave one.
+_DEFAULTS = {"leaders_decel_mps2": np.nan, "others_accel_mps2": np.nan, "recent_lane_change": 0.0}
+
 
 @dataclass(frozen=True)
 class RoadContext:
@@ -23,6 +35,13 @@ class RoadContext:
         after its reaction time); ``nan``: the others keep their speed (our simulator).
     :param position_error: the sensor's error bound, a fraction of each vehicle's distance (a
         front at distance d is shown at d (1 + e), |e| <= this; Table 2's noise).
+    :param leaders_decel_mps2: how hard a vehicle ahead may brake (its emergency brake; SUMO's
+        emergencyDecel); ``nan``: ``others_decel_mps2``.
+    :param others_accel_mps2: how hard a follower may accelerate during its reaction time
+        before it brakes (RSS's response; SUMO: its drivers' accel); ``nan``: 0.
+    :param recent_lane_change: the supervisor's own state, which a client of the service sends:
+        the lane change (+1 left, -1 right, 0 none) the ego made within the last
+        ``ShieldConfig.reversal_s`` seconds, which a smooth supervisor does not reverse.
     :param action_mask: (N, 7) the env's feasible actions (in SUMO: lanes that lead along the
         route); ``None``: the grid's own rule.
     """
@@ -31,11 +50,28 @@ class RoadContext:
     others_decel_mps2: np.ndarray
     position_error: np.ndarray
     action_mask: np.ndarray | None = None
+    leaders_decel_mps2: np.ndarray | None = None
+    others_accel_mps2: np.ndarray | None = None
+    recent_lane_change: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        n = len(self.speed_limit_mps)
+        for name, default in _DEFAULTS.items():
+            if getattr(self, name) is None:
+                object.__setattr__(self, name, np.full(n, default))
 
     @classmethod
     def open_road(cls, n: int) -> "RoadContext":
         """No limit, others that keep their speed, an exact sensor, the grid's rule."""
         return cls(np.full(n, np.inf), np.full(n, np.nan), np.zeros(n))
+
+    def rows(self, rows: np.ndarray) -> "RoadContext":
+        """The context of some scenes only."""
+        return RoadContext(
+            *(getattr(self, name)[rows] for name in NUMBERS[:3]),
+            None if self.action_mask is None else self.action_mask[rows],
+            *(getattr(self, name)[rows] for name in NUMBERS[3:]),
+        )
 
     @classmethod
     def from_info(cls, info: dict[str, Any], n: int) -> "RoadContext":
@@ -49,7 +85,7 @@ class RoadContext:
         road = info.get("road") or {}
         covered = np.asarray(info.get("_road", np.ones(n, bool)), dtype=bool).reshape(n)
         fields = {}
-        for name in ("speed_limit_mps", "others_decel_mps2", "position_error"):
+        for name in NUMBERS:
             value = getattr(self, name).copy()
             if name in road:
                 value[covered] = np.broadcast_to(road[name], (n,))[covered]

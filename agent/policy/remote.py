@@ -14,7 +14,7 @@ import socket
 import ssl
 import time
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from types import TracebackType
 from typing import Any
 from urllib.parse import parse_qs, quote, urlencode, urlsplit, urlunsplit
@@ -25,7 +25,7 @@ import orjson
 from agent.contract import ACTION_NAMES, GridSpec
 from agent.contract.errors import UsageError
 from agent.contract.road import RoadContext
-from agent.policy.shield import SupervisorCounts
+from agent.policy.shield import LaneChangeMemory, ShieldConfig, SupervisorCounts
 
 #: Header the service reads the key from (``service.deps.API_KEY_HEADER``; not imported so that
 #: the bridge's workers do not pay for importing FastAPI).
@@ -277,6 +277,8 @@ class ServicePolicy:
         self.name = name
         #: ``rl-shield``'s counts, from the service's answers.
         self.counts = SupervisorCounts()
+        #: The supervisor's one piece of state, kept here and sent with each request.
+        self.lane_changes = LaneChangeMemory(ShieldConfig().reversal_s)
         base, url_model, url_checksum = split_service_url(url)
         self.url = base
         self.model, self.checksum = model or url_model, checksum or url_checksum
@@ -305,6 +307,7 @@ class ServicePolicy:
         if not self.reads_road:
             return self._act(grids, self._query)
         road = context or RoadContext.open_road(len(grids))
+        road = replace(road, recent_lane_change=self.lane_changes.recent(len(grids)))
         sep = "&" if self._query else "?"
         queries = [self._query + sep + _shield_query(road, i) for i in range(len(grids))]
         actions = np.empty(len(grids), dtype=np.int64)
@@ -313,11 +316,13 @@ class ServicePolicy:
             rows = np.array([q == query for q in queries])
             actions[rows], proposed[rows], emergency[rows] = self._act(grids[rows], query, True)
         self.counts.add(actions, proposed, emergency)
+        self.lane_changes.add(actions)
         return actions
 
     def start(self, slots: np.ndarray, info: dict) -> None:
         """A new episode in each of ``slots``: the supervisor's counts start afresh."""
         self.counts.start(slots)
+        self.lane_changes.start(slots)
 
     def finish(self, slot: int) -> dict[str, int]:
         """The supervisor's counts of the episode that just ended in ``slot`` (``rl-shield``)."""
@@ -486,6 +491,12 @@ def _shield_query(road: RoadContext, i: int) -> str:
         parts.append(f"others_decel_mps2={float(road.others_decel_mps2[i])!r}")
     if road.position_error[i] > 0:
         parts.append(f"position_error={float(road.position_error[i])!r}")
+    for name in ("leaders_decel_mps2", "others_accel_mps2"):
+        value = getattr(road, name)[i]
+        if not np.isnan(value):
+            parts.append(f"{name}={float(value)!r}")
+    if road.recent_lane_change[i]:
+        parts.append(f"recent_lane_change={int(road.recent_lane_change[i])}")
     if road.action_mask is not None:
         bits = "".join("1" if f else "0" for f in road.action_mask[i][:N_ACTIONS])
         parts.append(f"feasible={bits}")

@@ -25,7 +25,14 @@ import numba
 import numpy as np
 
 from agent.contract import ACCELERATION_MPS2, LANE_DELTA, Action, DrivingConfig
-from agent.contract.actions import EMERGENCY_BRAKE, EMERGENCY_DECEL_MPS2, MAX_BRAKE_MPS2
+from agent.contract.actions import (
+    EMERGENCY_BRAKE,
+    EMERGENCY_DECEL_MPS2,
+    MAX_BRAKE_MPS2,
+    step_lane_delta,
+)
+from agent.contract.blame import RSS
+from agent.contract.collision import parabola_range
 from agent.contract.feasible import SPEED_SLACK_MPS, ego_speed, feasible_actions, front_tile
 from agent.contract.road import RoadContext
 from agent.policy.policies import QPolicy, masked_argmax
@@ -47,8 +54,6 @@ _SEARCH_ORDER = np.array(
     dtype=np.int64,
 )
 _OPTIONS = len(_SEARCH_ORDER)
-#: Samples per second of the collision check (0.1 s: no pass-through at freeway speeds).
-_SAMPLES = 10
 _NO_LIMIT = 1e9
 
 
@@ -68,6 +73,15 @@ class ShieldConfig:
     #: Extra margin (m) on every sensed position. 0: a vehicle's run of tiles already spans
     #: every position its tiles allow (up to a tile more than its length).
     tile_slack_m: float = 0.0
+    #: Smooth: a lane change is not reversed within this many seconds unless safety needs it.
+    reversal_s: int = 5
+    #: Smooth: a lane change needs a purpose, unless safety needs it: the ego's lane ends
+    #: within sight; or at the desired speed the ego would reach the vehicle ahead in its lane
+    #: within this many seconds and the target lane's would take longer; or a faster vehicle
+    #: behind it in its lane would reach it within this many seconds, and none in the target
+    #: lane would. Never into a lane that ends within sight before its own. On an empty road
+    #: the ego keeps its lane.
+    purpose_s: float = 5.0
 
     def __post_init__(self) -> None:
         if not 1 <= self.horizon_s <= 120:  # the search's table holds depths as int8
@@ -143,6 +157,7 @@ class ShieldedPolicy:
         self.counts = SupervisorCounts()
         #: Per slot: its last vehicles (ghosts included), action and ego speed; None at a start.
         self._memory: list[tuple[np.ndarray, int, float] | None] = []
+        self.lane_changes = LaneChangeMemory(self.cfg.reversal_s)
         #: The last :meth:`act`'s decision (why each action was taken).
         self.last_decision: Decision | None = None
 
@@ -158,10 +173,12 @@ class ShieldedPolicy:
         self._grow(n)
         speeds = ego_speed(grids, self.driving)
         vehicles = [self._vehicles(i, grids[i], float(speeds[i]), ctx) for i in range(n)]
+        ctx = replace(ctx, recent_lane_change=self.lane_changes.recent(n))
         decision = supervise(
             grids, self.base.q_values(grids), ctx, self.cfg, self.driving, vehicles
         )
         self.last_decision = decision
+        self.lane_changes.add(decision.actions)
         for i in range(n):
             self._memory[i] = (vehicles[i], int(decision.actions[i]), float(speeds[i]))
         self.counts.add(decision.actions, decision.proposed, decision.emergency)
@@ -186,6 +203,7 @@ class ShieldedPolicy:
         slots = np.asarray(slots, dtype=bool)
         self._grow(len(slots))
         self.counts.start(slots)
+        self.lane_changes.start(slots)
         for i in np.flatnonzero(slots):
             self._memory[i] = None
 
@@ -216,11 +234,15 @@ def supervise(
     vehicles: list[np.ndarray] | None = None,
 ) -> Decision:
     """The supervisor on its own: grids (N, 525) and their Q-values (N, 7) in reward units;
-    ``vehicles``: each grid's vehicles, if not the ones it shows (a tracker's).
+    ``vehicles``: each grid's vehicles, if not the ones it shows (a tracker's). A lane change of
+    the last ``reversal_s`` seconds (``context.recent_lane_change``) it reverses only where
+    safety needs it.
 
     It first asks for safety with ``plan_margin_m`` of extra clearance after the present
     instant; if no action has it, with none: the plan a step ago, seen a tile worse through the
-    grid, then still passes."""
+    grid, then still passes. When nothing passes it chooses by blame first (:func:`_fallback`).
+    A lane change safety does not need must be smooth: purposeful (:func:`_purposeful`), not a
+    reversal, and worth ``lane_change_margin`` of Q-value over staying."""
     cfg = cfg or ShieldConfig()
     n = len(grids)
     ctx = context or RoadContext.open_road(n)
@@ -240,19 +262,29 @@ def supervise(
     allowed[loose] = permitted[loose] & relaxed[loose, :EMERGENCY_BRAKE]
     emergency = ~allowed.any(axis=1)
     hopeful = np.zeros_like(depth)
-    if emergency.any():  # the grid's middle reading, to break the fallback's ties
+    blameless = np.zeros_like(depth)
+    if emergency.any():
         rows = np.flatnonzero(emergency)
-        middle = replace(cfg, tile_slack_m=-0.5 * driving.grid.tile_m)
         subset = [vehicles[i] for i in rows]
-        hopeful[rows] = safety(grids[rows], _rows(ctx, rows), middle, driving, 0.0, subset)[1]
+        sub = ctx.rows(rows)
+        # how long each option stays clear of everything the ego would be blamed for
+        blameless[rows] = safety(grids[rows], sub, cfg, driving, 0.0, subset, blame=True)[1]
+        # the grid's middle reading, to break the fallback's remaining ties
+        middle = replace(cfg, tile_slack_m=-0.5 * driving.grid.tile_m)
+        hopeful[rows] = safety(grids[rows], sub, middle, driving, 0.0, subset)[1]
+    purpose = _purposeful(vehicles, grids, driving, cfg)
+    reversal = -np.asarray(ctx.recent_lane_change, dtype=np.int64)  # the delta undoing it
     actions = np.empty(n, dtype=np.int64)
     changes = LANE_DELTA != 0
     for i in range(n):
         if emergency[i]:
-            actions[i] = _fallback(depth[i], hopeful[i], q[i], permitted[i])
+            actions[i] = _fallback(depth[i], blameless[i], hopeful[i], q[i], permitted[i], cfg)
             continue
-        best = int(masked_argmax(q[i : i + 1], allowed[i : i + 1])[0])
         in_lane = allowed[i] & ~changes
+        smooth = allowed[i].copy()
+        if in_lane.any():  # safety does not need a lane change: only a smooth one
+            smooth &= ~changes | (purpose[i] & (LANE_DELTA != reversal[i]))
+        best = int(masked_argmax(q[i : i + 1], smooth[None])[0])
         if changes[best] and in_lane.any():
             stay = int(masked_argmax(q[i : i + 1], in_lane[None])[0])
             if q[i, best] - q[i, stay] < cfg.lane_change_margin:
@@ -262,23 +294,120 @@ def supervise(
     return Decision(actions, proposed, safe, emergency)
 
 
-def _fallback(depth: np.ndarray, hopeful: np.ndarray, q: np.ndarray, permitted: np.ndarray) -> int:
-    """No high-level action is safe: the option that stays clear longest; on a tie, the one
-    that does in the grid's middle reading (each vehicle half a tile smaller at both ends),
-    then the best high-level one by Q; the emergency brake where it alone is best."""
-    score = depth * (hopeful.max() + 1) + hopeful  # (depth, hopeful), in that order
-    high = np.where(permitted, score[:EMERGENCY_BRAKE], -1)
-    if score[EMERGENCY_BRAKE] > high.max():
+class LaneChangeMemory:
+    """Per slot of an env: the ego's last lane change and how long ago, for the supervisor's
+    smoothness (``recent_lane_change`` of :class:`RoadContext`): kept by the in-process
+    supervisor and by the service's client alike, which sends it."""
+
+    #: Seconds since a lane change for a slot that has made none.
+    LONG_AGO = 1_000_000
+
+    def __init__(self, window_s: int):
+        self.window_s = window_s
+        self._state = np.zeros((0, 2), dtype=np.int64)  # (direction, seconds since)
+
+    def recent(self, n: int) -> np.ndarray:
+        """(n,) the lane change within the window (+1 left, -1 right, 0 none)."""
+        self._grow(n)
+        s = self._state[:n]
+        return np.where(s[:, 1] < self.window_s, s[:, 0], 0).astype(np.float64)
+
+    def add(self, actions: np.ndarray) -> None:
+        """One decision of the first ``len(actions)`` slots."""
+        n = len(actions)
+        self._grow(n)
+        delta = step_lane_delta(actions)
+        self._state[:n, 1] += 1
+        changed = np.flatnonzero(delta != 0)
+        self._state[changed] = np.stack([delta[changed], np.zeros(len(changed), np.int64)], 1)
+
+    def start(self, slots: np.ndarray) -> None:
+        """A new episode in each of ``slots`` (bool mask)."""
+        slots = np.asarray(slots, dtype=bool)
+        self._grow(len(slots))
+        self._state[: len(slots)][slots] = (0, self.LONG_AGO)
+
+    def _grow(self, n: int) -> None:
+        if len(self._state) < n:
+            more = np.tile([0, self.LONG_AGO], (n - len(self._state), 1))
+            self._state = np.vstack([self._state, more])
+
+
+def _fallback(
+    depth: np.ndarray,
+    blameless: np.ndarray,
+    hopeful: np.ndarray,
+    q: np.ndarray,
+    permitted: np.ndarray,
+    cfg: ShieldConfig,
+) -> int:
+    """No high-level action is safe: choose by blame first. An option that stays clear of
+    everything the ego would be blamed for through the horizon (whatever it meets is a
+    rear-end in the lane it keeps) beats one that hits something ahead; then the longest
+    clear time, then the longest blameless time, then the grid's middle reading (each vehicle
+    half a tile smaller at both ends); Q-value only breaks what ties are left. The emergency
+    brake where it alone is best."""
+    never = blameless >= cfg.horizon_s
+    keys = [(never[k], depth[k], blameless[k], hopeful[k]) for k in range(_OPTIONS)]
+    ok = np.r_[permitted, True]  # the emergency brake is always permitted
+    best = max(keys[k] for k in range(_OPTIONS) if ok[k])
+    high = [k for k in range(EMERGENCY_BRAKE) if ok[k] and keys[k] == best]
+    if not high:
         return EMERGENCY_BRAKE
-    return int(np.where(high == high.max(), q, -np.inf).argmax())
+    return int(max(high, key=lambda k: q[k]))
 
 
-def _rows(ctx: RoadContext, rows: np.ndarray) -> RoadContext:
-    """The context of some scenes only."""
-    mask = None if ctx.action_mask is None else ctx.action_mask[rows]
-    return RoadContext(
-        ctx.speed_limit_mps[rows], ctx.others_decel_mps2[rows], ctx.position_error[rows], mask
-    )
+def _purposeful(
+    vehicles: list[np.ndarray], grids: np.ndarray, driving: DrivingConfig, cfg: ShieldConfig
+) -> np.ndarray:
+    """(N, 7): the lane changes that have a purpose (:attr:`ShieldConfig.purpose_s`); the
+    other actions always have one."""
+    spec = driving.grid
+    g = np.asarray(grids).reshape(-1, spec.rows, spec.tiles)
+    out = np.ones((len(g), len(LANE_DELTA)), dtype=bool)
+    v = ego_speed(grids, driving)
+    desired, inf = driving.desired_speed_mps, np.inf
+    for i, seen in enumerate(vehicles):
+        road_ends = lane_extent(g[i], driving)[:, 1]  # where each row's road ends ahead
+        ends = road_ends[1] < np.inf  # the ego's lane ends within sight
+        # a lane's end is reached like a stopped car's rear
+        ahead = [
+            min(_reach_s(seen, row, desired), road_ends[row] / desired) for row in range(spec.rows)
+        ]
+        behind = [_caught_s(seen, row, float(v[i]), driving) for row in range(spec.rows)]
+        for action in np.flatnonzero(LANE_DELTA != 0):
+            target = 1 - int(LANE_DELTA[action])  # row 0 is the lane to the left
+            if road_ends[target] < inf and road_ends[target] <= road_ends[1]:
+                out[i, action] = False  # into a lane that ends first: only if safety needs it
+                continue
+            overtake = ahead[1] <= cfg.purpose_s and ahead[target] > ahead[1]
+            yield_ = behind[1] <= cfg.purpose_s and behind[target] > cfg.purpose_s
+            out[i, action] = ends or overtake or yield_
+    return out
+
+
+def _reach_s(vehicles: np.ndarray, row: int, desired_mps: float) -> float:
+    """Seconds until an ego at the desired speed would reach the rear of the nearest vehicle
+    ahead of its front in a grid row (inf: none, or not slower than the desired speed)."""
+    ahead = vehicles[(vehicles[:, 0] == row) & (vehicles[:, 1] > 0.0)]
+    if not len(ahead):
+        return np.inf
+    k = int(np.argmin(ahead[:, 1]))
+    closing = desired_mps - ahead[k, 3]
+    return float(ahead[k, 1] / closing) if closing > SPEED_SLACK_MPS else np.inf
+
+
+def _caught_s(vehicles: np.ndarray, row: int, speed: float, driving: DrivingConfig) -> float:
+    """Seconds until the nearest vehicle behind the ego's rear in a grid row would reach it at
+    today's speeds (inf: none, or not faster than the ego)."""
+    rear = -driving.vehicle_length_m
+    behind = vehicles[(vehicles[:, 0] == row) & (vehicles[:, 2] <= rear)]
+    if not len(behind):
+        return np.inf
+    k = int(np.argmax(behind[:, 2]))
+    closing = behind[k, 3] - speed
+    gap = rear - behind[k, 2]
+    return float(gap / closing) if closing > SPEED_SLACK_MPS else np.inf
 
 
 def _lawful(grids: np.ndarray, ctx: RoadContext, driving: DrivingConfig) -> np.ndarray:
@@ -302,17 +431,19 @@ def safety(
     driving: DrivingConfig = _DEFAULT,
     margin_m: float = 0.0,
     vehicles: list[np.ndarray] | None = None,
+    blame: bool = False,
 ) -> tuple[np.ndarray, np.ndarray]:
     """For each grid and first option (7 actions + emergency brake): whether a continuation
     stays clear for the horizon (N, 8), and for how many seconds the best one does (N, 8).
-    ``margin_m``: clearance beyond delta0 asked of every instant after the present."""
+    ``margin_m``: clearance beyond delta0 asked of every instant after the present; ``blame``:
+    clear only of what the ego would be blamed for (a vehicle from behind in the lane it keeps
+    may hit it: :mod:`agent.contract.blame`)."""
     spec = driving.grid
     g = np.asarray(grids, dtype=np.float32).reshape(-1, spec.rows, spec.tiles)
     n = len(g)
     depth = np.zeros((n, _OPTIONS), dtype=np.int64)
     front = front_tile(driving)
     for i in range(n):
-        braking = not np.isnan(ctx.others_decel_mps2[i])
         if vehicles is None:
             seen = sensed_vehicles(g[i], driving, ctx.position_error[i])
         else:
@@ -322,13 +453,27 @@ def safety(
             lane_extent(g[i], driving),
             float(g[i, 1, front - 1]),
             cfg,
-            braking,
-            float(ctx.others_decel_mps2[i]) if braking else 1.0,
+            _others(ctx, i),
             driving,
             margin_m,
             float(min(ctx.speed_limit_mps[i], _NO_LIMIT)),
+            blame,
+            bool(ctx.recent_lane_change[i]),
         )
     return depth >= cfg.horizon_s, depth
+
+
+def _others(ctx: RoadContext, i: int) -> np.ndarray:
+    """The model of the others of scene ``i`` as the search takes it: (braking at all, a
+    follower's braking, a leader's braking, a follower's acceleration before it brakes)."""
+    decel = float(ctx.others_decel_mps2[i])
+    if np.isnan(decel):  # they keep their speed (our simulator)
+        return np.array([0.0, 1.0, 1.0, 0.0])
+    leader = float(ctx.leaders_decel_mps2[i])
+    accel = float(ctx.others_accel_mps2[i])
+    return np.array(
+        [1.0, decel, decel if np.isnan(leader) else leader, 0.0 if np.isnan(accel) else accel]
+    )
 
 
 def sensed_vehicles(
@@ -342,8 +487,8 @@ def sensed_vehicles(
     vehicle next to another's paint is partly hidden under it, and is stretched to a vehicle's
     length (and a tile) under that paint. With sensor ``noise`` (a front at distance d is
     shown at d (1 + e), |e| <= noise) the front may be anywhere in d / (1 +- noise), the rear a
-    length behind it. A stopped vehicle paints 0 and is not seen: a limit of the contract's
-    grid (docs/shield.md).
+    length behind it. A stopped vehicle paints the grid's ``stopped_value`` and is read as
+    standing still.
     """
     spec = driving.grid
     front = front_tile(driving)
@@ -373,7 +518,8 @@ def sensed_vehicles(
                 low = rear + driving.vehicle_length_m
                 end = max(end / (1 + noise), end / (1 - noise))
                 rear = min(low / (1 + noise), low / (1 - noise)) - driving.vehicle_length_m
-            out.append((row, rear, end, values[j0]))
+            speed = 0.0 if values[j0] <= spec.stopped_value else values[j0]  # a stopped car
+            out.append((row, rear, end, speed))
     return np.array(out, dtype=np.float64).reshape(-1, 4)
 
 
@@ -397,60 +543,137 @@ def lane_extent(grid: np.ndarray, driving: DrivingConfig = _DEFAULT) -> np.ndarr
     return out
 
 
-@numba.njit(cache=True)
-def _braked(v, decel, s):
-    """How far a vehicle at speed v gets in s seconds braking at decel until it stops."""
-    stop = v / decel
-    return v * v / (2 * decel) if s >= stop else v * s - 0.5 * decel * s * s
-
-
-@numba.njit(cache=True)
-def _offsets(vehicles, horizon, braking, decel, reaction):
-    """Each vehicle's displacement (M, horizon * samples + 1) at every sample of the horizon."""
-    m = vehicles.shape[0]
-    n_t = horizon * _SAMPLES + 1
-    off = np.zeros((m, n_t))
-    for k in range(m):
-        v = vehicles[k, 3]
-        leader = vehicles[k, 2] > 0.0
-        for j in range(n_t):
-            s = j / _SAMPLES
-            if not braking:
-                off[k, j] = v * s
-            elif leader:
-                off[k, j] = _braked(v, decel, s)
-            elif s <= reaction:
-                off[k, j] = v * s
-            else:
-                off[k, j] = v * reaction + _braked(v, decel, s - reaction)
-    return off
-
-
 # Scalars of the search, packed so the compiled functions take one array: the ego's length,
-# delta0, the plan margin, its speed cap and the speed limit.
-_EGO_LEN, _DELTA0, _MARGIN, _VMAX, _LIMIT = range(5)
+# delta0, the plan margin, its speed cap, the speed limit, whether only conflicts the ego would
+# be blamed for count (1.0) or all of them (0.0), and the model of the others (:func:`_others`:
+# whether they brake, a follower's and a leader's braking, a follower's acceleration as it
+# reacts, its reaction time), and whether the ego came into its lane lately (a rear-end in
+# the plan's first seconds would then be its cut-in: :mod:`agent.contract.blame`).
+(
+    _EGO_LEN,
+    _DELTA0,
+    _MARGIN,
+    _VMAX,
+    _LIMIT,
+    _BLAME,
+    _BRAKING,
+    _FOLLOWER_DECEL,
+    _LEADER_DECEL,
+    _ACCEL,
+    _REACTION,
+    _CAME_IN,
+) = range(12)
+#: The present instant of a plan (s): only delta0 is asked of it, the plan margin after it.
+_PRESENT_S = 0.1
+#: How long after the ego came into a lane a rear-end there is its cut-in (RSS's rho_other).
+_CUT_IN_S = RSS.other_response_s
 
 
 @numba.njit(cache=True)
-def _step_clear(t, row, new_row, x, v, a, rows, extent, off, ends, p):
-    """Whether one second from (x, v) at acceleration a keeps clear of every vehicle and on
-    the road, the ego occupying ``row`` and ``new_row`` throughout (a lane change)."""
+def _motion(v, leader, p, tau):
+    """(displacement, speed, acceleration) at time ``tau`` of the horizon of a vehicle sensed
+    at speed ``v``, under the model of the others (:func:`_others`, packed in ``p``): a leader
+    brakes at once, as hard as it may, until it stops; a follower accelerates for its reaction
+    time, then brakes until it stops. The acceleration is the one that holds from ``tau`` on."""
+    if p[_BRAKING] == 0.0:
+        return v * tau, v, 0.0
+    if leader:
+        decel = p[_LEADER_DECEL]
+        if tau >= v / decel:
+            return v * v / (2.0 * decel), 0.0, 0.0
+        return v * tau - 0.5 * decel * tau * tau, v - decel * tau, -decel
+    accel, reaction, decel = p[_ACCEL], p[_REACTION], p[_FOLLOWER_DECEL]
+    if tau < reaction:
+        return v * tau + 0.5 * accel * tau * tau, v + accel * tau, accel
+    v_r = v + accel * reaction
+    base = v * reaction + 0.5 * accel * reaction * reaction
+    s = tau - reaction
+    if s >= v_r / decel:
+        return base + v_r * v_r / (2.0 * decel), 0.0, 0.0
+    return base + v_r * s - 0.5 * decel * s * s, v_r - decel * s, -decel
+
+
+@numba.njit(cache=True)
+def _breaks(v, leader, p, t0, t1, out):
+    """The times in (t0, t1) at which the vehicle's acceleration changes, into ``out``
+    (sorted); returns how many."""
+    n = 0
+    if p[_BRAKING] == 0.0:
+        return 0
+    if leader:
+        cands = (v / p[_LEADER_DECEL], np.inf)
+    else:
+        v_r = v + p[_ACCEL] * p[_REACTION]
+        cands = (p[_REACTION], p[_REACTION] + v_r / p[_FOLLOWER_DECEL])
+    for c in cands:
+        if t0 < c < t1:
+            out[n] = c
+            n += 1
+    return n
+
+
+@numba.njit(cache=True)
+def _meets(k, t0, t1, t_step, x, v, a, extent, motion, reach, p, cuts):
+    """Whether the ego (front x, speed v at the step's start ``t_step``, acceleration a) comes
+    within ``reach`` of vehicle k at some instant of [t0, t1]: the contract's collision test
+    (:mod:`agent.contract.collision`) on each piece of the step where both accelerations hold."""
+    speed, leader = motion[k, 0], motion[k, 1] > 0.0
+    n = _breaks(speed, leader, p, t0, t1, cuts)
+    start = t0
+    for i in range(n + 1):
+        end = cuts[i] if i < n else t1
+        o, v_k, a_k = _motion(speed, leader, p, start)
+        u = start - t_step
+        xe, ve = x + v * u + 0.5 * a * u * u, v + a * u
+        # the vehicle's displacement relative to the ego's front over [start, end]
+        lo, hi = parabola_range(o - xe, v_k - ve, 0.5 * (a - a_k), 0.0, end - start)
+        # they meet where its rear is within reach ahead of the ego's front and its front
+        # within reach behind the ego's rear
+        if lo <= reach - extent[k, 0] and hi >= -p[_EGO_LEN] - reach - extent[k, 1]:
+            return True
+        start = end
+    return False
+
+
+#: What one second of a plan meets (:func:`_step_clear`).
+_CLEAR, _BLAMED, _NOT_BLAMED = 1, 0, 2
+
+
+@numba.njit(cache=True)
+def _step_clear(t, row, new_row, x, v, a, rows, extent, motion, ends, p):
+    """What one second from (x, v) at acceleration a meets, the ego occupying ``row`` and
+    ``new_row`` throughout (a lane change): :data:`_CLEAR` (every vehicle, and the road's
+    ends), or :data:`_BLAMED`, or, where only blame counts (``p[_BLAME]``) and every vehicle
+    it meets came from behind in the lane it keeps or is leaving (a rear-end:
+    :mod:`agent.contract.blame`), :data:`_NOT_BLAMED`. Exact in time: the plan's first
+    tenth of a second asks for delta0, every later instant for delta0 + the plan margin."""
     ego_len = p[_EGO_LEN]
-    for j in range(_SAMPLES + 1):
-        s = j / _SAMPLES
-        xe = x + v * s + 0.5 * a * s * s
-        for r in (row, new_row):
-            if xe > ends[r, 1] or xe - ego_len < ends[r, 0]:
-                return False
-        idx = t * _SAMPLES + j
-        reach = p[_DELTA0] if idx == 0 else p[_DELTA0] + p[_MARGIN]  # later: with the margin
-        for k in range(rows.shape[0]):
-            if rows[k] != row and rows[k] != new_row:
-                continue
-            o = off[k, idx]
-            if extent[k, 0] + o - xe <= reach and xe - ego_len - (extent[k, 1] + o) <= reach:
-                return False
-    return True
+    x1 = x + v + 0.5 * a  # the ego never reverses: its front moves forward over the step
+    for r in (row, new_row):
+        if x1 > ends[r, 1] or x - ego_len < ends[r, 0]:
+            return _BLAMED
+    cuts = np.empty(2)
+    met = _CLEAR
+    for k in range(rows.shape[0]):
+        if rows[k] != row and rows[k] != new_row:
+            continue
+        hit = False
+        if t == 0:  # the present instant: delta0 alone
+            hit = _meets(k, 0.0, _PRESENT_S, 0.0, x, v, a, extent, motion, p[_DELTA0], p, cuts)
+            start = _PRESENT_S
+        else:
+            start = float(t)
+        reach = p[_DELTA0] + p[_MARGIN]
+        hit = hit or _meets(k, start, t + 1.0, float(t), x, v, a, extent, motion, reach, p, cuts)
+        if not hit:
+            continue
+        behind = extent[k, 1] + _motion(motion[k, 0], motion[k, 1] > 0.0, p, float(t))[0] < x
+        cut_in = p[_CAME_IN] > 0.0 and t < _CUT_IN_S  # the ego's, not the other's
+        if p[_BLAME] and behind and rows[k] == row and not cut_in:
+            met = _NOT_BLAMED
+        else:
+            return _BLAMED
+    return met
 
 
 @numba.njit(cache=True)
@@ -501,7 +724,7 @@ def _credit(i, depth, left, bests, nexts):
 
 
 @numba.njit(cache=True)
-def _survive(t, row, x, v, horizon, rows, extent, off, ends, p, memo):
+def _survive(t, row, x, v, horizon, rows, extent, motion, ends, p, memo):
     """Seconds (up to ``horizon - t``) the best continuation from this state stays clear.
 
     A depth-first search over :data:`_SEARCH_ORDER`, memoised (:func:`_known`), that stops at
@@ -523,9 +746,13 @@ def _survive(t, row, x, v, horizon, rows, extent, off, ends, p, memo):
             option = _SEARCH_ORDER[nexts[i]]
             nexts[i] += 1
             ok, new_row, a = _move(option, rs[i], vs[i], p)
-            if not ok or not _step_clear(
-                t + i, rs[i], new_row, xs[i], vs[i], a, rows, extent, off, ends, p
-            ):
+            if not ok:
+                continue
+            met = _step_clear(t + i, rs[i], new_row, xs[i], vs[i], a, rows, extent, motion, ends, p)
+            if met == _NOT_BLAMED:  # its first collision is not the ego's fault: it ends there
+                _credit(i, horizon - t - i, horizon - t - i, bests, nexts)
+                continue
+            if met == _BLAMED:
                 continue
             x1, v1 = xs[i] + vs[i] + 0.5 * a, vs[i] + a
             found = _known(t + i + 1, new_row, x1, v1, horizon, memo)
@@ -547,12 +774,14 @@ def _survive(t, row, x, v, horizon, rows, extent, off, ends, p, memo):
 
 
 @numba.njit(cache=True)
-def _first_options_core(vehicles, ends, v0, horizon, braking, decel, reaction, slack, p):
+def _first_options_core(vehicles, ends, v0, horizon, slack, p):
     rows = vehicles[:, 0].astype(np.int64)
     extent = vehicles[:, 1:3].copy()
     extent[:, 0] -= slack
     extent[:, 1] += slack
-    off = _offsets(vehicles, horizon, braking, decel, reaction)
+    motion = np.empty((vehicles.shape[0], 2))  # (speed, 1.0 for a leader)
+    motion[:, 0] = vehicles[:, 3]
+    motion[:, 1] = vehicles[:, 2] > 0.0
     vmax = p[_VMAX]
     # int8: a depth is at most the horizon; a smaller table to clear on every decision
     memo = np.full((horizon, 3, int(2 * (vmax + 3)) + 1, int(2 * vmax * horizon) + 3), -1, np.int8)
@@ -560,9 +789,12 @@ def _first_options_core(vehicles, ends, v0, horizon, braking, decel, reaction, s
     for n in range(_OPTIONS):
         option = _SEARCH_ORDER[n]
         ok, new_row, a = _move(option, 1, v0, p)
-        if ok and _step_clear(0, 1, new_row, 0.0, v0, a, rows, extent, off, ends, p):
+        met = _step_clear(0, 1, new_row, 0.0, v0, a, rows, extent, motion, ends, p) if ok else 0
+        if met == _NOT_BLAMED:
+            out[n] = horizon
+        elif met == _CLEAR:
             x1, v1 = v0 + 0.5 * a, v0 + a
-            d = _survive(1, new_row, x1, v1, horizon, rows, extent, off, ends, p, memo)
+            d = _survive(1, new_row, x1, v1, horizon, rows, extent, motion, ends, p, memo)
             out[n] = 1 + d
     return out
 
@@ -572,24 +804,24 @@ def _first_options(
     ends: np.ndarray,
     v0: float,
     cfg: ShieldConfig,
-    braking: bool,
-    decel: float,
+    others: np.ndarray,
     driving: DrivingConfig,
     margin_m: float,
     limit: float,
+    blame: bool = False,
+    came_in: bool = False,
 ) -> np.ndarray:
     """Seconds each first option (in :data:`_SEARCH_ORDER`) stays clear, at most the horizon."""
-    p = np.zeros(5)
+    p = np.zeros(12)
     p[_EGO_LEN], p[_DELTA0], p[_MARGIN] = driving.vehicle_length_m, driving.delta0_m, margin_m
-    p[_VMAX], p[_LIMIT] = driving.max_speed_mps, limit
+    p[_VMAX], p[_LIMIT], p[_BLAME] = driving.max_speed_mps, limit, float(blame)
+    p[_BRAKING], p[_FOLLOWER_DECEL], p[_LEADER_DECEL], p[_ACCEL] = others
+    p[_REACTION], p[_CAME_IN] = cfg.reaction_s, float(came_in)
     return _first_options_core(
         np.ascontiguousarray(vehicles, dtype=np.float64),
         np.ascontiguousarray(ends, dtype=np.float64),
         float(v0),
         int(cfg.horizon_s),
-        bool(braking),
-        float(decel),
-        float(cfg.reaction_s),
         float(cfg.tile_slack_m),
         p,
     )

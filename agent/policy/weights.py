@@ -65,7 +65,12 @@ def check_meta(path: Path, meta: Any) -> str:
         raise CheckpointError(f"checkpoint {path} is not a freeway-ddqn checkpoint")
     if meta.get("format") != FORMAT:
         raise CheckpointError(f"checkpoint {path} has format {meta.get('format')!r}, not {FORMAT}")
-    if meta.get("grid") != GridSpec().as_dict():
+    grid = meta.get("grid")
+    if isinstance(grid, dict) and "stopped_value" not in grid:
+        # trained before stopped cars painted GridSpec.stopped_value: where they stood the net
+        # saw 0.0 instead of 0.01, a difference it cannot tell (docs/decisions.md)
+        grid = {**grid, "stopped_value": GridSpec().stopped_value}
+    if grid != GridSpec().as_dict():
         raise CheckpointError(
             f"checkpoint {path} was trained on grid {meta.get('grid')}, not {GridSpec().as_dict()}"
         )

@@ -67,6 +67,10 @@ class FreewayBatch:
         self.ego_x = np.zeros(self.n)
         self.ego_v = np.zeros(self.n)
         self.t = np.zeros(self.n)  # seconds since the ego entered
+        #: When the ego's last lane change began, and its front and speed then (blame).
+        self.change_t = np.full(self.n, -np.inf)
+        self.change_x = np.zeros(self.n)
+        self.change_v = np.zeros(self.n)
         self.stats = EpisodeStats.zeros(self.n)
         self.noise_rngs: list[np.random.Generator | None] = [None] * self.n
 
@@ -83,6 +87,7 @@ class FreewayBatch:
             self.noise_rngs[i] = None if noise_rngs is None else noise_rngs[k]
         self.ego_x[idx] = 0.0
         self.t[idx] = 0.0
+        self.change_t[idx] = -np.inf
         mask = np.zeros(self.n, dtype=bool)
         mask[idx] = True
         self.stats.reset(mask)
@@ -170,6 +175,9 @@ class FreewayBatch:
             self.cfg.vehicle_length_m + self.cfg.delta0_m,
             self.cfg.vehicle_length_m,
             _RSS_ARRAY,
+            self.change_t,
+            self.change_x,
+            self.change_v,
         )
 
     def step(self, actions: np.ndarray) -> StepResult:
@@ -180,6 +188,9 @@ class FreewayBatch:
         x0, v0 = self.ego_x.copy(), self.ego_v.copy()
         a = step_acceleration(applied, v0, dt)
         new_lane = self.ego_lane + step_lane_delta(applied)
+        changing = new_lane != self.ego_lane
+        self.change_t[changing] = self.t[changing]
+        self.change_x[changing], self.change_v[changing] = x0[changing], v0[changing]
 
         collisions, kind, at_fault = self._collisions(x0, v0, a, new_lane)
 
@@ -214,7 +225,22 @@ class FreewayBatch:
 
 @numba.njit(cache=True, nogil=True)
 def _count_collisions(
-    t, veh_t0, veh_speed, veh_lane, ego_lane, new_lane, x0, v_e, a, dt, reach, length, rss
+    t,
+    veh_t0,
+    veh_speed,
+    veh_lane,
+    ego_lane,
+    new_lane,
+    x0,
+    v_e,
+    a,
+    dt,
+    reach,
+    length,
+    rss,
+    change_t,
+    change_x,
+    change_v,
 ):
     """Continuous-time collisions of every scene (compiled: it runs every step): how many
     obstacles the ego meets (:mod:`agent.contract.collision`), and the first one's class and
@@ -222,7 +248,8 @@ def _count_collisions(
 
     An obstacle's front is at v_m (t + tau - t_entry) from its entry on. During a lane change
     the ego occupies both lanes for the whole step. Our traffic never changes lanes, so the
-    classes are: the ego changing (at fault if the gap was unsafe by RSS at the step's start),
+    classes are: the ego changing (during its change, or in the lane it came into within the
+    other's response time after: at fault if the gap was unsafe by RSS when the change began),
     appeared (entered the road within the step), rear-ended (came from behind in the lane the
     ego kept), ahead (at fault).
     """
@@ -247,16 +274,20 @@ def _count_collisions(
                 continue  # the first collision's class only
             rel = v_m * age - x0[i]  # its front relative to the ego's, at the step's start
             ahead = rel > 0.0
+            # the ego came into this vehicle's lane within its response time, and it was there
+            came_in = t[i] - change_t[i] < rss[1] and change_t[i] - veh_t0[i, k] >= 0.0
             if changing and lane != new_lane[i]:  # in the lane it was leaving
                 kind[i] = _EGO_CHANGING
                 fault[i] = ahead
-            elif changing:  # into the lane it changed to: its fault if the gap was unsafe
+            elif came_in and lane == new_lane[i]:  # its fault if the gap was unsafe then
                 kind[i] = _EGO_CHANGING
-                gap = rel - length if ahead else -rel - length
-                if ahead:
-                    need = safe_distance(v_e[i], v_m, rss[0], rss[2], rss[3], rss[4])
+                rel0 = v_m * (change_t[i] - veh_t0[i, k]) - change_x[i]
+                ahead0 = rel0 > 0.0
+                gap = rel0 - length if ahead0 else -rel0 - length
+                if ahead0:
+                    need = safe_distance(change_v[i], v_m, rss[0], rss[2], rss[3], rss[4])
                 else:
-                    need = safe_distance(v_m, v_e[i], rss[1], rss[2], rss[3], rss[4])
+                    need = safe_distance(v_m, change_v[i], rss[1], rss[2], rss[3], rss[4])
                 fault[i] = gap < need
             elif age < 0.0:
                 kind[i] = _APPEARED

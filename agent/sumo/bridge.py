@@ -29,7 +29,7 @@ from agent.contract.actions import (
     step_acceleration,
     step_lane_delta,
 )
-from agent.contract.blame import Blame, CollisionScene, classify
+from agent.contract.blame import RSS, Blame, CollisionScene, classify
 from agent.contract.feasible import SPEED_SLACK_MPS, applied_actions, feasible_mask
 from agent.contract.grid import VehicleView
 from agent.contract.stats import EpisodeStats, kind_code
@@ -156,6 +156,7 @@ class SumoEpisode:
         self.depart_time_s = math.nan
         self._x_start = 0.0
         self._obs: Observation | None = None
+        self._change: tuple[int, Observation, int] | None = None
 
     # -- episode start -------------------------------------------------------------------------
     def collision_file(self, episode_id: str) -> Path | None:
@@ -200,6 +201,9 @@ class SumoEpisode:
     def attach_ego(self) -> Observation:
         """Take over the ego just inserted: its modes, its subscriptions; t = 0 starts now."""
         self.stats, self.end = EpisodeStats(), SumoEpisodeEnd()
+        #: The ego's last lane change: (the step it began in, the observation then, +1 left
+        #: / -1 right), for the blame of a collision in the lane it came into.
+        self._change: tuple[int, Observation, int] | None = None
         self.depart_time_s = self.runner.time_s()
         self.runner.subscribe_ego(EGO_ID, self._upstream_m, self._downstream_m)
         ego = self.runner.ego(EGO_ID)
@@ -280,13 +284,18 @@ class SumoEpisode:
     def road(self) -> dict[str, float]:
         """What the bridge knows beyond the grid (:class:`agent.contract.road.RoadContext`):
         the lowest limit within the ego's reach (a second, then braking at the contract's
-        2 m/s^2: a lower limit ahead is met at or below it) and the others' deceleration."""
+        2 m/s^2: a lower limit ahead is met at or below it) and the others' driving as RSS
+        models it: a leader may brake at its emergency deceleration, a follower accelerate at
+        its drivers' accel during its reaction, then brake at their deceleration."""
         o = self.last
         v = o.ego.speed_mps
         reach = v * self.cfg.step_s + v * v / (2 * MAX_BRAKE_MPS2)
+        traffic = self.sumo_cfg.traffic
         return {
             "speed_limit_mps": self.route.speed_limit(o.x_m, reach),
-            "others_decel_mps2": self.sumo_cfg.traffic.decel_mps2,
+            "others_decel_mps2": traffic.decel_mps2,
+            "leaders_decel_mps2": traffic.emergency_decel_mps2,
+            "others_accel_mps2": traffic.accel_mps2,
         }
 
     def driving_here(self) -> DrivingConfig:
@@ -344,8 +353,8 @@ class SumoEpisode:
             if lat != lateral:
                 lane_changes += 1
                 lateral = lat
-            if partners:
-                break
+            # A collision does not cut the second short: it is scored on the state the second
+            # ends in, as in our simulator (SUMO's --collision.action warn keeps everyone going).
         s, end = self.stats, self.end
         collided = sorted(set(partners))
         if gone:
@@ -356,6 +365,8 @@ class SumoEpisode:
             s.lane_changes += lane_changes
             end.end = gone
             return StepOutcome(0.0, {}, False, True, applied, ())
+        if lane_changes:  # a change began this second: its start is what blame looks at
+            self._change = (s.steps, before, lateral - route.lateral_of(before.ego.edge_id, lane0))
         blame = None
         if collided:
             changing = bool(delta or lane_changes) or self._between_lanes(EGO_ID)
@@ -400,7 +411,15 @@ class SumoEpisode:
     def _blame(self, partner: str, before: Observation, ego_changing: bool) -> Blame:
         """The contract's blame of a collision with ``partner``, judged on the true scene at
         the start of the second (the subscription's, wider than the grid): where each was, how
-        fast, who was between lanes, and whether the partner was there at all."""
+        fast, who was between lanes, and whether the partner was there at all. Within the
+        partner's response time after the ego came into its lane, on the scene the ego's
+        change began in (RSS's cut-in)."""
+        if not ego_changing and self._change is not None:
+            began, start, direction = self._change
+            seen = start.scene.get(partner)
+            within = (self.stats.steps - began) * self.cfg.step_s < RSS.other_response_s
+            if within and seen is not None and seen[2] == direction:
+                ego_changing, before = True, start
         seen = before.scene.get(partner)
         if seen is None:  # inserted since the last decision, or beyond the subscription
             # the lane was free where the ego went when it began any change of this second

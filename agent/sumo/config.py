@@ -88,6 +88,9 @@ class SumoTraffic:
     flow_veh_per_lane_h: float = 600.0
     accel_mps2: float = 2.6
     decel_mps2: float = 4.5
+    #: Their emergency brake: SUMO's default emergencyDecel of vClass passenger, which our
+    #: vTypes leave as it is (sumo.dlr.de/docs/Vehicle_Type_Parameter_Defaults.html).
+    emergency_decel_mps2: float = 9.0
     #: -1 disables strategic and cooperative lane changes entirely in LC2013 (SUMO 1.28);
     #: 0 would still allow them (lookahead 0 / changes that gain speed). Speed gain and keep-right
     #: stay at their defaults: the paper only forbids cooperative and strategic changes.

@@ -143,8 +143,9 @@ class SumoRunner:
             )
         if self.cfg.gui:  # sumo-gui runs by itself (TraCI waits for its play button otherwise)
             args += GUI_ARGS  # and closes with us (traci.close waits for the window otherwise)
-        #: The SUMO command line this episode ran (what the records name).
-        self.command = [Path(self.binary()).name, *args]
+        #: The SUMO command line this episode ran, as the records name it: files by their
+        #: names (a run's scratch folder is its own), so that the same episode reads the same.
+        self.command = [Path(self.binary()).name, *_named(args)]
         try:
             if self._sim is None:
                 self._start(args)
@@ -386,6 +387,15 @@ def files_outside(args: Sequence[str], folder: Path) -> list[str]:
         for name in value.split(",")
         if not Path(name).resolve().is_relative_to(root)
     ]
+
+
+def _named(args: Sequence[str]) -> list[str]:
+    """``args`` with the values of :data:`FILE_OPTIONS` cut to their files' names."""
+    out = list(args)
+    for i in range(1, len(out)):
+        if out[i - 1] in FILE_OPTIONS:
+            out[i] = ",".join(Path(name).name for name in out[i].split(","))
+    return out
 
 
 def sumo_args(

@@ -94,6 +94,7 @@ def test_service_gives_the_in_process_episodes(tmp_path, model_path, service):
     local, http = _episodes(tmp_path / "local"), _episodes(tmp_path / "http")
 
     def where_from(records: list[dict]) -> list[tuple[str, str]]:  # pops what may differ
+        assert all("--lanechange.duration 1" in r["sumo_command"] for r in records)
         return [(r.pop("model"), r.pop("command")) for r in records]
 
     (local_model, _), _ = where_from(local[0])

@@ -2,7 +2,9 @@
 ego in lane 1 of 3, its front at x = 0; lanes numbered as SUMO numbers them, grid row 0 = the
 lane left of the ego) and Q-values chosen to prefer the dangerous action, so that every test
 shows the supervisor overriding the network, and, beside it, the same scene without the threat,
-where the network's choice stands."""
+where the network's choice stands. A lane change safety does not need must also have a purpose
+(smooth driving): the scenes where the network's change should stand, or be refused for safety
+alone, put a slow car ahead in the ego's lane (``SLOW_AHEAD``)."""
 
 import numpy as np
 import pytest
@@ -28,8 +30,11 @@ from agent.sim.scenario import TrafficConfig
 
 DRIVING = DrivingConfig()
 CFG = ShieldConfig()
-#: SUMO's passenger car brakes at 4.5 m/s^2: the bridge's model of the others.
-SUMO_DECEL = 4.5
+#: SUMO's model of the others, as the bridge states it (``SumoEpisode.road``, from
+#: ``SumoTraffic``): its passenger cars brake at 4.5 m/s^2, a leader may brake at its
+#: emergencyDecel, 9 m/s^2 (as hard as the ego's emergency brake), and a follower accelerates at
+#: 2.6 m/s^2 during its reaction time before it brakes.
+SUMO_DECEL, SUMO_LEADER_DECEL, SUMO_ACCEL = 4.5, 9.0, 2.6
 LEFT, RIGHT = int(Action.LANE_LEFT), int(Action.LANE_RIGHT)
 ACC1, ACC2 = int(Action.ACCELERATE_1), int(Action.ACCELERATE_2)
 DEC1, DEC2 = int(Action.DECELERATE_1), int(Action.DECELERATE_2)
@@ -37,6 +42,11 @@ KEEP = int(Action.KEEP)
 IN_LANE = (ACC1, ACC2, DEC1, DEC2, KEEP)
 #: A network that always wants to go faster: accelerate hard, then keep; never brake.
 RECKLESS = np.array([0.0, 0.0, 5.0, 10.0, -5.0, -10.0, 1.0])
+#: A reason to change lanes (a change safety does not need must have one): a car crawling at
+#: 5 m/s, its rear 35 m ahead in the ego's lane (2.2 s away at the desired speed), and no one
+#: ahead in the lanes beside. Keeping speed behind it stays safe even where it may brake at
+#: 9 m/s^2 (SUMO): a second at 15 m/s, then the emergency brake, is 28.5 m; it stops in 1.4 m.
+SLOW_AHEAD = VehicleView(1, 40.0, 5.0, 5.0)
 
 
 def V(lane: int, front_m: float, speed_mps: float, length_m: float = 5.0) -> VehicleView:
@@ -55,9 +65,23 @@ def road(
     decel: float = np.nan,
     noise: float = 0.0,
     mask: np.ndarray | None = None,
+    leaders: float = np.nan,
+    accel: float = np.nan,
 ) -> RoadContext:
     """A context for n scenes: our simulator's by default (no limit, others keep their speed)."""
-    return RoadContext(np.full(n, limit), np.full(n, decel), np.full(n, noise), mask)
+    return RoadContext(
+        np.full(n, limit),
+        np.full(n, decel),
+        np.full(n, noise),
+        mask,
+        leaders_decel_mps2=np.full(n, leaders),
+        others_accel_mps2=np.full(n, accel),
+    )
+
+
+def sumo(n: int = 1, **kwargs) -> RoadContext:
+    """SUMO's context for n scenes: the others brake as the bridge says they may."""
+    return road(n, decel=SUMO_DECEL, leaders=SUMO_LEADER_DECEL, accel=SUMO_ACCEL, **kwargs)
 
 
 def prefer(*order: int, low: float = -50.0) -> np.ndarray:
@@ -116,22 +140,29 @@ class FixedQ:
 # -- the supervisor keeps what is safe -----------------------------------------------------------
 
 
-def test_open_road_everything_is_safe_and_the_proposal_stands():
+def test_open_road_everything_is_safe_and_an_in_lane_proposal_stands():
+    """Every option is safe on an empty road and every in-lane proposal stands. A lane change
+    no longer does (it used to): safety does not need it and it has no purpose, so the ego
+    keeps its lane (smooth driving; test_empty_road_a_lane_change_is_refused)."""
     grid = scene(15.0)
     assert safe_set(grid, margin_m=CFG.plan_margin_m) == set(range(8))
-    for action in range(7):
+    for action in IN_LANE:
         chosen, d = decide(grid, prefer(action))
         assert chosen == action and not d.intervened[0] and not d.emergency[0]
+    for action in (LEFT, RIGHT):
+        chosen, d = decide(grid, prefer(action, KEEP))
+        assert chosen == KEEP and d.intervened[0] and not d.emergency[0]
 
 
 # -- a cut-in at a short gap ---------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("ctx", [road(), road(decel=SUMO_DECEL)], ids=["keeps-speed", "brakes"])
+@pytest.mark.parametrize("ctx", [road(), sumo()], ids=["keeps-speed", "brakes"])
 def test_cut_in_at_short_gap_is_refused(ctx):
     """A car in the left lane, its rear 1 m ahead of the ego's front, as fast as the ego:
-    changing into it is a collision; everything else is fine."""
-    grid = scene(15.0, [V(2, 6.0, 15.0)])
+    changing into it is a collision; everything else is fine. A slow car ahead
+    (``SLOW_AHEAD``) gives the change a purpose: it is refused for safety alone."""
+    grid = scene(15.0, [V(2, 6.0, 15.0), SLOW_AHEAD])
     assert LEFT not in safe_set(grid, ctx)
     assert {RIGHT, KEEP, DEC1, DEC2} <= safe_set(grid, ctx)
     chosen, d = decide(grid, prefer(LEFT, KEEP), ctx)
@@ -139,8 +170,9 @@ def test_cut_in_at_short_gap_is_refused(ctx):
 
 
 def test_cut_in_with_room_is_taken():
-    """The same car 15 m further on: the change is safe and the network's choice stands."""
-    grid = scene(15.0, [V(2, 21.0, 15.0)])
+    """The same car 15 m further on: the change is safe and, with a slow car ahead to pass
+    (``SLOW_AHEAD``: a purpose), the network's choice stands."""
+    grid = scene(15.0, [V(2, 21.0, 15.0), SLOW_AHEAD])
     assert LEFT in safe_set(grid, margin_m=CFG.plan_margin_m)
     chosen, d = decide(grid, prefer(LEFT, KEEP))
     assert chosen == LEFT and not d.intervened[0]
@@ -163,10 +195,14 @@ def one_lane(ego_speed: float, vehicles=()):
 
 
 def test_leader_braking_hard_keep_and_accelerate_unsafe_braking_allowed():
-    """15 m behind a leader as fast as the ego, which may brake at 4.5 m/s^2 at once: keeping
-    speed or accelerating cannot stop in time; braking hard now still can."""
+    """15 m behind a leader as fast as the ego (15 m/s), which may brake at 9 m/s^2 at once:
+    its rear stops 27.5 m ahead. Keeping speed or accelerating cannot stop in time; braking
+    hard now still can. The best plans end in the emergency brake (9 m/s^2; in its last second
+    the speed that is left): keep, 15 + 10.5 + 3 = 28.5 m, ends 1 m into the leader;
+    decelerate_1, 26.5 m, 1 m short (delta0 is 2); decelerate_2, 14 + 8.5 + 2 = 24.5 m, 3 m
+    short: clear, if without the plan's margin."""
     grid = one_lane(15.0, [V(0, 20.0, 15.0)])
-    braking = road(decel=SUMO_DECEL)
+    braking = sumo()
     ok = safe_set(grid, braking)
     assert not ok & {KEEP, ACC1, ACC2, LEFT, RIGHT}
     assert DEC2 in ok
@@ -178,10 +214,12 @@ def test_leader_braking_hard_keep_and_accelerate_unsafe_braking_allowed():
 
 
 def test_leader_braking_hard_at_a_short_gap_emergency_brake():
-    """8 m behind it, none of the 7 actions can stop in time; the emergency brake (4 m/s^2)
-    can: the supervisor takes it and says so."""
+    """8 m behind it (its rear stops 20.5 m ahead), none of the 7 actions can stop in time
+    (decelerate_2's best plan, 24.5 m, ends 4 m into it); the emergency brake (9 m/s^2, as
+    hard as the leader's) can: 10.5 + 3 = 13.5 m, 7 m short. The supervisor takes it and says
+    so."""
     grid = one_lane(15.0, [V(0, 13.0, 15.0)])
-    braking = road(decel=SUMO_DECEL)
+    braking = sumo()
     assert safe_set(grid, braking) == {EMERGENCY_BRAKE}
     chosen, d = decide(grid, prefer(KEEP, DEC2), braking)
     assert chosen == EMERGENCY_BRAKE and d.emergency[0] and d.intervened[0]
@@ -189,10 +227,13 @@ def test_leader_braking_hard_at_a_short_gap_emergency_brake():
 
 
 def test_leader_braking_with_lanes_beside_changes_lane():
-    """6 m behind the braking leader on three lanes: no in-lane action is safe, both changes
-    are, so the supervisor changes lanes whatever the margin asks (no in-lane action to prefer)."""
-    grid = scene(15.0, [V(1, 11.0, 15.0)])
-    braking = road(decel=SUMO_DECEL)
+    """10 m behind the braking leader on three lanes: no in-lane action is safe (decelerate_2's
+    best plan, 24.5 m, ends 2 m into it, its rear stopping 22.5 m ahead), both changes are
+    (during the change the ego still occupies its lane: the leader's braking closes 4.5 m of
+    the 10 in that second), so the supervisor changes lanes whatever the margin asks (no
+    in-lane action to prefer)."""
+    grid = scene(15.0, [V(1, 15.0, 15.0)])
+    braking = sumo()
     ok = safe_set(grid, braking, CFG.plan_margin_m)
     assert not ok & set(IN_LANE) and {LEFT, RIGHT} <= ok
     chosen, d = decide(grid, prefer(KEEP, DEC2, RIGHT, LEFT), braking)
@@ -200,33 +241,106 @@ def test_leader_braking_with_lanes_beside_changes_lane():
 
 
 def test_too_close_to_stop_the_longest_surviving_option():
-    """4 m behind the braking leader on one lane nothing stays clear for the horizon; the
-    emergency brake stays clear longest, so it is the fallback."""
-    grid = one_lane(15.0, [V(0, 9.0, 15.0)])
-    braking = road(decel=SUMO_DECEL)
+    """4 m behind a braking leader 1 m/s slower (14 m/s) on one lane nothing stays clear for
+    the horizon: braking as hard as the leader, the ego still loses 1 m in the first second
+    and 1.6 m more as it stops (13.5 m against its 10.9), ending within delta0 of it. The
+    emergency brake stays clear longest (a second; decelerate_2 not one), so it is the
+    fallback."""
+    grid = one_lane(15.0, [V(0, 9.0, 14.0)])
+    braking = sumo()
     _, depth = safety(grid, braking, CFG)
+    assert depth[0].max() < CFG.horizon_s
     assert depth[0, EMERGENCY_BRAKE] > depth[0, :EMERGENCY_BRAKE].max()
     chosen, d = decide(grid, prefer(KEEP), braking)
     assert chosen == EMERGENCY_BRAKE and d.emergency[0]
 
 
+def fallback(depth, q, permitted, blameless=None, hopeful=None) -> int:
+    """:func:`_fallback` on options (8,); blameless: as long as each stays clear, by default
+    (every conflict one the ego would be blamed for)."""
+    depth = np.asarray(depth)
+    blameless = depth if blameless is None else np.asarray(blameless)
+    hopeful = np.zeros(8, dtype=np.int64) if hopeful is None else np.asarray(hopeful)
+    return _fallback(depth, blameless, hopeful, q, permitted, CFG)
+
+
 def test_fallback_takes_the_longest_surviving_option():
+    """Where every option's conflicts are the ego's fault (no option blameless through the
+    horizon), the longest clear time decides, then the grid's middle reading, Q last."""
     permitted = np.ones(7, dtype=bool)
     q = prefer(KEEP, DEC1)[0]
-    none = np.zeros(8, dtype=np.int64)
     # A high-level option outlasts the brake: it is taken, whatever Q prefers.
     depth = np.array([0, 0, 0, 0, 0, 5, 2, 3])
-    assert _fallback(depth, none, q, permitted) == DEC2
+    assert fallback(depth, q, permitted) == DEC2
     # The brake alone lasts longest.
-    assert _fallback(np.array([0, 0, 0, 0, 0, 2, 2, 3]), none, q, permitted) == EMERGENCY_BRAKE
+    assert fallback([0, 0, 0, 0, 0, 2, 2, 3], q, permitted) == EMERGENCY_BRAKE
     # A tie among high-level ones (the brake no longer): Q decides.
-    assert _fallback(np.array([0, 0, 0, 0, 3, 3, 3, 3]), none, q, permitted) == KEEP
+    assert fallback([0, 0, 0, 0, 3, 3, 3, 3], q, permitted) == KEEP
     # A tie broken by the grid's middle reading, before Q.
     hopeful = np.array([0, 0, 0, 0, 6, 0, 2, 0])
-    assert _fallback(np.array([0, 0, 0, 0, 3, 3, 3, 3]), hopeful, q, permitted) == DEC1
+    assert fallback([0, 0, 0, 0, 3, 3, 3, 3], q, permitted, hopeful=hopeful) == DEC1
     # An option not permitted (unlawful or infeasible) is never the fallback.
     permitted[DEC2] = False
-    assert _fallback(depth, none, q, permitted) == EMERGENCY_BRAKE
+    assert fallback(depth, q, permitted) == EMERGENCY_BRAKE
+
+
+def test_fallback_chooses_by_blame_first():
+    """An option blameless through the horizon (all it meets is a rear-end in the lane it
+    keeps) beats any that hits something, however long that one stays clear; then clear time,
+    then blameless time; Q never comes first."""
+    permitted = np.ones(7, dtype=bool)
+    q = prefer(ACC2, KEEP, DEC2)[0]
+    h = CFG.horizon_s
+    # accelerate_2 stays clear 3 s, then hits the car ahead; decelerate_2 is rear-ended at
+    # once, but nothing it meets is the ego's fault: it is taken, though Q and clear time
+    # prefer accelerate_2.
+    depth = np.array([0, 0, 0, 3, 0, 0, 0, 0])
+    blameless = np.array([0, 0, 0, 3, 0, h, 0, 0])
+    assert fallback(depth, q, permitted, blameless) == DEC2
+    # Two blameless options: the one that stays clear longer (keep), whatever Q says.
+    depth = np.array([0, 0, 0, 3, 0, 0, 1, 0])
+    blameless = np.array([0, 0, 0, 3, 0, h, h, 0])
+    assert fallback(depth, q, permitted, blameless) == KEEP
+    # None blameless through the horizon, the same clear time: the longer blameless one.
+    depth = np.array([0, 0, 0, 1, 0, 1, 0, 1])
+    blameless = np.array([0, 0, 0, 1, 0, 4, 0, 2])
+    assert fallback(depth, q, permitted, blameless) == DEC2
+    # The emergency brake alone blameless: it is taken.
+    depth = np.array([0, 0, 0, 3, 0, 0, 0, 0])
+    blameless = np.array([0, 0, 0, 3, 0, 0, 0, h])
+    assert fallback(depth, q, permitted, blameless) == EMERGENCY_BRAKE
+    # A blameless option that is not permitted is not taken.
+    permitted[DEC2] = False
+    depth = np.array([0, 0, 0, 3, 0, 0, 0, 0])
+    blameless = np.array([0, 0, 0, 3, 0, h, 0, 0])
+    assert fallback(depth, q, permitted, blameless) == ACC2
+
+
+def sandwich_one_lane():
+    """One lane, the ego at 15 m/s: a car at 10 m/s, its rear 8 m ahead, and one at 21 m/s
+    whose front is 8 m behind the ego's rear (our simulator: both keep their speed)."""
+    return one_lane(15.0, [V(0, 13.0, 10.0), V(0, -13.0, 21.0)])
+
+
+def test_fallback_prefers_a_rear_end_in_its_lane_to_hitting_the_car_ahead():
+    """The sandwich on one lane: nothing stays clear. Accelerate_1 stays clear longest (a
+    second: both gaps 8 - 5.5 = 2.5 m at its end, the follower 6 m/s faster, the leader 6 m/s
+    slower), but then nothing keeps it off the car ahead: even the emergency brake closes
+    6^2 / 18 = 2 m more. Keeping speed or braking is rear-ended within the first second
+    (keep: 8 - 6 = 2 m at its end), but stays clear of the car ahead: a rear-end in the lane
+    the ego keeps is not its fault. The fallback takes one of those, whatever Q prefers; it
+    used to take the second's gain, and hit the car ahead (issue 28)."""
+    grid = sandwich_one_lane()
+    ctx = road()
+    _, depth = safety(grid, ctx, CFG)
+    _, blameless = safety(grid, ctx, CFG, blame=True)
+    depth, blameless = depth[0], blameless[0]
+    assert depth.max() == depth[ACC1] == 1 and blameless[ACC1] < CFG.horizon_s
+    braking = [KEEP, DEC1, DEC2, EMERGENCY_BRAKE]
+    assert (depth[braking] < depth[ACC1]).all() and (blameless[braking] >= CFG.horizon_s).all()
+    chosen, d = decide(grid, prefer(ACC1, ACC2, KEEP), ctx)
+    assert d.emergency[0] and d.proposed[0] == ACC1
+    assert chosen in braking
 
 
 # -- a lane change into a fast car closing from behind -------------------------------------------
@@ -234,12 +348,13 @@ def test_fallback_takes_the_longest_surviving_option():
 
 def test_lane_change_into_a_fast_car_from_behind_is_refused():
     """A car 20 m behind in the left lane at 25 m/s against the ego's 15: changing in front of
-    it is hit from behind; the same car at the ego's speed leaves room."""
-    fast = scene(15.0, [V(2, -20.0, 25.0)])
+    it is hit from behind; the same car at the ego's speed leaves room. A slow car ahead
+    (``SLOW_AHEAD``) gives the change its purpose in both."""
+    fast = scene(15.0, [V(2, -20.0, 25.0), SLOW_AHEAD])
     assert LEFT not in safe_set(fast) and RIGHT in safe_set(fast)
     chosen, d = decide(fast, prefer(LEFT, KEEP))
     assert chosen == KEEP and d.intervened[0]
-    slow = scene(15.0, [V(2, -20.0, 15.0)])
+    slow = scene(15.0, [V(2, -20.0, 15.0), SLOW_AHEAD])
     assert LEFT in safe_set(slow, margin_m=CFG.plan_margin_m)
     assert decide(slow, prefer(LEFT, KEEP))[0] == LEFT
 
@@ -276,9 +391,11 @@ def test_sandwich_already_closed_is_an_emergency():
 
 
 def test_position_noise_makes_a_marginal_gap_unsafe():
-    """7 m behind a car 2 m/s slower: keeping speed clears it by the plan's margin when the
-    positions are exact; with +-15 % noise the car may be up to 15 % nearer, and it does not."""
-    grid = scene(15.0, [V(1, 12.0, 13.0)])
+    """5 m behind a car 1 m/s slower: keeping speed a second (the gap 4 m), then braking to its
+    speed (0.06 m more), clears it by the plan's margin when the positions are exact; with
+    +-15 % noise its front (10 m) may be at 10 / 1.15, its rear 3.7 m ahead: keeping's gap
+    falls to 2.6 m, inside the margin; decelerate_1's to 3.2 m."""
+    grid = scene(15.0, [V(1, 10.0, 14.0)])
     assert KEEP in safe_set(grid, road(), CFG.plan_margin_m)
     assert KEEP not in safe_set(grid, road(noise=0.15), CFG.plan_margin_m)
     assert decide(grid, prefer(KEEP, DEC1), road())[0] == KEEP
@@ -374,8 +491,10 @@ def test_lane_that_ends_change_lanes():
 
 
 def test_road_that_ends_brake():
-    """Every lane ends 40 m ahead: keeping speed drives off the road; braking stops before."""
-    grid = scene(15.0, road_mask=lane_end_mask([0, 1, 2], 40))
+    """Every lane ends 27 m ahead: keeping speed a second, then the emergency brake, takes
+    15 + 10.5 + 3 = 28.5 m and drives off the road; decelerate_1 first stops in 26.5 m,
+    decelerate_2 in 24.5 m, before it."""
+    grid = scene(15.0, road_mask=lane_end_mask([0, 1, 2], 27))
     ok = safe_set(grid, margin_m=CFG.plan_margin_m)
     assert not ok & {KEEP, ACC1, ACC2, LEFT, RIGHT} and {DEC1, DEC2} <= ok
     chosen, d = decide(grid, prefer(KEEP, ACC1, LEFT, DEC2))
@@ -388,7 +507,8 @@ def test_road_that_ends_brake():
 
 
 def test_lane_change_margin():
-    grid = scene(15.0)
+    """A purposeful change (``SLOW_AHEAD``) must buy the margin over keeping."""
+    grid = scene(15.0, [SLOW_AHEAD])
     q = np.zeros((1, 7))
     q[0, KEEP] = 10.0
     q[0, LEFT] = 10.0 + CFG.lane_change_margin - 0.1
@@ -400,10 +520,11 @@ def test_lane_change_margin():
 
 
 def test_lane_change_margin_is_over_the_best_safe_in_lane_action():
-    """Keeping is unsafe (10 m behind a braking leader), braking hard and both changes are
+    """Keeping is unsafe (17 m behind a leader as fast, which may brake at 9 m/s^2: keep's best
+    plan ends 1 m short of it, within delta0), braking hard (5 m short) and both changes are
     safe: the change must beat the hard brake's Q by the margin, not keep's."""
-    grid = scene(15.0, [V(1, 15.0, 15.0)])
-    braking = road(decel=SUMO_DECEL)
+    grid = scene(15.0, [V(1, 22.0, 15.0)])
+    braking = sumo()
     ok = safe_set(grid, braking, CFG.plan_margin_m)
     assert KEEP not in ok and {DEC2, LEFT} <= ok
     q = np.full((1, 7), -50.0)
@@ -411,6 +532,74 @@ def test_lane_change_margin_is_over_the_best_safe_in_lane_action():
     assert decide(grid, q, braking)[0] == DEC2
     q[0, DEC2] = 6.0  # now it gains 6
     assert decide(grid, q, braking)[0] == LEFT
+
+
+# -- smooth: a lane change needs a purpose and is not reversed ----------------------------------
+
+
+def test_empty_road_a_lane_change_is_refused():
+    """On an empty road a change safety does not need has no purpose: the ego keeps its lane,
+    however much the network wants the change; behind a car at the desired speed too (there
+    is nothing to gain). A slow car ahead (``SLOW_AHEAD``) is a purpose: the change stands."""
+    q = prefer(LEFT, KEEP)
+    q[0, LEFT] = 1000.0  # far beyond the lane-change margin
+    for vehicles in ([], [V(1, 40.0, DRIVING.desired_speed_mps)]):
+        grid = scene(15.0, vehicles)
+        assert LEFT in safe_set(grid, margin_m=CFG.plan_margin_m)
+        chosen, d = decide(grid, q)
+        assert chosen == KEEP and d.proposed[0] == LEFT and d.intervened[0]
+    assert decide(scene(15.0, [SLOW_AHEAD]), q)[0] == LEFT
+    # The two-lane grid network at 13.89 m/s, where a network that wanted to change every
+    # second used to weave: ShieldedPolicy keeps its lane, step after step.
+    grid = scene(13.89, ego_lane=0, n_lanes=2)
+    policy = ShieldedPolicy(FixedQ(q[0]))
+    policy.start(np.ones(1, dtype=bool), {})
+    for _ in range(10):
+        assert policy.act(grid, road(limit=13.89)).tolist() == [KEEP]
+    assert policy.finish(0)["interventions"] == 10
+
+
+def lane_two_ending(ahead_m: int):
+    """The ego at 16 m/s in lane 2, the left of three, which ends ``ahead_m`` ahead (beyond
+    sight at 100 m); a car as fast as the ego with its rear 20 m ahead in lane 1, its right."""
+    mask = lane_end_mask([1], ahead_m)
+    return scene(16.0, [V(1, 25.0, 16.0)], ego_lane=2, road_mask=mask)
+
+
+def test_a_lane_change_is_not_reversed_within_reversal_s_unless_safety_needs_it():
+    """The ego at 16 m/s in lane 1 behind a car as fast (its rear 20 m ahead: 4 s away at the
+    desired speed), lane 2 on its left free as far as it sees: the network changes left. Lane
+    2 ends 100 m ahead, which the ego sees once it is there (84 m). The network then wants to
+    change back right: that has a purpose (the ego's lane ends within sight), it is safe, and
+    the stateless supervisor takes it; ShieldedPolicy refuses it for the ``reversal_s`` seconds
+    after the change while keeping its lane is safe. The end comes 16 m nearer every second:
+    84, 68, 52, 36, 20 m. At 20 m no in-lane action stops before it (decelerate_2's best plan
+    takes 15 + 9.5 + 2.5 = 27 m), so safety needs the change back, and it is taken, inside the
+    window. With a window of 2 s it is taken as the window ends, 52 m before the lane's end."""
+    start = scene(16.0, [V(1, 25.0, 16.0)])
+    q_left, q_right = prefer(LEFT, KEEP)[0], prefer(RIGHT, KEEP)[0]
+    assert decide(start, prefer(LEFT, KEEP))[0] == LEFT
+    for k in range(1, 5):
+        grid = lane_two_ending(100 - 16 * k)
+        assert {RIGHT, KEEP} <= safe_set(grid, margin_m=CFG.plan_margin_m)
+        assert decide(grid, prefer(RIGHT, KEEP))[0] == RIGHT
+    last = lane_two_ending(20)
+    assert not safe_set(last) & set(IN_LANE)
+    assert RIGHT in safe_set(last, margin_m=CFG.plan_margin_m)
+    for cfg, expected in [
+        (CFG, [LEFT, KEEP, KEEP, KEEP, KEEP, RIGHT]),
+        (ShieldConfig(reversal_s=2), [LEFT, KEEP, KEEP, RIGHT]),
+    ]:
+        policy = ShieldedPolicy(FixedQ(q_left, q_right), cfg)
+        policy.start(np.ones(1, dtype=bool), {})
+        actions = [int(policy.act(start)[0])]
+        for k in range(1, len(expected)):
+            actions.append(int(policy.act(lane_two_ending(100 - 16 * k))[0]))
+            assert policy.last_decision.proposed.tolist() == [RIGHT]
+        assert actions == expected, cfg.reversal_s
+    # A new episode forgets the change: the first grid of it is taken on its own.
+    policy.start(np.ones(1, dtype=bool), {})
+    assert policy.act(lane_two_ending(84)).tolist() == [RIGHT]
 
 
 # -- what the grid tells: sensed vehicles --------------------------------------------------------
@@ -430,6 +619,29 @@ def test_sensed_vehicles_read_back_within_a_tile(vehicle):
     assert row == 2 - vehicle.lane and speed == vehicle.speed_mps
     assert rear <= true_rear < rear + 1.0
     assert end - 1.0 < true_front <= end
+
+
+def test_stopped_car_ahead_is_seen_and_the_supervisor_brakes():
+    """The tail of a queue on a one-lane ramp in SUMO: a car standing still, its rear 28 m
+    ahead of the ego at 15 m/s. It paints the grid's stopped value (the paper's grid painted 0,
+    free road) and is read back as a vehicle at speed 0. Keeping speed a second, then the
+    emergency brake, takes 28.5 m: into it; decelerate_2 first stops in 24.5 m, 3.5 m short.
+    The network, which would keep its speed, is overruled. The same grid painted as the paper
+    painted it shows free road, and keeping stands."""
+    spec = DRIVING.grid
+    grid = one_lane(15.0, [V(0, 33.0, 0.0)])
+    tiles = grid.reshape(spec.shape)[1, spec.behind_m + 28 : spec.behind_m + 33]
+    assert spec.stopped_value > 0 and np.all(tiles == np.float32(spec.stopped_value))
+    seen = sensed_vehicles(grid[0], DRIVING)
+    np.testing.assert_allclose(seen, [[1.0, 28.0, 33.0, 0.0]])
+    ctx = sumo()
+    ok = safe_set(grid, ctx, CFG.plan_margin_m)
+    assert not ok & {KEEP, ACC1, ACC2, DEC1} and DEC2 in ok
+    chosen, d = decide(grid, prefer(KEEP, ACC1), ctx)
+    assert chosen == DEC2 and d.intervened[0] and not d.emergency[0]
+    blind = np.where(grid == np.float32(spec.stopped_value), spec.free_value, grid)
+    assert len(sensed_vehicles(blind[0], DRIVING)) == 0
+    assert decide(blind, prefer(KEEP, ACC1), ctx)[0] == KEEP
 
 
 def test_sensed_vehicles_exclude_the_ego():
@@ -461,9 +673,9 @@ def test_carry_forward_moves_each_vehicle_at_its_speed():
     # The ego kept 15 m/s: the left car gains 5 m, the one behind loses 4.
     out = carry_forward(vehicles, KEEP, 15.0, 15.0, 1.0)
     np.testing.assert_allclose(out, [[0, 15, 20, 20], [1, -24, -19, 11]])
-    # The ego braked in emergency from 15 to 11 (13 m): rows unchanged.
-    out = carry_forward(vehicles, EMERGENCY_BRAKE, 15.0, 11.0, 1.0)
-    np.testing.assert_allclose(out, [[0, 17, 22, 20], [1, -22, -17, 11]])
+    # The ego braked in emergency from 15 to 6 (10.5 m): rows unchanged.
+    out = carry_forward(vehicles, EMERGENCY_BRAKE, 15.0, 6.0, 1.0)
+    np.testing.assert_allclose(out, [[0, 19.5, 24.5, 20], [1, -19.5, -14.5, 11]])
     # The ego went left: the left car is now in its row, the one in its row on its right.
     out = carry_forward(vehicles, LEFT, 15.0, 15.0, 1.0)
     assert out[:, 0].tolist() == [1.0, 2.0]
@@ -471,11 +683,12 @@ def test_carry_forward_moves_each_vehicle_at_its_speed():
     assert carry_forward(vehicles, RIGHT, 15.0, 15.0, 1.0)[:, 0].tolist() == [0.0]
 
 
-def ghost_scene():
+def ghost_scene(*others: VehicleView):
     """Two cars in the left lane, 17 m/s behind 12 m/s, the ego at 12 keeping its speed; one
-    second on the fast one has caught up and lies exactly under the slow one's paint."""
-    before = [V(2, -20.0, 17.0), V(2, -15.0, 12.0)]
-    after = [V(2, -15.0, 17.0), V(2, -15.0, 12.0)]  # the slow one painted over the fast one
+    second on the fast one has caught up and lies exactly under the slow one's paint.
+    ``others``: vehicles as fast as the ego, in both grids at the same place."""
+    before = [V(2, -20.0, 17.0), V(2, -15.0, 12.0), *others]
+    after = [V(2, -15.0, 17.0), V(2, -15.0, 12.0), *others]  # the fast one under the slow one
     return scene(12.0, before), scene(12.0, after)
 
 
@@ -500,8 +713,10 @@ def test_tracker_keeps_a_hidden_vehicle_as_a_ghost():
 def test_shielded_policy_remembers_the_hidden_vehicle():
     """The same two grids through ShieldedPolicy: after the first it knows the fast car is
     under the slow one's paint and refuses the change left the network wants; the stateless
-    supervisor (what the service answers) on the second grid alone takes it."""
-    g0, g1 = ghost_scene()
+    supervisor (what the service answers) on the second grid alone takes it. A car ahead in
+    the ego's lane (25 m, at the ego's 12 m/s: 2.8 s away at the desired speed) gives the
+    change its purpose."""
+    g0, g1 = ghost_scene(V(1, 30.0, 12.0))
     base = FixedQ(prefer(KEEP)[0], prefer(LEFT, KEEP)[0], prefer(LEFT, KEEP)[0])
     policy = ShieldedPolicy(base)
     policy.start(np.ones(1, dtype=bool), {})
@@ -540,12 +755,25 @@ def test_tracker_narrows_a_vehicle_over_two_steps():
 
 
 def test_counts_per_slot_start_and_finish():
-    """Three slots: a cut-in the network wants (an intervention), an open road (none), a
-    braking leader too close on one lane (an emergency, braked)."""
+    """Three slots: a cut-in the network wants (an intervention), a change it wants with room
+    and a purpose (``SLOW_AHEAD``; none), a braking leader too close on one lane (an
+    emergency, braked). The second decision of the second slot changes lanes again: the same
+    way, no reversal."""
     grids = np.concatenate(
-        [scene(15.0, [V(2, 6.0, 15.0)]), scene(15.0), one_lane(15.0, [V(0, 13.0, 15.0)])]
+        [
+            scene(15.0, [V(2, 6.0, 15.0), SLOW_AHEAD]),
+            scene(15.0, [SLOW_AHEAD]),
+            one_lane(15.0, [V(0, 13.0, 15.0)]),
+        ]
     )
-    ctx = RoadContext(np.full(3, np.inf), np.array([np.nan, np.nan, SUMO_DECEL]), np.zeros(3))
+    nan = np.nan
+    ctx = RoadContext(
+        np.full(3, np.inf),
+        np.array([nan, nan, SUMO_DECEL]),
+        np.zeros(3),
+        leaders_decel_mps2=np.array([nan, nan, SUMO_LEADER_DECEL]),
+        others_accel_mps2=np.array([nan, nan, SUMO_ACCEL]),
+    )
     policy = ShieldedPolicy(FixedQ(prefer(LEFT, KEEP)[0]))
     policy.start(np.ones(3, dtype=bool), {})
     for _ in range(2):
@@ -636,3 +864,16 @@ def test_supervisor_collision_free_where_it_now_collides():
         [drive(policy, 1.0, 0, [5, 8]), drive(ShieldedPolicy(FixedQ(RECKLESS)), 2.0, 1, [11])]
     )
     assert not collided.any(), f"collided: {collided.tolist()}"
+
+
+def test_no_purposeful_change_into_a_lane_that_ends_first():
+    """Behind a crawling car (``SLOW_AHEAD``) a change left has a purpose, unless the left lane
+    ends within sight before the ego's own: then it would only have to come back. The ego's
+    own lane ending first is a purpose to leave it."""
+    q = prefer(LEFT, KEEP)
+    assert decide(scene(15.0, [SLOW_AHEAD]), q)[0] == LEFT
+    ends_left = scene(15.0, [SLOW_AHEAD], road_mask=lane_end_mask([0], 60))
+    chosen, d = decide(ends_left, q)
+    assert LEFT in np.flatnonzero(d.safe[0]) and chosen == KEEP and d.intervened[0]
+    ends_own = scene(15.0, road_mask=lane_end_mask([1], 90))  # an empty road otherwise
+    assert decide(ends_own, q)[0] == LEFT

@@ -30,17 +30,19 @@ def loaded(*scenarios: Scenario) -> FreewayBatch:
 
 @pytest.mark.parametrize(
     "speed, after, moved",
-    [(15.0, 11.0, 13.0), (4.0, 0.0, 2.0), (3.0, 0.0, 1.5), (0.0, 0.0, 0.0)],
+    [(15.0, 6.0, 10.5), (9.0, 0.0, 4.5), (4.0, 0.0, 2.0), (3.0, 0.0, 1.5), (0.0, 0.0, 0.0)],
 )
-def test_emergency_brake_drops_speed_by_4_to_zero_not_below(speed, after, moved):
+def test_emergency_brake_drops_speed_by_9_to_zero_not_below(speed, after, moved):
+    """A second at 9 m/s^2 (SUMO's emergencyDecel of a passenger car), or at what it takes to
+    stop at the second's end where that is less."""
     batch = loaded(scenario(1, speed))
     res = batch.step(np.array([EMERGENCY_BRAKE]))
     assert res.applied[0] == EMERGENCY_BRAKE
     assert batch.ego_v[0] == after and batch.ego_lane[0] == 1
     assert batch.ego_x[0] == pytest.approx(moved)
     assert not res.terminated[0] and batch.stats.lane_changes[0] == 0
-    # It brakes harder than any of the 7 actions, which brake at 2 m/s^2 at most.
-    assert EMERGENCY_DECEL_MPS2 == 4.0
+    # A car's emergency brake, far harder than any of the 7 actions (2 m/s^2 at most).
+    assert EMERGENCY_DECEL_MPS2 == 9.0
 
 
 def test_emergency_brake_acts_in_every_lane_and_speed_of_a_batch():
@@ -48,15 +50,16 @@ def test_emergency_brake_acts_in_every_lane_and_speed_of_a_batch():
     only the braking slots slow down, none changes lane."""
     batch = loaded(scenario(0, 21.0), scenario(2, 2.0), scenario(1, 15.0))
     batch.step(np.array([EMERGENCY_BRAKE, EMERGENCY_BRAKE, KEEP]))
-    assert batch.ego_v.tolist() == [17.0, 0.0, 15.0]
+    assert batch.ego_v.tolist() == [12.0, 0.0, 15.0]
     assert batch.ego_lane.tolist() == [0, 2, 1]
     batch.step(np.array([EMERGENCY_BRAKE, EMERGENCY_BRAKE, KEEP]))
-    assert batch.ego_v.tolist() == [13.0, 0.0, 15.0]
+    assert batch.ego_v.tolist() == [3.0, 0.0, 15.0]
 
 
 def test_emergency_brake_avoids_what_decelerate_2_cannot():
-    """21 m behind a car crawling at 1 m/s, at 12 m/s: braking at 2 m/s^2 (11 + 9 + 7 m) runs
-    into it in the third second; the emergency brake (10 + 6 + 2 m) stops 6 m short."""
+    """21 m behind a car crawling at 1 m/s, at 12 m/s: braking at 2 m/s^2 (11 + 9 + 7 m against
+    its 3) runs into it in the third second; the emergency brake (7.5 + 1.5 m) stops in two,
+    14 m short of it."""
 
     def run(action: int) -> bool:
         batch = loaded(scenario(1, 12.0, (1, 1.0, -26.0)))  # its front at 26 m, gap 21 m
