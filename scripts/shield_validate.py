@@ -1,17 +1,19 @@
 """The rl-shield supervisor's settings on the VALIDATE stream (the only stream a choice looks at).
 
-For each lane-change margin asked for, rl-shield on our simulator at the densities asked for,
-and (``--sumo``) on SUMO's four Table 3 conditions; rl beside it. One line per cell: episodes
+For each combination of the ShieldConfig values asked for (``--vary``), rl-shield on our
+simulator at the densities asked for, rl and dp beside it; or (``--sumo``, the defaults) on
+SUMO's four Table 3 conditions, rl beside it. One line per cell: episodes
 with a collision (the ego at fault in how many), lane changes and time at the desired speed (or
 average speed) per episode, the supervisor's interventions and emergency brakes, mean return.
 docs/shield.md quotes its output.
 
-    python scripts/shield_validate.py --margins 0,2,5,10,20 --intervals 1,4 --episodes 200
-    python scripts/shield_validate.py --margins default --purposes 3,5,8 --episodes 100
-    python scripts/shield_validate.py --margins 5 --sumo --episodes 50
+    python scripts/shield_validate.py --vary lane_change_margin=0,5,10 --intervals 1,4
+    python scripts/shield_validate.py --vary purpose_s=5,8 --vary headway_s=0,2 --episodes 200
+    python scripts/shield_validate.py --sumo --episodes 50
 """
 
 import argparse
+import itertools
 import json
 import tempfile
 from collections import defaultdict
@@ -45,9 +47,7 @@ def line(name: str, records: list) -> str:
     )
 
 
-def freeway(
-    margins: list[float], purposes: list[float], intervals: list[float], episodes: int
-) -> None:
+def freeway(settings: list[dict[str, float]], intervals: list[float], episodes: int) -> None:
     base = make_policy("rl")
     for interval in intervals:
         cond = FreewayCondition(interval)
@@ -56,28 +56,33 @@ def freeway(
                 baseline, cond, episodes, VALIDATION_SEED, stream=Stream.VALIDATE
             )
             name = f"freeway 1 veh./{interval:g} s  {baseline.name}"
-            print(line(name, [r.to_json() for r in records]))
-        for margin in margins:
-            for purpose in purposes:
-                cfg = ShieldConfig(lane_change_margin=margin, purpose_s=purpose)
-                shield = ShieldedPolicy(base, cfg)
-                records = run_condition(
-                    shield, cond, episodes, VALIDATION_SEED, stream=Stream.VALIDATE
-                )
-                name = f"freeway 1 veh./{interval:g} s  rl-shield margin {margin:g}"
-                name += f" purpose {purpose:g} s"
-                print(line(name, [r.to_json() for r in records]), flush=True)
+            print(line(name, [r.to_json() for r in records]), flush=True)
+        for setting in settings:
+            shield = ShieldedPolicy(base, ShieldConfig(**setting))
+            records = run_condition(shield, cond, episodes, VALIDATION_SEED, stream=Stream.VALIDATE)
+            named = " ".join(f"{k} {v:g}" for k, v in setting.items()) or "defaults"
+            name = f"freeway 1 veh./{interval:g} s  rl-shield {named}"
+            print(line(name, [r.to_json() for r in records]), flush=True)
 
 
-def sumo(margins: list[float], episodes: int) -> None:
-    """SUMO's batches make the policy in each worker from its name: the margin is set through
-    the ShieldConfig default, so only the default margin runs here."""
+def settings_of(vary: list[str]) -> list[dict[str, float]]:
+    """``NAME=V1,V2`` options: every combination of the ShieldConfig values they name."""
+    axes = []
+    for option in vary:
+        name, _, values = option.partition("=")
+        if name not in ShieldConfig.__dataclass_fields__:
+            raise SystemExit(f"--vary {option}: ShieldConfig has no field {name!r}")
+        axes.append([(name, float(v)) for v in values.split(",")])
+    return [dict(combo) for combo in itertools.product(*axes)]
+
+
+def sumo(episodes: int) -> None:
+    """SUMO's batches make the policy in each worker from its name: only the ShieldConfig
+    defaults run here."""
     from agent.evaluation.batch import BatchConfig, make_tasks, run_batch
     from agent.evaluation.table3 import conditions
     from agent.sumo.scenario import DEFAULT_NET
 
-    if margins != [ShieldConfig().lane_change_margin]:
-        raise SystemExit("--sumo runs the default lane-change margin only (--margins default)")
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp)
         cfg = replace(BatchConfig(out=out, model=DEFAULT_SUMO_MODEL), stream=Stream.VALIDATE)
@@ -96,24 +101,26 @@ def sumo(margins: list[float], episodes: int) -> None:
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--margins", default="0,5", help="lane-change margins, or 'default'")
+    p.add_argument(
+        "--vary",
+        action="append",
+        default=[],
+        metavar="NAME=V1,V2",
+        help="a ShieldConfig field and its values (repeatable: every combination); default: "
+        "the defaults only",
+    )
     p.add_argument("--intervals", default="1,2,4,8", help="seconds between entries")
-    p.add_argument("--purposes", default="default", help="purpose_s values, or 'default'")
     p.add_argument("--episodes", type=int, default=200)
     p.add_argument("--sumo", action="store_true", help="SUMO's Table 3 conditions instead")
     args = p.parse_args()
-    if args.margins == "default":
-        margins = [ShieldConfig().lane_change_margin]
-    else:
-        margins = [float(m) for m in args.margins.split(",")]
     if args.sumo:
-        sumo(margins, args.episodes)
+        if args.vary:
+            raise SystemExit("--sumo runs the ShieldConfig defaults only (its workers make it)")
+        sumo(args.episodes)
     else:
-        if args.purposes == "default":
-            purposes = [ShieldConfig().purpose_s]
-        else:
-            purposes = [float(x) for x in args.purposes.split(",")]
-        freeway(margins, purposes, [float(i) for i in args.intervals.split(",")], args.episodes)
+        freeway(
+            settings_of(args.vary), [float(i) for i in args.intervals.split(",")], args.episodes
+        )
 
 
 if __name__ == "__main__":

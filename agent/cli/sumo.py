@@ -325,7 +325,7 @@ def run_table3(args: argparse.Namespace) -> int:
     cfg, net = batch_config(args, args.policies)
     tasks = make_tasks(args.policies, conditions(net), args.episodes, args.seed)
     summary = _run(args, tasks, cfg, "table3")
-    table = markdown(summary["rows"], args.seed, summary["command"])
+    table = markdown(summary["rows"], args.seed, summary["command"], cfg.sumo.lane_changes_counted)
     (args.out / "table.md").write_text(table)
     chart(summary["rows"], args.out / "table3.png")
     print(table)

@@ -264,10 +264,14 @@ def rate_interval_text(row: dict[str, Any]) -> str:
 
 
 def fault_text(row: dict[str, Any]) -> str:
-    """Episodes per 100 with a collision the ego caused (it hit something ahead or changed
-    lanes into a closing car); the rest were rear-ends in the lane it kept. "—" for older
+    """Episodes per 100 with a collision the ego caused (:mod:`agent.contract.blame`), and
+    how many collisions of each class there were, e.g. "0.0 (2 rear_ended)". "—" for older
     files."""
-    return f"{row['at_fault_rate_pct']:.1f}" if "at_fault_rate_pct" in row else "—"
+    if "at_fault_rate_pct" not in row:
+        return "—"
+    classes = row.get("collision_classes") or {}
+    counts = ", ".join(f"{n} {kind}" for kind, n in sorted(classes.items()))
+    return f"{row['at_fault_rate_pct']:.1f}" + (f" ({counts})" if counts else "")
 
 
 def supervisor_text(row: dict[str, Any]) -> str:
@@ -280,8 +284,10 @@ def supervisor_text(row: dict[str, Any]) -> str:
 
 #: The supervisor's columns, explained under each table that has them.
 SUPERVISOR_NOTE = (
-    "At fault: episodes per 100 whose collision the ego caused (it hit something ahead, or "
-    "changed lanes into a closing car); the others were rear-ends in the lane it kept. "
+    "At fault: episodes per 100 whose collision the ego caused, by responsibility-sensitive "
+    "safety on the true scene (agent/contract/blame.py); in brackets each class: ego_changing "
+    "(its lane change, at fault into an unsafe gap), cut_in (another's), appeared, rear_ended "
+    "(never at fault), ahead (at fault). "
     "Supervisor: rl-shield's interventions per episode (its action differs from the network's) "
     "/ emergency brakes in all (docs/shield.md)."
 )

@@ -39,8 +39,14 @@ def paper_figures(row: dict[str, Any]) -> tuple[float, float, float] | None:
     return by_sigma.get(float(c["sigma"]), {}).get(row["policy"])
 
 
-def markdown(rows: Sequence[dict[str, Any]], seed: int, command: str | None = None) -> str:
-    """One line per row: ours, then the paper's figures (and the ``command`` that ran them)."""
+def markdown(
+    rows: Sequence[dict[str, Any]],
+    seed: int,
+    command: str | None = None,
+    lane_changes: str | None = None,
+) -> str:
+    """One line per row: ours, then the paper's figures (and the ``command`` that ran them;
+    ``lane_changes``: how SUMO changed lanes, :attr:`SumoConfig.lane_changes_counted`)."""
     head = (
         "| policy | slow m/s | sigma | episodes | collisions % (95 % interval) | at fault %"
         " | lane changes / ep | avg speed m/s | supervisor | paper collisions %"
@@ -62,7 +68,20 @@ def markdown(rows: Sequence[dict[str, Any]], seed: int, command: str | None = No
     table += (
         f"\n{CONDITION_NOTE}\n\n{RATE_INTERVAL_NOTE} {SPEED_INTERVAL_NOTE}\n\n{SUPERVISOR_NOTE}\n"
     )
+    if lane_changes is not None:
+        table += f"\n{LANE_CHANGE_NOTE[lane_changes.startswith('instant')]}\n"
     return table + (f"\nProduced by `{command}`.\n" if command else "")
+
+
+#: How SUMO changed lanes, said under the table (continuous, instant): the paper's SUMO changed
+#: lanes instantly, for every vehicle.
+LANE_CHANGE_NOTE = (
+    "Lane changes: SUMO's own continuous lane change lasting the contract's second, for every "
+    "vehicle (the ego's and SUMO's drivers'), so that a changing car is in both lanes and SUMO "
+    "counts every collision; the paper's SUMO changed lanes instantly (`--instant-lane-changes`).",
+    "Lane changes: instantaneous, for every vehicle, as in the paper's SUMO "
+    "(`--instant-lane-changes`); SUMO's drivers cannot see a car between lanes.",
+)
 
 
 #: Where each chart metric is in the paper's (collisions %, lane changes, average speed).

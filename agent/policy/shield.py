@@ -76,12 +76,15 @@ class ShieldConfig:
     #: Smooth: a lane change is not reversed within this many seconds unless safety needs it.
     reversal_s: int = 5
     #: Smooth: a lane change needs a purpose, unless safety needs it: the ego's lane ends
-    #: within sight; or at the desired speed the ego would reach the vehicle ahead in its lane
-    #: within this many seconds and the target lane's would take longer; or a faster vehicle
-    #: behind it in its lane would reach it within this many seconds, and none in the target
-    #: lane would. Never into a lane that ends within sight before its own. On an empty road
-    #: the ego keeps its lane.
+    #: within sight; or at the desired speed the ego would come within ``headway_s`` of the
+    #: vehicle ahead in its lane within this many seconds and the target lane's would take
+    #: longer; or a faster vehicle behind it in its lane would reach it within this many
+    #: seconds, and none in the target lane would. Never into a lane that ends within sight
+    #: before its own. On an empty road the ego keeps its lane.
     purpose_s: float = 5.0
+    #: The following distance (s at the desired speed) below which a slower leader holds the
+    #: ego up: the two-second rule of driving schools.
+    headway_s: float = 2.0
 
     def __post_init__(self) -> None:
         if not 1 <= self.horizon_s <= 120:  # the search's table holds depths as int8
@@ -372,7 +375,8 @@ def _purposeful(
         ends = road_ends[1] < np.inf  # the ego's lane ends within sight
         # a lane's end is reached like a stopped car's rear
         ahead = [
-            min(_reach_s(seen, row, desired), road_ends[row] / desired) for row in range(spec.rows)
+            min(_reach_s(seen, row, desired, cfg.headway_s), road_ends[row] / desired)
+            for row in range(spec.rows)
         ]
         behind = [_caught_s(seen, row, float(v[i]), driving) for row in range(spec.rows)]
         for action in np.flatnonzero(LANE_DELTA != 0):
@@ -386,15 +390,18 @@ def _purposeful(
     return out
 
 
-def _reach_s(vehicles: np.ndarray, row: int, desired_mps: float) -> float:
-    """Seconds until an ego at the desired speed would reach the rear of the nearest vehicle
-    ahead of its front in a grid row (inf: none, or not slower than the desired speed)."""
+def _reach_s(vehicles: np.ndarray, row: int, desired_mps: float, headway_s: float) -> float:
+    """Seconds until an ego at the desired speed would come within ``headway_s`` of the rear of
+    the nearest vehicle ahead of its front in a grid row (inf: none, or not slower than the
+    desired speed; negative: within it already, the more so the nearer)."""
     ahead = vehicles[(vehicles[:, 0] == row) & (vehicles[:, 1] > 0.0)]
     if not len(ahead):
         return np.inf
     k = int(np.argmin(ahead[:, 1]))
     closing = desired_mps - ahead[k, 3]
-    return float(ahead[k, 1] / closing) if closing > SPEED_SLACK_MPS else np.inf
+    if closing <= SPEED_SLACK_MPS:
+        return np.inf
+    return float((ahead[k, 1] - headway_s * desired_mps) / closing)
 
 
 def _caught_s(vehicles: np.ndarray, row: int, speed: float, driving: DrivingConfig) -> float:
