@@ -27,6 +27,17 @@ def int_at_least(low: int) -> Callable[[str], int]:
     return parse
 
 
+def tcp_port(text: str) -> int:
+    """A TCP port to connect to: 1..65535 (0 is no port to connect to)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a TCP port, got {text!r}") from None
+    if not 1 <= value <= 65535:
+        raise argparse.ArgumentTypeError(f"a TCP port is 1..65535, got {value}")
+    return value
+
+
 def float_in(low: float, high: float, low_open: bool = False, high_open: bool = True):
     def parse(text: str) -> float:
         try:

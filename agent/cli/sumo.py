@@ -20,6 +20,7 @@ from agent.cli.common import (
     float_in,
     int_at_least,
     sumo_config,
+    tcp_port,
     writable_dir,
 )
 from agent.contract.errors import UsageError
@@ -79,7 +80,7 @@ def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
     )
     p.add_argument(
         "--sumo-port",
-        type=int_at_least(1),
+        type=tcp_port,
         default=None,
         metavar="P",
         help="attach to a SUMO started with --remote-port P (implies one worker)",
@@ -156,6 +157,10 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
 
     Sets ``args.route_info`` (the ego's route, reported in summary.json).
     """
+    if args.resume and args.overwrite:
+        raise UsageError(
+            "--resume keeps the results --out holds, --overwrite replaces them: give one of them"
+        )
     net_path = Path(args.net)
     routes_file = Path(args.routes) if getattr(args, "routes", None) else None
     try:

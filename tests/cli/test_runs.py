@@ -52,6 +52,19 @@ def test_resume_refuses_another_run_and_names_what_differs(tmp_path, capsys):
     assert len((out / "episodes.jsonl").read_text().splitlines()) == 2
 
 
+def test_resume_and_overwrite_together_are_refused_and_the_results_kept(tmp_path, capsys):
+    out = tmp_path / "batch"
+    assert main(_scenario(out)) == 0
+    before = (out / "episodes.jsonl").read_text()
+    for both in (["--overwrite", "--resume"], ["--resume", "--overwrite"]):
+        with pytest.raises(SystemExit) as exc:
+            main(_scenario(out, "--policy", "sumo-default", *both))
+        err = capsys.readouterr().err
+        assert exc.value.code == 2 and "give one of them" in err
+        assert "--resume" in err and "--overwrite" in err
+    assert (out / "episodes.jsonl").read_text() == before  # neither replaced nor resumed
+
+
 def test_attaching_to_a_sumo_that_is_not_there_fails_fast_naming_the_port(tmp_path, capsys):
     port = free_port()
     t0 = time.monotonic()
