@@ -24,6 +24,9 @@ COPY sumo_scenarios sumo_scenarios
 # The trained model the service loads (`make train` writes it).
 COPY models models
 RUN pip install --no-deps .
+# numba's cached code compiled now (freeway warm-up), so that the service starts in about a
+# second instead of compiling for tens (its health check's budget); any user may add to it.
+RUN freeway warm-up && chmod -R a+rwX /tmp/numba-cache
 
 # Not root: none of the three services needs it. /shared is the mount point of the volume SUMO
 # and the bridge share (docker-compose.yml); a new volume takes its mode, so any user writes it.

@@ -3,6 +3,10 @@ PY ?= python3.11
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+# numba's cached code (freeway warm-up): made after the install, again when a file with a cached
+# function changes, and after make clean (which deletes the code and this stamp).
+COMPILED := $(VENV)/.compiled
+NUMBA_SOURCES := $(shell grep -rl --include='*.py' 'cache=True' agent service 2>/dev/null)
 SEED ?= 0
 EPISODES ?= 20
 NET ?=
@@ -22,7 +26,11 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet -e '.[dev,ray]'
 	touch $(STAMP)
 
-setup: $(STAMP)
+$(COMPILED): $(STAMP) $(NUMBA_SOURCES)
+	$(BIN)/freeway warm-up
+	touch $(COMPILED)
+
+setup: $(STAMP) $(COMPILED)
 
 test: setup
 	$(BIN)/python -m pytest -q
@@ -83,5 +91,5 @@ bench: setup
 	$(BIN)/python bench/bench_ray.py
 
 clean:
-	rm -rf runs .pytest_cache
+	rm -rf runs .pytest_cache $(COMPILED)
 	find agent service -name '*.nbi' -o -name '*.nbc' | xargs rm -f  # numba's cached code

@@ -4,14 +4,19 @@ Importing this loads neither torch nor SUMO (``tests/test_imports.py``): the mod
 from their ``.npz`` exports with numpy.
 """
 
+import logging
+import time
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
 from threadpoolctl import threadpool_limits
 
+from agent.policy import shield
+from agent.policy.jitcache import cached_functions, cold
 from agent.policy.policies import QPolicy
 from agent.policy.shield import warm_up as warm_up_shield
+from service import fastjson
 from service.deps import document_api_key
 from service.errors import InternalErrorMiddleware, install_error_handlers
 from service.fastjson import warm_up
@@ -26,6 +31,28 @@ seven actions. Every shipped model is served by name (`?model=NAME`, `GET /v1/mo
 same through the Open Inference Protocol (KServe v2) under `/v2`. Bad input is answered with a
 4xx whose `detail` (v2: `error`) names the problem; a bug of the service with a 500 and a
 `request_id`, the same as in its log and the `X-Request-ID` header."""
+
+#: uvicorn's own lifecycle logger: these lines come between its "Waiting for application
+#: startup." and "Application startup complete.", in its format.
+startup_log = logging.getLogger("uvicorn.error")
+
+
+def compile_or_load() -> None:
+    """The JSON parser and the supervisor's search compiled, or loaded from numba's cache
+    (0.1-0.3 s), before any request. Cold (the first start after an install that did not run
+    ``freeway warm-up``, or after ``make clean``) it compiles for tens of seconds: it says so."""
+    compiling = cold(cached_functions([fastjson, shield]))
+    if compiling:
+        startup_log.info(
+            "compiling the JSON parser and the supervisor's search into numba's cache (first "
+            "start after an install or `make clean`; `freeway warm-up` does it ahead), "
+            "~30 s on 2 busy cores"
+        )
+    t0 = time.perf_counter()
+    warm_up()
+    warm_up_shield()
+    if compiling:
+        startup_log.info("compiled in %.1f s; the next start loads it", time.perf_counter() - t0)
 
 
 def create_app(
@@ -45,8 +72,7 @@ def create_app(
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         app.state.models = models or load_models(settings, policy)
         app.state.policy = app.state.models.default.policy  # the default model's
-        warm_up()  # the JSON parser compiled (or loaded from numba's cache) before any request
-        warm_up_shield()  # and the supervisor's search: seconds to compile, not per request
+        compile_or_load()  # not per request
         # OpenBLAS's default threads stall a batch badly beside a busy core.
         with threadpool_limits(limits=settings.blas_threads, user_api="blas"):
             yield

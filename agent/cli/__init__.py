@@ -15,11 +15,25 @@ from agent.cli.common import set_argv
 from agent.contract.errors import UsageError
 
 #: Modules under agent.cli that each add one or more subcommands.
-COMMANDS = ("train", "evaluate", "tables", "plot", "report", "sumo", "serve", "cosim", "export")
+COMMANDS = (
+    "train",
+    "evaluate",
+    "tables",
+    "plot",
+    "report",
+    "sumo",
+    "serve",
+    "cosim",
+    "export",
+    "warmup",
+)
 #: Commands whose module of the same name adds them alone: ``freeway serve ...`` parses with that
 #: module only, so that the service starts without importing the other commands (torch, SUMO)
 #: and runs where only ``pip install .[serve]``'s list is installed.
 STANDALONE = ("serve",)
+#: Commands that run our simulator, SUMO or the supervisor: with numba's cache cold (after
+#: ``make clean``, or an install without ``freeway warm-up``) they compile it first, saying so.
+SIMULATING = ("evaluate", "table1", "table2", "table3", "scenario", "train", "cosim")
 
 
 class DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
@@ -118,6 +132,10 @@ def main(argv: list[str] | None = None) -> int:
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, _terminate)
     try:
+        if args.command in SIMULATING:  # cold, it compiles first and says so
+            from agent.cli.warmup import ensure_warm
+
+            ensure_warm(lambda line: print(line, file=sys.stderr, flush=True))
         return int(args.func(args) or 0)
     except UsageError as exc:
         parser.exit(2, f"freeway {args.command}: error: {exc}\n")
