@@ -369,39 +369,43 @@ def _purposeful(
     g = np.asarray(grids).reshape(-1, spec.rows, spec.tiles)
     out = np.ones((len(g), len(LANE_DELTA)), dtype=bool)
     v = ego_speed(grids, driving)
-    desired, inf = driving.desired_speed_mps, np.inf
+    inf = np.inf
     for i, seen in enumerate(vehicles):
         road_ends = lane_extent(g[i], driving)[:, 1]  # where each row's road ends ahead
         ends = road_ends[1] < np.inf  # the ego's lane ends within sight
-        # a lane's end is reached like a stopped car's rear
-        ahead = [
-            min(_reach_s(seen, row, desired, cfg.headway_s), road_ends[row] / desired)
-            for row in range(spec.rows)
-        ]
+        ahead = [_held_up(seen, row, road_ends[row], driving, cfg) for row in range(spec.rows)]
         behind = [_caught_s(seen, row, float(v[i]), driving) for row in range(spec.rows)]
         for action in np.flatnonzero(LANE_DELTA != 0):
             target = 1 - int(LANE_DELTA[action])  # row 0 is the lane to the left
             if road_ends[target] < inf and road_ends[target] <= road_ends[1]:
                 out[i, action] = False  # into a lane that ends first: only if safety needs it
                 continue
-            overtake = ahead[1] <= cfg.purpose_s and ahead[target] > ahead[1]
+            overtake = ahead[1] is not None and (
+                ahead[target] is None or ahead[target] > ahead[1]  # a faster or farther leader
+            )
             yield_ = behind[1] <= cfg.purpose_s and behind[target] > cfg.purpose_s
             out[i, action] = ends or overtake or yield_
     return out
 
 
-def _reach_s(vehicles: np.ndarray, row: int, desired_mps: float, headway_s: float) -> float:
-    """Seconds until an ego at the desired speed would come within ``headway_s`` of the rear of
-    the nearest vehicle ahead of its front in a grid row (inf: none, or not slower than the
-    desired speed; negative: within it already, the more so the nearer)."""
+def _held_up(
+    vehicles: np.ndarray, row: int, road_end: float, driving: DrivingConfig, cfg: ShieldConfig
+) -> tuple[float, float] | None:
+    """(speed, distance) of what holds the ego up in a grid row: the nearest vehicle ahead of
+    its front, or the row's end (a stopped obstacle), if at the desired speed the ego would
+    come within ``headway_s`` of it within ``purpose_s``; None if nothing does."""
+    desired = driving.desired_speed_mps
     ahead = vehicles[(vehicles[:, 0] == row) & (vehicles[:, 1] > 0.0)]
-    if not len(ahead):
-        return np.inf
-    k = int(np.argmin(ahead[:, 1]))
-    closing = desired_mps - ahead[k, 3]
-    if closing <= SPEED_SLACK_MPS:
-        return np.inf
-    return float((ahead[k, 1] - headway_s * desired_mps) / closing)
+    obstacles = [(float(v), float(rear)) for rear, v in zip(ahead[:, 1], ahead[:, 3], strict=True)]
+    if road_end < np.inf:
+        obstacles.append((0.0, float(road_end)))
+    if not obstacles:
+        return None
+    speed, gap = min(obstacles, key=lambda o: o[1])  # the nearest
+    closing = desired - speed
+    if closing <= SPEED_SLACK_MPS or gap - cfg.headway_s * desired > cfg.purpose_s * closing:
+        return None
+    return speed, gap
 
 
 def _caught_s(vehicles: np.ndarray, row: int, speed: float, driving: DrivingConfig) -> float:
@@ -466,6 +470,7 @@ def safety(
             float(min(ctx.speed_limit_mps[i], _NO_LIMIT)),
             blame,
             bool(ctx.recent_lane_change[i]),
+            float(ctx.position_error[i]),
         )
     return depth >= cfg.horizon_s, depth
 
@@ -554,8 +559,9 @@ def lane_extent(grid: np.ndarray, driving: DrivingConfig = _DEFAULT) -> np.ndarr
 # delta0, the plan margin, its speed cap, the speed limit, whether only conflicts the ego would
 # be blamed for count (1.0) or all of them (0.0), and the model of the others (:func:`_others`:
 # whether they brake, a follower's and a leader's braking, a follower's acceleration as it
-# reacts, its reaction time), and whether the ego came into its lane lately (a rear-end in
-# the plan's first seconds would then be its cut-in: :mod:`agent.contract.blame`).
+# reacts, its reaction time), whether the ego came into its lane lately (a rear-end in the
+# plan's first seconds would then be its cut-in: :mod:`agent.contract.blame`), and the
+# sensor's error bound (a fraction of distance).
 (
     _EGO_LEN,
     _DELTA0,
@@ -569,11 +575,14 @@ def lane_extent(grid: np.ndarray, driving: DrivingConfig = _DEFAULT) -> np.ndarr
     _ACCEL,
     _REACTION,
     _CAME_IN,
-) = range(12)
+    _ERROR,
+) = range(13)
 #: The present instant of a plan (s): only delta0 is asked of it, the plan margin after it.
 _PRESENT_S = 0.1
 #: How long after the ego came into a lane a rear-end there is its cut-in (RSS's rho_other).
 _CUT_IN_S = RSS.other_response_s
+#: A tile (m): a run of tiles places a vehicle to within one.
+_TILE_M = DrivingConfig().grid.tile_m
 
 
 @numba.njit(cache=True)
@@ -620,10 +629,11 @@ def _breaks(v, leader, p, t0, t1, out):
 
 
 @numba.njit(cache=True)
-def _meets(k, t0, t1, t_step, x, v, a, extent, motion, reach, p, cuts):
+def _meets(k, t0, t1, t_step, x, v, a, extent, motion, reach, p, cuts, back=0.0):
     """Whether the ego (front x, speed v at the step's start ``t_step``, acceleration a) comes
     within ``reach`` of vehicle k at some instant of [t0, t1]: the contract's collision test
-    (:mod:`agent.contract.collision`) on each piece of the step where both accelerations hold."""
+    (:mod:`agent.contract.collision`) on each piece of the step where both accelerations hold;
+    ``back``: with the vehicle that many metres further back than its extent says."""
     speed, leader = motion[k, 0], motion[k, 1] > 0.0
     n = _breaks(speed, leader, p, t0, t1, cuts)
     start = t0
@@ -636,7 +646,8 @@ def _meets(k, t0, t1, t_step, x, v, a, extent, motion, reach, p, cuts):
         lo, hi = parabola_range(o - xe, v_k - ve, 0.5 * (a - a_k), 0.0, end - start)
         # they meet where its rear is within reach ahead of the ego's front and its front
         # within reach behind the ego's rear
-        if lo <= reach - extent[k, 0] and hi >= -p[_EGO_LEN] - reach - extent[k, 1]:
+        rear, front = extent[k, 0] - back, extent[k, 1] - back
+        if lo <= reach - rear and hi >= -p[_EGO_LEN] - reach - front:
             return True
         start = end
     return False
@@ -677,6 +688,15 @@ def _step_clear(t, row, new_row, x, v, a, rows, extent, motion, ends, p):
         behind = extent[k, 1] + _motion(motion[k, 0], motion[k, 1] > 0.0, p, float(t))[0] < x
         cut_in = p[_CAME_IN] > 0.0 and t < _CUT_IN_S  # the ego's, not the other's
         if p[_BLAME] and behind and rows[k] == row and not cut_in:
+            # a rear-end ends a plan well only if it is sure: still there with the follower as
+            # far back as a tile and the sensor's error bound allow (else it may not come)
+            back = _TILE_M + 2.0 * p[_ERROR] * abs(extent[k, 1]) / (1.0 - p[_ERROR])
+            start = _PRESENT_S if t == 0 else float(t)
+            reach = p[_DELTA0] + p[_MARGIN]
+            if not _meets(
+                k, start, t + 1.0, float(t), x, v, a, extent, motion, reach, p, cuts, back
+            ):
+                return _BLAMED  # not sure to come: the plan goes on into what it meets next
             met = _NOT_BLAMED
         else:
             return _BLAMED
@@ -817,13 +837,14 @@ def _first_options(
     limit: float,
     blame: bool = False,
     came_in: bool = False,
+    error: float = 0.0,
 ) -> np.ndarray:
     """Seconds each first option (in :data:`_SEARCH_ORDER`) stays clear, at most the horizon."""
-    p = np.zeros(12)
+    p = np.zeros(13)
     p[_EGO_LEN], p[_DELTA0], p[_MARGIN] = driving.vehicle_length_m, driving.delta0_m, margin_m
     p[_VMAX], p[_LIMIT], p[_BLAME] = driving.max_speed_mps, limit, float(blame)
     p[_BRAKING], p[_FOLLOWER_DECEL], p[_LEADER_DECEL], p[_ACCEL] = others
-    p[_REACTION], p[_CAME_IN] = cfg.reaction_s, float(came_in)
+    p[_REACTION], p[_CAME_IN], p[_ERROR] = cfg.reaction_s, float(came_in), error
     return _first_options_core(
         np.ascontiguousarray(vehicles, dtype=np.float64),
         np.ascontiguousarray(ends, dtype=np.float64),

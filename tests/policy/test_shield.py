@@ -326,18 +326,21 @@ def test_fallback_prefers_a_rear_end_in_its_lane_to_hitting_the_car_ahead():
     """The sandwich on one lane: nothing stays clear. Accelerate_1 stays clear longest (a
     second: both gaps 8 - 5.5 = 2.5 m at its end, the follower 6 m/s faster, the leader 6 m/s
     slower), but then nothing keeps it off the car ahead: even the emergency brake closes
-    6^2 / 18 = 2 m more. Keeping speed or braking is rear-ended within the first second
-    (keep: 8 - 6 = 2 m at its end), but stays clear of the car ahead: a rear-end in the lane
-    the ego keeps is not its fault. The fallback takes one of those, whatever Q prefers; it
-    used to take the second's gain, and hit the car ahead (issue 28)."""
+    6^2 / 18 = 2 m more. Braking hard is rear-ended within the first second, and surely so
+    (the follower a tile further back still hits), but stays clear of the car ahead: a
+    rear-end in the lane the ego keeps is not its fault. Keeping speed is rear-ended only
+    just (8 - 6 = 2 m at the second's end), which a tile's doubt may undo: then it goes on
+    into the car ahead, as accelerating does. The fallback takes a hard brake, whatever Q
+    prefers; it used to take the second's gain, and hit the car ahead (issue 28)."""
     grid = sandwich_one_lane()
     ctx = road()
     _, depth = safety(grid, ctx, CFG)
     _, blameless = safety(grid, ctx, CFG, blame=True)
     depth, blameless = depth[0], blameless[0]
     assert depth.max() == depth[ACC1] == 1 and blameless[ACC1] < CFG.horizon_s
-    braking = [KEEP, DEC1, DEC2, EMERGENCY_BRAKE]
+    braking = [DEC2, EMERGENCY_BRAKE]
     assert (depth[braking] < depth[ACC1]).all() and (blameless[braking] >= CFG.horizon_s).all()
+    assert blameless[KEEP] < CFG.horizon_s  # a rear-end that may not come excuses nothing
     chosen, d = decide(grid, prefer(ACC1, ACC2, KEEP), ctx)
     assert d.emergency[0] and d.proposed[0] == ACC1
     assert chosen in braking
