@@ -15,6 +15,7 @@ RoadContext`); a request sends it, for all its grids, as ``/v1/act`` query value
 - ``recent_lane_change``: the supervisor's state, which the client keeps: the lane change the
   ego made within the last ``reversal_s`` seconds, 1 (left), -1 (right) or 0 (none; default),
   which a smooth supervisor does not reverse unless safety needs it;
+- ``lane_change_age_s``: the same state: seconds since that change began (default: none);
 - ``feasible``: the env's 7 feasible actions (in SUMO: lanes that lead along the route), as
   seven 0/1 (v1: ``1111111``; v2: a list of booleans); default: the grid's own rule.
 
@@ -52,6 +53,7 @@ def road_from(values: Mapping[str, Any], n: int, where: str) -> RoadContext:
     recent = _number(values, "recent_lane_change", where, low=-1.0, high=1.0 + 1e-9)
     if recent is not None and recent not in (-1.0, 0.0, 1.0):
         raise InputError(f"{where} recent_lane_change is {recent:g}; it must be -1, 0 or 1", 400)
+    age = _number(values, "lane_change_age_s", where, low=0.0)
     return RoadContext(
         road.speed_limit_mps if limit is None else np.full(n, limit),
         road.others_decel_mps2 if decel is None else np.full(n, decel),
@@ -60,6 +62,7 @@ def road_from(values: Mapping[str, Any], n: int, where: str) -> RoadContext:
         None if leaders is None else np.full(n, leaders),
         None if accel is None else np.full(n, accel),
         None if recent is None else np.full(n, recent),
+        None if age is None else np.full(n, age),
     )
 
 
@@ -98,6 +101,7 @@ QUERY_PARAMETERS: list[dict[str, Any]] = [
             ("leaders_decel_mps2", "how hard a vehicle ahead may brake (default: as the others)"),
             ("others_accel_mps2", "how hard a follower may accelerate as it reacts (default 0)"),
             ("recent_lane_change", "the ego's lane change of the last seconds: 1, -1 or 0"),
+            ("lane_change_age_s", "seconds since that lane change began"),
             ("position_error", "the sensor's error bound, a fraction of distance (0 to 1)"),
             ("feasible", "the env's feasible actions, 7 characters 0/1 in action order"),
         )

@@ -20,9 +20,15 @@ NUMBERS = (
     "leaders_decel_mps2",
     "others_accel_mps2",
     "recent_lane_change",
+    "lane_change_age_s",
 )
 #: The optional numbers' values where nobody gave one.
-_DEFAULTS = {"leaders_decel_mps2": np.nan, "others_accel_mps2": np.nan, "recent_lane_change": 0.0}
+_DEFAULTS = {
+    "leaders_decel_mps2": np.nan,
+    "others_accel_mps2": np.nan,
+    "recent_lane_change": 0.0,
+    "lane_change_age_s": np.inf,
+}
 
 
 @dataclass(frozen=True)
@@ -42,6 +48,8 @@ class RoadContext:
     :param recent_lane_change: the supervisor's own state, which a client of the service sends:
         the lane change (+1 left, -1 right, 0 none) the ego made within the last
         ``ShieldConfig.reversal_s`` seconds, which a smooth supervisor does not reverse.
+    :param lane_change_age_s: the same state: seconds since that lane change began (inf: none);
+        within a follower's response time the ego's fallback counts a rear-end as its cut-in.
     :param action_mask: (N, 7) the env's feasible actions (in SUMO: lanes that lead along the
         route); ``None``: the grid's own rule.
     """
@@ -53,6 +61,7 @@ class RoadContext:
     leaders_decel_mps2: np.ndarray | None = None
     others_accel_mps2: np.ndarray | None = None
     recent_lane_change: np.ndarray | None = None
+    lane_change_age_s: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         n = len(self.speed_limit_mps)

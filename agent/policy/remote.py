@@ -14,7 +14,7 @@ import socket
 import ssl
 import time
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from types import TracebackType
 from typing import Any
 from urllib.parse import parse_qs, quote, urlencode, urlsplit, urlunsplit
@@ -307,7 +307,7 @@ class ServicePolicy:
         if not self.reads_road:
             return self._act(grids, self._query)
         road = context or RoadContext.open_road(len(grids))
-        road = replace(road, recent_lane_change=self.lane_changes.recent(len(grids)))
+        road = self.lane_changes.context(road, len(grids))
         sep = "&" if self._query else "?"
         queries = [self._query + sep + _shield_query(road, i) for i in range(len(grids))]
         actions = np.empty(len(grids), dtype=np.int64)
@@ -497,6 +497,8 @@ def _shield_query(road: RoadContext, i: int) -> str:
             parts.append(f"{name}={float(value)!r}")
     if road.recent_lane_change[i]:
         parts.append(f"recent_lane_change={int(road.recent_lane_change[i])}")
+    if np.isfinite(road.lane_change_age_s[i]):
+        parts.append(f"lane_change_age_s={float(road.lane_change_age_s[i])!r}")
     if road.action_mask is not None:
         bits = "".join("1" if f else "0" for f in road.action_mask[i][:N_ACTIONS])
         parts.append(f"feasible={bits}")

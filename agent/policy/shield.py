@@ -176,7 +176,7 @@ class ShieldedPolicy:
         self._grow(n)
         speeds = ego_speed(grids, self.driving)
         vehicles = [self._vehicles(i, grids[i], float(speeds[i]), ctx) for i in range(n)]
-        ctx = replace(ctx, recent_lane_change=self.lane_changes.recent(n))
+        ctx = self.lane_changes.context(ctx, n)
         decision = supervise(
             grids, self.base.q_values(grids), ctx, self.cfg, self.driving, vehicles
         )
@@ -275,7 +275,7 @@ def supervise(
         # the grid's middle reading, to break the fallback's remaining ties
         middle = replace(cfg, tile_slack_m=-0.5 * driving.grid.tile_m)
         hopeful[rows] = safety(grids[rows], sub, middle, driving, 0.0, subset)[1]
-    purpose = _purposeful(vehicles, grids, driving, cfg)
+    purpose = _purposeful(vehicles, grids, driving, cfg, ctx)
     reversal = -np.asarray(ctx.recent_lane_change, dtype=np.int64)  # the delta undoing it
     actions = np.empty(n, dtype=np.int64)
     changes = LANE_DELTA != 0
@@ -314,6 +314,20 @@ class LaneChangeMemory:
         self._grow(n)
         s = self._state[:n]
         return np.where(s[:, 1] < self.window_s, s[:, 0], 0).astype(np.float64)
+
+    def age_s(self, n: int) -> np.ndarray:
+        """(n,) seconds since the last lane change began, at this decision (inf: none yet)."""
+        self._grow(n)
+        s = self._state[:n]
+        return np.where(s[:, 0] != 0, self._age(s), np.inf)
+
+    def context(self, ctx: RoadContext, n: int) -> RoadContext:
+        """``ctx`` with this memory's state, as the supervisor reads it."""
+        return replace(ctx, recent_lane_change=self.recent(n), lane_change_age_s=self.age_s(n))
+
+    @staticmethod
+    def _age(s: np.ndarray) -> np.ndarray:
+        return (s[:, 1] + 1).astype(np.float64)  # counted from the decision that began it
 
     def add(self, actions: np.ndarray) -> None:
         """One decision of the first ``len(actions)`` slots."""
@@ -361,10 +375,15 @@ def _fallback(
 
 
 def _purposeful(
-    vehicles: list[np.ndarray], grids: np.ndarray, driving: DrivingConfig, cfg: ShieldConfig
+    vehicles: list[np.ndarray],
+    grids: np.ndarray,
+    driving: DrivingConfig,
+    cfg: ShieldConfig,
+    ctx: RoadContext,
 ) -> np.ndarray:
     """(N, 7): the lane changes that have a purpose (:attr:`ShieldConfig.purpose_s`); the
-    other actions always have one."""
+    other actions always have one. The ego's desired speed is capped by the speed limit: a car
+    at the limit holds nobody up."""
     spec = driving.grid
     g = np.asarray(grids).reshape(-1, spec.rows, spec.tiles)
     out = np.ones((len(g), len(LANE_DELTA)), dtype=bool)
@@ -373,7 +392,8 @@ def _purposeful(
     for i, seen in enumerate(vehicles):
         road_ends = lane_extent(g[i], driving)[:, 1]  # where each row's road ends ahead
         ends = road_ends[1] < np.inf  # the ego's lane ends within sight
-        ahead = [_held_up(seen, row, road_ends[row], driving, cfg) for row in range(spec.rows)]
+        desired = min(driving.desired_speed_mps, float(ctx.speed_limit_mps[i]))
+        ahead = [_held_up(seen, row, road_ends[row], desired, cfg) for row in range(spec.rows)]
         behind = [_caught_s(seen, row, float(v[i]), driving) for row in range(spec.rows)]
         for action in np.flatnonzero(LANE_DELTA != 0):
             target = 1 - int(LANE_DELTA[action])  # row 0 is the lane to the left
@@ -389,12 +409,11 @@ def _purposeful(
 
 
 def _held_up(
-    vehicles: np.ndarray, row: int, road_end: float, driving: DrivingConfig, cfg: ShieldConfig
+    vehicles: np.ndarray, row: int, road_end: float, desired: float, cfg: ShieldConfig
 ) -> tuple[float, float] | None:
     """(speed, distance) of what holds the ego up in a grid row: the nearest vehicle ahead of
     its front, or the row's end (a stopped obstacle), if at the desired speed the ego would
     come within ``headway_s`` of it within ``purpose_s``; None if nothing does."""
-    desired = driving.desired_speed_mps
     ahead = vehicles[(vehicles[:, 0] == row) & (vehicles[:, 1] > 0.0)]
     obstacles = [(float(v), float(rear)) for rear, v in zip(ahead[:, 1], ahead[:, 3], strict=True)]
     if road_end < np.inf:
@@ -469,7 +488,7 @@ def safety(
             margin_m,
             float(min(ctx.speed_limit_mps[i], _NO_LIMIT)),
             blame,
-            bool(ctx.recent_lane_change[i]),
+            bool(ctx.lane_change_age_s[i] < _CUT_IN_S),
             float(ctx.position_error[i]),
         )
     return depth >= cfg.horizon_s, depth
@@ -658,13 +677,15 @@ _CLEAR, _BLAMED, _NOT_BLAMED = 1, 0, 2
 
 
 @numba.njit(cache=True)
-def _step_clear(t, row, new_row, x, v, a, rows, extent, motion, ends, p):
+def _step_clear(t, row, new_row, x, v, a, rows, extent, motion, ends, p, came=0):
     """What one second from (x, v) at acceleration a meets, the ego occupying ``row`` and
     ``new_row`` throughout (a lane change): :data:`_CLEAR` (every vehicle, and the road's
     ends), or :data:`_BLAMED`, or, where only blame counts (``p[_BLAME]``) and every vehicle
     it meets came from behind in the lane it keeps or is leaving (a rear-end:
     :mod:`agent.contract.blame`), :data:`_NOT_BLAMED`. Exact in time: the plan's first
-    tenth of a second asks for delta0, every later instant for delta0 + the plan margin."""
+    tenth of a second asks for delta0, every later instant for delta0 + the plan margin.
+    ``came``: the ego came into ``row`` in the second before, so a follower there is still
+    within its response time (RSS's cut-in: a rear-end would be the ego's fault)."""
     ego_len = p[_EGO_LEN]
     x1 = x + v + 0.5 * a  # the ego never reverses: its front moves forward over the step
     for r in (row, new_row):
@@ -686,8 +707,8 @@ def _step_clear(t, row, new_row, x, v, a, rows, extent, motion, ends, p):
         if not hit:
             continue
         behind = extent[k, 1] + _motion(motion[k, 0], motion[k, 1] > 0.0, p, float(t))[0] < x
-        cut_in = p[_CAME_IN] > 0.0 and t < _CUT_IN_S  # the ego's, not the other's
-        if p[_BLAME] and behind and rows[k] == row and not cut_in:
+        # within its response time after the ego came into its lane: the ego's cut-in
+        if p[_BLAME] and behind and rows[k] == row and not came:
             # a rear-end ends a plan well only if it is sure: still there with the follower as
             # far back as a tile and the sensor's error bound allow (else it may not come)
             back = _TILE_M + 2.0 * p[_ERROR] * abs(extent[k, 1]) / (1.0 - p[_ERROR])
@@ -726,18 +747,19 @@ def _slot(x, v, memo):
     its table. In our simulator every state the search reaches lies on that lattice exactly; in
     SUMO, neighbours within it share an answer."""
     ki, pi = int(round(2 * v)), int(round(2 * x))
-    if 0 <= ki < memo.shape[2] and 0 <= pi < memo.shape[3]:
+    if 0 <= ki < memo.shape[3] and 0 <= pi < memo.shape[4]:
         return ki, pi
     return -1, -1
 
 
 @numba.njit(cache=True)
-def _known(t, row, x, v, horizon, memo):
-    """A state's answer without searching: 0 at the horizon, else the memo's (-1: not known)."""
+def _known(t, row, came, x, v, horizon, memo):
+    """A state's answer without searching: 0 at the horizon, else the memo's (-1: not known).
+    ``came``: the ego came into its lane in the second before (1) or not (0)."""
     if t >= horizon:
         return 0
     ki, pi = _slot(x, v, memo)
-    return int(memo[t, row, ki, pi]) if ki >= 0 else -1
+    return int(memo[t, row, came, ki, pi]) if ki >= 0 else -1
 
 
 @numba.njit(cache=True)
@@ -751,21 +773,29 @@ def _credit(i, depth, left, bests, nexts):
 
 
 @numba.njit(cache=True)
-def _survive(t, row, x, v, horizon, rows, extent, motion, ends, p, memo):
+def _came(row, new_row, p):
+    """The flag of the state a step leads to: the ego came into its lane in that step (only
+    blame looks at it; 0 otherwise, so that the other passes share their memo's states).
+    A follower's response time (2 s) then still runs in the next step, not after it."""
+    return 1 if p[_BLAME] and new_row != row else 0
+
+
+@numba.njit(cache=True)
+def _survive(t, row, came, x, v, horizon, rows, extent, motion, ends, p, memo):
     """Seconds (up to ``horizon - t``) the best continuation from this state stays clear.
 
     A depth-first search over :data:`_SEARCH_ORDER`, memoised (:func:`_known`), that stops at
     the first continuation reaching the horizon. It keeps its own stack, frame ``i`` the state
     at ``t + i``, instead of recursing, so that numba caches it to disk (its cache does not take
     recursion) and a new process does not compile it again."""
-    found = _known(t, row, x, v, horizon, memo)
+    found = _known(t, row, came, x, v, horizon, memo)
     if found >= 0:
         return found
     size = horizon - t  # frames at t .. horizon - 1: a state at the horizon is known (0)
-    rs = np.empty(size, np.int64)
+    rs, cs = np.empty(size, np.int64), np.empty(size, np.int64)
     xs, vs = np.empty(size), np.empty(size)
     nexts, bests = np.zeros(size, np.int64), np.zeros(size, np.int64)
-    rs[0], xs[0], vs[0] = row, x, v
+    rs[0], cs[0], xs[0], vs[0] = row, came, x, v
     top = 0
     while True:
         i = top
@@ -775,25 +805,29 @@ def _survive(t, row, x, v, horizon, rows, extent, motion, ends, p, memo):
             ok, new_row, a = _move(option, rs[i], vs[i], p)
             if not ok:
                 continue
-            met = _step_clear(t + i, rs[i], new_row, xs[i], vs[i], a, rows, extent, motion, ends, p)
+            met = _step_clear(
+                t + i, rs[i], new_row, xs[i], vs[i], a, rows, extent, motion, ends, p, cs[i]
+            )
             if met == _NOT_BLAMED:  # its first collision is not the ego's fault: it ends there
                 _credit(i, horizon - t - i, horizon - t - i, bests, nexts)
                 continue
             if met == _BLAMED:
                 continue
             x1, v1 = xs[i] + vs[i] + 0.5 * a, vs[i] + a
-            found = _known(t + i + 1, new_row, x1, v1, horizon, memo)
+            c1 = _came(rs[i], new_row, p)
+            found = _known(t + i + 1, new_row, c1, x1, v1, horizon, memo)
             if found >= 0:
                 _credit(i, 1 + found, horizon - t - i, bests, nexts)
             else:  # search it: a frame above this one
                 top = i + 1
-                rs[top], xs[top], vs[top], nexts[top], bests[top] = new_row, x1, v1, 0, 0
+                rs[top], cs[top], xs[top], vs[top] = new_row, c1, x1, v1
+                nexts[top], bests[top] = 0, 0
         if top > i:
             continue
         # frame i is done: remember it, hand its answer to the frame below
         ki, pi = _slot(xs[i], vs[i], memo)
         if ki >= 0:
-            memo[t + i, rs[i], ki, pi] = bests[i]
+            memo[t + i, rs[i], cs[i], ki, pi] = bests[i]
         if i == 0:
             return bests[0]
         top = i - 1
@@ -811,17 +845,23 @@ def _first_options_core(vehicles, ends, v0, horizon, slack, p):
     motion[:, 1] = vehicles[:, 2] > 0.0
     vmax = p[_VMAX]
     # int8: a depth is at most the horizon; a smaller table to clear on every decision
-    memo = np.full((horizon, 3, int(2 * (vmax + 3)) + 1, int(2 * vmax * horizon) + 3), -1, np.int8)
+    memo = np.full(
+        (horizon, 3, 2, int(2 * (vmax + 3)) + 1, int(2 * vmax * horizon) + 3), -1, np.int8
+    )
+    came = 1 if p[_BLAME] and p[_CAME_IN] else 0  # the ego came into its lane a second ago
     out = np.zeros(_OPTIONS, dtype=np.int64)
     for n in range(_OPTIONS):
         option = _SEARCH_ORDER[n]
         ok, new_row, a = _move(option, 1, v0, p)
-        met = _step_clear(0, 1, new_row, 0.0, v0, a, rows, extent, motion, ends, p) if ok else 0
+        met = (
+            _step_clear(0, 1, new_row, 0.0, v0, a, rows, extent, motion, ends, p, came) if ok else 0
+        )
         if met == _NOT_BLAMED:
             out[n] = horizon
         elif met == _CLEAR:
             x1, v1 = v0 + 0.5 * a, v0 + a
-            d = _survive(1, new_row, x1, v1, horizon, rows, extent, motion, ends, p, memo)
+            c1 = _came(1, new_row, p)
+            d = _survive(1, new_row, c1, x1, v1, horizon, rows, extent, motion, ends, p, memo)
             out[n] = 1 + d
     return out
 

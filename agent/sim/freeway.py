@@ -243,8 +243,9 @@ def _count_collisions(
     change_v,
 ):
     """Continuous-time collisions of every scene (compiled: it runs every step): how many
-    obstacles the ego meets (:mod:`agent.contract.collision`), and the first one's class and
-    blame (:mod:`agent.contract.blame`; class index + 1, 0 = none).
+    obstacles the ego meets (:mod:`agent.contract.collision`), and their class and blame
+    (:mod:`agent.contract.blame`; class index + 1, 0 = none): with several in a second, at
+    fault if any is (the class then that one's), whatever their order.
 
     An obstacle's front is at v_m (t + tau - t_entry) from its entry on. During a lane change
     the ego occupies both lanes for the whole step. Our traffic never changes lanes, so the
@@ -270,17 +271,16 @@ def _count_collisions(
             if not meets(x0[i], lo, hi, reach):
                 continue
             out[i] += 1
-            if kind[i]:
-                continue  # the first collision's class only
             rel = v_m * age - x0[i]  # its front relative to the ego's, at the step's start
             ahead = rel > 0.0
             # the ego came into this vehicle's lane within its response time, and it was there
             came_in = t[i] - change_t[i] < rss[1] and change_t[i] - veh_t0[i, k] >= 0.0
+            k_fault = False
             if changing and lane != new_lane[i]:  # in the lane it was leaving
-                kind[i] = _EGO_CHANGING
-                fault[i] = ahead
+                k_kind = _EGO_CHANGING
+                k_fault = ahead
             elif came_in and lane == new_lane[i]:  # its fault if the gap was unsafe then
-                kind[i] = _EGO_CHANGING
+                k_kind = _EGO_CHANGING
                 rel0 = v_m * (change_t[i] - veh_t0[i, k]) - change_x[i]
                 ahead0 = rel0 > 0.0
                 gap = rel0 - length if ahead0 else -rel0 - length
@@ -288,14 +288,17 @@ def _count_collisions(
                     need = safe_distance(change_v[i], v_m, rss[0], rss[2], rss[3], rss[4])
                 else:
                     need = safe_distance(v_m, change_v[i], rss[1], rss[2], rss[3], rss[4])
-                fault[i] = gap < need
+                k_fault = gap < need
             elif age < 0.0:
-                kind[i] = _APPEARED
+                k_kind = _APPEARED
             elif not ahead:
-                kind[i] = _REAR_ENDED
+                k_kind = _REAR_ENDED
             else:
-                kind[i] = _AHEAD
-                fault[i] = True
+                k_kind = _AHEAD
+                k_fault = True
+            # several in one second: the ego's fault if any is, and then that one's class
+            if kind[i] == 0 or (k_fault and not fault[i]):
+                kind[i], fault[i] = k_kind, k_fault
     return out, kind, fault
 
 

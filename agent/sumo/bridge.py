@@ -365,12 +365,15 @@ class SumoEpisode:
             s.lane_changes += lane_changes
             end.end = gone
             return StepOutcome(0.0, {}, False, True, applied, ())
+        direction = delta or lateral - route.lateral_of(before.ego.edge_id, lane0)
         if lane_changes:  # a change began this second: its start is what blame looks at
-            self._change = (s.steps, before, lateral - route.lateral_of(before.ego.edge_id, lane0))
+            self._change = (s.steps, before, direction)
         blame = None
         if collided:
             changing = bool(delta or lane_changes) or self._between_lanes(EGO_ID)
-            blame = self._blame(collided[0], before, changing)
+            # several in one second: the ego's fault if any is, else the first SUMO detected
+            blames = [self._blame(p, before, changing, direction) for p in dict.fromkeys(partners)]
+            blame = next((b for b in blames if b.at_fault), blames[0])
         after = self.observe()
         v = after.ego.speed_mps
         gaps = [
@@ -408,18 +411,20 @@ class SumoEpisode:
     def _between_lanes(self, veh_id: str) -> bool:
         return abs(self.runner.lateral_offset(veh_id)) > BETWEEN_LANES_M
 
-    def _blame(self, partner: str, before: Observation, ego_changing: bool) -> Blame:
+    def _blame(
+        self, partner: str, before: Observation, ego_changing: bool, direction: int = 0
+    ) -> Blame:
         """The contract's blame of a collision with ``partner``, judged on the true scene at
         the start of the second (the subscription's, wider than the grid): where each was, how
         fast, who was between lanes, and whether the partner was there at all. Within the
         partner's response time after the ego came into its lane, on the scene the ego's
         change began in (RSS's cut-in)."""
         if not ego_changing and self._change is not None:
-            began, start, direction = self._change
+            began, start, change_direction = self._change
             seen = start.scene.get(partner)
             within = (self.stats.steps - began) * self.cfg.step_s < RSS.other_response_s
-            if within and seen is not None and seen[2] == direction:
-                ego_changing, before = True, start
+            if within and seen is not None and seen[2] == change_direction:
+                ego_changing, before, direction = True, start, change_direction
         seen = before.scene.get(partner)
         if seen is None:  # inserted since the last decision, or beyond the subscription
             # the lane was free where the ego went when it began any change of this second
@@ -440,7 +445,8 @@ class SumoEpisode:
             veh.speed_mps,
             ego_changing,
             other_changing,
-            other_in_new_lane=d != 0,  # when the ego changes: not in the lane it is leaving
+            # when the ego changes: in the lane it goes to (the direction unknown: not in its own)
+            other_in_new_lane=d == direction if direction else d != 0,
         )
         return classify(scene)
 

@@ -16,7 +16,9 @@ from pathlib import Path
 RESERVED_OPTIONS = frozenset(
     "-n --net-file -r --route-files -a --additional-files -c --configuration-file --seed "
     "--step-length --step-method.ballistic --collision.action --collision.mingap-factor "
-    "--collision-output --lanechange.duration --lateral-resolution --remote-port".split()
+    "--collision-output --lanechange.duration --lateral-resolution --remote-port "
+    "--collision.check-junctions --time-to-teleport --no-step-log --no-warnings "
+    "--duration-log.disable".split()
 )
 
 
@@ -143,8 +145,8 @@ class SumoConfig:
     #: the contract's step (``--lanechange.duration``): a changing car is in both lanes for that
     #: second, SUMO's drivers and insertions respect it there, and SUMO detects its collisions.
     instant_lane_changes: bool = False
-    #: The user's own SUMO options, appended to every episode's command line (after ours, so
-    #: that they win where SUMO takes the last value).
+    #: The user's own SUMO options, appended to every episode's command line; SUMO refuses an
+    #: option given twice, so those the bridge sets are refused (``RESERVED_OPTIONS``).
     sumo_options: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:

@@ -880,3 +880,25 @@ def test_no_purposeful_change_into_a_lane_that_ends_first():
     assert LEFT in np.flatnonzero(d.safe[0]) and chosen == KEEP and d.intervened[0]
     ends_own = scene(15.0, road_mask=lane_end_mask([1], 90))  # an empty road otherwise
     assert decide(ends_own, q)[0] == LEFT
+
+
+def test_fallback_does_not_cut_in_to_be_rear_ended_there():
+    """Squeezed in the right lane (a crawling car 30 m ahead, a 25 m/s car 30 m behind) with a
+    20 m/s car 13 m behind in the lane to the left: nothing stays clear. Changing left is hit
+    there from behind within that car's response time: the ego's cut-in, its fault (RSS), not
+    a rear-end. Braking in lane is rear-ended only, and the fallback takes it; before the
+    search knew its own lane changes, both looked blameless and the tie went to the change."""
+    grid = scene(15.0, [V(0, 35.0, 1.0), V(0, -30.0, 25.0), V(1, -13.0, 20.0)], ego_lane=0)
+    _, blameless = safety(grid, road(), CFG, blame=True)
+    assert blameless[0, LEFT] < CFG.horizon_s and blameless[0, EMERGENCY_BRAKE] >= CFG.horizon_s
+    chosen, d = decide(grid, prefer(LEFT, KEEP))
+    assert d.emergency[0] and chosen != LEFT
+
+
+def test_a_car_at_the_speed_limit_holds_nobody_up():
+    """Behind a car at the lane's limit (14 m/s, 35 m ahead) a change has no purpose: the ego
+    could not go faster in the next lane either."""
+    grid = scene(14.0, [V(1, 40.0, 14.0)])
+    q = prefer(LEFT, KEEP)
+    assert decide(grid, q, road(limit=14.0))[0] == KEEP
+    assert decide(grid, q)[0] == LEFT  # without the limit it is a slow car to pass
