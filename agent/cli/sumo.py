@@ -4,7 +4,6 @@ Part of the ``freeway`` command line (``python -m agent.cli`` runs it too).
 """
 
 import argparse
-import json
 import os
 import sys
 from pathlib import Path
@@ -322,7 +321,11 @@ def run_scenario(args: argparse.Namespace) -> int:
     cond = SumoCondition(args.slow_speed, args.sigma, net)
     tasks = make_tasks([args.policy], [cond], args.episodes, args.seed)
     summary = _run(args, tasks, cfg, f"{args.policy} v{args.slow_speed:g} s{args.sigma:g}")
-    print(json.dumps(summary["rows"], indent=2))
+    table = markdown(
+        summary["rows"], args.seed, summary["command"], cfg.sumo.lane_changes_counted
+    ).replace("# Table 3 (SUMO)", f"# {net}", 1)
+    (args.out / "table.md").write_text(table)
+    print(table)  # as make demo prints its table; summary.json has every figure
     return _complete(summary, tasks, cfg.out)
 
 

@@ -44,6 +44,9 @@ def _scenario(out: Path, *extra: str) -> list[str]:
 def test_resume_refuses_another_run_and_names_what_differs(tmp_path, capsys):
     out = tmp_path / "batch"
     assert main(_scenario(out)) == 0
+    printed = capsys.readouterr().out  # a table, as make demo prints, and its table.md
+    assert "| sumo-manual | 18 | 0 | 1 | " in printed
+    assert printed.rstrip() == (out / "table.md").read_text().rstrip()
     with pytest.raises(SystemExit) as exc:
         main(_scenario(out, "--resume", "--seed", "9", "--sigma", "0.5"))
     err = capsys.readouterr().err
