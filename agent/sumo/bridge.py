@@ -436,6 +436,10 @@ class SumoEpisode:
         lane_now = None if now is None else self.route.lateral_of(now.edge_id, now.lane)
         lane_then = self.route.lateral_of(veh.edge_id, veh.lane)
         other_changing = lane_now != lane_then or self._between_lanes(partner)
+        if ego_changing and direction and d not in (0, direction):
+            # it was in neither lane of the ego's change: it came into the lane the ego went
+            # to (two changing into one lane); the gap the ego changed into was free of it
+            ego_changing, other_changing = False, True
         ahead = rel > 0
         gap = rel - veh.length_m if ahead else -rel - before.ego.length_m
         scene = CollisionScene(

@@ -83,3 +83,16 @@ def test_cutting_in_before_a_faster_car_is_the_egos_fault_after_the_change_too(s
     blame = drive_both(scene, 1, 15.0, others, [Action.LANE_LEFT, Action.KEEP, Action.KEEP])
     assert blame.kind == "ego_changing" and blame.at_fault and blame.entered == "ego"
     assert scene.episode.stats.steps == 2
+
+
+def test_two_changing_into_one_lane_the_other_cut_in(scene):
+    """The ego changes left from lane 0 while a car two lanes over, beside it, changes right:
+    both into lane 1. The gap the ego changed into held nobody: it is the other's cut-in (the
+    other between lanes), not the ego's fault (SUMO only: our traffic keeps its lanes)."""
+    scene.place("other", 2, SUMO_EGO_FRONT + 1.0, 15.0)
+    scene.start(lane=0, front_m=SUMO_EGO_FRONT, speed_mps=15.0)
+    scene.runner.change_lane("other", 1, 1.0)
+    out = scene.episode.step(int(Action.LANE_LEFT))
+    assert out.terminated and out.collided_with == ("other",)
+    blame = scene.episode.end.blame
+    assert blame.kind == "cut_in" and not blame.at_fault and blame.entered == "other"
