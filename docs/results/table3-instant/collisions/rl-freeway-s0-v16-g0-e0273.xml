@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-19T18:46:46.292317+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-23T21:25:10.039033+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-xo2bo6ls/freeway-sumo-7g67dy7h/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-xo2bo6ls/freeway-sumo-7g67dy7h/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-sv1lnj4g/freeway-sumo-j9tli_wv/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-sv1lnj4g/freeway-sumo-j9tli_wv/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>

@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-19T18:46:09.646605+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-23T21:24:01.281101+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-xo2bo6ls/freeway-sumo-9l_5u7ui/routes_v18_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-xo2bo6ls/freeway-sumo-9l_5u7ui/vtypes_v18_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-sv1lnj4g/freeway-sumo-3ln22o7o/routes_v18_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-sv1lnj4g/freeway-sumo-3ln22o7o/vtypes_v18_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>

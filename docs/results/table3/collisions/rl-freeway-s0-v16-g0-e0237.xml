@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-19T00:45:45.585847+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-23T21:39:43.043399+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-rgdq15mr/freeway-sumo-mth110mf/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-rgdq15mr/freeway-sumo-mth110mf/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-i49hbgpq/freeway-sumo-6aj0qhqk/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-i49hbgpq/freeway-sumo-6aj0qhqk/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
@@ -23,6 +23,7 @@
         <collision.check-junctions value="false"/>
         <collision.mingap-factor value="1"/>
         <time-to-teleport value="-1"/>
+        <lanechange.duration value="1"/>
     </processing>
 
     <report>
@@ -39,5 +40,5 @@
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="36.10" type="side" lane="road_1" pos="133.20" collider="ego" victim="m2.4" colliderType="ego_policy" victimType="slow" colliderSpeed="21.00" victimSpeed="16.00" colliderFront="133.20,-4.80" colliderBack="128.20,-4.80" victimFront="134.70,-4.80" victimBack="129.70,-4.80"/>
+    <collision time="36.80" type="side" lane="road_1" pos="145.90" collider="m2.4" victim="ego" colliderType="slow" victimType="ego_policy" colliderSpeed="16.00" victimSpeed="21.00" colliderFront="145.90,-4.16" colliderBack="140.90,-4.16" victimFront="147.90,-5.44" victimBack="142.90,-5.44"/>
 </collisions>

@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-19T00:45:47.942075+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-23T21:39:45.395371+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-rgdq15mr/freeway-sumo-mth110mf/routes_v16_g0_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-rgdq15mr/freeway-sumo-mth110mf/vtypes_v16_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-i49hbgpq/freeway-sumo-29kli75z/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-i49hbgpq/freeway-sumo-29kli75z/vtypes_v16_g0_f0.1.add.xml"/>
     </input>
 
     <output>
@@ -23,6 +23,7 @@
         <collision.check-junctions value="false"/>
         <collision.mingap-factor value="1"/>
         <time-to-teleport value="-1"/>
+        <lanechange.duration value="1"/>
     </processing>
 
     <report>

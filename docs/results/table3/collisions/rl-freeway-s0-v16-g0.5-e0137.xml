@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-19T00:47:08.951520+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-23T21:41:00.450721+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
-        <route-files value="/tmp/freeway-batch-rgdq15mr/freeway-sumo-5sawfgix/routes_v16_g0.5_f0.1_road.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-rgdq15mr/freeway-sumo-5sawfgix/vtypes_v16_g0.5_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-i49hbgpq/freeway-sumo-6aj0qhqk/routes_v16_g0.5_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-i49hbgpq/freeway-sumo-6aj0qhqk/vtypes_v16_g0.5_f0.1.add.xml"/>
     </input>
 
     <output>
@@ -23,6 +23,7 @@
         <collision.check-junctions value="false"/>
         <collision.mingap-factor value="1"/>
         <time-to-teleport value="-1"/>
+        <lanechange.duration value="1"/>
     </processing>
 
     <report>
@@ -39,5 +40,5 @@
 -->
 
 <collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
-    <collision time="40.70" type="collision" lane="road_0" pos="226.91" collider="ego" victim="m0.1" colliderType="ego_policy" victimType="slow" colliderSpeed="17.60" victimSpeed="15.00" colliderFront="226.91,-8.00" colliderBack="221.91,-8.00" victimFront="233.73,-8.00" victimBack="228.73,-8.00"/>
+    <collision time="40.50" type="collision" lane="road_0" pos="223.35" collider="ego" victim="m0.1" colliderType="ego_policy" victimType="slow" colliderSpeed="18.00" victimSpeed="15.41" colliderFront="223.35,-8.00" colliderBack="218.35,-8.00" victimFront="230.33,-8.00" victimBack="225.33,-8.00"/>
 </collisions>

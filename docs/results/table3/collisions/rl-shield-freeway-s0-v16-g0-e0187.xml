@@ -1,0 +1,44 @@
+<?xml version="1.0" encoding="UTF-8"?>
+
+<!-- generated on 2026-12-23T21:40:07.171741+00:00 by Eclipse SUMO libsumo 1.28.0
+<libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
+
+    <input>
+        <net-file value="/work/main/sumo_scenarios/freeway.net.xml"/>
+        <route-files value="/tmp/freeway-batch-i49hbgpq/freeway-sumo-6aj0qhqk/routes_v16_g0_f0.1_road.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-i49hbgpq/freeway-sumo-6aj0qhqk/vtypes_v16_g0_f0.1.add.xml"/>
+    </input>
+
+    <output>
+        <collision-output value="/work/main/docs/results/table3/collisions/rl-shield-freeway-s0-v16-g0-e0187.xml"/>
+    </output>
+
+    <time>
+        <step-length value="0.1"/>
+    </time>
+
+    <processing>
+        <step-method.ballistic value="true"/>
+        <collision.action value="warn"/>
+        <collision.check-junctions value="false"/>
+        <collision.mingap-factor value="1"/>
+        <time-to-teleport value="-1"/>
+        <lanechange.duration value="1"/>
+    </processing>
+
+    <report>
+        <no-warnings value="true"/>
+        <duration-log.disable value="true"/>
+        <no-step-log value="true"/>
+    </report>
+
+    <random_number>
+        <seed value="1662792859"/>
+    </random_number>
+
+</libsumoConfiguration>
+-->
+
+<collisions xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/collision_file.xsd">
+    <collision time="33.70" type="side" lane="road_1" pos="82.49" collider="m2.8" victim="ego" colliderType="slow" victimType="ego_policy" colliderSpeed="15.01" victimSpeed="21.00" colliderFront="82.49,-4.48" colliderBack="77.49,-4.48" victimFront="82.80,-5.76" victimBack="77.80,-5.76"/>
+</collisions>
