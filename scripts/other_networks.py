@@ -24,7 +24,7 @@ GRID_ROUTE = "A0A1,A1B1,B1B2,B2C2,C2C3,C3D3"
 
 
 def make_grid(folder: Path) -> Path:
-    """The 2-lane grid of scripts/shield_grid_network.py."""
+    """A 2-lane netgenerate grid, 4 x 4 junctions 250 m apart, 13.89 m/s, no turnarounds."""
     folder.mkdir(parents=True, exist_ok=True)
     net = folder / "grid.net.xml"
     subprocess.run(
