@@ -368,13 +368,15 @@ class SumoEpisode:
         direction = delta or lateral - route.lateral_of(before.ego.edge_id, lane0)
         if lane_changes:  # a change began this second: its start is what blame looks at
             self._change = (s.steps, before, direction)
+        after = self.observe()
         blame = None
         if collided:
             changing = bool(delta or lane_changes) or self._between_lanes(EGO_ID)
             # several in one second: the ego's fault if any is, else the first SUMO detected
-            blames = [self._blame(p, before, changing, direction) for p in dict.fromkeys(partners)]
+            blames = [
+                self._blame(p, before, after, changing, direction) for p in dict.fromkeys(partners)
+            ]
             blame = next((b for b in blames if b.at_fault), blames[0])
-        after = self.observe()
         v = after.ego.speed_mps
         gaps = [
             abs(rel) - (veh.length_m if rel > 0 else after.ego.length_m)
@@ -412,7 +414,12 @@ class SumoEpisode:
         return abs(self.runner.lateral_offset(veh_id)) > BETWEEN_LANES_M
 
     def _blame(
-        self, partner: str, before: Observation, ego_changing: bool, direction: int = 0
+        self,
+        partner: str,
+        before: Observation,
+        after: Observation,
+        ego_changing: bool,
+        direction: int = 0,
     ) -> Blame:
         """The contract's blame of a collision with ``partner``, judged on the true scene at
         the start of the second (the subscription's, wider than the grid): where each was, how
@@ -432,8 +439,8 @@ class SumoEpisode:
             scene = CollisionScene(math.inf, True, speed, 0.0, ego_changing, False, True)
             return classify(scene)
         veh, rel, d = seen
-        now = {v.veh_id: v for v in self.runner.neighbours(EGO_ID)}.get(partner)
-        lane_now = None if now is None else self.route.lateral_of(now.edge_id, now.lane)
+        now = after.scene.get(partner)  # where the second left it
+        lane_now = None if now is None else self.route.lateral_of(now[0].edge_id, now[0].lane)
         lane_then = self.route.lateral_of(veh.edge_id, veh.lane)
         other_changing = lane_now != lane_then or self._between_lanes(partner)
         if ego_changing and direction and d not in (0, direction):
