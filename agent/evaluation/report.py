@@ -1,4 +1,9 @@
-"""Refresh the README's Results section from the tables' own ``table.md`` files."""
+"""Refresh the results pages from the tables' own ``table.md`` files.
+
+A page holds blocks between markers: ``<!-- results:start -->`` ... ``<!-- results:end -->``
+takes every table given (docs/results.md), ``<!-- results:NAME:start -->`` ...
+``<!-- results:NAME:end -->`` the table of the folder named NAME alone (the README's headline).
+"""
 
 import os
 import re
@@ -6,34 +11,62 @@ from pathlib import Path
 
 START = "<!-- results:start -->"
 END = "<!-- results:end -->"
+_MARKER = re.compile(r"<!-- results(?::([\w.-]+))?:(start|end) -->")
 
 
-def results_markdown(table_dirs: list[Path], readme: Path) -> str:
-    """Each table.md with its links made relative to the README's folder (wherever the command
-    runs: the folders may be given relative to the current one)."""
-    parts = []
-    for folder in table_dirs:
-        md = (folder / "table.md").read_text()
-        # relpath, not relative_to: a table folder outside the README's folder gets "../" links.
-        rel = Path(os.path.relpath(folder.resolve(), readme.resolve().parent)).as_posix()
-
-        def fix(match: re.Match, rel: str = rel) -> str:
-            target = match.group(2)
-            if "://" in target or target.startswith("/"):
-                return match.group(0)
-            return f"{match.group(1)}({rel}/{target})"
-
-        md = re.sub(r"(!?\[[^\]]*\])\(([^)]+)\)", fix, md)
-        parts.append(md.replace("\n# ", "\n### ").replace("# ", "### ", 1).strip())
-    return "\n\n".join(parts)
+def markers(name: str | None = None) -> tuple[str, str]:
+    """The start and end markers of the block of every table (None) or of table ``name``."""
+    tag = "results" if name is None else f"results:{name}"
+    return f"<!-- {tag}:start -->", f"<!-- {tag}:end -->"
 
 
-def update_readme(readme: Path, table_dirs: list[Path]) -> None:
-    """Replace the text between the results markers (they must exist once each)."""
-    text = readme.read_text()
-    if text.count(START) != 1 or text.count(END) != 1:
-        raise ValueError(f"{readme} needs exactly one {START} and one {END}")
-    head, rest = text.split(START)
-    _, tail = rest.split(END)
-    body = results_markdown(table_dirs, readme)
-    readme.write_text(f"{head}{START}\n{body}\n{END}{tail}")
+def table_markdown(folder: Path, page: Path) -> str:
+    """One table.md with its links made relative to the page's folder (wherever the command
+    runs: the folder may be given relative to the current one) and its headings demoted."""
+    md = (folder / "table.md").read_text()
+    # relpath, not relative_to: a table folder outside the page's folder gets "../" links.
+    rel = Path(os.path.relpath(folder.resolve(), page.resolve().parent)).as_posix()
+
+    def fix(match: re.Match) -> str:
+        target = match.group(2)
+        if "://" in target or target.startswith("/"):
+            return match.group(0)
+        return f"{match.group(1)}({rel}/{target})"
+
+    md = re.sub(r"(!?\[[^\]]*\])\(([^)]+)\)", fix, md)
+    return md.replace("\n# ", "\n### ").replace("# ", "### ", 1).strip()
+
+
+def results_markdown(table_dirs: list[Path], page: Path) -> str:
+    return "\n\n".join(table_markdown(folder, page) for folder in table_dirs)
+
+
+def update_page(page: Path, table_dirs: list[Path]) -> list[str]:
+    """Replace each block of ``page`` that the tables fill; return the blocks replaced.
+
+    The block of every table takes them all; a named block takes the folder of its name and is
+    left as it is when no such folder is given. Every marker must be paired, once.
+    """
+    text = page.read_text()
+    found = [(m.group(1), m.group(2)) for m in _MARKER.finditer(text)]
+    names = list(dict.fromkeys(name for name, _ in found))
+    if not names:
+        raise ValueError(f"{page} has no {START} ... {END} block (or a named one)")
+    by_name = {folder.name: folder for folder in table_dirs}
+    replaced = []
+    for name in names:
+        start, end = markers(name)
+        if text.count(start) != 1 or text.count(end) != 1 or text.index(start) > text.index(end):
+            raise ValueError(f"{page} needs exactly one {start} before one {end}")
+        if name is None:
+            body = results_markdown(table_dirs, page)
+        elif name in by_name:
+            body = table_markdown(by_name[name], page)
+        else:
+            continue
+        head, rest = text.split(start)
+        _, tail = rest.split(end)
+        text = f"{head}{start}\n{body}\n{end}{tail}"
+        replaced.append(start)
+    page.write_text(text)
+    return replaced
