@@ -65,6 +65,7 @@ train-sumo: setup
 		--lr 5e-5 --learning-starts 10000 \
 		--eval-every 20000 --eval-episodes 200 --out models/sumo
 
+# freeway report: every table into docs/results.md, Table 3 into the README's Results.
 tables: setup
 	$(BIN)/freeway table1 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table1 --overwrite
 	$(BIN)/freeway table2 --episodes $(TABLE_EPISODES) --seed $(SEED) --out $(RESULTS)/table2 --overwrite

@@ -21,6 +21,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--page",
         "--readme",
         dest="pages",
+        metavar="PATH",
         type=Path,
         action="append",
         help="a page to update, repeatable (default: the repository's docs/results.md and "

@@ -41,15 +41,13 @@ def results_markdown(table_dirs: list[Path], page: Path) -> str:
     return "\n\n".join(table_markdown(folder, page) for folder in table_dirs)
 
 
-def update_page(page: Path, table_dirs: list[Path]) -> list[str]:
-    """Replace each block of ``page`` that the tables fill; return the blocks replaced.
+def refreshed(text: str, page: Path, table_dirs: list[Path]) -> tuple[str, list[str]]:
+    """``text`` (the page's) with each block the tables fill replaced, and the blocks replaced.
 
     The block of every table takes them all; a named block takes the folder of its name and is
     left as it is when no such folder is given. Every marker must be paired, once.
     """
-    text = page.read_text()
-    found = [(m.group(1), m.group(2)) for m in _MARKER.finditer(text)]
-    names = list(dict.fromkeys(name for name, _ in found))
+    names = list(dict.fromkeys(m.group(1) for m in _MARKER.finditer(text)))
     if not names:
         raise ValueError(f"{page} has no {START} ... {END} block (or a named one)")
     by_name = {folder.name: folder for folder in table_dirs}
@@ -68,5 +66,11 @@ def update_page(page: Path, table_dirs: list[Path]) -> list[str]:
         _, tail = rest.split(end)
         text = f"{head}{start}\n{body}\n{end}{tail}"
         replaced.append(start)
+    return text, replaced
+
+
+def update_page(page: Path, table_dirs: list[Path]) -> list[str]:
+    """Refresh ``page`` in place (see ``refreshed``); return the blocks replaced."""
+    text, replaced = refreshed(page.read_text(), page, table_dirs)
     page.write_text(text)
     return replaced
