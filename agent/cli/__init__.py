@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 from agent.cli.common import set_argv
-from agent.contract.errors import UsageError
+from agent.contract.errors import IncompleteRun, UsageError
 
 #: Modules under agent.cli that each add one or more subcommands.
 COMMANDS = (
@@ -139,6 +139,8 @@ def main(argv: list[str] | None = None) -> int:
         return int(args.func(args) or 0)
     except UsageError as exc:
         parser.exit(2, f"freeway {args.command}: error: {exc}\n")
+    except IncompleteRun as exc:
+        parser.exit(1, f"freeway {args.command}: {exc}\n")
     except KeyboardInterrupt:
         parser.exit(130, "interrupted: finished episodes are kept; rerun with --resume\n")
 

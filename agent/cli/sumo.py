@@ -24,7 +24,7 @@ from agent.cli.common import (
 )
 from agent.contract.errors import UsageError
 from agent.evaluation.batch import (
-    SUMO_POLICIES,
+    MAX_ATTEMPTS,
     BatchConfig,
     Task,
     make_tasks,
@@ -37,6 +37,7 @@ from agent.evaluation.schedulers import scheduler
 from agent.evaluation.table3 import chart, conditions, markdown
 from agent.policy.checkpoint import CheckpointError, git_commit
 from agent.policy.policies import policy_provenance
+from agent.policy.registry import SUMO_POLICIES
 from agent.sumo.config import RunnerConfig, SumoMode
 from agent.sumo.network import choose_route, load_network, parse_route_option
 from agent.sumo.runner import display_available
@@ -106,7 +107,7 @@ def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
         help="X-API-Key for --service (default: $FREEWAY_API_KEY, which keeps it out of ps)",
     )
     p.add_argument(
-        "--max-attempts", type=int_at_least(1), default=3, help="tries per episode when SUMO dies"
+        "--max-attempts", type=int_at_least(1), default=MAX_ATTEMPTS, help="tries per episode when SUMO dies"
     )
     add_sumo_options(p)
 

@@ -7,3 +7,8 @@ that is gone): the command line turns it into exit code 2 and its message, never
 
 class UsageError(Exception):
     """Bad input found after parsing: exit code 2 with a message naming what is wrong."""
+
+
+class IncompleteRun(Exception):
+    """A run that did less than asked (episodes failed every attempt; what finished is kept):
+    the command line turns it into exit code 1 and its message."""

@@ -14,8 +14,27 @@ import numpy as np
 from agent.contract.blame import CollisionClass
 from agent.contract.config import DrivingConfig
 
+@dataclass
+class EpisodeMetrics:
+    """The contract's metrics of one finished episode, as every results file names them: what
+    :meth:`EpisodeStats.metrics` measures and every episode record
+    (:class:`agent.evaluation.results.EpisodeRecord`) is made of; ``ret`` is the return."""
+
+    steps: int
+    collisions: int
+    lane_changes: int
+    desired_speed_pct: float
+    mean_speed_mps: float
+    ret: float
+
+    @classmethod
+    def metrics_of(cls, m: dict[str, Any]) -> dict[str, Any]:
+        """These metrics of a measured episode (:meth:`EpisodeStats.metrics`), typed."""
+        return {f.name: f.type(m[f.name]) for f in fields(cls)}
+
+
 #: The metrics of one episode, as every results file names them.
-METRICS = ("steps", "collisions", "lane_changes", "desired_speed_pct", "mean_speed_mps", "ret")
+METRICS = tuple(f.name for f in fields(EpisodeMetrics))
 
 
 @dataclass
@@ -105,3 +124,12 @@ def _class_name(code: Any) -> Any:
     if np.ndim(code):
         return np.array([_class_name(c) for c in code], dtype=object)
     return _CLASSES[int(code) - 1].value if code else None
+
+
+def per_km(collisions: float, lane_changes: float, km: float) -> dict[str, float | None]:
+    """Collisions and lane changes per km of route driven (None: nothing driven), as an
+    episode's record and a summary row both give them."""
+    return {
+        "collisions_per_km": collisions / km if km > 0 else None,
+        "lane_changes_per_km": lane_changes / km if km > 0 else None,
+    }

@@ -1,13 +1,18 @@
-"""Batches of SUMO episodes on worker processes, appended episode by episode by the parent.
+"""The one episode pipeline: any condition's episodes, ours or SUMO's, on a scheduler's workers.
 
-Why processes: libsumo holds one simulation per process, and two cores run two SUMOs. Each
-worker keeps one SUMO and reloads it per episode. The workers run on a scheduler
-(:mod:`agent.evaluation.schedulers`): local processes by default, Ray actors with ``--ray``; the
-same loop drives both. The parent hands out one task at a time, so it always knows which episode
-a worker holds: if the worker (and its in-process SUMO) dies, the episode is retried on a fresh
-worker, up to ``max_attempts`` times, and every failure is recorded in ``failures.jsonl``. A SUMO
-that dies inside a live worker (traci mode) is restarted there. Results go to ``episodes.jsonl``
-as they arrive (append-only, fsync'd), so ``--resume`` skips exactly the finished episodes.
+Every command that runs episodes (``evaluate``, ``table1``/``table2``, ``scenario``, ``table3``)
+hands :func:`run_batch` its :class:`Task` list. Each worker (:class:`Worker`) holds the
+policies by name and, once it is given a SUMO episode, one SUMO that it keeps between episodes
+and cells (:class:`agent.evaluation.sumo_site.SumoSite`: libsumo holds one simulation per
+process, and two cores run two SUMOs). The workers run on a scheduler
+(:mod:`agent.evaluation.schedulers`): local processes, Ray actors with ``--ray``, or this
+process (:class:`InProcess`, the tables' default); the same loop drives all three.
+
+The one retry rule: a task whose worker (and its in-process SUMO) dies, or whose SUMO dies, is
+tried again, up to ``max_attempts`` times; a task that fails every attempt is recorded in
+``failures.jsonl`` and the run carries on, and the command exits 1 at the end naming what is
+missing. Results go to ``episodes.jsonl`` as they arrive (append-only, fsync'd), so ``--resume``
+skips exactly the finished episodes; the parent writes every trajectory file.
 """
 
 import json
@@ -18,63 +23,83 @@ import traceback
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from agent.contract import DrivingConfig
 from agent.contract.errors import UsageError
 from agent.contract.streams import Stream
-from agent.evaluation.conditions import SUMO_DRIVERS, SumoCondition, single_env, sumo_driver
+from agent.evaluation.conditions import Condition, SumoCondition
 from agent.evaluation.results import (
     EpisodeRecord,
     ResultsDir,
     episode_key,
     episode_record,
+    record_key,
     trajectory_file,
 )
 from agent.evaluation.rollout import rollout
-from agent.evaluation.schedulers import LocalPool, Outcome, Scheduler, drain
-from agent.policy.policies import KeepPolicy, Policy, policy_provenance
-from agent.policy.registry import DEFAULT_SUMO_MODEL, MODEL_POLICIES, make_policy
-from agent.sumo.bridge import SumoEpisode
-from agent.sumo.config import EgoDriver, RunnerConfig, SumoConfig, SumoMode
-from agent.sumo.env import SumoEnv
-from agent.sumo.runner import SumoError, SumoRunner
-from agent.sumo.scenario import DEFAULT_NET, ScenarioFiles, write_variant
+from agent.evaluation.schedulers import LocalPool, Outcome, Scheduler, Workers, drain
+from agent.policy.policies import Policy, policy_provenance
+from agent.policy.registry import DEFAULT_SUMO_MODEL, POLICIES, make_policy
+from agent.sumo.config import RunnerConfig, SumoConfig
+from agent.sumo.scenario import DEFAULT_NET
 
-#: Policies of the SUMO commands.
-SUMO_POLICIES = (*MODEL_POLICIES, *SUMO_DRIVERS)
+if TYPE_CHECKING:
+    from agent.evaluation.sumo_site import SumoSite
+
+#: Tries of a task before the run records it as failed and carries on.
+MAX_ATTEMPTS = 3
 
 
 @dataclass(frozen=True)
 class Task:
-    """One episode of a batch: a policy on episode ``index`` of ``seed`` under ``condition``."""
+    """Episodes ``index .. index + n - 1`` of ``seed`` under ``condition`` for one policy, in one
+    env (``n`` scenarios side by side in ours; always one in SUMO). Those of the cell's first
+    ``tracked`` episodes record their trajectories."""
 
     policy: str
-    condition: SumoCondition
+    condition: Condition
     index: int
     seed: int
+    n: int = 1
+    tracked: int = 0
 
     @property
     def episode_id(self) -> str:
-        return self.condition.episode_id(self.policy, self.seed, self.index)
+        """The episode's id, or the first and last ids of a task of several."""
+        first = self.condition.episode_id(self.policy, self.seed, self.index)
+        if self.n == 1:
+            return first
+        return f"{first}..{self.condition.episode_id(self.policy, self.seed, self.index + self.n - 1)}"
+
+    def keys(self) -> list[tuple[str, str, str]]:
+        """The keys its episodes' records will have (:func:`~agent.evaluation.results.record_key`)."""
+        return [
+            episode_key(self.policy, self.condition, self.seed, i)
+            for i in range(self.index, self.index + self.n)
+        ]
 
     def key(self) -> tuple[str, str, str]:
-        return episode_key(self.policy, self.condition, self.seed, self.index)
+        """The key of a one-episode task's record."""
+        if self.n != 1:
+            raise ValueError(f"{self.episode_id} is {self.n} episodes: use keys()")
+        return self.keys()[0]
 
 
 @dataclass(frozen=True)
 class BatchConfig:
     """What every worker needs to run any task of a batch."""
 
-    out: Path
+    #: The results folder; None: nothing is written, the records are returned.
+    out: Path | None
     net_file: Path = DEFAULT_NET
     model: Path | None = None
     runner: RunnerConfig = field(default_factory=RunnerConfig)
     trajectories: bool = False
     sumo: SumoConfig = field(default_factory=SumoConfig)
     driving: DrivingConfig = field(default_factory=DrivingConfig)
-    #: Attempts per episode (a SUMO or worker death costs one).
-    max_attempts: int = 3
+    #: Attempts per task (a SUMO or worker death costs one).
+    max_attempts: int = MAX_ATTEMPTS
     #: ``--service URL``: the rl policy's actions come from the HTTP service
     #: (:class:`agent.policy.remote.ServicePolicy`, built by :func:`make_action_source`).
     service_url: str | None = None
@@ -90,33 +115,30 @@ class BatchConfig:
 
 
 def make_action_source(policy: str, cfg: BatchConfig) -> Policy:
-    """The policy that acts: the model in-process or over HTTP (``cfg.service_url``); for
-    SUMO's own drivers keep, which their env ignores."""
-    if policy in SUMO_DRIVERS:
-        return KeepPolicy(name=policy)
-    if cfg.service_url is not None:
-        from agent.policy.remote import ServicePolicy
-
-        return ServicePolicy(cfg.service_url, api_key=cfg.service_api_key, name=policy)
-    return make_policy(policy, cfg.model or DEFAULT_SUMO_MODEL)
-
-
-def conditions_config(cfg: BatchConfig, cond: SumoCondition) -> SumoConfig:
-    traffic = replace(cfg.sumo.traffic, slow_speed_mps=cond.slow_speed_mps, sigma=cond.sigma)
-    return replace(cfg.sumo, traffic=traffic, net_file=cfg.net_file)
+    """The policy that acts, by name (:data:`agent.policy.registry.POLICIES`): the model
+    in-process or over HTTP (``cfg.service_url``); SUMO's own drivers' actions are ignored."""
+    return make_policy(
+        policy,
+        cfg.model or DEFAULT_SUMO_MODEL,
+        service_url=cfg.service_url,
+        service_api_key=cfg.service_api_key,
+    )
 
 
 def preload_sources(policies: Sequence[str], cfg: BatchConfig) -> dict[str, Policy]:
     """The in-process models the workers act with, loaded once by the parent (a bad checkpoint
     fails here, not in every worker) and handed to each worker (Ray: through its object store).
-    The service's client and SUMO's drivers are made in each worker."""
+    The service's client and the policies without weights are made in each worker."""
     if cfg.service_url is not None:
         return {}
-    return {p: make_action_source(p, cfg) for p in dict.fromkeys(policies) if p in MODEL_POLICIES}
+    learned = [p for p in dict.fromkeys(policies) if p in POLICIES and POLICIES[p].learned]
+    return {p: make_action_source(p, cfg) for p in learned}
 
 
 class Worker:
-    """Runs tasks on one reused SUMO; restarts it when it dies. Lives in a worker process."""
+    """Runs tasks, any condition's, with the policies by name; keeps one SUMO (made when its
+    first SUMO task comes) and restarts it when it dies. Lives in a worker process, or in this
+    one (:class:`InProcess`)."""
 
     def __init__(
         self,
@@ -125,30 +147,18 @@ class Worker:
         sources: dict[str, Policy] | None = None,
     ):
         self.cfg = cfg
-        #: Scenario files; under the batch's ``scratch``, which the parent removes even when
-        #: this process is killed before :meth:`close` (made here on a cluster's other nodes).
-        #: A SUMO that sees only a shared folder (attach mode) reads them there: the batch's
-        #: scratch is in it then.
-        if scratch is not None:
-            scratch.mkdir(parents=True, exist_ok=True)
-        where = scratch if scratch is not None else cfg.runner.shared_dir
-        self.tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-", dir=where))
-        self.runner = SumoRunner(cfg.runner)
-        self.files: dict[SumoCondition, ScenarioFiles] = {}
-        self.sources: dict[str, Any] = dict(sources or {})
-        self._last_collision_file: Path | None = None
+        self.scratch = scratch
+        self.sources: dict[str, Policy] = dict(sources or {})
+        self._site: "SumoSite | None" = None
 
-    def _files(self, cond: SumoCondition) -> ScenarioFiles:
-        if cond not in self.files:
-            self.files[cond] = write_variant(
-                self.tmp,
-                conditions_config(self.cfg, cond),
-                self.cfg.driving,
-                route_edges=self.cfg.route_edges,
-                routes_file=self.cfg.routes_file,
-                self_contained=self.cfg.runner.shared_dir is not None,
-            )
-        return self.files[cond]
+    def _site_for(self, cond: Condition) -> "SumoSite | None":
+        if not isinstance(cond, SumoCondition):
+            return None
+        if self._site is None:
+            from agent.evaluation.sumo_site import SumoSite  # SUMO loads with a SUMO task
+
+            self._site = SumoSite(self.cfg, self.scratch)
+        return self._site
 
     def _source(self, policy: str) -> Policy:
         if policy not in self.sources:
@@ -168,86 +178,102 @@ class Worker:
 
     def run(self, task: Task, attempt: int) -> dict[str, Any]:
         """One task, retried here after a SUMO death; a dict the parent can pickle."""
+        from agent.sumo.runner import SumoError
+
         failures: list[str] = []
         while True:
             try:
                 return self._run_once(task, attempt, failures)
             except SumoError as exc:
                 failures.append(f"attempt {attempt}: {exc}")
-                self.runner.close()
-                self.runner = SumoRunner(self.cfg.runner)
+                if self._site is not None:
+                    self._site.restart()
                 if attempt >= self.cfg.max_attempts:
                     return {"task": task, "failed": failures}
                 attempt += 1
 
     def _run_once(self, task: Task, attempt: int, failures: list[str]) -> dict[str, Any]:
         cond = task.condition
-        episode = SumoEpisode(
-            self.runner,
-            self._files(cond),
-            EgoDriver(sumo_driver(task.policy)),
-            conditions_config(self.cfg, cond),
-            self.cfg.driving,
-            collision_dir=self._collision_dir(),
-        )
-        env = SumoEnv(
-            episode=episode,
-            record_trajectories=task.index + 1 if self.cfg.trajectories else 0,
-            episode_id=lambda seed, index: cond.episode_id(task.policy, seed, index),
-            stream=self.cfg.stream,
-        )
+        site = self._site_for(cond)
         source = self._source(task.policy)
-        (end,) = rollout(single_env(env), source, 1, task.seed, task.index)
-        self._prune_collision_file()
-        self._last_collision_file = episode.collision_file(task.episode_id)
+        tracked = max(task.tracked, task.index + task.n) if self.cfg.trajectories else task.tracked
+        env = cond.make_env(
+            task.n,
+            record_trajectories=tracked,
+            policy=task.policy,
+            stream=self.cfg.stream,
+            site=site,
+        )
+        try:
+            ends = rollout(env, source, task.n, task.seed, task.index)
+        finally:
+            env.close()
+        if site is not None:
+            site.ended(task.episode_id)
         extra = {
             "attempts": attempt,
             **policy_provenance(source),
             "stream": str(self.cfg.stream),
             **self.cfg.provenance,
         }
-        record = episode_record(end, task.policy, task.seed, cond, extra)
-        trajectory = None
-        if end.trajectory is not None:
-            trajectory = trajectory_file(record, end.trajectory, self.cfg.driving)
-        return {"task": task, "record": record, "trajectory": trajectory, "failures": failures}
-
-    def _collision_dir(self) -> Path:
-        """Where SUMO writes collision output: the results' ``collisions/``, or this worker's
-        folder in the shared one where SUMO sees only that (kept files are moved out)."""
-        if self.cfg.runner.shared_dir is None:
-            return self.cfg.out / "collisions"
-        return self.tmp / "collisions"
-
-    def _prune_collision_file(self, wait_s: float = 0.0) -> None:
-        """SUMO closes an episode's collision output on the next load: drop it if empty, else
-        keep it in the results' ``collisions/``. ``wait_s``: for the file's end after a close,
-        which an attached SUMO writes after it answered."""
-        p, self._last_collision_file = self._last_collision_file, None
-        if p is None or not p.exists():
-            return
-        deadline = time.monotonic() + wait_s
-        while not (text := p.read_text()).rstrip().endswith("</collisions>"):
-            if time.monotonic() >= deadline:
-                break
-            time.sleep(0.02)
-        kept = self.cfg.out / "collisions" / p.name
-        if "<collision " not in text:
-            p.unlink()
-        elif p != kept:
-            kept.parent.mkdir(parents=True, exist_ok=True)
-            shutil.move(p, kept)
+        records = [episode_record(end, task.policy, task.seed, cond, extra) for end in ends]
+        trajectories = [
+            None if end.trajectory is None else trajectory_file(r, end.trajectory, self.cfg.driving)
+            for end, r in zip(ends, records, strict=True)
+        ]
+        return {"task": task, "records": records, "trajectories": trajectories, "failures": failures}
 
     def close(self) -> None:
-        self.runner.close()
-        attached = self.cfg.runner.mode is SumoMode.ATTACH
-        self._prune_collision_file(wait_s=5.0 if attached else 0.0)
-        shutil.rmtree(self.tmp, ignore_errors=True)
+        if self._site is not None:
+            self._site.close()
+
+
+# -- in this process -------------------------------------------------------------------------
+class _Inline:
+    """One worker in this process, one job at a time: the :class:`Workers` of :class:`InProcess`."""
+
+    def __init__(self, worker: Worker):
+        self.worker = worker
+        self.job: Any = None
+
+    def idle(self) -> bool:
+        return self.job is None
+
+    def busy(self) -> int:
+        return int(self.job is not None)
+
+    def submit(self, job: Any) -> None:
+        self.job = job
+
+    def wait(self) -> list[Outcome]:
+        job, self.job = self.job, None
+        return [Outcome(job, self.worker.serve(job))]
+
+    def close(self) -> None:
+        self.worker.close()
+
+
+class InProcess:
+    """The scheduler of a run in this process: its one worker is built here, its policies are
+    the objects given (not copies), and nothing is pickled."""
+
+    workers: int = 1
+
+    def start(self, make: Callable[..., Worker], args: Sequence[Any], size: int) -> Workers:
+        return _Inline(make(*args))
+
+    def describe(self) -> str:
+        return "in-process"
+
+    def close(self) -> None:
+        pass
 
 
 # -- the parent ------------------------------------------------------------------------------
 @dataclass
 class BatchResult:
+    """This run's finished records, every failure logged, the episodes ``--resume`` skipped."""
+
     records: list[EpisodeRecord]
     failures: list[dict]
     skipped: int
@@ -261,17 +287,23 @@ def run_batch(
     resume: bool = False,
     on_episode: Callable[[EpisodeRecord | None], None] | None = None,
     scheduler: Scheduler | None = None,
+    policies: dict[str, Policy] | None = None,
 ) -> BatchResult:
     """Run every task not yet in ``cfg.out/episodes.jsonl`` (with ``resume``) on ``workers``
-    workers of ``scheduler`` (default: a :class:`LocalPool`, processes on this machine)."""
-    results = ResultsDir(cfg.out)
-    if resume:
+    workers of ``scheduler`` (default: a :class:`LocalPool`, processes on this machine).
+
+    ``policies``: the policies to act with, by name (default: each built by name once, in the
+    parent for the trained ones, :func:`preload_sources`). ``on_episode`` sees every finished
+    episode's record, and None for each episode of a task that failed every attempt.
+    """
+    results = None if cfg.out is None else ResultsDir(cfg.out)
+    done: set[tuple[str, str, str]] = set()
+    if results is not None and resume:
         done = results.done_keys()
-    else:
+    elif results is not None:
         results.start_fresh()
-        (cfg.out / "failures.jsonl").unlink(missing_ok=True)
-        done = set()
-    todo = [t for t in tasks if t.key() not in done]
+        (results.out / "failures.jsonl").unlink(missing_ok=True)
+    todo = [t for t in tasks if not set(t.keys()) <= done]
     queue: list[tuple[Task, int]] = [(t, 1) for t in todo]
     queue.reverse()  # pop() from the end keeps the task order
     new: list[EpisodeRecord] = []
@@ -282,27 +314,25 @@ def run_batch(
 
     def log_failure(entry: dict) -> None:
         failures.append(entry)
-        with (cfg.out / "failures.jsonl").open("a") as fh:
-            fh.write(json.dumps(entry) + "\n")
+        if results is not None:
+            with (results.out / "failures.jsonl").open("a") as fh:
+                fh.write(json.dumps(entry) + "\n")
 
     def fail(slot_task: Task, attempt: int, why: list[str]) -> None:
+        retried = attempt < cfg.max_attempts
         log_failure(
-            {
-                "episode": slot_task.episode_id,
-                "attempt": attempt,
-                "errors": why,
-                "retried": attempt < cfg.max_attempts,
-            }
+            {"episode": slot_task.episode_id, "attempt": attempt, "errors": why, "retried": retried}
         )
-        if attempt < cfg.max_attempts:
+        if retried:
             queue.append((slot_task, attempt + 1))
         elif on_episode is not None:
-            on_episode(None)
+            for _ in range(slot_task.n):
+                on_episode(None)
 
     def handle(outcome: Outcome) -> None:
         nonlocal stop
         task, attempt = outcome.job
-        if outcome.died:  # the worker died with its SUMO: retry on a fresh one
+        if outcome.died:  # the worker died (with its SUMO): retry on a fresh one
             fail(task, attempt, [outcome.error])
             return
         msg = outcome.result
@@ -315,22 +345,30 @@ def run_batch(
             return
         for f in msg["failures"]:
             log_failure({"episode": task.episode_id, "errors": [f], "retried": True})
-        record: EpisodeRecord = msg["record"]
-        if msg["trajectory"] is not None:
-            path = results.trajectory_path(task.episode_id)
-            path.write_text(json.dumps(msg["trajectory"]))
-        results.append([record])
-        new.append(record)
+        finished = [
+            (r, t)
+            for r, t in zip(msg["records"], msg["trajectories"], strict=True)
+            if record_key(r) not in done
+        ]
+        if results is not None:
+            for record, trajectory in finished:
+                if trajectory is not None:
+                    results.trajectory_path(record.episode).write_text(json.dumps(trajectory))
+            results.append([r for r, _ in finished])
+        new.extend(r for r, _ in finished)
         if on_episode is not None:
-            on_episode(record)
+            for record, _ in finished:
+                on_episode(record)
 
     pool = None
     try:
         if queue:
-            sources = preload_sources([t.policy for t in todo], cfg)
+            if policies is None:
+                policies = preload_sources([t.policy for t in todo], cfg)
             size = max(1, min(workers, len(queue)))
             # Absolute: a cluster's workers write collisions from another working directory.
-            shared = (replace(cfg, out=cfg.out.resolve()), scratch, sources)
+            out = None if cfg.out is None else cfg.out.resolve()
+            shared = (replace(cfg, out=out), scratch, policies)
             pool = (scheduler or LocalPool(workers)).start(Worker, shared, size)
             drain(pool, queue, handle)
         if stop is not None:
@@ -342,7 +380,8 @@ def run_batch(
         if pool is not None:
             pool.close()
         shutil.rmtree(scratch, ignore_errors=True)
-    return BatchResult(new, failures, len(tasks) - len(todo), time.perf_counter() - t0)
+    skipped = sum(t.n for t in tasks) - sum(t.n for t in todo)
+    return BatchResult(new, failures, skipped, time.perf_counter() - t0)
 
 
 def write_summary(
@@ -353,10 +392,32 @@ def write_summary(
     extra: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """``summary.json`` of the batch's finished episodes, rows in task order."""
-    return results.write_summary(seed, command, extra, order=[t.key() for t in tasks])
+    return results.write_summary(seed, command, extra, order=[k for t in tasks for k in t.keys()])
 
 
 def make_tasks(
-    policies: Sequence[str], conditions: Sequence[SumoCondition], episodes: int, seed: int
+    policies: Sequence[str],
+    conditions: Sequence[Condition],
+    episodes: int,
+    seed: int,
+    trajectories: bool | int = False,
+    workers: int | None = None,
+    chunk: int = 256,
 ) -> list[Task]:
-    return [Task(p, c, i, seed) for c in conditions for p in policies for i in range(episodes)]
+    """Every (condition, policy) cell's ``episodes`` as tasks, cell after cell, each cell's in
+    episode order. A SUMO cell's tasks are one episode each (a SUMO that dies costs one); ours
+    are ``chunk`` scenarios side by side, and with ``workers`` small enough that each gets a
+    share. ``trajectories``: True records every episode's trajectory, an integer each cell's
+    first n."""
+    tracked = episodes if trajectories is True else int(trajectories)
+    tasks = []
+    for cond in conditions:
+        span = 1 if cond.max_envs == 1 else min(chunk, cond.max_envs, episodes)
+        if workers is not None and cond.max_envs > 1:
+            span = min(span, -(-episodes // max(workers, 1)))
+        for p in policies:
+            tasks += [
+                Task(p, cond, i, seed, min(span, episodes - i), tracked)
+                for i in range(0, episodes, span)
+            ]
+    return tasks

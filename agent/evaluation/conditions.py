@@ -6,13 +6,19 @@ unique within an output folder: the same (seed, index) is the same traffic for e
 """
 
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import gymnasium as gym
 from gymnasium.vector import AutoresetMode, SyncVectorEnv
 
 from agent.contract.streams import Stream
+from agent.policy.registry import POLICIES
 from agent.sim.env import FreewayVectorEnv
+from agent.sumo.config import EgoDriver, SumoConfig
+
+if TYPE_CHECKING:
+    from agent.evaluation.sumo_site import SumoSite
 
 #: The network of ``SumoCondition.net`` when none is given (our freeway).
 DEFAULT_NET_NAME = "freeway.net.xml"
@@ -37,9 +43,11 @@ class Condition:
         record_trajectories: int = 0,
         policy: str = "rl",
         stream: Stream = Stream.EVALUATE,
+        site: "SumoSite | None" = None,
     ) -> gym.vector.VectorEnv:
         """The env of this cell: ``num_envs`` scenarios at once of ``stream``, driven by
-        ``policy`` (SUMO's own drivers for its baselines)."""
+        ``policy`` (SUMO's own drivers for its baselines); ``site``: a worker's SUMO that a
+        SUMO condition runs on (:class:`agent.evaluation.sumo_site.SumoSite`)."""
         raise NotImplementedError
 
 
@@ -64,6 +72,7 @@ class FreewayCondition(Condition):
         record_trajectories: int = 0,
         policy: str = "rl",
         stream: Stream = Stream.EVALUATE,
+        site: "SumoSite | None" = None,
     ) -> FreewayVectorEnv:
         return FreewayVectorEnv(
             num_envs,
@@ -89,36 +98,43 @@ class SumoCondition(Condition):
         stem = self.net.removesuffix(".xml").removesuffix(".net")
         return f"{policy}-{stem}-s{seed}-v{self.slow_speed_mps:g}-g{self.sigma:g}-e{index:04d}"
 
+    def sumo_config(self, base: SumoConfig, net_file: Path | None = None) -> SumoConfig:
+        """``base`` with this cell's traffic (on ``net_file``, if given): the one place a
+        condition becomes SUMO's settings."""
+        return base.for_condition(self.slow_speed_mps, self.sigma, net_file)
+
     def make_env(
         self,
         num_envs: int = 1,
         record_trajectories: int = 0,
         policy: str = "rl",
         stream: Stream = Stream.EVALUATE,
+        site: "SumoSite | None" = None,
     ) -> gym.vector.VectorEnv:
-        """One SUMO on our freeway (libsumo allows one a process), SUMO's own driver for the
-        baseline policies; see :func:`single_env`."""
+        """One SUMO episode at a time: on ``site`` (a worker's SUMO, any network it was given),
+        else on a SUMO of its own on our freeway; SUMO's own driver for the baselines."""
+        if num_envs != 1:
+            raise ValueError("a SUMO condition runs one SUMO episode at a time (num_envs=1)")
+        if site is not None:
+            return site.env(self, policy, record_trajectories, stream)
         from agent.sumo.env import SumoEnv  # SUMO loads only when a SUMO condition runs
 
-        if num_envs != 1 or self.net != DEFAULT_NET_NAME:
-            raise ValueError("make_env runs one SUMO on our freeway; batches run other networks")
+        if self.net != DEFAULT_NET_NAME:
+            raise ValueError(f"{self.net}: only a worker's SumoSite knows where other networks are")
         env = SumoEnv(
             self.slow_speed_mps,
             self.sigma,
-            driver=sumo_driver(policy),
+            driver=ego_driver(policy).value,
             record_trajectories=record_trajectories,
             stream=stream,
         )
         return single_env(env)
 
 
-#: Policies whose ego SUMO drives itself (the bridge only measures): Table 3's baselines.
-SUMO_DRIVERS = ("sumo-default", "sumo-manual")
-
-
-def sumo_driver(policy: str) -> str:
+def ego_driver(policy: str) -> EgoDriver:
     """Who drives the ego in SUMO for ``policy``: SUMO itself for its baselines, else the policy."""
-    return policy if policy in SUMO_DRIVERS else "policy"
+    kind = POLICIES.get(policy)
+    return EgoDriver(policy) if kind is not None and kind.sumo_drives else EgoDriver.POLICY
 
 
 def single_env(env: gym.Env) -> gym.vector.VectorEnv:

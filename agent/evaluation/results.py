@@ -9,7 +9,7 @@ import math
 import os
 import shutil
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from statistics import NormalDist
 from typing import Any
@@ -18,34 +18,30 @@ import numpy as np
 
 from agent.contract import DrivingConfig
 from agent.contract.errors import UsageError
-from agent.contract.stats import METRICS
+from agent.contract.stats import METRICS, EpisodeMetrics, per_km
 from agent.contract.streams import Stream
 from agent.evaluation.conditions import Condition
 from agent.evaluation.rollout import EpisodeEnd
 from agent.policy.policies import Policy, policy_provenance
 
 
-@dataclass
-class EpisodeRecord:
-    """The metrics of one episode; ``return`` is the total reward."""
+@dataclass(kw_only=True)
+class EpisodeRecord(EpisodeMetrics):
+    """One episode of a results folder: which (policy, condition, seed, episode id), its
+    metrics (:class:`~agent.contract.stats.EpisodeMetrics`), and what its env and run add."""
 
     episode: str
     seed: int
     policy: str
     condition: dict[str, Any]
-    steps: int
-    collisions: int
-    lane_changes: int
-    desired_speed_pct: float
-    mean_speed_mps: float
-    ret: float
     extra: dict[str, Any] = field(default_factory=dict)
 
     def to_json(self) -> dict[str, Any]:
-        d = asdict(self)
+        """The identity first, the metrics (``ret`` as ``return``), then the extras."""
+        d = {k: getattr(self, k) for k in ("episode", "seed", "policy", "condition")}
+        d.update({k: getattr(self, k) for k in METRICS})
         d["return"] = d.pop("ret")
-        d.update(d.pop("extra"))
-        return d
+        return {**d, **self.extra}
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> "EpisodeRecord":
@@ -87,12 +83,7 @@ def episode_record(
         seed=seed,
         policy=policy,
         condition=condition.as_dict(),
-        steps=int(m["steps"]),
-        collisions=int(m["collisions"]),
-        lane_changes=int(m["lane_changes"]),
-        desired_speed_pct=float(m["desired_speed_pct"]),
-        mean_speed_mps=float(m["mean_speed_mps"]),
-        ret=float(m["ret"]),
+        **EpisodeMetrics.metrics_of(m),
         extra={**extras, **(extra or {})},
     )
 
@@ -207,13 +198,7 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
         rows[-1].update(_provenance(recs))
         if all("distance_km" in r.extra for r in recs):  # SUMO: per km of route driven
             km = sum(float(r.extra["distance_km"]) for r in recs)
-            rows[-1].update(
-                {
-                    "km": km,
-                    "collisions_per_km": collisions / km if km > 0 else None,
-                    "lane_changes_per_km": lane_changes / km if km > 0 else None,
-                }
-            )
+            rows[-1].update({"km": km, **per_km(collisions, lane_changes, km)})
     return rows
 
 

@@ -10,6 +10,8 @@ from pathlib import Path
 
 from tqdm import tqdm
 
+from agent.contract.errors import IncompleteRun
+from agent.contract.policies import PolicyName
 from agent.evaluation.conditions import FreewayCondition
 from agent.evaluation.evaluate import cell_keys, run_cells
 from agent.evaluation.paper import TABLE1, TABLE2
@@ -63,14 +65,21 @@ def run_table(
     provenance = {"commit": git_commit(), "command": command}
     cells = [(policy, cond) for cond in spec.conditions for policy in policies]
     each = {"results": results, "trajectories": 1, "provenance": provenance}
+    incomplete: list[IncompleteRun] = []
     with tqdm(total=len(cells) * episodes, desc=spec.name, unit="ep") as bar:
         if scheduler is None:  # cell by cell, the bar naming the one running
             for policy, cond in cells:
                 bar.set_postfix_str(f"{policy.name} {cond.as_dict()}")
-                run_cells([(policy, cond)], episodes, seed, on_episodes=bar.update, **each)
-        else:  # every cell's chunks on one start of the workers
+                try:
+                    run_cells([(policy, cond)], episodes, seed, on_episodes=bar.update, **each)
+                except IncompleteRun as exc:  # recorded; the other cells still run
+                    incomplete.append(exc)
+        else:  # every cell's tasks on one start of the workers
             bar.set_postfix_str(f"{len(cells)} cells on {scheduler.workers} workers")
-            run_cells(cells, episodes, seed, on_episodes=bar.update, scheduler=scheduler, **each)
+            try:
+                run_cells(cells, episodes, seed, on_episodes=bar.update, scheduler=scheduler, **each)
+            except IncompleteRun as exc:
+                incomplete.append(exc)
     order = cell_keys(cells, episodes, seed)
     summary = results.write_summary(seed, command, {"table": spec.name}, order=order)
     plots = {}
@@ -87,6 +96,8 @@ def run_table(
     md = spec.render(summary["rows"], plots)
     md += f"\n![chart]({chart.name})\n\nProduced by `{command}` (seed {seed}).\n"
     (out / "table.md").write_text(md)
+    if incomplete:  # the table holds what finished; the run still did less than asked
+        raise IncompleteRun("; ".join(str(e) for e in incomplete))
     return summary
 
 
@@ -180,7 +191,7 @@ def render_table2(rows: list[dict], plots: dict[str, str]) -> str:
 TABLE1_SPEC = TableSpec(
     name="table1",
     conditions=tuple(FreewayCondition(i) for i in ENTRY_INTERVALS_S),
-    default_policies=("rl", "rl-shield", "dp"),
+    default_policies=(PolicyName.RL, PolicyName.RL_SHIELD, PolicyName.DP),
     render=render_table1,
     chart_metrics=(
         COLLISION_RATE,
@@ -194,7 +205,7 @@ TABLE1_SPEC = TableSpec(
 TABLE2_SPEC = TableSpec(
     name="table2",
     conditions=tuple(FreewayCondition(i, n) for i in ENTRY_INTERVALS_S for n in NOISES),
-    default_policies=("rl", "rl-shield"),
+    default_policies=(PolicyName.RL, PolicyName.RL_SHIELD),
     render=render_table2,
     chart_metrics=(COLLISION_RATE,),
     chart_title="Table 2: collisions under position errors",

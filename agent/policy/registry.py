@@ -2,9 +2,12 @@
 models by name, as the service serves them (torch-free: the service reads this table)."""
 
 import re
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 from agent.contract.errors import UsageError
+from agent.contract.policies import PolicyName
 from agent.policy.policies import KeepPolicy, Policy, QPolicy
 from agent.policy.shield import ShieldConfig, ShieldedPolicy
 from agent.policy.weights import CheckpointError
@@ -26,10 +29,94 @@ DEFAULT_SUMO_MODEL = SHIPPED_MODELS[SUMO_MODEL_NAME]
 #: What a model's name may be: it is a URL path segment (``/v2/models/NAME``) and a query value.
 MODEL_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,63}")
 
+@dataclass(frozen=True)
+class PolicyOptions:
+    """What building a policy may need: its weights, its supervisor's settings, or the service
+    that acts for it (``--service``: the model's actions come over HTTP, the supervisor's too)."""
+
+    model: str | Path = DEFAULT_MODEL
+    shield: ShieldConfig | None = None
+    service_url: str | None = None
+    service_api_key: str | None = None
+
+
+@dataclass(frozen=True)
+class PolicyKind:
+    """One policy: where it runs, whether it acts with a trained model, how it is built."""
+
+    name: PolicyName
+    #: The simulators it runs on ("freeway": ours, "sumo").
+    runs_on: frozenset[str]
+    #: It acts with a trained model (``--model``, ``--service``).
+    learned: bool
+    build: Callable[[PolicyOptions], Policy]
+    #: SUMO's own driver drives the ego (the bridge only measures; the actions are ignored).
+    sumo_drives: bool = False
+
+
+def _dp(_: PolicyOptions) -> Policy:
+    from agent.sim.dp import DPPolicy  # numba compiles on first use; only load it when asked
+
+    return DPPolicy()
+
+
+def _learned(name: PolicyName) -> Callable[[PolicyOptions], Policy]:
+    def build(opts: PolicyOptions) -> Policy:
+        if opts.service_url is not None:
+            from agent.policy.remote import ServicePolicy  # the client, only when asked
+
+            return ServicePolicy(opts.service_url, api_key=opts.service_api_key, name=name)
+        try:
+            q = QPolicy.from_checkpoint(model_path(opts.model))
+        except CheckpointError as exc:
+            raise UsageError(str(exc)) from None
+        return q if name is PolicyName.RL else ShieldedPolicy(q, opts.shield or ShieldConfig())
+
+    return build
+
+
+_BOTH, _OURS, _SUMO = frozenset({"freeway", "sumo"}), frozenset({"freeway"}), frozenset({"sumo"})
+#: Every policy, by name: adding one means adding it here (and its name to
+#: :class:`~agent.contract.policies.PolicyName`).
+POLICIES: dict[str, PolicyKind] = {
+    kind.name: kind
+    for kind in (
+        PolicyKind(PolicyName.RL, _BOTH, True, _learned(PolicyName.RL)),
+        PolicyKind(PolicyName.RL_SHIELD, _BOTH, True, _learned(PolicyName.RL_SHIELD)),
+        PolicyKind(PolicyName.DP, _OURS, False, _dp),
+        PolicyKind(PolicyName.KEEP, _OURS, False, lambda _: KeepPolicy()),
+        *(
+            PolicyKind(n, _SUMO, False, lambda _, n=n: KeepPolicy(name=n), sumo_drives=True)
+            for n in (PolicyName.SUMO_DEFAULT, PolicyName.SUMO_MANUAL)
+        ),
+    )
+}
+
+
+def policy_names(runs_on: str | None = None, learned: bool | None = None) -> tuple[str, ...]:
+    """The names of the policies that run on ``runs_on`` (and are, or are not, ``learned``), in
+    :data:`POLICIES`' order: what a command offers as choices."""
+    return tuple(
+        name
+        for name, kind in POLICIES.items()
+        if (runs_on is None or runs_on in kind.runs_on)
+        and (learned is None or kind.learned == learned)
+    )
+
+
 #: Policies that act with a trained model: the network alone, and under its supervisor.
-MODEL_POLICIES = ("rl", "rl-shield")
-#: Policies that run on our simulator.
-FREEWAY_POLICIES = (*MODEL_POLICIES, "dp", "keep")
+MODEL_POLICIES = policy_names(learned=True)
+#: Policies that run on our simulator, and on SUMO.
+FREEWAY_POLICIES = policy_names("freeway")
+SUMO_POLICIES = policy_names("sumo")
+
+
+def policy_kind(name: str) -> PolicyKind:
+    """A policy by name; an unknown name is a :class:`UsageError` listing the known ones."""
+    try:
+        return POLICIES[name]
+    except KeyError:
+        raise UsageError(f"unknown policy {name!r}; choose from {', '.join(POLICIES)}") from None
 
 
 def model_path(model: str | Path) -> Path:
@@ -49,21 +136,14 @@ def model_name(path: str | Path) -> str:
 
 
 def make_policy(
-    name: str, model: str | Path = DEFAULT_MODEL, shield: ShieldConfig | None = None
+    name: str,
+    model: str | Path = DEFAULT_MODEL,
+    shield: ShieldConfig | None = None,
+    service_url: str | None = None,
+    service_api_key: str | None = None,
 ) -> Policy:
-    """Build a policy; a bad checkpoint becomes a :class:`UsageError` (exit code 2). ``model``
-    may be a shipped model's name (:data:`SHIPPED_MODELS`); ``shield`` sets ``rl-shield``'s
-    supervisor (:mod:`agent.policy.shield`)."""
-    if name == "keep":
-        return KeepPolicy()
-    if name == "dp":
-        from agent.sim.dp import DPPolicy  # numba compiles on first use; only load it when asked
-
-        return DPPolicy()
-    if name in MODEL_POLICIES:
-        try:
-            q = QPolicy.from_checkpoint(model_path(model))
-        except CheckpointError as exc:
-            raise UsageError(str(exc)) from None
-        return q if name == "rl" else ShieldedPolicy(q, shield or ShieldConfig())
-    raise UsageError(f"unknown policy {name!r}; choose from {', '.join(FREEWAY_POLICIES)}")
+    """Build a policy by name; a bad checkpoint becomes a :class:`UsageError` (exit code 2).
+    ``model`` may be a shipped model's name (:data:`SHIPPED_MODELS`); ``shield`` sets
+    ``rl-shield``'s supervisor (:mod:`agent.policy.shield`); ``service_url``: a learned policy's
+    actions come from the HTTP service (:class:`agent.policy.remote.ServicePolicy`)."""
+    return policy_kind(name).build(PolicyOptions(model, shield, service_url, service_api_key))

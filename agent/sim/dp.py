@@ -15,6 +15,7 @@ import numba
 import numpy as np
 
 from agent.contract import ACCELERATION_MPS2, LANE_DELTA, DrivingConfig, crash_penalty
+from agent.contract.policies import PolicyName
 from agent.contract.collision import step_range
 from agent.sim.scenario import Scenario, TrafficConfig
 
@@ -293,7 +294,7 @@ class DPPolicy:
     releases the GIL).
     """
 
-    name = "dp"
+    name = PolicyName.DP
 
     def __init__(
         self,

@@ -32,7 +32,7 @@ from agent.contract.actions import (
 from agent.contract.blame import RSS, Blame, CollisionScene, classify
 from agent.contract.feasible import SPEED_SLACK_MPS, applied_actions, feasible_mask
 from agent.contract.grid import VehicleView
-from agent.contract.stats import EpisodeStats, kind_code
+from agent.contract.stats import EpisodeStats, kind_code, per_km
 from agent.contract.streams import Stream, seed_sequence
 from agent.sumo.config import EgoDriver, SumoConfig
 from agent.sumo.network import GRID_EGO_LANE, GRID_LANES, lane_change_target_ok, road_mask
@@ -95,8 +95,7 @@ class SumoEpisodeEnd:
             "collided_with": list(self.collided_with),
             "end": self.end,
             "distance_km": round(km, 6),
-            "collisions_per_km": collisions / km if km > 0 else None,
-            "lane_changes_per_km": lane_changes / km if km > 0 else None,
+            **per_km(collisions, lane_changes, km),
             "speeding_s": self.speeding_s,
             "collision_entered": self.blame.entered if self.blame else None,
         }
@@ -184,12 +183,11 @@ class SumoEpisode:
         )
         for _ in range(int(round(t.warmup_s / self.dt))):
             self.runner.step()
-        type_key = "policy" if self.driver is EgoDriver.POLICY else self.driver.value
         lane = f.entry_lanes[spec.ego_lane % len(f.entry_lanes)]
         if f.ego_route_id != ROUTE_ID:  # the user's routes file: the ego's route comes from us
             self.runner.add_route(f.ego_route_id, self.route.edges)
         speed = min(t.ego_depart_speed_mps, f.entry_speed_limit_mps)
-        self.runner.add_vehicle(EGO_ID, f.ego_route_id, EGO_TYPES[type_key], lane, speed)
+        self.runner.add_vehicle(EGO_ID, f.ego_route_id, EGO_TYPES[self.driver], lane, speed)
         for _ in range(int(round(t.max_insert_wait_s / self.dt))):
             self.runner.step()
             if EGO_ID in self.runner.departed_ids():

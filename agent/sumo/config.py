@@ -6,9 +6,11 @@ explains each choice.
 """
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from pathlib import Path
+
+from agent.contract.policies import PolicyName
 
 #: Options of ours that the bridge's measurements depend on: a user's SUMO options may not set
 #: them (the files, seed and collision output are the episode's; ``--lanechange.duration`` is
@@ -53,9 +55,9 @@ class EgoDriver(StrEnum):
 
     POLICY = "policy"
     #: SUMO's default car-following and lane-change models, desired speed 21 m/s.
-    SUMO_DEFAULT = "sumo-default"
+    SUMO_DEFAULT = PolicyName.SUMO_DEFAULT.value
     #: Like a manual vehicle (safe car following) and no lane changes at all (Table 3 shows 0.0).
-    SUMO_MANUAL = "sumo-manual"
+    SUMO_MANUAL = PolicyName.SUMO_MANUAL.value
 
 
 @dataclass(frozen=True)
@@ -151,6 +153,14 @@ class SumoConfig:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "sumo_options", check_sumo_options(self.sumo_options))
+
+    def for_condition(
+        self, slow_speed_mps: float, sigma: float, net_file: Path | None = None
+    ) -> "SumoConfig":
+        """These settings with a condition's traffic (Table 3's row), on ``net_file`` if given:
+        the one place a condition becomes SUMO's settings."""
+        traffic = replace(self.traffic, slow_speed_mps=slow_speed_mps, sigma=sigma)
+        return replace(self, traffic=traffic, net_file=net_file or self.net_file)
 
     @property
     def lane_changes_counted(self) -> str:

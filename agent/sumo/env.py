@@ -116,8 +116,7 @@ class SumoEnv(gym.Env):
             base = SumoConfig(
                 instant_lane_changes=instant_lane_changes, sumo_options=tuple(sumo_options)
             )
-            traffic = replace(base.traffic, slow_speed_mps=slow_speed_mps, sigma=sigma)
-            sumo_cfg = replace(base, traffic=traffic, net_file=Path(net_file or DEFAULT_NET))
+            sumo_cfg = base.for_condition(slow_speed_mps, sigma, Path(net_file or DEFAULT_NET))
             shared = Path(sumo_shared_dir) if sumo_shared_dir is not None else None
             self._tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-env-", dir=shared))
             edges = parse_route_option(route) if isinstance(route, str) else route

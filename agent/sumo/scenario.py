@@ -15,7 +15,7 @@ from pathlib import Path
 import sumolib
 
 from agent.contract import DrivingConfig
-from agent.sumo.config import EpisodeTiming, RoadConfig, SumoConfig, SumoTraffic
+from agent.sumo.config import EgoDriver, EpisodeTiming, RoadConfig, SumoConfig, SumoTraffic
 from agent.sumo.network import (
     NetworkError,
     Route,
@@ -35,7 +35,12 @@ CONTRACT = DrivingConfig()
 #: Route id of the main road; the flows and the ego use it.
 ROUTE_ID = "main"
 MANUAL_DIST_ID = "manual"
-EGO_TYPES = {"policy": "ego_policy", "sumo-default": "ego_default", "sumo-manual": "ego_manual"}
+#: The ego's vehicle type, by who drives it.
+EGO_TYPES = {
+    EgoDriver.POLICY: "ego_policy",
+    EgoDriver.SUMO_DEFAULT: "ego_default",
+    EgoDriver.SUMO_MANUAL: "ego_manual",
+}
 #: Route id of the ego when the traffic comes from the user's ``--routes`` file (added over TraCI,
 #: so the user's file may define any routes of its own, ``main`` included).
 EGO_ROUTE_ID = "freeway_ego_route"
@@ -182,7 +187,7 @@ def vtypes_xml(traffic: SumoTraffic, driving: DrivingConfig | None = None) -> st
         # margin (LearnerConfig.crash_margin_m).
         "    "
         + _vtype(
-            EGO_TYPES["policy"],
+            EGO_TYPES[EgoDriver.POLICY],
             traffic,
             driving.max_speed_mps,
             0.0,
@@ -192,8 +197,8 @@ def vtypes_xml(traffic: SumoTraffic, driving: DrivingConfig | None = None) -> st
             sumo_driven=False,
             min_gap_m=driving.delta0_m,
         ),
-        "    " + _vtype(EGO_TYPES["sumo-default"], traffic, vd, s, True, None, "1,0,1"),
-        "    " + _vtype(EGO_TYPES["sumo-manual"], traffic, vd, s, False, None, "1,0.5,0"),
+        "    " + _vtype(EGO_TYPES[EgoDriver.SUMO_DEFAULT], traffic, vd, s, True, None, "1,0,1"),
+        "    " + _vtype(EGO_TYPES[EgoDriver.SUMO_MANUAL], traffic, vd, s, False, None, "1,0.5,0"),
         "</additional>",
     ]
     return "\n".join(lines) + "\n"

@@ -27,7 +27,11 @@ def _run(cfg: BatchConfig) -> list[dict]:
         msgs = [worker.run(t, 1) for t in TASKS]
     finally:
         worker.close()
-    return [{"record": m["record"].to_json(), "steps": m["trajectory"]["steps"]} for m in msgs]
+    return [
+        {"record": r.to_json(), "steps": t["steps"]}
+        for m in msgs
+        for r, t in zip(m["records"], m["trajectories"], strict=True)
+    ]
 
 
 @pytest.fixture

@@ -28,7 +28,11 @@ def _records(mode: SumoMode, tmp: Path, model: Path) -> list[dict]:
         msgs = [worker.run(t, 1) for t in tasks]
     finally:
         worker.close()
-    return [{"record": m["record"].to_json(), "steps": m["trajectory"]["steps"]} for m in msgs]
+    return [
+        {"record": r.to_json(), "steps": t["steps"]}
+        for m in msgs
+        for r, t in zip(m["records"], m["trajectories"], strict=True)
+    ]
 
 
 def test_libsumo_and_traci_give_identical_episodes(tmp_path, model_path):
