@@ -81,14 +81,11 @@ def sumo(episodes: int) -> None:
     defaults run here."""
     from agent.evaluation.batch import BatchConfig, make_tasks, run_batch
     from agent.evaluation.table3 import conditions
-    from agent.sumo.scenario import DEFAULT_NET
 
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp)
         cfg = replace(BatchConfig(out=out, model=DEFAULT_SUMO_MODEL), stream=Stream.VALIDATE)
-        tasks = make_tasks(
-            ["rl", "rl-shield"], conditions(DEFAULT_NET.name), episodes, VALIDATION_SEED
-        )
+        tasks = make_tasks(["rl", "rl-shield"], conditions(), episodes, VALIDATION_SEED)
         run_batch(tasks, cfg, workers=2)
         groups = defaultdict(list)
         for text in (out / "episodes.jsonl").read_text().splitlines():

@@ -107,7 +107,10 @@ def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
         help="X-API-Key for --service (default: $FREEWAY_API_KEY, which keeps it out of ps)",
     )
     p.add_argument(
-        "--max-attempts", type=int_at_least(1), default=MAX_ATTEMPTS, help="tries per episode when SUMO dies"
+        "--max-attempts",
+        type=int_at_least(1),
+        default=MAX_ATTEMPTS,
+        help="tries per episode when SUMO dies",
     )
     add_sumo_options(p)
 
@@ -152,8 +155,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     t.set_defaults(func=run_table3)
 
 
-def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchConfig, str]:
+def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchConfig, dict]:
     """Validate the network, the route, the model and the SUMO options; a problem is a UsageError.
+    Returns the batch's settings and the road its conditions run on (:meth:`SumoCondition.on`'s
+    keywords).
 
     Sets ``args.route_info`` (the ego's route, reported in summary.json).
     """
@@ -215,19 +220,21 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
     runner = RunnerConfig(mode=mode, port=args.sumo_port, gui=args.gui, shared_dir=shared)
     cfg = BatchConfig(
         out=args.out,
-        net_file=net_path.resolve(),
         model=model,
         runner=runner,
         trajectories=args.trajectories,
         max_attempts=args.max_attempts,
         service_url=service,
         service_api_key=args.api_key,
-        route_edges=route.edges,
-        routes_file=routes_file.resolve() if routes_file else None,
         provenance={"commit": git_commit(), "command": command_line()},
         sumo=sumo_config(args),
     )
-    return cfg, net_path.name
+    road = {
+        "net_file": net_path.resolve(),
+        "route_edges": tuple(route.edges),
+        "routes_file": routes_file.resolve() if routes_file else None,
+    }
+    return cfg, road
 
 
 def _checked_service(args: argparse.Namespace) -> str:
@@ -318,8 +325,9 @@ def _complete(summary: dict, tasks: list[Task], out: Path) -> int:
 
 
 def run_scenario(args: argparse.Namespace) -> int:
-    cfg, net = batch_config(args, [args.policy])
-    cond = SumoCondition(args.slow_speed, args.sigma, net)
+    cfg, road = batch_config(args, [args.policy])
+    cond = SumoCondition.on(slow_speed_mps=args.slow_speed, sigma=args.sigma, **road)
+    net = cond.net
     tasks = make_tasks([args.policy], [cond], args.episodes, args.seed)
     summary = _run(args, tasks, cfg, f"{args.policy} v{args.slow_speed:g} s{args.sigma:g}")
     table = markdown(
@@ -331,8 +339,8 @@ def run_scenario(args: argparse.Namespace) -> int:
 
 
 def run_table3(args: argparse.Namespace) -> int:
-    cfg, net = batch_config(args, args.policies)
-    tasks = make_tasks(args.policies, conditions(net), args.episodes, args.seed)
+    cfg, road = batch_config(args, args.policies)
+    tasks = make_tasks(args.policies, conditions(**road), args.episodes, args.seed)
     summary = _run(args, tasks, cfg, "table3")
     table = markdown(summary["rows"], args.seed, summary["command"], cfg.sumo.lane_changes_counted)
     (args.out / "table.md").write_text(table)

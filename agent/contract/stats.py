@@ -14,6 +14,7 @@ import numpy as np
 from agent.contract.blame import CollisionClass
 from agent.contract.config import DrivingConfig
 
+
 @dataclass
 class EpisodeMetrics:
     """The contract's metrics of one finished episode, as every results file names them: what

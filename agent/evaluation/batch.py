@@ -42,7 +42,6 @@ from agent.evaluation.schedulers import LocalPool, Outcome, Scheduler, Workers, 
 from agent.policy.policies import Policy, policy_provenance
 from agent.policy.registry import DEFAULT_SUMO_MODEL, POLICIES, make_policy
 from agent.sumo.config import RunnerConfig, SumoConfig
-from agent.sumo.scenario import DEFAULT_NET
 
 if TYPE_CHECKING:
     from agent.evaluation.sumo_site import SumoSite
@@ -70,10 +69,12 @@ class Task:
         first = self.condition.episode_id(self.policy, self.seed, self.index)
         if self.n == 1:
             return first
-        return f"{first}..{self.condition.episode_id(self.policy, self.seed, self.index + self.n - 1)}"
+        return (
+            f"{first}..{self.condition.episode_id(self.policy, self.seed, self.index + self.n - 1)}"
+        )
 
     def keys(self) -> list[tuple[str, str, str]]:
-        """The keys its episodes' records will have (:func:`~agent.evaluation.results.record_key`)."""
+        """The keys of its episodes' records (:func:`~agent.evaluation.results.record_key`)."""
         return [
             episode_key(self.policy, self.condition, self.seed, i)
             for i in range(self.index, self.index + self.n)
@@ -92,7 +93,6 @@ class BatchConfig:
 
     #: The results folder; None: nothing is written, the records are returned.
     out: Path | None
-    net_file: Path = DEFAULT_NET
     model: Path | None = None
     runner: RunnerConfig = field(default_factory=RunnerConfig)
     trajectories: bool = False
@@ -104,10 +104,6 @@ class BatchConfig:
     #: (:class:`agent.policy.remote.ServicePolicy`, built by :func:`make_action_source`).
     service_url: str | None = None
     service_api_key: str | None = None
-    #: ``--route``: the ego's route (edge ids); None = the network's longest multi-lane route.
-    route_edges: tuple[str, ...] | None = None
-    #: ``--routes``: the user's own traffic; None = flows along the ego's route.
-    routes_file: Path | None = None
     #: The scenario stream the episodes come from (:mod:`agent.contract.streams`).
     stream: Stream = Stream.EVALUATE
     #: What every record names besides its policy's weights and stream: commit, command.
@@ -149,7 +145,7 @@ class Worker:
         self.cfg = cfg
         self.scratch = scratch
         self.sources: dict[str, Policy] = dict(sources or {})
-        self._site: "SumoSite | None" = None
+        self._site: SumoSite | None = None
 
     def _site_for(self, cond: Condition) -> "SumoSite | None":
         if not isinstance(cond, SumoCondition):
@@ -221,7 +217,12 @@ class Worker:
             None if end.trajectory is None else trajectory_file(r, end.trajectory, self.cfg.driving)
             for end, r in zip(ends, records, strict=True)
         ]
-        return {"task": task, "records": records, "trajectories": trajectories, "failures": failures}
+        return {
+            "task": task,
+            "records": records,
+            "trajectories": trajectories,
+            "failures": failures,
+        }
 
     def close(self) -> None:
         if self._site is not None:

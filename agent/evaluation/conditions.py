@@ -15,13 +15,13 @@ from gymnasium.vector import AutoresetMode, SyncVectorEnv
 from agent.contract.streams import Stream
 from agent.policy.registry import POLICIES
 from agent.sim.env import FreewayVectorEnv
-from agent.sumo.config import EgoDriver, SumoConfig
+from agent.sumo.config import DEFAULT_NET, EgoDriver, SumoConfig
 
 if TYPE_CHECKING:
     from agent.evaluation.sumo_site import SumoSite
 
 #: The network of ``SumoCondition.net`` when none is given (our freeway).
-DEFAULT_NET_NAME = "freeway.net.xml"
+DEFAULT_NET_NAME = DEFAULT_NET.name
 
 
 @dataclass(frozen=True)
@@ -85,11 +85,37 @@ class FreewayCondition(Condition):
 
 @dataclass(frozen=True)
 class SumoCondition(Condition):
-    """A cell of Table 3: the slow drivers' desired speed, sigma, and the network's file name."""
+    """A cell of Table 3, or of a batch on any network: the slow drivers' desired speed, sigma,
+    and the road it runs on. Its records name the network by file name (``as_dict``); the
+    condition also carries where that file is, the ego's route and the user's own traffic
+    (``--net``, ``--route``, ``--routes``), so that any worker can build its scenario."""
 
     slow_speed_mps: float
     sigma: float
+    #: The network's file name, as records name it.
     net: str = DEFAULT_NET_NAME
+    #: Where the network is; None: ours (``sumo_scenarios/``).
+    net_file: Path | None = None
+    #: The ego's route (edge ids); None: the network's longest multi-lane route.
+    route_edges: tuple[str, ...] | None = None
+    #: The user's own traffic (a SUMO routes file); None: flows along the ego's route.
+    routes_file: Path | None = None
+
+    def __post_init__(self) -> None:
+        if self.net_file is not None and Path(self.net_file).name != self.net:
+            raise ValueError(f"net {self.net!r} is not the name of net_file {self.net_file}")
+
+    @classmethod
+    def on(
+        cls,
+        net_file: Path,
+        slow_speed_mps: float,
+        sigma: float,
+        route_edges: tuple[str, ...] | None = None,
+        routes_file: Path | None = None,
+    ) -> "SumoCondition":
+        """A condition on the network at ``net_file`` (named by its file name)."""
+        return cls(slow_speed_mps, sigma, net_file.name, net_file, route_edges, routes_file)
 
     def as_dict(self) -> dict[str, Any]:
         return {"slow_speed_mps": self.slow_speed_mps, "sigma": self.sigma, "net": self.net}
@@ -98,10 +124,10 @@ class SumoCondition(Condition):
         stem = self.net.removesuffix(".xml").removesuffix(".net")
         return f"{policy}-{stem}-s{seed}-v{self.slow_speed_mps:g}-g{self.sigma:g}-e{index:04d}"
 
-    def sumo_config(self, base: SumoConfig, net_file: Path | None = None) -> SumoConfig:
-        """``base`` with this cell's traffic (on ``net_file``, if given): the one place a
-        condition becomes SUMO's settings."""
-        return base.for_condition(self.slow_speed_mps, self.sigma, net_file)
+    def sumo_config(self, base: SumoConfig) -> SumoConfig:
+        """``base`` with this cell's traffic on its network: the one place a condition becomes
+        SUMO's settings."""
+        return base.for_condition(self.slow_speed_mps, self.sigma, self.net_file or DEFAULT_NET)
 
     def make_env(
         self,
@@ -111,19 +137,20 @@ class SumoCondition(Condition):
         stream: Stream = Stream.EVALUATE,
         site: "SumoSite | None" = None,
     ) -> gym.vector.VectorEnv:
-        """One SUMO episode at a time: on ``site`` (a worker's SUMO, any network it was given),
-        else on a SUMO of its own on our freeway; SUMO's own driver for the baselines."""
+        """One SUMO episode at a time: on ``site`` (a worker's SUMO, kept between episodes and
+        cells), else on a SUMO of its own; SUMO's own driver for the baselines."""
         if num_envs != 1:
             raise ValueError("a SUMO condition runs one SUMO episode at a time (num_envs=1)")
         if site is not None:
             return site.env(self, policy, record_trajectories, stream)
         from agent.sumo.env import SumoEnv  # SUMO loads only when a SUMO condition runs
 
-        if self.net != DEFAULT_NET_NAME:
-            raise ValueError(f"{self.net}: only a worker's SumoSite knows where other networks are")
         env = SumoEnv(
             self.slow_speed_mps,
             self.sigma,
+            net=self.net_file,
+            route=self.route_edges,
+            routes=self.routes_file,
             driver=ego_driver(policy).value,
             record_trajectories=record_trajectories,
             stream=stream,

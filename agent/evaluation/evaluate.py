@@ -55,7 +55,9 @@ def run_cells(
     tasks = [
         task
         for policy, condition in cells
-        for task in make_tasks([policy.name], [condition], episodes, seed, trajectories, workers, chunk)
+        for task in make_tasks(
+            [policy.name], [condition], episodes, seed, trajectories, workers, chunk
+        )
     ]
     cfg = BatchConfig(
         out=None if results is None else results.out, stream=stream, provenance=provenance or {}

@@ -51,7 +51,7 @@ class SumoSite:
         return self.cfg.driving
 
     def sumo_config(self, cond: SumoCondition) -> SumoConfig:
-        return cond.sumo_config(self.cfg.sumo, self.cfg.net_file)
+        return cond.sumo_config(self.cfg.sumo)
 
     def _files(self, cond: SumoCondition) -> ScenarioFiles:
         if cond not in self.files:
@@ -59,8 +59,8 @@ class SumoSite:
                 self.tmp,
                 self.sumo_config(cond),
                 self.cfg.driving,
-                route_edges=self.cfg.route_edges,
-                routes_file=self.cfg.routes_file,
+                route_edges=cond.route_edges,
+                routes_file=cond.routes_file,
                 self_contained=self.cfg.runner.shared_dir is not None,
             )
         return self.files[cond]
@@ -133,4 +133,3 @@ class SumoSite:
         attached = self.cfg.runner.mode is SumoMode.ATTACH
         self._prune_collision_file(wait_s=5.0 if attached else 0.0)
         shutil.rmtree(self.tmp, ignore_errors=True)
-

@@ -15,6 +15,7 @@ from agent.evaluation.results import (
     speed_text,
     supervisor_text,
 )
+from agent.sumo.config import DEFAULT_NET
 
 SLOW_SPEEDS_MPS = (18.0, 16.0)
 SIGMAS = (0.0, 0.5)
@@ -27,9 +28,17 @@ CONDITION_NOTE = (
 )
 
 
-def conditions(net: str) -> list[SumoCondition]:
-    """The paper's order: slow 18 then 16, sigma 0 then 0.5."""
-    return [SumoCondition(v, s, net) for v in SLOW_SPEEDS_MPS for s in SIGMAS]
+def conditions(
+    net_file: Path = DEFAULT_NET,
+    route_edges: tuple[str, ...] | None = None,
+    routes_file: Path | None = None,
+) -> list[SumoCondition]:
+    """The paper's four, in its order (slow 18 then 16, sigma 0 then 0.5), on ``net_file``."""
+    return [
+        SumoCondition.on(net_file, v, s, route_edges, routes_file)
+        for v in SLOW_SPEEDS_MPS
+        for s in SIGMAS
+    ]
 
 
 def paper_figures(row: dict[str, Any]) -> tuple[float, float, float] | None:

@@ -77,7 +77,9 @@ def run_table(
         else:  # every cell's tasks on one start of the workers
             bar.set_postfix_str(f"{len(cells)} cells on {scheduler.workers} workers")
             try:
-                run_cells(cells, episodes, seed, on_episodes=bar.update, scheduler=scheduler, **each)
+                run_cells(
+                    cells, episodes, seed, on_episodes=bar.update, scheduler=scheduler, **each
+                )
             except IncompleteRun as exc:
                 incomplete.append(exc)
     order = cell_keys(cells, episodes, seed)

@@ -29,6 +29,7 @@ DEFAULT_SUMO_MODEL = SHIPPED_MODELS[SUMO_MODEL_NAME]
 #: What a model's name may be: it is a URL path segment (``/v2/models/NAME``) and a query value.
 MODEL_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,63}")
 
+
 @dataclass(frozen=True)
 class PolicyOptions:
     """What building a policy may need: its weights, its supervisor's settings, or the service

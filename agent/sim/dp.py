@@ -15,8 +15,8 @@ import numba
 import numpy as np
 
 from agent.contract import ACCELERATION_MPS2, LANE_DELTA, DrivingConfig, crash_penalty
-from agent.contract.policies import PolicyName
 from agent.contract.collision import step_range
+from agent.contract.policies import PolicyName
 from agent.sim.scenario import Scenario, TrafficConfig
 
 

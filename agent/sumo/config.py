@@ -12,6 +12,11 @@ from pathlib import Path
 
 from agent.contract.policies import PolicyName
 
+#: Folder of the committed scenario (plain XML, generated network, vTypes, routes, .sumocfg)
+#: and its network, our freeway.
+SCENARIO_DIR = Path(__file__).resolve().parent.parent.parent / "sumo_scenarios"
+DEFAULT_NET = SCENARIO_DIR / "freeway.net.xml"
+
 #: Options of ours that the bridge's measurements depend on: a user's SUMO options may not set
 #: them (the files, seed and collision output are the episode's; ``--lanechange.duration`` is
 #: the contract's step, or 0 with ``--instant-lane-changes``).

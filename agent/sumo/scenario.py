@@ -15,7 +15,15 @@ from pathlib import Path
 import sumolib
 
 from agent.contract import DrivingConfig
-from agent.sumo.config import EgoDriver, EpisodeTiming, RoadConfig, SumoConfig, SumoTraffic
+from agent.sumo.config import (
+    DEFAULT_NET,
+    SCENARIO_DIR,
+    EgoDriver,
+    EpisodeTiming,
+    RoadConfig,
+    SumoConfig,
+    SumoTraffic,
+)
 from agent.sumo.network import (
     NetworkError,
     Route,
@@ -26,9 +34,6 @@ from agent.sumo.network import (
     passenger_lanes,
 )
 
-#: Folder of the committed scenario (plain XML, generated network, vTypes, routes, .sumocfg).
-SCENARIO_DIR = Path(__file__).resolve().parent.parent.parent / "sumo_scenarios"
-DEFAULT_NET = SCENARIO_DIR / "freeway.net.xml"
 #: The contract as every manual driver keeps it (a learner may widen only its own ego's delta0).
 CONTRACT = DrivingConfig()
 
