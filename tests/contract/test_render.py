@@ -14,7 +14,6 @@ from agent.contract.render import (
     TILE_PX,
     NoDisplayError,
     Window,
-    display_available,
     frame_shape,
     render_grid,
     render_tiles,
@@ -88,9 +87,32 @@ def test_human_mode_without_a_display_is_a_clear_error(monkeypatch):
     require_display()  # a display is named: no error
 
 
-@pytest.mark.skipif(not display_available(), reason="a window needs a display")
-def test_a_window_shows_frames_where_a_display_exists():
-    window = Window("test", fps=100)
-    window.show(render_grid(_scene(), int(Action.KEEP)))
-    window.show(render_grid(_scene(), int(Action.LANE_LEFT)))
-    window.close()
+@pytest.mark.filterwarnings("ignore:.*non-interactive:UserWarning")
+def test_a_window_shows_each_frame_pixel_for_pixel(monkeypatch):
+    """The window's figure, drawn off-screen (Agg named as a module, which the window takes as
+    interactive), holds exactly the frame it was given, then the next one; closing it closes
+    the figure."""
+    import matplotlib.pyplot as plt
+
+    monkeypatch.setenv("DISPLAY", ":99")
+    before = plt.get_backend()
+    plt.switch_backend("module://matplotlib.backends.backend_agg")
+    try:
+        window = Window("test", fps=1000)
+        shown = []
+        for action in (Action.KEEP, Action.LANE_LEFT):
+            frame = render_grid(_scene(), int(action))
+            window.show(frame)
+            canvas = window._fig.canvas
+            canvas.draw()
+            pixels = np.asarray(canvas.buffer_rgba())[..., :3]
+            assert pixels.shape == frame.shape
+            np.testing.assert_array_equal(pixels, frame)
+            shown.append(window._fig.number)
+        assert shown[0] == shown[1]  # one window, its image replaced
+        window.close()
+        assert not plt.fignum_exists(shown[0])
+        window.close()  # twice is harmless
+    finally:
+        plt.close("all")
+        plt.switch_backend(before)

@@ -1,6 +1,7 @@
 """The summary rows' 95 % intervals: Wilson for collision rates, normal for mean speeds."""
 
 import math
+from dataclasses import replace
 
 import pytest
 
@@ -57,7 +58,57 @@ def test_summary_rows_carry_both_intervals():
     records = [_record(i, int(i < 2), 20.0 + (i % 2)) for i in range(20)]
     (row,) = summarize(records)
     assert row["collision_rate_pct"] == 10.0
-    assert row["collision_rate_ci95_pct"] == wilson_interval_pct(2, 20)
+    # Wilson at 2 of 20 by hand: p = 0.1, z^2 = 3.8415, d = 1 + z^2 / 20 = 1.19207;
+    # centre = (0.1 + z^2 / 40) / d = 0.164449, half = z sqrt(0.0045 + z^2 / 1600) / d
+    # = 1.96 x 0.083072 / 1.19207 = 0.136584: 2.787 % to 30.103 %.
+    low, high = row["collision_rate_ci95_pct"]
+    assert low == pytest.approx(2.7866, abs=1e-3) and high == pytest.approx(30.1034, abs=1e-3)
+    # Ten speeds of 20 and ten of 21: mean 20.5, s = sqrt(20 x 0.25 / 19) = 0.51299, so
+    # 1.96 s / sqrt(20) = 0.22482 either side.
     low, high = row["mean_speed_ci95_mps"]
-    assert low < row["mean_speed_mps"] == 20.5 < high
-    assert speed_text(row) == f"20.50 ± {(high - low) / 2:.2f}"
+    assert row["mean_speed_mps"] == 20.5
+    assert low == pytest.approx(20.27518, abs=1e-4) and high == pytest.approx(20.72482, abs=1e-4)
+    assert speed_text(row) == "20.50 ± 0.22"
+
+
+def test_summary_weighs_desired_speed_by_steps_and_counts_crashed_episodes_once():
+    """Two episodes: 60 steps at 50 % desired speed with no collision, and 20 steps at 100 %
+    ending in two collisions (at fault in one). By hand: (30 + 20) / 80 steps = 62.5 % at
+    desired speed (not the mean of the two, 75 %); one episode of two crashed, 50 %; the
+    at-fault rate counts the episode, not its collisions."""
+    a = _record(0, 0, 20.0)
+    b = EpisodeRecord(
+        episode="e1",
+        seed=0,
+        policy="rl",
+        condition={"entry_interval_s": 2.0, "noise": 0.0},
+        steps=20,
+        collisions=2,
+        lane_changes=4,
+        desired_speed_pct=100.0,
+        mean_speed_mps=10.0,
+        ret=-41.0,
+    )
+    a.extra.update(collisions_at_fault=0, collision_class=None)
+    b.extra.update(collisions_at_fault=1, collision_class="ahead")
+    (row,) = summarize([a, b])
+    assert row["episodes"] == 2 and row["collisions"] == 2
+    assert row["desired_speed_pct"] == pytest.approx(62.5)
+    assert row["collision_rate_pct"] == 50.0 and row["at_fault_rate_pct"] == 50.0
+    assert row["lane_changes"] == 5 and row["lane_changes_per_episode"] == 2.5
+    assert row["mean_speed_mps"] == 15.0 and row["mean_return"] == -21.0
+    assert row["collision_classes"] == {"ahead": 1}
+
+
+def test_summary_keeps_policies_and_conditions_apart_in_order_of_first_appearance():
+    dense = {"entry_interval_s": 1.0, "noise": 0.0}
+    recs = [_record(0, 0, 20.0), _record(1, 1, 19.0)]
+    recs[1] = replace(recs[1], condition=dense)
+    recs.append(replace(recs[0], policy="dp", episode="e2"))
+    rows = summarize(recs)
+    assert [(r["policy"], r["condition"]["entry_interval_s"]) for r in rows] == [
+        ("rl", 2.0),
+        ("rl", 1.0),
+        ("dp", 2.0),
+    ]
+    assert [r["collisions"] for r in rows] == [0, 1, 0]
