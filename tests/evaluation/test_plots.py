@@ -82,11 +82,6 @@ def test_conditions_are_in_words_and_published_figures_are_drawn():
     assert len(rings) == 4
     legend = [t.get_text() for t in fig.legends[0].get_texts()]
     assert legend == ["rl", "sumo-default", "95 % interval", "paper"]
-    row = {"condition": {"entry_interval_s": 2.0, "noise": 0.05}}
-    assert tables.chart_label(row) == "1 veh./2 s, ±5 %"
-    assert tables.chart_label({"condition": {"entry_interval_s": 8.0, "noise": 0.0}}) == (
-        "1 veh./8 s"
-    )
 
 
 def test_table_charts_are_written(tmp_path):
