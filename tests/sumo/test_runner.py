@@ -1,5 +1,5 @@
-"""The one module that talks to SUMO, on the real SUMO (libsumo, and traci where a test needs
-a SUMO of its own): the command line, the life cycle, the subscriptions, clear errors."""
+"""The one module that talks to SUMO, on the real SUMO through libsumo: the command line, the
+life cycle, the subscriptions, clear errors."""
 
 from dataclasses import replace
 from pathlib import Path
@@ -130,11 +130,14 @@ def test_the_ego_and_its_neighbours_as_subscribed(tmp_path, libsumo_free):
         sumo.step()
 
 
-def test_a_scenario_sumo_cannot_load_is_a_fatal_error(tmp_path):
-    """SUMO of its own (traci), so that a failed start leaves this process's libsumo alone."""
+def test_a_scenario_sumo_cannot_load_is_a_fatal_error_and_frees_libsumo(tmp_path, libsumo_free):
     files = empty_freeway(tmp_path)
     args = sumo_args(tmp_path / "missing.net.xml", files.routes, files.additional, 1, 0.1, None)
-    sumo = SumoRunner(RunnerConfig(mode=SumoMode.TRACI))
+    sumo = SumoRunner(RunnerConfig(mode=SumoMode.LIBSUMO))
     with pytest.raises(SumoError, match="could not load the scenario") as failed:
         sumo.load(args)
     assert failed.value.fatal and not sumo.running and sumo.loads == 0
+    with SumoRunner(RunnerConfig(mode=SumoMode.LIBSUMO)) as again:  # the process may start one
+        again.load(args_of(files, tmp_path))
+        again.step()
+        assert again.time_s() == pytest.approx(0.1)
