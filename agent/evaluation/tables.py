@@ -4,6 +4,7 @@ Each writes, into its output folder, ``summary.json``, ``episodes.jsonl``, ``tab
 beside the paper's), a PNG chart and one space-time plot per condition.
 """
 
+import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -120,9 +121,9 @@ def _plot_path(plots: dict[str, str], row: dict) -> str:
     """The space-time plot of this row's first episode (its policy, its condition)."""
     cond = row["condition"]
     cell = f"-i{cond['entry_interval_s']:g}-n{cond['noise']:g}-"
-    paths = [
-        p for name, p in plots.items() if name.startswith(f"{row['policy']}-s") and cell in name
-    ]
+    # an episode id of this policy, any seed and index: rl's must not match rl-shield's
+    pattern = rf"{re.escape(row['policy'])}-s\d+{re.escape(cell)}e\d+"
+    paths = [p for name, p in sorted(plots.items()) if re.fullmatch(pattern, name)]
     return paths[0] if paths else ""
 
 

@@ -1,8 +1,6 @@
 """Tables 1 and 2 as markdown, from summary rows the real :func:`summarize` makes of hand-made
 episodes: ours per 100 with the interval worked by hand, beside the paper's figures."""
 
-import pytest
-
 from agent.evaluation.results import EpisodeRecord, summarize
 from agent.evaluation.tables import (
     TABLE1_SPEC,
@@ -99,12 +97,6 @@ def test_the_specs_run_the_papers_cells():
     assert len(cells) == 12 and (1.0, 0.15) in cells and (8.0, 0.05) in cells
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="tables._plot_path matches a row's plot by the prefix f'{policy}-s', which "
-    "rl-shield's plots ('rl-shield-s0-...') share with rl's: the rl row gets its own plot only "
-    "because run_table lists the plots sorted, where 'rl-s0' comes before 'rl-shield'",
-)
 def test_a_rows_plot_is_its_own_policys_in_whatever_order_the_plots_come():
     shield_first = dict(reversed(PLOTS.items()))
     (row,) = summarize(records("rl", 2.0, 0.0, 0, n=1))
