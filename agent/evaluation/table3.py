@@ -1,4 +1,5 @@
-"""Table 3 of the paper: its figures, our rows beside them, as markdown and a PNG chart."""
+"""Table 3 of the paper (and a SUMO batch on any network): our rows beside the paper's figures,
+as markdown and a PNG chart, run by :func:`agent.evaluation.tables.run_table`."""
 
 from collections.abc import Sequence
 from pathlib import Path
@@ -15,6 +16,8 @@ from agent.evaluation.results import (
     speed_text,
     supervisor_text,
 )
+from agent.evaluation.tables import TableOutputs, TableSpec
+from agent.policy.registry import SUMO_POLICIES
 from agent.sumo.config import DEFAULT_NET
 
 SLOW_SPEEDS_MPS = (18.0, 16.0)
@@ -104,7 +107,7 @@ def chart_label(row: dict[str, Any], with_net: bool = False) -> str:
     return f"slow {c['slow_speed_mps']:g} m/s, sigma {c['sigma']:g}{net}"
 
 
-def chart(rows: Sequence[dict[str, Any]], path: Path) -> None:
+def chart(rows: Sequence[dict[str, Any]], path: Path) -> Path:
     """Average speed and collision rate per condition and policy, with their 95 % intervals,
     the paper's figure on each as a black ring."""
     from agent.evaluation.plots import COLLISION_RATE, MEAN_SPEED, Metric, plot_rows
@@ -123,4 +126,32 @@ def chart(rows: Sequence[dict[str, Any]], path: Path) -> None:
         reference=paper,
         title="Table 3 (SUMO): ours beside the paper",
         columns=1,
+    )
+    return path
+
+
+def render(rows: list[dict], outputs: TableOutputs, title: str | None = None) -> str:
+    """Table 3's text for :func:`~agent.evaluation.tables.run_table` (``title``: another
+    heading, a batch's network)."""
+    md = markdown(rows, outputs.seed, None, outputs.lane_changes)
+    return md if title is None else md.replace("# Table 3 (SUMO)", f"# {title}", 1)
+
+
+TABLE3_SPEC = TableSpec(
+    name="table3",
+    conditions=tuple(conditions()),
+    default_policies=SUMO_POLICIES,
+    render=render,
+    chart=lambda rows, out: chart(rows, out / "table3.png"),
+)
+
+
+def scenario_spec(cond: SumoCondition) -> TableSpec:
+    """``freeway scenario``: one SUMO condition on any network, as a table of its own."""
+    return TableSpec(
+        name="scenario",
+        conditions=(cond,),
+        default_policies=SUMO_POLICIES,
+        render=lambda rows, outputs: render(rows, outputs, title=cond.net),
+        chart=lambda rows, out: chart(rows, out / "scenario.png"),
     )

@@ -1,25 +1,28 @@
-"""Reproductions of the paper's Tables 1 and 2 on our simulator.
+"""The paper's tables as one idea: a :class:`TableSpec` run by :func:`run_table`; here Tables 1
+and 2 on our simulator (Table 3 and a SUMO scenario batch: :mod:`agent.evaluation.table3`).
 
-Each writes, into its output folder, ``summary.json``, ``episodes.jsonl``, ``table.md`` (ours
-beside the paper's), a PNG chart and one space-time plot per condition.
+Each writes, into its output folder, ``episodes.jsonl``, ``summary.json``, ``table.md`` (ours
+beside the paper's) and a PNG chart; ours also one space-time plot per cell.
 """
 
 import re
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 from tqdm import tqdm
 
 from agent.contract.errors import IncompleteRun
 from agent.contract.policies import PolicyName
-from agent.evaluation.conditions import FreewayCondition
-from agent.evaluation.evaluate import cell_keys, run_cells
+from agent.evaluation.batch import BatchConfig, InProcess, make_tasks, run_batch
+from agent.evaluation.conditions import Condition, FreewayCondition, SumoCondition
 from agent.evaluation.paper import TABLE1, TABLE2
 from agent.evaluation.plots import COLLISION_RATE, MEAN_SPEED, Metric, plot_rows, plot_trajectory
 from agent.evaluation.results import (
     RATE_INTERVAL_NOTE,
     SUPERVISOR_NOTE,
+    EpisodeRecord,
     ResultsDir,
     fault_text,
     model_checksums,
@@ -36,72 +39,131 @@ NOISES = (0.05, 0.10, 0.15)
 
 
 @dataclass(frozen=True)
+class TableOutputs:
+    """What a table's text may cite: its seed, the command that ran it, each cell's space-time
+    plot (episode id -> path in the folder) and how SUMO changed lanes (None: our simulator)."""
+
+    seed: int
+    command: str
+    plots: dict[str, str]
+    lane_changes: str | None = None
+
+
+@dataclass(frozen=True)
 class TableSpec:
+    """A table: its cells' conditions (a run may give its own, e.g. on another network), its
+    rows' default policies, its text and its chart."""
+
     name: str
-    conditions: tuple[FreewayCondition, ...]
+    conditions: tuple[Condition, ...]
     default_policies: tuple[str, ...]
-    render: Callable[[list[dict], dict[str, str]], str]
-    chart_metrics: tuple[Metric, ...]
-    chart_title: str = ""
+    render: Callable[[list[dict], TableOutputs], str]
+    chart: Callable[[list[dict], Path], Path]
+    #: A space-time plot of each cell's first episode (our simulator's tables).
+    space_time_plots: bool = False
 
 
 def run_table(
     spec: TableSpec,
-    policies: Sequence[Policy],
+    policies: Sequence[Policy] | Sequence[str],
     episodes: int,
     seed: int,
-    out: Path,
+    cfg: BatchConfig,
     command: str,
-    overwrite: bool = False,
+    *,
+    conditions: Sequence[Condition] | None = None,
     scheduler: Scheduler | None = None,
+    resume: bool = False,
+    overwrite: bool = False,
+    models: dict[str, str] | None = None,
+    extra: dict[str, Any] | None = None,
 ) -> dict:
-    """Every condition x policy on the same scenarios; outputs as described in the module doc.
+    """Every condition x policy on the same scenarios, through the one episode pipeline
+    (:func:`~agent.evaluation.batch.run_batch`), into ``cfg.out``: ``episodes.jsonl``,
+    ``summary.json``, ``table.md`` and the chart (and each cell's first space-time plot).
 
-    A folder that holds results is refused unless ``overwrite`` (:meth:`ResultsDir.begin`).
-    With a ``scheduler`` (``--ray``, ``--workers``), the workers start once and every cell's
-    episodes run on them (:func:`run_cells`)."""
+    ``policies``: objects to act with as they are (our simulator's tables), or names that the
+    pipeline builds (:func:`~agent.evaluation.batch.preload_sources`, SUMO's, with ``models``
+    their weights' checksums as checked). In this process unless a ``scheduler`` is given. A
+    folder that holds results is refused unless ``resume`` or ``overwrite``
+    (:meth:`ResultsDir.begin`). The table is written from what finished; if episodes failed
+    every attempt, :class:`IncompleteRun` says so after it is written.
+    """
+    objects = {p.name: p for p in policies if not isinstance(p, str)}
+    cfg = replace(cfg, provenance={"commit": git_commit(), "command": command, **cfg.provenance})
+    names = [p if isinstance(p, str) else p.name for p in policies]
+    conditions = list(conditions if conditions is not None else spec.conditions)
+    out = cfg.out
     results = ResultsDir(out)
-    run = run_description(model_checksums(policies), seed, spec.conditions, command)
-    results.begin(run, overwrite=overwrite)
-    provenance = {"commit": git_commit(), "command": command}
-    cells = [(policy, cond) for cond in spec.conditions for policy in policies]
-    each = {"results": results, "trajectories": 1, "provenance": provenance}
-    incomplete: list[IncompleteRun] = []
-    with tqdm(total=len(cells) * episodes, desc=spec.name, unit="ep") as bar:
-        if scheduler is None:  # cell by cell, the bar naming the one running
-            for policy, cond in cells:
-                bar.set_postfix_str(f"{policy.name} {cond.as_dict()}")
-                try:
-                    run_cells([(policy, cond)], episodes, seed, on_episodes=bar.update, **each)
-                except IncompleteRun as exc:  # recorded; the other cells still run
-                    incomplete.append(exc)
-        else:  # every cell's tasks on one start of the workers
-            bar.set_postfix_str(f"{len(cells)} cells on {scheduler.workers} workers")
-            try:
-                run_cells(
-                    cells, episodes, seed, on_episodes=bar.update, scheduler=scheduler, **each
-                )
-            except IncompleteRun as exc:
-                incomplete.append(exc)
-    order = cell_keys(cells, episodes, seed)
-    summary = results.write_summary(seed, command, {"table": spec.name}, order=order)
-    plots = {}
-    for traj in sorted((out / "trajectories").glob("*.json")):
-        png = plot_trajectory(traj, out / "plots" / f"{traj.stem}.png")
-        plots[traj.stem] = str(png.relative_to(out))
-    chart = plot_rows(
-        summary["rows"],
-        chart_label,
-        spec.chart_metrics,
-        out / "chart.png",
-        title=spec.chart_title,
+    checksums = models if models is not None else model_checksums(list(objects.values()))
+    run = run_description(
+        {n: checksums.get(n, "none") for n in names}, seed, conditions, command, cfg.stream
     )
-    md = spec.render(summary["rows"], plots)
+    lane_changes = None
+    if any(isinstance(c, SumoCondition) for c in conditions):
+        lane_changes = run["lane_changes_counted"] = cfg.sumo.lane_changes_counted
+    results.begin(run, resume=resume, overwrite=overwrite)
+    workers = None if scheduler is None else scheduler.workers
+    tracked = 1 if spec.space_time_plots else cfg.trajectories
+    tasks = make_tasks(names, conditions, episodes, seed, tracked, workers)
+    asked = sum(t.n for t in tasks)
+    done = results.done_keys()
+    resumed = sum(k in done for t in tasks for k in t.keys())
+    with tqdm(total=asked, initial=resumed, desc=spec.name, unit="ep") as bar:
+
+        def tick(record: EpisodeRecord | None) -> None:
+            if record is not None:
+                bar.set_postfix_str(f"{record.policy} {record.condition}", refresh=False)
+            bar.update(1)
+
+        result = run_batch(
+            tasks,
+            cfg,
+            workers=workers or 1,
+            resume=True,  # begin() above kept or cleared the folder
+            on_episode=tick,
+            scheduler=scheduler or InProcess(),
+            policies=objects or None,
+        )
+    run_extra = {
+        "table": spec.name,
+        "scheduler": (scheduler or InProcess()).describe(),
+        "wall_s": round(result.wall_s, 2),
+        "episodes_run": len(result.records),
+        "episodes_resumed": result.skipped,
+        "failures": result.failures,
+        **({"lane_changes_counted": lane_changes} if lane_changes else {}),
+        **(extra or {}),
+    }
+    order = [k for t in tasks for k in t.keys()]
+    summary = results.write_summary(seed, command, run_extra, order=order)
+    plots = {}
+    if spec.space_time_plots:
+        for traj in sorted((out / "trajectories").glob("*.json")):
+            png = plot_trajectory(traj, out / "plots" / f"{traj.stem}.png")
+            plots[traj.stem] = str(png.relative_to(out))
+    chart = spec.chart(summary["rows"], out)
+    md = spec.render(summary["rows"], TableOutputs(seed, command, plots, lane_changes))
     md += f"\n![chart]({chart.name})\n\nProduced by `{command}` (seed {seed}).\n"
     (out / "table.md").write_text(md)
-    if incomplete:  # the table holds what finished; the run still did less than asked
-        raise IncompleteRun("; ".join(str(e) for e in incomplete))
+    finished = sum(r["episodes"] for r in summary["rows"])
+    summary["finished"] = finished
+    if finished < asked:  # the table holds what finished; the run still did less than asked
+        failed = len({f["episode"] for f in result.failures if not f["retried"]})
+        raise IncompleteRun(
+            f"only {finished} of {asked} episodes finished ({failed} tasks failed every "
+            f"attempt: {out / 'failures.jsonl'}); rerun with --resume to finish them"
+        )
     return summary
+
+
+def _chart(metrics: tuple[Metric, ...], title: str) -> Callable[[list[dict], Path], Path]:
+    """Our simulator's tables' chart: ``metrics`` per condition and policy, as ``chart.png``."""
+
+    def chart(rows: list[dict], out: Path) -> Path:
+        return plot_rows(rows, chart_label, metrics, out / "chart.png", title=title)
+
+    return chart
 
 
 def chart_label(row: dict) -> str:
@@ -127,7 +189,8 @@ def _plot_path(plots: dict[str, str], row: dict) -> str:
     return paths[0] if paths else ""
 
 
-def render_table1(rows: list[dict], plots: dict[str, str]) -> str:
+def render_table1(rows: list[dict], outputs: TableOutputs) -> str:
+    plots = outputs.plots
     n = rows[0]["episodes"] if rows else 0
     lines = [
         f"# Table 1: RL vs DP ({n} scenarios per density)",
@@ -163,7 +226,8 @@ def _per_100(row: dict) -> str:
     return f"{row['collision_rate_pct']:.1f} ({rate_interval_text(row)})"
 
 
-def render_table2(rows: list[dict], plots: dict[str, str]) -> str:
+def render_table2(rows: list[dict], outputs: TableOutputs) -> str:
+    plots = outputs.plots
     n = rows[0]["episodes"] if rows else 0
     lines = [
         f"# Table 2: collisions under position errors ({n} scenarios per cell)",
@@ -196,13 +260,16 @@ TABLE1_SPEC = TableSpec(
     conditions=tuple(FreewayCondition(i) for i in ENTRY_INTERVALS_S),
     default_policies=(PolicyName.RL, PolicyName.RL_SHIELD, PolicyName.DP),
     render=render_table1,
-    chart_metrics=(
-        COLLISION_RATE,
-        MEAN_SPEED,
-        Metric("lane_changes", "lane changes"),
-        Metric("desired_speed_pct", "time at desired speed (%)"),
+    chart=_chart(
+        (
+            COLLISION_RATE,
+            MEAN_SPEED,
+            Metric("lane_changes", "lane changes"),
+            Metric("desired_speed_pct", "time at desired speed (%)"),
+        ),
+        "Table 1: RL vs DP on our simulator",
     ),
-    chart_title="Table 1: RL vs DP on our simulator",
+    space_time_plots=True,
 )
 
 TABLE2_SPEC = TableSpec(
@@ -210,6 +277,6 @@ TABLE2_SPEC = TableSpec(
     conditions=tuple(FreewayCondition(i, n) for i in ENTRY_INTERVALS_S for n in NOISES),
     default_policies=(PolicyName.RL, PolicyName.RL_SHIELD),
     render=render_table2,
-    chart_metrics=(COLLISION_RATE,),
-    chart_title="Table 2: collisions under position errors",
+    chart=_chart((COLLISION_RATE,), "Table 2: collisions under position errors"),
+    space_time_plots=True,
 )
