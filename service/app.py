@@ -1,7 +1,7 @@
 """The app factory: settings in, a FastAPI app out; the models are loaded once, at start-up.
 
-Importing this loads neither torch nor SUMO (``tests/test_imports.py``): the models are read
-from their ``.npz`` exports with numpy.
+Importing this loads neither torch nor SUMO nor numba (``tests/test_imports.py``): the models
+are read from their ``.npz`` exports with numpy, and numba's code loads at start-up.
 """
 
 import logging
@@ -10,16 +10,11 @@ from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
-from threadpoolctl import threadpool_limits
 
-from agent.policy import shield
-from agent.policy.jitcache import cached_functions, cold
 from agent.policy.policies import QPolicy
 from agent.policy.shield import warm_up as warm_up_shield
-from service import fastjson
 from service.deps import document_api_key
 from service.errors import InternalErrorMiddleware, install_error_handlers
-from service.fastjson import warm_up
 from service.metrics import Metrics, MetricsMiddleware
 from service.models import ServedModels, load_models
 from service.routes import act, health, model, v2
@@ -40,8 +35,13 @@ startup_log = logging.getLogger("uvicorn.error")
 def compile_or_load() -> None:
     """The JSON parser and the supervisor's search compiled, or loaded from numba's cache
     (0.1-0.3 s), before any request. Cold (the first start after an install that did not run
-    ``freeway warm-up``, or after ``make clean``) it compiles for tens of seconds: it says so."""
-    compiling = cold(cached_functions([fastjson, shield]))
+    ``freeway warm-up``, or after ``make clean``) it compiles for tens of seconds: it says so.
+    numba loads here, at start-up, not when the app is imported."""
+    from agent.policy import search
+    from agent.policy.jitcache import cached_functions, cold
+    from service import fastjson
+
+    compiling = cold(cached_functions([fastjson, search]))
     if compiling:
         startup_log.info(
             "compiling the JSON parser and the supervisor's search into numba's cache (first "
@@ -49,7 +49,7 @@ def compile_or_load() -> None:
             "~30 s on 2 busy cores"
         )
     t0 = time.perf_counter()
-    warm_up()
+    fastjson.warm_up()
     warm_up_shield()
     if compiling:
         startup_log.info("compiled in %.1f s; the next start loads it", time.perf_counter() - t0)
@@ -70,6 +70,8 @@ def create_app(
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        from threadpoolctl import threadpool_limits
+
         app.state.models = models or load_models(settings, policy)
         app.state.policy = app.state.models.default.policy  # the default model's
         compile_or_load()  # not per request

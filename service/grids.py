@@ -14,7 +14,6 @@ import numpy as np
 import orjson
 
 from agent.contract import GridSpec
-from service.fastjson import read_grids
 
 SPEC = GridSpec()
 ROWS, TILES = SPEC.shape
@@ -75,6 +74,8 @@ def only_numbers(body: bytes) -> bool:
 
 def grid_from_body(body: bytes) -> np.ndarray:
     """``{"grid": ...}`` as float32 (525,): the one-pass parser, else the general path."""
+    from service.fastjson import read_grids  # numba's: loaded at start-up, not at import
+
     fast = read_grids(body, batch=False)
     if fast is not None:
         return fast[0]
@@ -83,6 +84,8 @@ def grid_from_body(body: bytes) -> np.ndarray:
 
 def grids_from_body(body: bytes, limit: int) -> np.ndarray:
     """``{"grids": [...]}`` as float32 (N, 525): the one-pass parser, else the general path."""
+    from service.fastjson import read_grids
+
     fast = read_grids(body, batch=True, limit=limit)
     if fast is not None:
         return fast

@@ -1,10 +1,13 @@
-"""Prometheus metrics, one registry per app so that several apps can live in one process."""
+"""Prometheus metrics, one registry per app so that several apps can live in one process.
+
+prometheus_client (33 modules, its HTTP servers among them) loads with the first app made, not
+when ``service.app`` is imported.
+"""
 
 import re
 import time
-from dataclasses import dataclass, field
+from typing import Any
 
-from prometheus_client import CollectorRegistry, Counter, Histogram
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 LATENCY_BUCKETS_S = (0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 1.0, 5.0)
@@ -16,11 +19,13 @@ CLIENT_GONE = "freeway.client_gone"
 CLIENT_CLOSED = "499"
 
 
-@dataclass
 class Metrics:
-    registry: CollectorRegistry = field(default_factory=CollectorRegistry)
+    """One app's requests, latency and batch sizes, in a registry of its own."""
 
-    def __post_init__(self) -> None:
+    def __init__(self) -> None:
+        from prometheus_client import CollectorRegistry, Counter, Histogram
+
+        self.registry = CollectorRegistry()
         self.requests = Counter(
             "freeway_http_requests",
             "HTTP requests by route and status code",
@@ -34,7 +39,7 @@ class Metrics:
             buckets=LATENCY_BUCKETS_S,
             registry=self.registry,
         )
-        self._children: dict[tuple[str, str], tuple[Counter, Histogram]] = {}
+        self._children: dict[tuple[str, str], tuple[Any, Any]] = {}
         self.batch_grids = Histogram(
             "freeway_batch_grids",
             "grids per accepted POST /v1/act/batch",
@@ -47,6 +52,12 @@ class Metrics:
             buckets=BATCH_BUCKETS,
             registry=self.registry,
         )
+
+    def exposition(self) -> tuple[bytes, str]:
+        """The registry in Prometheus' text format, and its content type."""
+        from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
+
+        return generate_latest(self.registry), CONTENT_TYPE_LATEST
 
     def observe(self, route: str, status: str, seconds: float) -> None:
         """Label lookups take a lock and a tuple hash each: keep the children once made."""

@@ -117,6 +117,21 @@ def test_importing_the_service_loads_no_torch_sumo_trainer_or_cli():
     assert _loaded_after("import service.app", (*HEAVY, "torch")) == []
 
 
+#: The most modules ``import service.app`` may load (issue 29: 922, when gymnasium came in
+#: through ``agent/__init__`` and numba and prometheus_client with the modules).
+SERVICE_MODULES = 600
+
+
+def test_importing_the_service_is_light():
+    """Numba's code loads at start-up, prometheus_client with the app, gymnasium never."""
+    code = "import sys, service.app; print(len(sys.modules))"
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO, check=True
+    )
+    assert int(done.stdout) <= SERVICE_MODULES
+    assert _loaded_after("import service.app", ("gymnasium", "numba", "prometheus_client")) == []
+
+
 def test_serving_the_shipped_models_loads_no_torch():
     statement = (
         "import service.app, service.models, service.settings; "
@@ -129,6 +144,9 @@ def test_serving_the_shipped_models_loads_no_torch():
 def test_registering_the_envs_loads_no_simulator():
     statement = "import agent, gymnasium; assert 'freeway/Sumo-v0' in gymnasium.registry"
     assert _loaded_after(statement, (*HEAVY, "agent.sim")) == []
+    before = "import gymnasium, agent; assert 'freeway/Freeway-v0' in gymnasium.registry"
+    assert _loaded_after(before, (*HEAVY, "agent.sim")) == []
+    assert _loaded_after("import agent", ("gymnasium",)) == []  # it registers once imported
 
 
 def test_inference_does_not_import_the_trainer_or_torch():

@@ -1,7 +1,6 @@
 """GET /healthz and GET /metrics: for orchestrators and Prometheus, never behind the API key."""
 
 from fastapi import APIRouter
-from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 from starlette.responses import Response
 
 from service.deps import MetricsDep, ModelsDep
@@ -25,7 +24,8 @@ async def healthz(models: ModelsDep) -> Health:
     "/metrics",
     response_class=Response,
     summary="Prometheus text: requests, latency histogram, batch sizes",
-    responses={200: {"content": {CONTENT_TYPE_LATEST: {"schema": {"type": "string"}}}}},
+    responses={200: {"content": {"text/plain": {"schema": {"type": "string"}}}}},
 )
 async def metrics(metrics: MetricsDep) -> Response:
-    return Response(generate_latest(metrics.registry), media_type=CONTENT_TYPE_LATEST)
+    text, content_type = metrics.exposition()
+    return Response(text, media_type=content_type)

@@ -8,7 +8,8 @@ import sys
 
 PROBE = """
 import json
-from agent.policy.shield import _first_options_core, warm_up
+from agent.policy.search import _first_options_core
+from agent.policy.shield import warm_up
 warm_up()
 stats = _first_options_core.stats
 print(json.dumps([sum(stats.cache_hits.values()), sum(stats.cache_misses.values())]))

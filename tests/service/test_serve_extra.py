@@ -77,8 +77,12 @@ infer = post("/v2/models/freeway/infer", {{"inputs": [
     {{"name": "grid", "shape": [1, 525], "datatype": "FP32", "data": [0.0] * 525}}]}})
 models = json.load(urllib.request.urlopen(url + "/v1/models"))
 import agent
+try:  # gymnasium is installed here, and blocked: as where it is not
+    import gymnasium
+    gym = True
+except ModuleNotFoundError:
+    gym = False
 heavy = [m for m in ("torch", "gymnasium", "traci", "libsumo") if m in sys.modules]
-gym = agent.gym is not None
 print(json.dumps({{"act": act, "infer": infer, "models": models, "gym": gym, "heavy": heavy}}))
 sys.stdout.flush()
 os._exit(0)
