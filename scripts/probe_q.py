@@ -50,7 +50,8 @@ def probe(
         shown = steps is None or k in steps
         for v in [None, *speeds] if shown else [None]:
             grid = step_grid(step, n_lanes, v)
-            action, q = policy.decide(grid)  # one forward pass: the greedy action and the values
+            decision = policy.decide(grid)  # one forward pass: the greedy action and the values
+            action, q = decision.actions, decision.q_values
             greedy = ACTION_NAMES[int(action[0])]
             if v is None:
                 decided += 1

@@ -12,12 +12,12 @@ from typing import Annotated
 
 from fastapi import Depends, FastAPI, HTTPException, Request
 
+from agent.contract.road import WIRE_FIELDS
 from agent.policy.policies import QPolicy
 from service.grids import InputError
 from service.metrics import Metrics
 from service.models import ServedModel, ServedModels
 from service.settings import Settings
-from service.shielding import ROAD_FIELDS
 
 API_KEY_HEADER = "X-API-Key"
 API_KEY_SCHEME = "APIKeyHeader"
@@ -25,7 +25,7 @@ API_KEY_SCHEME = "APIKeyHeader"
 REQUIRES_API_KEY = {"security": [{API_KEY_SCHEME: []}]}
 #: The query parameters a route reads; any other, or one given twice, is a 400 naming it.
 MODEL_QUERY = frozenset({"model"})
-ACT_QUERY = frozenset({"model", "shield", *ROAD_FIELDS})
+ACT_QUERY = frozenset({"model", "shield", *WIRE_FIELDS})
 NO_QUERY: frozenset[str] = frozenset()
 
 

@@ -24,9 +24,9 @@ import numpy as np
 import orjson
 
 from agent.contract import ACTION_NAMES
-from agent.contract.feasible import feasible_actions
 from agent.contract.road import RoadContext
 from agent.policy.policies import QPolicy
+from agent.policy.shield import ShieldConfig, decide
 from service.grids import (
     ROWS,
     SIZE,
@@ -36,7 +36,7 @@ from service.grids import (
     check_range,
     parse_json,
 )
-from service.shielding import asks_for_road, road_from, shielded
+from service.shielding import asks_for_road, road_from
 
 HEADER_LENGTH = "inference-header-content-length"
 INPUT = "grid"
@@ -268,25 +268,24 @@ def _outputs(requested: Any, binary_default: bool, shield: bool) -> tuple[tuple[
 
 
 def infer(
-    policy: QPolicy, grids: np.ndarray, road: RoadContext | None = None
+    policy: QPolicy,
+    grids: np.ndarray,
+    road: RoadContext | None = None,
+    shield: ShieldConfig | None = None,
 ) -> dict[str, np.ndarray]:
-    """The outputs from one forward pass: exactly what the policy chooses in-process, or with
-    ``road`` what its supervisor chooses (rl-shield, without the in-process tracker)."""
-    if road is None:
-        actions, q_values, feasible = policy.evaluate(grids)
-        return {
-            "action": actions.astype(np.int64, copy=False),
-            "q_values": q_values.astype(np.float32, copy=False),
-            "feasible": feasible.astype(bool, copy=False),
-        }
-    decision, q_values = shielded(policy, grids, road)
-    return {
-        "action": decision.actions.astype(np.int64, copy=False),
-        "q_values": q_values.astype(np.float32, copy=False),
-        "feasible": feasible_actions(grids),
-        "proposed": decision.proposed.astype(np.int64, copy=False),
-        "safe": decision.safe.astype(bool, copy=False),
+    """The outputs of the one decision (:func:`agent.policy.shield.decide`): exactly what the
+    policy chooses in-process, or with ``road`` what its supervisor chooses (rl-shield, without
+    the in-process tracker)."""
+    d = decide(policy, grids, road, shield)
+    outputs = {
+        "action": d.actions.astype(np.int64, copy=False),
+        "q_values": d.q_values.astype(np.float32, copy=False),
+        "feasible": d.feasible.astype(bool, copy=False),
     }
+    if d.safe is not None:
+        outputs["proposed"] = d.proposed.astype(np.int64, copy=False)
+        outputs["safe"] = d.safe.astype(bool, copy=False)
+    return outputs
 
 
 def encode_response(

@@ -1,4 +1,4 @@
-"""The models a service serves, by name: the shipped ones and ``model_path``, loaded at start-up.
+"""The models a service serves, by name (``Settings.models``), loaded at start-up.
 
 Every model is a :class:`QPolicy` read with numpy from its ``.npz`` export
 (:func:`agent.policy.weights.load_weights`; torch only for a ``.pt`` without an up-to-date
@@ -8,13 +8,12 @@ export). A request names its model (``?model=NAME``, ``/v2/models/NAME``) or get
 import logging
 from collections.abc import Iterator
 from dataclasses import dataclass
-from pathlib import Path
 
 from agent.policy.policies import QPolicy
-from agent.policy.registry import DEFAULT_MODEL_NAME, SHIPPED_MODELS, model_name
-from agent.policy.weights import CheckpointError, export_path
+from agent.policy.registry import SHIPPED_MODELS
+from agent.policy.weights import CheckpointError
 from service.grids import InputError
-from service.settings import Settings
+from service.settings import Settings, checkpoint_exists
 
 log = logging.getLogger("service")
 #: Hex digits of the weights' checksum that make a model's version (``/v2/models/NAME``).
@@ -80,36 +79,19 @@ def _names(models: dict[str, ServedModel]) -> str:
     return ", ".join(models) or "none"
 
 
-def _exists(checkpoint: Path) -> bool:
-    return checkpoint.is_file() or export_path(checkpoint).is_file()
-
-
 def load_models(settings: Settings, policy: QPolicy | None = None) -> ServedModels:
-    """The models ``settings`` ask for; ``policy``, already loaded, stands for ``model_path``'s
-    (or, without one, for the default). A missing shipped model is skipped (a service outside
-    the repository has none) unless it is the default; a corrupt one is an error."""
+    """``settings.models``, each read from its checkpoint; ``policy``, already loaded, stands for
+    the default's. A missing shipped model is skipped (a service outside the repository has
+    none) unless it is the default; a corrupt one is an error."""
     models: dict[str, ServedModel] = {}
-    own: str | None = None  # the name model_path (or the handed-over policy) is served under
-    path = settings.model_path
-    if path is not None and str(path) in SHIPPED_MODELS and not _exists(path):
-        own = str(path)  # a shipped model's name: that one, as the default
-        path = SHIPPED_MODELS[own]
-    elif path is not None:
-        own = settings.model_name or model_name(path)
-    if policy is not None:
-        own = own or settings.default_model or DEFAULT_MODEL_NAME
-        models[own] = ServedModel(own, policy)
-    elif path is not None and own is not None:
-        models[own] = ServedModel(own, QPolicy.from_checkpoint(path))
-    default = settings.default_model or own or DEFAULT_MODEL_NAME
-    if settings.shipped_models:
-        for name, shipped in SHIPPED_MODELS.items():
-            if name in models:
-                if models[name].source != str(shipped.resolve()):
-                    log.warning("model %s: serving %s, not the shipped %s", name, path, shipped)
-                continue
-            if not _exists(shipped) and name != default:
-                log.warning("model %s: %s does not exist; not served", name, shipped)
-                continue
-            models[name] = ServedModel(name, QPolicy.from_checkpoint(shipped))
-    return ServedModels(models, default)
+    for name, path in settings.models.items():
+        shipped = SHIPPED_MODELS.get(name)
+        if policy is not None and name == settings.default_model:
+            models[name] = ServedModel(name, policy)
+        elif path == shipped and not checkpoint_exists(path) and name != settings.default_model:
+            log.warning("model %s: %s does not exist; not served", name, path)
+        else:
+            if shipped is not None and path != shipped:
+                log.warning("model %s: serving %s, not the shipped %s", name, path, shipped)
+            models[name] = ServedModel(name, QPolicy.from_checkpoint(path))
+    return ServedModels(models, settings.default_model)

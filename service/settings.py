@@ -1,40 +1,58 @@
-"""The service's typed settings: environment variables ``FREEWAY_*`` or keyword overrides."""
+"""The service's typed settings: environment variables ``FREEWAY_*`` or keyword overrides.
+
+Nested values take ``__``: ``FREEWAY_MODELS__MINE=runs/mine/model.pt`` serves one more model,
+``FREEWAY_SHIELD__HORIZON_S=6`` sets the supervisor's horizon (docs/service.md).
+"""
 
 import ipaddress
+from dataclasses import fields
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 from pydantic import Field, SecretStr, field_validator, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-from agent.policy.registry import DEFAULT_MODEL, DEFAULT_MODEL_NAME, MODEL_NAME
-
-#: The shipped model of our simulator (``agent.policy.registry``): the service's default.
-DEFAULT_MODEL_PATH = DEFAULT_MODEL
+from agent.policy.registry import DEFAULT_MODEL_NAME, MODEL_NAME, SHIPPED_MODELS, model_name
+from agent.policy.shield import ShieldConfig
+from agent.policy.weights import export_path
 
 
 class Settings(BaseSettings):
     """Everything the service can be told; limits bound the work one request may cause."""
 
-    model_config = SettingsConfigDict(env_prefix="FREEWAY_", frozen=True, extra="ignore")
+    model_config = SettingsConfigDict(
+        env_prefix="FREEWAY_", env_nested_delimiter="__", frozen=True, extra="ignore"
+    )
 
+    models: dict[str, Path] = Field(
+        default_factory=lambda: dict(SHIPPED_MODELS),
+        description="the served models, name -> checkpoint (.pt, or its .npz export); the "
+        "shipped ones (freeway, sumo) by default, and those given are served beside them "
+        "(a shipped name given: that path under it) unless shipped_models is false",
+    )
+    default_model: str = Field(
+        DEFAULT_MODEL_NAME,
+        description="the model a request without ?model= gets (default: model_path's, else "
+        f"{DEFAULT_MODEL_NAME}); one of models",
+    )
+    shipped_models: bool = Field(
+        True, description="serve the shipped models beside those given in models"
+    )
     model_path: Path | None = Field(
         None,
-        description="a checkpoint (.pt, or its .npz export) served besides the shipped models, "
-        "under model_name and as the default; a shipped model's name picks that one as default",
+        description="freeway serve --model: one more entry of models, under model_name, and "
+        "the default; a shipped model's name that is no file makes that one the default",
     )
     model_name: str | None = Field(
         None,
         description="the name model_path is served under (default: its folder's name for "
         "model.pt, else its file's stem)",
     )
-    default_model: str | None = Field(
-        None,
-        description=f"the model a request without ?model= gets (default: model_path's, else "
-        f"{DEFAULT_MODEL_NAME})",
-    )
-    shipped_models: bool = Field(
-        True, description="also serve the shipped models (freeway, sumo) under their names"
+    shield: ShieldConfig = Field(
+        default_factory=ShieldConfig,
+        description="rl-shield's supervisor behind ?shield=true (agent.policy.shield.ShieldConfig: "
+        "horizon_s, lane_change_margin, reversal_s, ...; docs/shield.md)",
     )
     host: str = Field("127.0.0.1", description="address to bind; loopback unless told otherwise")
     port: int = Field(8000, ge=0, le=65535, description="TCP port (0 picks a free one)")
@@ -67,14 +85,66 @@ class Settings(BaseSettings):
     )
     access_log: bool = Field(False, description="uvicorn's log line for every request")
 
+    @model_validator(mode="before")
+    @classmethod
+    def _served_models(cls, data: Any) -> Any:
+        """``models`` as served: the shipped ones beside those given, ``model_path`` among them
+        (and the default unless one is named)."""
+        if not isinstance(data, dict):
+            return data
+        data = dict(data)
+        given = dict(data.get("models") or {})
+        path, name = data.get("model_path"), data.get("model_name")
+        default = data.get("default_model")
+        if path is not None:
+            shipped = str(path) in SHIPPED_MODELS and not checkpoint_exists(Path(path))
+            own = str(path) if shipped else name or model_name(path)
+            if not shipped:
+                given[own] = path
+            default = default or own
+        if str(data.get("shipped_models", True)).lower() not in ("false", "0", "no", "off"):
+            given = {**given, **{k: v for k, v in SHIPPED_MODELS.items() if k not in given}}
+        data["models"] = given
+        if default is not None:
+            data["default_model"] = default
+        return data
+
     @field_validator("model_name", "default_model")
     @classmethod
     def _a_model_name(cls, value: str | None) -> str | None:
-        if value is not None and not MODEL_NAME.fullmatch(value):
-            raise ValueError(
-                f"model name {value!r} must be 1 to 64 letters, digits and ._- (a URL segment)"
-            )
+        if value is not None:
+            _check_name(value)
         return value
+
+    @field_validator("shield", mode="before")
+    @classmethod
+    def _known_shield_settings(cls, value: Any) -> Any:
+        """pydantic ignores a dataclass's unknown keys: a misspelt one would be a silent default."""
+        if isinstance(value, dict):
+            known = [f.name for f in fields(ShieldConfig)]
+            unknown = sorted(set(value) - set(known))
+            if unknown:
+                raise ValueError(
+                    f"the supervisor has no setting {', '.join(map(repr, unknown))}; it has "
+                    f"{', '.join(known)}"
+                )
+        return value
+
+    @field_validator("models")
+    @classmethod
+    def _model_names(cls, value: dict[str, Path]) -> dict[str, Path]:
+        for name in value:
+            _check_name(name)
+        return value
+
+    @model_validator(mode="after")
+    def _default_is_served(self) -> "Settings":
+        if self.default_model not in self.models:
+            raise ValueError(
+                f"the default model {self.default_model!r} is not among the served ones "
+                f"({', '.join(self.models) or 'none'})"
+            )
+        return self
 
     @field_validator("api_key", mode="before")
     @classmethod
@@ -94,6 +164,18 @@ class Settings(BaseSettings):
                 "FREEWAY_API_KEY, or FREEWAY_ALLOW_UNAUTHENTICATED_REMOTE=true to accept the risk"
             )
         return self
+
+
+def _check_name(name: str) -> None:
+    if not MODEL_NAME.fullmatch(name):
+        raise ValueError(
+            f"model name {name!r} must be 1 to 64 letters, digits and ._- (a URL segment)"
+        )
+
+
+def checkpoint_exists(checkpoint: Path) -> bool:
+    """A checkpoint or its export (what the service loads) is there."""
+    return checkpoint.is_file() or export_path(checkpoint).is_file()
 
 
 def _is_loopback(host: str) -> bool:

@@ -4,6 +4,7 @@ Torch-free: :class:`QPolicy` runs the numpy forward pass, from a checkpoint's ex
 or, where there is none, from the ``.pt`` through torch (:func:`agent.policy.weights.load_weights`).
 """
 
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
 
@@ -21,6 +22,24 @@ class Policy(Protocol):
     def act(self, grids: np.ndarray) -> np.ndarray:
         """Actions (N,) for grids (N, 525)."""
         ...
+
+
+@dataclass(frozen=True)
+class Decision:
+    """A choice for N grids, and why: the network's Q-values, what the grid allows, and under
+    the supervisor (:func:`agent.policy.shield.decide`) which options it found safe."""
+
+    actions: np.ndarray  # (N,) 0..6; under the supervisor 0..7 (7: the emergency brake)
+    proposed: np.ndarray  # (N,) the network's best feasible action
+    q_values: np.ndarray  # (N, 7) in reward units
+    feasible: np.ndarray  # (N, 7) what the grid allows (agent.contract.feasible)
+    safe: np.ndarray | None = None  # (N, 8) under the supervisor: options with a clear plan
+    emergency: np.ndarray | None = None  # (N,) under the supervisor: no high-level one was safe
+
+    @property
+    def intervened(self) -> np.ndarray:
+        """(N,) the choice differs from the network's proposal."""
+        return self.actions != self.proposed
 
 
 class KeepPolicy:
@@ -89,18 +108,16 @@ class QPolicy:
 
     def act(self, grids: np.ndarray) -> np.ndarray:
         """The best feasible action (the paper's actions take feasible values only)."""
-        return masked_argmax(self.raw_q(grids), feasible_actions(grids))
+        return self.decide(grids).actions
 
-    def decide(self, grids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """:meth:`act` and :meth:`q_values` from one forward pass (the service answers both)."""
-        raw = self.raw_q(grids)
-        return masked_argmax(raw, feasible_actions(grids)), self._in_reward_units(raw)
-
-    def evaluate(self, grids: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """:meth:`act`, :meth:`q_values` and the feasible mask (N, 7) from one forward pass."""
+    def decide(self, grids: np.ndarray) -> Decision:
+        """The network's own decision from one forward pass: the best feasible action (argmax
+        of its raw outputs), the Q-values in reward units and the feasible mask. The supervisor
+        and the service build on it (:func:`agent.policy.shield.decide`)."""
         raw = self.raw_q(grids)
         feasible = feasible_actions(grids)
-        return masked_argmax(raw, feasible), self._in_reward_units(raw), feasible
+        actions = masked_argmax(raw, feasible)
+        return Decision(actions, actions, self._in_reward_units(raw), feasible)
 
     def _in_reward_units(self, raw: np.ndarray) -> np.ndarray:
         q = value_unrescale(raw) if self.rescaled else raw

@@ -24,8 +24,8 @@ import orjson
 
 from agent.contract import ACTION_NAMES, GridSpec
 from agent.contract.errors import UsageError
-from agent.contract.road import RoadContext
-from agent.policy.shield import LaneChangeMemory, ShieldConfig, SupervisorCounts
+from agent.contract.road import RoadContext, to_wire
+from agent.policy.shield import LaneChangeMemory, SupervisorCounts
 
 #: Header the service reads the key from (``service.deps.API_KEY_HEADER``; not imported so that
 #: the bridge's workers do not pay for importing FastAPI).
@@ -277,8 +277,9 @@ class ServicePolicy:
         self.name = name
         #: ``rl-shield``'s counts, from the service's answers.
         self.counts = SupervisorCounts()
-        #: The supervisor's one piece of state, kept here and sent with each request.
-        self.lane_changes = LaneChangeMemory(ShieldConfig().reversal_s)
+        #: The supervisor's one piece of state, kept here and sent with each request (how long
+        #: a lane change counts is the service's setting).
+        self.lane_changes = LaneChangeMemory()
         base, url_model, url_checksum = split_service_url(url)
         self.url = base
         self.model, self.checksum = model or url_model, checksum or url_checksum
@@ -309,7 +310,10 @@ class ServicePolicy:
         road = context or RoadContext.open_road(len(grids))
         road = self.lane_changes.context(road, len(grids))
         sep = "&" if self._query else "?"
-        queries = [self._query + sep + _shield_query(road, i) for i in range(len(grids))]
+        queries = [
+            self._query + sep + urlencode({"shield": "true", **to_wire(road, i)})
+            for i in range(len(grids))
+        ]
         actions = np.empty(len(grids), dtype=np.int64)
         proposed, emergency = actions.copy(), np.zeros(len(grids), dtype=bool)
         for query in dict.fromkeys(queries):
@@ -480,29 +484,6 @@ class ServicePolicy:
         tb: TracebackType | None,
     ) -> None:
         self.close()
-
-
-def _shield_query(road: RoadContext, i: int) -> str:
-    """The query values that tell the service's supervisor row ``i``'s road."""
-    parts = ["shield=true"]
-    if np.isfinite(road.speed_limit_mps[i]):
-        parts.append(f"speed_limit_mps={float(road.speed_limit_mps[i])!r}")
-    if not np.isnan(road.others_decel_mps2[i]):
-        parts.append(f"others_decel_mps2={float(road.others_decel_mps2[i])!r}")
-    if road.position_error[i] > 0:
-        parts.append(f"position_error={float(road.position_error[i])!r}")
-    for name in ("leaders_decel_mps2", "others_accel_mps2"):
-        value = getattr(road, name)[i]
-        if not np.isnan(value):
-            parts.append(f"{name}={float(value)!r}")
-    if road.recent_lane_change[i]:
-        parts.append(f"recent_lane_change={int(road.recent_lane_change[i])}")
-    if np.isfinite(road.lane_change_age_s[i]):
-        parts.append(f"lane_change_age_s={float(road.lane_change_age_s[i])!r}")
-    if road.action_mask is not None:
-        bits = "".join("1" if f else "0" for f in road.action_mask[i][:N_ACTIONS])
-        parts.append(f"feasible={bits}")
-    return "&".join(parts)
 
 
 def _describe(status: int, content: bytes) -> str:

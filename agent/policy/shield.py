@@ -31,7 +31,7 @@ from agent.contract.actions import (
 )
 from agent.contract.feasible import SPEED_SLACK_MPS, ego_speed, feasible_actions, front_tile
 from agent.contract.road import RoadContext
-from agent.policy.policies import QPolicy, masked_argmax
+from agent.policy.policies import Decision, QPolicy, masked_argmax
 from agent.policy.tracking import carry_forward, track
 
 _DEFAULT = DrivingConfig()
@@ -71,21 +71,6 @@ class ShieldConfig:
     def __post_init__(self) -> None:
         if not 1 <= self.horizon_s <= 120:  # the search's table holds depths as int8
             raise ValueError(f"horizon_s must be 1 to 120 s, got {self.horizon_s}")
-
-
-@dataclass(frozen=True)
-class Decision:
-    """The supervisor's choice for N grids, and why."""
-
-    actions: np.ndarray  # (N,) 0..7
-    proposed: np.ndarray  # (N,) the network's best feasible action
-    safe: np.ndarray  # (N, 8) which first options have a collision-free continuation
-    emergency: np.ndarray  # (N,) no high-level action was safe
-
-    @property
-    def intervened(self) -> np.ndarray:
-        """(N,) the choice differs from the proposal."""
-        return self.actions != self.proposed
 
 
 class SupervisorCounts:
@@ -142,7 +127,7 @@ class ShieldedPolicy:
         self.counts = SupervisorCounts()
         #: Per slot: its last vehicles (ghosts included), action and ego speed; None at a start.
         self._memory: list[tuple[np.ndarray, int, float] | None] = []
-        self.lane_changes = LaneChangeMemory(self.cfg.reversal_s)
+        self.lane_changes = LaneChangeMemory()
         #: The last :meth:`act`'s decision (why each action was taken).
         self.last_decision: Decision | None = None
 
@@ -159,9 +144,7 @@ class ShieldedPolicy:
         speeds = ego_speed(grids, self.driving)
         vehicles = [self._vehicles(i, grids[i], float(speeds[i]), ctx) for i in range(n)]
         ctx = self.lane_changes.context(ctx, n)
-        decision = supervise(
-            grids, self.base.q_values(grids), ctx, self.cfg, self.driving, vehicles
-        )
+        decision = decide(self.base, grids, ctx, self.cfg, self.driving, vehicles)
         self.last_decision = decision
         self.lane_changes.add(decision.actions)
         for i in range(n):
@@ -196,18 +179,33 @@ class ShieldedPolicy:
         """The counts of the episode that just ended in ``slot``."""
         return self.counts.finish(slot)
 
-    def decide(self, grids: np.ndarray, context: RoadContext | None = None) -> Decision:
-        """The supervisor's choice for grids (N, 525), each on its own (no memory of earlier
-        grids: what the service answers), and the network's proposal beside it."""
-        grids = np.asarray(grids, dtype=np.float32).reshape(len(grids), -1)
-        return supervise(grids, self.base.q_values(grids), context, self.cfg, self.driving)
-
 
 def warm_up(driving: DrivingConfig = _DEFAULT) -> None:
     """Compile the search (or load it from numba's cache, a fraction of a second) now, so that
     the first decision does not wait seconds for it: a service's first shielded request."""
     grids = np.zeros((1, driving.grid.size), np.float32)  # free road at speed 0
     supervise(grids, np.zeros((1, len(Action))), RoadContext.open_road(1), driving=driving)
+
+
+def decide(
+    policy: QPolicy,
+    grids: np.ndarray,
+    road: RoadContext | None = None,
+    cfg: ShieldConfig | None = None,
+    driving: DrivingConfig = _DEFAULT,
+    vehicles: list[np.ndarray] | None = None,
+) -> Decision:
+    """THE decision of a served or in-process model: one forward pass of ``policy``, its best
+    feasible action (``rl``), or with ``road`` the supervisor's choice over it (``rl-shield``).
+    What it needs beyond the grids is explicit: ``road`` carries the supervisor's state (the
+    ego's last lane change, which a client of the service sends), ``vehicles`` the in-process
+    tracker's view of each grid (the service has none). ``/v1/act``, ``/v2`` and
+    :class:`ShieldedPolicy` all decide here."""
+    grids = np.asarray(grids, dtype=np.float32).reshape(len(grids), -1)
+    network = policy.decide(grids)
+    if road is None:
+        return network
+    return supervise(grids, network.q_values, road, cfg, driving, vehicles)
 
 
 def supervise(
@@ -220,8 +218,8 @@ def supervise(
 ) -> Decision:
     """The supervisor on its own: grids (N, 525) and their Q-values (N, 7) in reward units;
     ``vehicles``: each grid's vehicles, if not the ones it shows (a tracker's). A lane change of
-    the last ``reversal_s`` seconds (``context.recent_lane_change``) it reverses only where
-    safety needs it.
+    the last ``reversal_s`` seconds (``context.recent_lane_change``, ``lane_change_age_s``) it
+    reverses only where safety needs it.
 
     It first asks for safety with ``plan_margin_m`` of extra clearance after the present
     instant; if no action has it, with none: the plan a step ago, seen a tile worse through the
@@ -231,7 +229,8 @@ def supervise(
     cfg = cfg or ShieldConfig()
     n = len(grids)
     ctx = context or RoadContext.open_road(n)
-    feasible = feasible_actions(grids, driving)
+    by_grid = feasible_actions(grids, driving)
+    feasible = by_grid.copy()
     if ctx.action_mask is not None:
         feasible &= ctx.action_mask[:, : feasible.shape[1]]
     proposed = masked_argmax(q, feasible)
@@ -258,7 +257,10 @@ def supervise(
         middle = replace(cfg, tile_slack_m=-0.5 * driving.grid.tile_m)
         hopeful[rows] = safety(grids[rows], sub, middle, driving, 0.0, subset)[1]
     purpose = _purposeful(vehicles, grids, driving, cfg, ctx)
-    reversal = -np.asarray(ctx.recent_lane_change, dtype=np.int64)  # the delta undoing it
+    # the delta that would undo a lane change of the last reversal_s seconds (no age: recent)
+    age = np.asarray(ctx.lane_change_age_s)
+    within = ~(np.isfinite(age) & (age > cfg.reversal_s))
+    reversal = -np.where(within, ctx.recent_lane_change, 0).astype(np.int64)
     actions = np.empty(n, dtype=np.int64)
     changes = LANE_DELTA != 0
     for i in range(n):
@@ -275,27 +277,25 @@ def supervise(
             if q[i, best] - q[i, stay] < cfg.lane_change_margin:
                 best = stay
         actions[i] = best
-    safe = strict | relaxed
-    return Decision(actions, proposed, safe, emergency)
+    return Decision(actions, proposed, q, by_grid, strict | relaxed, emergency)
 
 
 class LaneChangeMemory:
     """Per slot of an env: the ego's last lane change and how long ago, for the supervisor's
-    smoothness (``recent_lane_change`` of :class:`RoadContext`): kept by the in-process
-    supervisor and by the service's client alike, which sends it."""
+    smoothness (``recent_lane_change`` and ``lane_change_age_s`` of :class:`RoadContext`):
+    kept by the in-process supervisor and by the service's client alike, which sends it. How
+    long a change counts (``reversal_s``) is the supervisor's own setting, not the memory's."""
 
     #: Seconds since a lane change for a slot that has made none.
     LONG_AGO = 1_000_000
 
-    def __init__(self, window_s: int):
-        self.window_s = window_s
+    def __init__(self) -> None:
         self._state = np.zeros((0, 2), dtype=np.int64)  # (direction, seconds since)
 
-    def recent(self, n: int) -> np.ndarray:
-        """(n,) the lane change within the window (+1 left, -1 right, 0 none)."""
+    def last(self, n: int) -> np.ndarray:
+        """(n,) the last lane change (+1 left, -1 right, 0 none this episode)."""
         self._grow(n)
-        s = self._state[:n]
-        return np.where(s[:, 1] < self.window_s, s[:, 0], 0).astype(np.float64)
+        return self._state[:n, 0].astype(np.float64)
 
     def age_s(self, n: int) -> np.ndarray:
         """(n,) seconds since the last lane change began, at this decision (inf: none yet)."""
@@ -305,7 +305,7 @@ class LaneChangeMemory:
 
     def context(self, ctx: RoadContext, n: int) -> RoadContext:
         """``ctx`` with this memory's state, as the supervisor reads it."""
-        return replace(ctx, recent_lane_change=self.recent(n), lane_change_age_s=self.age_s(n))
+        return replace(ctx, recent_lane_change=self.last(n), lane_change_age_s=self.age_s(n))
 
     @staticmethod
     def _age(s: np.ndarray) -> np.ndarray:

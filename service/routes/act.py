@@ -1,4 +1,4 @@
-"""POST /v1/act and /v1/act/batch: grids in, the best feasible actions out (QPolicy.act).
+"""POST /v1/act and /v1/act/batch: grids in, the best feasible actions out (shield.decide).
 
 ``?model=NAME`` picks one of the served models (``GET /v1/models``); without it, the default.
 ``?shield=true`` (with the road's values, :mod:`service.shielding`) puts rl-shield's supervisor
@@ -19,11 +19,12 @@ from agent.contract import ACTION_NAMES
 from agent.contract.actions import SUPERVISOR_ACTION_NAMES
 from agent.contract.road import RoadContext
 from agent.policy.policies import QPolicy
+from agent.policy.shield import ShieldConfig, decide
 from service.deps import REQUIRES_API_KEY, action_call
 from service.errors import ERROR_RESPONSES, NumpyJSONResponse
 from service.grids import SIZE, grid_from_body, grids_from_body, grids_from_octets
 from service.schemas import ActRequest, ActResponse, BatchActRequest, BatchActResponse
-from service.shielding import QUERY_PARAMETERS, query_road, shielded
+from service.shielding import QUERY_PARAMETERS, query_road
 
 OCTET_STREAM = "application/octet-stream"
 #: Bodies above this are decoded and evaluated in a worker thread, keeping the event loop free.
@@ -89,18 +90,17 @@ MODEL_PARAMETER: dict[str, Any] = {
 async def act(request: Request) -> NumpyJSONResponse:
     call = await action_call(request)
     grids = grid_from_body(call.body)[None]
-    road = _road(request, 1)
-    if road is None:
-        actions, q = call.policy.decide(grids)  # the best *feasible* action, as in-process
-        action = int(actions[0])
-        return NumpyJSONResponse({"action": action, "name": ACTION_NAMES[action], "q_values": q[0]})
-    d, q = shielded(call.policy, grids, road)
+    d = decide(call.policy, grids, _road(request, 1), call.settings.shield)
     action = int(d.actions[0])
+    if d.safe is None:  # the best *feasible* action, as in-process
+        return NumpyJSONResponse(
+            {"action": action, "name": ACTION_NAMES[action], "q_values": d.q_values[0]}
+        )
     return NumpyJSONResponse(
         {
             "action": action,
             "name": SUPERVISOR_ACTION_NAMES[action],
-            "q_values": q[0],
+            "q_values": d.q_values[0],
             "proposed": int(d.proposed[0]),
             "safe": d.safe[0].tolist(),
         }
@@ -115,15 +115,14 @@ def _road(request: Request, n: int) -> RoadContext | None:
 
 
 def _batch_actions(
-    body: bytes, binary: bool, limit: int, policy: QPolicy, request: Request
+    body: bytes, binary: bool, limit: int, policy: QPolicy, shield: ShieldConfig, request: Request
 ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """The actions, and where the supervisor decided the network's proposals and which
     decisions found no safe high-level action."""
     grids = grids_from_octets(body, limit) if binary else grids_from_body(body, limit)
-    road = _road(request, len(grids))
-    if road is None:
-        return policy.act(grids), {}
-    d, _ = shielded(policy, grids, road)
+    d = decide(policy, grids, _road(request, len(grids)), shield)
+    if d.safe is None:
+        return d.actions, {}
     return d.actions, {"proposed": d.proposed, "emergency": d.emergency}
 
 
@@ -136,7 +135,8 @@ def _batch_actions(
 async def act_batch(request: Request) -> NumpyJSONResponse:
     call = await action_call(request)
     binary = call.content_type.startswith(OCTET_STREAM)
-    job = (call.body, binary, call.settings.max_batch_grids, call.policy, request)
+    settings = call.settings
+    job = (call.body, binary, settings.max_batch_grids, call.policy, settings.shield, request)
     if len(call.body) <= INLINE_BODY_BYTES:
         actions, why = _batch_actions(*job)
     else:

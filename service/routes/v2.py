@@ -39,6 +39,7 @@ from service.schemas import (
     ServerReady,
     V2Error,
 )
+from service.settings import Settings
 
 router = APIRouter(prefix="/v2", tags=["v2 (Open Inference Protocol)"])
 infer_router = APIRouter(prefix="/v2", tags=["v2 (Open Inference Protocol)"], route_class=RawRoute)
@@ -190,7 +191,7 @@ async def infer_endpoint(request: Request) -> Response:
         encoding = check_encoding(request, tuple(_DECOMPRESS))
         body = await read_body(request, settings.max_body_bytes, settings.body_timeout_s)
         body = _decoded(body, encoding, settings.max_body_bytes)
-        job = (model, body, request.headers.get(HEADER_LENGTH), settings.max_batch_grids)
+        job = (model, body, request.headers.get(HEADER_LENGTH), settings)
         if len(body) <= INLINE_BODY_BYTES:
             content, header_length, n = _infer(*job)
         else:
@@ -211,10 +212,10 @@ async def infer_endpoint(request: Request) -> Response:
 
 
 def _infer(
-    model: ServedModel, body: bytes, header_length: str | None, limit: int
+    model: ServedModel, body: bytes, header_length: str | None, settings: Settings
 ) -> tuple[bytes, int | None, int]:
-    request = parse_request(body, header_length, limit)
-    results = infer(model.policy, request.grids, request.road)
+    request = parse_request(body, header_length, settings.max_batch_grids)
+    results = infer(model.policy, request.grids, request.road, settings.shield)
     content, length = encode_response(model.name, model.version, request, results)
     return content, length, len(request.grids)
 

@@ -14,7 +14,8 @@ from agent.contract.actions import EMERGENCY_BRAKE
 from agent.contract.feasible import feasible_actions
 from agent.contract.grid import VehicleView, build_grid
 from agent.contract.road import RoadContext
-from agent.policy.policies import masked_argmax
+from agent.policy import shield
+from agent.policy.policies import Decision, masked_argmax
 from agent.policy.shield import (
     ShieldConfig,
     ShieldedPolicy,
@@ -132,6 +133,11 @@ class FixedQ:
         q = self.qs[min(self.calls, len(self.qs) - 1)]
         self.calls += 1
         return np.tile(q, (len(grids), 1))
+
+    def decide(self, grids):
+        q, feasible = self.q_values(grids), feasible_actions(grids)
+        best = masked_argmax(q, feasible)
+        return Decision(best, best, q, feasible)
 
     def provenance(self):
         return {"model": self.path, "model_sha256": "none"}
@@ -726,7 +732,7 @@ def test_shielded_policy_remembers_the_hidden_vehicle():
     assert policy.act(g0).tolist() == [KEEP]
     assert policy.act(g1).tolist() == [KEEP]
     assert policy.last_decision.proposed.tolist() == [LEFT]
-    assert policy.decide(g1).actions.tolist() == [LEFT]
+    assert shield.decide(base, g1, RoadContext.open_road(1)).actions.tolist() == [LEFT]
     # A new episode forgets: the first grid of it is taken on its own.
     policy.start(np.ones(1, dtype=bool), {})
     assert policy.act(g1).tolist() == [LEFT]

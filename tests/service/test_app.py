@@ -110,7 +110,7 @@ def test_a_bug_of_ours_is_a_500_over_the_socket(
     def broken(_: np.ndarray) -> np.ndarray:
         raise ZeroDivisionError("a bug")
 
-    monkeypatch.setattr(served_app.state.policy, "act", broken)
+    monkeypatch.setattr(served_app.state.policy, "decide", broken)
     grids = {"grids": random_grids(40).tolist()}  # over 64 KiB: decoded in a worker thread
     with caplog.at_level(logging.ERROR, logger="service"):
         r = http.post("/v1/act/batch", json=grids)
