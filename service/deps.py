@@ -12,7 +12,7 @@ from typing import Annotated
 
 from fastapi import Depends, FastAPI, HTTPException, Request
 
-from agent.contract.road import WIRE_FIELDS
+from agent.contract.wire import WIRE_FIELDS
 from agent.policy.policies import QPolicy
 from service.grids import InputError
 from service.metrics import Metrics

@@ -11,12 +11,7 @@ the general path then parses the body and names the problem. Compiled by numba (
 import numba
 import numpy as np
 
-from agent.contract import GridSpec
-
-SPEC = GridSpec()
-ROWS, TILES = SPEC.shape
-SIZE = SPEC.size
-LOW, HIGH = float(SPEC.off_road_value), float(SPEC.max_value)
+from agent.contract.wire import HIGH, LOW, ROWS, SIZE, TILES
 
 _POW10 = np.array([10.0**k for k in range(23)])  # exact in float64 up to 10**22
 _EXACT = 2**53

@@ -13,14 +13,9 @@ from typing import Any
 import numpy as np
 import orjson
 
-from agent.contract import GridSpec
+from agent.contract.wire import BYTES_PER_GRID, HIGH, LOW, ROWS, SIZE, TILES
 
-SPEC = GridSpec()
-ROWS, TILES = SPEC.shape
-SIZE = SPEC.size
-LOW, HIGH = SPEC.off_road_value, SPEC.max_value
 GRID_SHAPES = ((ROWS, TILES), (SIZE,))
-BYTES_PER_GRID = SIZE * 4
 EXPECTED = f"{ROWS} x {TILES} or {SIZE} numbers"
 
 
@@ -162,7 +157,10 @@ def _numeric_array(
             _diagnose(value, name)
         raise InputError(f"{name} must be {EXPECTED}, got shape {_shape_of(array)}")
     if not numbers:
-        _reject_bools(value, name)
+        found = first_bool(value)
+        if found is not None:
+            where, flag = found
+            raise InputError(f"{name}{where} = {_show(flag)} is not a number (boolean)")
     return array
 
 
@@ -189,16 +187,22 @@ def _check_numbers(values: list, name: str) -> None:
             raise InputError(f"{name}[{i}] = {v} is outside [{LOW:g}, {HIGH:g}]")
 
 
-def _reject_bools(value: list, name: str) -> None:
-    """numpy reads ``true`` as 1.0 beside numbers: the one wrong type it accepts silently."""
-    stack = [(value, name)]
+def first_bool(value: list) -> tuple[str, bool] | None:
+    """The first JSON boolean in nested lists, as its index path (``[1][9]``) and value, or None.
+
+    numpy reads ``true`` as 1.0 beside numbers: the one wrong type it accepts silently, in a
+    /v1 grid and in v2 data alike."""
+    stack = [(value, "")]
     while stack:
         items, where = stack.pop()
+        nested = []
         for i, v in enumerate(items):
+            if isinstance(v, bool):
+                return f"{where}[{i}]", v
             if isinstance(v, list):
-                stack.append((v, f"{where}[{i}]"))
-            elif isinstance(v, bool):
-                raise InputError(f"{where}[{i}] = {_show(v)} is not a number (boolean)")
+                nested.append((v, f"{where}[{i}]"))
+        stack.extend(reversed(nested))  # in reading order
+    return None
 
 
 def _shape_of(array: np.ndarray | None) -> str:

@@ -34,6 +34,7 @@ from service.grids import (
     InputError,
     check_count,
     check_range,
+    first_bool,
     parse_json,
 )
 from service.shielding import asks_for_road, road_from
@@ -220,22 +221,12 @@ def _from_json(data: Any, shape: list[int], n: int, bools: bool) -> np.ndarray:
     if array is None or array.shape not in ((n * SIZE,), tuple(shape)):
         got = "ragged arrays" if array is None else f"shape {list(array.shape)}"
         raise ProtocolError(f"input {INPUT}'s data has {got}; it must be {expected}")
-    if array.dtype.kind not in "iuf" or (bools and _has_bool(data)):
-        raise ProtocolError(f"input {INPUT}'s data holds values that are not numbers")
+    found = first_bool(data) if bools and array.dtype.kind in "iuf" else None
+    if array.dtype.kind not in "iuf" or found is not None:
+        at = f" (data{found[0]} is {str(found[1]).lower()})" if found is not None else ""
+        raise ProtocolError(f"input {INPUT}'s data holds values that are not numbers{at}")
     check_range(array.reshape(n, SIZE), INPUT)
     return array.reshape(n, SIZE).astype(np.float32)
-
-
-def _has_bool(data: list) -> bool:
-    """numpy reads ``true`` as 1.0 beside numbers; JSON's booleans are no FP32 data."""
-    stack = [data]
-    while stack:
-        items = stack.pop()
-        if items and type(items[0]) is list:
-            stack.extend(items)
-        elif any(type(v) is bool for v in items):
-            return True
-    return False
 
 
 def _outputs(requested: Any, binary_default: bool, shield: bool) -> tuple[tuple[str, bool], ...]:

@@ -9,17 +9,15 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from agent.contract import ACTION_NAMES, GridSpec
+from agent.contract import ACTION_NAMES
 from agent.contract.actions import SUPERVISOR_ACTION_NAMES
+from agent.contract.wire import HIGH, LOW, ROWS, SIZE, SPEC, TILES
 
-SPEC = GridSpec()
-ROWS, TILES = SPEC.shape
-
-Tile = Annotated[float, Field(ge=SPEC.off_road_value, le=SPEC.max_value)]
+Tile = Annotated[float, Field(ge=LOW, le=HIGH)]
 Row = Annotated[list[Tile], Field(min_length=TILES, max_length=TILES)]
 Grid = (
     Annotated[list[Row], Field(min_length=ROWS, max_length=ROWS)]
-    | Annotated[list[Tile], Field(min_length=SPEC.size, max_length=SPEC.size)]
+    | Annotated[list[Tile], Field(min_length=SIZE, max_length=SIZE)]
 )
 ActionName = Literal[ACTION_NAMES]  # type: ignore[valid-type]
 #: With ``shield=true``: the 7, or the supervisor's emergency brake.
@@ -35,9 +33,9 @@ def example_grid() -> list[list[float]]:
 
 
 GRID_DOC = (
-    f"{ROWS} x {TILES} tiles (row 0 = the lane to the ego's left) or the same {SPEC.size} numbers "
-    f"flat; each tile is {SPEC.off_road_value:g} (off road), {SPEC.free_value:g} (free) or the "
-    f"speed (m/s, at most {SPEC.max_value:g}) of the vehicle on it"
+    f"{ROWS} x {TILES} tiles (row 0 = the lane to the ego's left) or the same {SIZE} numbers "
+    f"flat; each tile is {LOW:g} (off road), {SPEC.free_value:g} (free) or the "
+    f"speed (m/s, at most {HIGH:g}) of the vehicle on it"
 )
 
 

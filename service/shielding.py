@@ -2,7 +2,7 @@
 
 The supervisor needs what a simulator knows beyond the grid (:class:`agent.contract.road.
 RoadContext`); a request sends it, for all its grids, as ``/v1/act`` query values or v2
-``parameters`` of the same names, in the contract's wire format (:data:`agent.contract.road.
+``parameters`` of the same names, in the contract's wire format (:data:`agent.contract.wire.
 WIRE`, which :class:`agent.policy.remote.ServicePolicy` writes):
 
 - ``speed_limit_mps``: the lowest limit ahead within the ego's reach (default: none);
@@ -29,7 +29,8 @@ seen only by the in-process supervisor (docs/shield.md).
 from collections.abc import Mapping
 from typing import Any
 
-from agent.contract.road import FEASIBLE, WIRE, WIRE_FIELDS, RoadContext, WireError, from_wire
+from agent.contract.road import RoadContext
+from agent.contract.wire import FEASIBLE, WIRE, WIRE_FIELDS, WireError, from_wire
 from service.grids import InputError
 
 

@@ -22,9 +22,10 @@ from urllib.parse import parse_qs, quote, urlencode, urlsplit, urlunsplit
 import numpy as np
 import orjson
 
-from agent.contract import ACTION_NAMES, GridSpec
+from agent.contract import ACTION_NAMES
 from agent.contract.errors import UsageError
-from agent.contract.road import RoadContext, to_wire
+from agent.contract.road import RoadContext
+from agent.contract.wire import SPEC, to_wire
 from agent.policy.shield import LaneChangeMemory, SupervisorCounts
 
 #: Header the service reads the key from (``service.deps.API_KEY_HEADER``; not imported so that
@@ -40,7 +41,6 @@ RETRY_STATUS = frozenset({429, 502, 503, 504})
 MAX_ANSWER_BYTES = 16 * 1024 * 1024
 _OCTETS = {"content-type": OCTET_STREAM}
 _JSON = {"content-type": "application/json"}
-SPEC = GridSpec()
 N_ACTIONS = len(ACTION_NAMES)
 
 

@@ -530,3 +530,47 @@ def test_an_answer_without_valid_actions_is_a_service_error(stub, actions, probl
     server = stub([(200, {} if actions is None else {"actions": actions})])
     with ServicePolicy(server.url) as policy, pytest.raises(ServiceError, match=problem):
         policy.act(np.zeros((1, SPEC.size)))
+
+
+def test_the_service_decides_as_the_in_process_supervisor_step_by_step(model_path, service):
+    """The same observations and roads, one step after another, through ShieldedPolicy and
+    through the service (``ServicePolicy`` named rl-shield): the same actions and counts. Each
+    slot has its own road in the wire format (a limit, SUMO's model of the others, the sensor's
+    error, a route that forbids a lane), and the lane-change state the client sends is the
+    one the in-process supervisor keeps; with the others braking, the in-process tracker (which
+    the service has not) reads no ghosts."""
+    from agent.contract.road import RoadContext
+    from agent.policy.shield import ShieldedPolicy
+    from agent.sim.env import FreewayVectorEnv
+
+    mask = np.ones((3, 7), dtype=bool)
+    mask[2, ACTION_NAMES.index("lane_right")] = False
+    road = RoadContext(
+        speed_limit_mps=np.array([np.inf, 13.9, 25.0]),
+        others_decel_mps2=np.full(3, 4.5),
+        position_error=np.array([0.0, 0.05, 0.0]),
+        action_mask=mask,
+        leaders_decel_mps2=np.array([9.0, np.nan, 9.0]),
+        others_accel_mps2=np.array([2.6, np.nan, 0.0]),
+    )
+    local = ShieldedPolicy(QPolicy.from_checkpoint(model_path))
+    env = FreewayVectorEnv(num_envs=3, stream="evaluate")
+    grids, _ = env.reset(seed=4)
+    everyone = np.ones(3, dtype=bool)
+    local.start(everyone, {})
+    seen, chosen = [], []
+    for _ in range(25):
+        actions = local.act(grids, road)
+        seen.append(np.array(grids, dtype=np.float32))
+        chosen.append(actions.copy())
+        grids, *_ = env.step(actions)
+    with ServicePolicy(service, name="rl-shield") as remote:
+        remote.start(everyone, {})
+        served = [remote.act(g, road) for g in seen]
+        counts = [remote.finish(slot) for slot in range(3)]
+    np.testing.assert_array_equal(np.array(served), np.array(chosen))
+    assert counts == [local.finish(slot) for slot in range(3)]
+    changes = np.isin(
+        np.array(chosen), [ACTION_NAMES.index(n) for n in ("lane_left", "lane_right")]
+    )
+    assert changes.any(), "no lane change: the lane-change state was never sent"

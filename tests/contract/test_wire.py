@@ -1,0 +1,76 @@
+"""The wire format, written once: what the client writes of a road, the service reads back as
+the same road; a value out of its range is refused, naming it. (Through the real service:
+``tests/policy/test_remote.py``.)"""
+
+import math
+
+import numpy as np
+import pytest
+
+from agent.contract.road import NUMBERS, RoadContext
+from agent.contract.wire import WIRE, WireError, from_wire, to_wire
+
+MASK = np.ones((3, 7), dtype=bool)
+MASK[1, 5] = False  # no lane change left on scene 1
+ROAD = RoadContext(
+    speed_limit_mps=np.array([np.inf, 13.9, 1 / 3]),
+    others_decel_mps2=np.array([np.nan, 4.5, 7.25]),
+    position_error=np.array([0.0, 0.05, 0.1]),
+    action_mask=MASK,
+    leaders_decel_mps2=np.array([np.nan, 9.0, 0.1]),
+    others_accel_mps2=np.array([np.nan, 2.6, 0.0]),
+    recent_lane_change=np.array([0.0, -1.0, 1.0]),
+    lane_change_age_s=np.array([np.inf, 3.0, 120.0]),
+)
+
+
+def _same(a: float, b: float) -> bool:
+    return a == b or (math.isnan(a) and math.isnan(b))
+
+
+@pytest.mark.parametrize("i", range(3))
+def test_what_the_client_writes_the_service_reads_back(i):
+    query = to_wire(ROAD, i)
+    assert all(isinstance(v, str) for v in query.values())  # query text, as HTTP carries it
+    back = from_wire(query, 2, "query")
+    for name in NUMBERS:
+        assert all(_same(float(getattr(ROAD, name)[i]), float(v)) for v in getattr(back, name))
+    np.testing.assert_array_equal(back.action_mask, np.tile(MASK[i], (2, 1)))
+
+
+def test_an_open_road_sends_only_the_routes_lanes():
+    """A default is never sent, so a request stays short and means what it did before."""
+    assert to_wire(RoadContext.open_road(1), 0) == {}
+    assert set(to_wire(ROAD, 0)) == {"feasible"}
+    assert to_wire(ROAD, 1)["recent_lane_change"] == "-1"  # a whole number, as documented
+
+
+def test_v2_parameters_are_read_as_json():
+    road = from_wire({"speed_limit_mps": 13.9, "feasible": [True] * 7}, 1, "parameters")
+    assert road.speed_limit_mps[0] == 13.9 and road.action_mask.all()
+
+
+@pytest.mark.parametrize(
+    ("values", "message"),
+    [
+        ({"speed_limit_mps": "0"}, "query speed_limit_mps is '0'; it must be a number above 0"),
+        ({"others_decel_mps2": "nan"}, "others_decel_mps2 is 'nan'; it must be a number above 0"),
+        (
+            {"position_error": "1"},
+            "position_error is '1'; it must be a number at least 0 and below 1",
+        ),
+        ({"others_accel_mps2": "-2"}, "others_accel_mps2 is '-2'; it must be a number at least 0"),
+        ({"recent_lane_change": "0.5"}, "recent_lane_change is '0.5'; it must be -1, 0 or 1"),
+        ({"lane_change_age_s": "soon"}, "lane_change_age_s is 'soon'; it must be a number"),
+        ({"speed_limit_mps": True}, "speed_limit_mps is true; it must be a number"),
+        ({"feasible": "111111"}, "feasible is '111111'; it must be 7 flags"),
+        ({"feasible": "1111110"}, "feasible must allow keep"),
+    ],
+)
+def test_a_value_out_of_range_is_refused_naming_it(values, message):
+    with pytest.raises(WireError, match=message.replace("(", r"\(")):
+        from_wire(values, 1, "query")
+
+
+def test_every_number_of_the_context_is_on_the_wire():
+    assert set(WIRE) == set(NUMBERS)
