@@ -39,7 +39,7 @@ sys.path.insert(0, str(ROOT))  # run as a script from anywhere
 from agent.contract.road import RoadContext  # noqa: E402
 from agent.policy.policies import QPolicy  # noqa: E402
 from agent.policy.registry import DEFAULT_MODEL  # noqa: E402
-from agent.policy.shield import ShieldedPolicy  # noqa: E402
+from agent.policy.shield import ShieldedPolicy, decide  # noqa: E402
 from agent.sim.freeway import FreewayBatch  # noqa: E402
 from agent.sim.scenario import TrafficConfig  # noqa: E402
 
@@ -155,8 +155,11 @@ def measure(args: argparse.Namespace) -> list[tuple[str, str, int, tuple[float, 
             grids, per = drive(ShieldedPolicy(base), interval, n, steps)
             seen[(interval, n)] = grids
             add("`ShieldedPolicy.act` (in-process, tracker)", interval, n, per)
-            decide = ShieldedPolicy(base).decide
-            add("`ShieldedPolicy.decide` (each grid alone)", interval, n, timed(decide, grids))
+
+            def alone(g: np.ndarray) -> np.ndarray:
+                return decide(base, g, RoadContext.open_road(len(g))).actions
+
+            add("`shield.decide` (each grid alone)", interval, n, timed(alone, grids))
             add("`QPolicy.act` (the network alone)", interval, n, timed(base.act, grids))
     if args.no_service:
         return rows

@@ -3,6 +3,7 @@ a service that is gone stops the batch with a message, keeping the finished epis
 
 import http.client
 import json
+import os
 import socket
 import ssl
 import subprocess
@@ -30,12 +31,16 @@ from agent.policy.remote import Connection, ServiceError, ServicePolicy
 SPEC = GridSpec()
 
 
-def start_service(model: Path, *options: str) -> tuple[subprocess.Popen, str]:
-    """``freeway serve`` on a free loopback port, as its own process, once healthy."""
+def start_service(
+    model: Path, *options: str, env: dict[str, str] | None = None
+) -> tuple[subprocess.Popen, str]:
+    """``freeway serve`` on a free loopback port, as its own process, once healthy; ``env``:
+    more of its environment (``FREEWAY_*`` settings)."""
     port = free_port()
     cmd = [sys.executable, "-m", "agent.cli", "serve", "--model", str(model), "--port", str(port)]
     cmd += options
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    environment = {**os.environ, **(env or {})}
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=environment)
     url = f"http://127.0.0.1:{port}"
     deadline = time.monotonic() + 30
     while not http_ok(f"{url}/healthz"):
@@ -532,29 +537,54 @@ def test_an_answer_without_valid_actions_is_a_service_error(stub, actions, probl
         policy.act(np.zeros((1, SPEC.size)))
 
 
-def test_the_service_decides_as_the_in_process_supervisor_step_by_step(model_path, service):
-    """The same observations and roads, one step after another, through ShieldedPolicy and
-    through the service (``ServicePolicy`` named rl-shield): the same actions and counts. Each
-    slot has its own road in the wire format (a limit, SUMO's model of the others, the sensor's
-    error, a route that forbids a lane), and the lane-change state the client sends is the
-    one the in-process supervisor keeps; with the others braking, the in-process tracker (which
-    the service has not) reads no ghosts."""
-    from agent.contract.road import RoadContext
-    from agent.policy.shield import ShieldedPolicy
-    from agent.sim.env import FreewayVectorEnv
+#: Roads for three slots in the wire format: a limit, SUMO's model of the others, the sensor's
+#: error, a route that forbids a lane change right on slot 2.
+_MASK = np.ones((3, 7), dtype=bool)
+_MASK[2, ACTION_NAMES.index("lane_right")] = False
 
-    mask = np.ones((3, 7), dtype=bool)
-    mask[2, ACTION_NAMES.index("lane_right")] = False
-    road = RoadContext(
+
+def _sumo_like_road():
+    from agent.contract.road import RoadContext
+
+    return RoadContext(
         speed_limit_mps=np.array([np.inf, 13.9, 25.0]),
         others_decel_mps2=np.full(3, 4.5),
         position_error=np.array([0.0, 0.05, 0.0]),
-        action_mask=mask,
+        action_mask=_MASK,
         leaders_decel_mps2=np.array([9.0, np.nan, 9.0]),
         others_accel_mps2=np.array([2.6, np.nan, 0.0]),
     )
-    local = ShieldedPolicy(QPolicy.from_checkpoint(model_path))
-    env = FreewayVectorEnv(num_envs=3, stream="evaluate")
+
+
+def _freeway_grids(n: int, steps: int, entry_interval_s: float) -> list[np.ndarray]:
+    """What our simulator shows the shipped model under its supervisor, step by step."""
+    from agent.policy.registry import SHIPPED_MODELS
+    from agent.policy.shield import ShieldedPolicy
+    from agent.sim.env import FreewayVectorEnv
+
+    policy = ShieldedPolicy(QPolicy.from_checkpoint(SHIPPED_MODELS["freeway"]))
+    env = FreewayVectorEnv(num_envs=n, stream="evaluate", entry_interval_s=entry_interval_s)
+    grids, _ = env.reset(seed=4)
+    seen = []
+    for _ in range(steps):
+        seen.append(np.array(grids, dtype=np.float32))
+        grids, *_ = env.step(policy.act(grids))
+    return seen
+
+
+def test_the_service_decides_as_the_in_process_supervisor_step_by_step(service):
+    """The same observations and roads, one step after another, through ShieldedPolicy and
+    through the service (``ServicePolicy`` named rl-shield): the same actions and counts, each
+    slot told its own road in the wire format, the lane-change state the client keeps sent
+    with each. With the others braking, the in-process tracker (which the service has not)
+    reads no ghosts."""
+    from agent.policy.registry import SHIPPED_MODELS
+    from agent.policy.shield import ShieldedPolicy
+    from agent.sim.env import FreewayVectorEnv
+
+    road = _sumo_like_road()
+    local = ShieldedPolicy(QPolicy.from_checkpoint(SHIPPED_MODELS["freeway"]))
+    env = FreewayVectorEnv(num_envs=3, stream="evaluate", entry_interval_s=1.0)
     grids, _ = env.reset(seed=4)
     everyone = np.ones(3, dtype=bool)
     local.start(everyone, {})
@@ -564,13 +594,62 @@ def test_the_service_decides_as_the_in_process_supervisor_step_by_step(model_pat
         seen.append(np.array(grids, dtype=np.float32))
         chosen.append(actions.copy())
         grids, *_ = env.step(actions)
-    with ServicePolicy(service, name="rl-shield") as remote:
+    with ServicePolicy(service, name="rl-shield", model="freeway") as remote:
         remote.start(everyone, {})
         served = [remote.act(g, road) for g in seen]
         counts = [remote.finish(slot) for slot in range(3)]
     np.testing.assert_array_equal(np.array(served), np.array(chosen))
-    assert counts == [local.finish(slot) for slot in range(3)]
-    changes = np.isin(
-        np.array(chosen), [ACTION_NAMES.index(n) for n in ("lane_left", "lane_right")]
-    )
-    assert changes.any(), "no lane change: the lane-change state was never sent"
+    expected = [local.finish(slot) for slot in range(3)]
+    assert counts == expected
+    assert sum(c["interventions"] for c in expected) and sum(c["emergencies"] for c in expected)
+
+
+@pytest.fixture(scope="module")
+def short_reversal(model_path) -> Iterator[str]:
+    """A service whose supervisor does not reverse a lane change for 2 s only (not 5)."""
+    proc, url = start_service(model_path, env={"FREEWAY_SHIELD__REVERSAL_S": "2"})
+    yield url
+    stop(proc)
+
+
+def test_the_lane_change_state_is_the_clients_and_its_window_the_services(service, short_reversal):
+    """The supervisor's state is an explicit input: a lane change 3 s ago, sent with a grid,
+    changes the service's decision where it changes the in-process one, and nowhere else. How
+    long it counts is the service's setting (``FREEWAY_SHIELD__REVERSAL_S``): one that lets a
+    change count for 2 s only ignores it, as an in-process supervisor of the same setting."""
+    from dataclasses import replace
+
+    import httpx2 as httpx
+
+    from agent.contract.road import RoadContext
+    from agent.contract.wire import to_wire
+    from agent.policy.registry import SHIPPED_MODELS
+    from agent.policy.shield import ShieldConfig, decide
+
+    base = QPolicy.from_checkpoint(SHIPPED_MODELS["freeway"])
+    grids = np.concatenate(_freeway_grids(8, 16, entry_interval_s=2.0))
+    n = len(grids)
+
+    def asked(url: str, road: RoadContext) -> np.ndarray:
+        query = {"model": "freeway", "shield": "true", **to_wire(road, 0)}
+        body = np.ascontiguousarray(grids, dtype="<f4").tobytes()
+        headers = {"content-type": "application/octet-stream"}
+        r = httpx.post(f"{url}/v1/act/batch", params=query, content=body, headers=headers)
+        assert r.status_code == 200, r.text
+        return np.array(r.json()["actions"])
+
+    stateless = decide(base, grids, RoadContext.open_road(n)).actions
+    changed = 0
+    for direction in (1.0, -1.0):
+        road = replace(
+            RoadContext.open_road(n),
+            recent_lane_change=np.full(n, direction),
+            lane_change_age_s=np.full(n, 3.0),
+        )
+        in_process = decide(base, grids, road).actions
+        np.testing.assert_array_equal(asked(service, road), in_process)
+        changed += int((in_process != stateless).sum())
+        short = decide(base, grids, road, ShieldConfig(reversal_s=2)).actions
+        np.testing.assert_array_equal(short, stateless)
+        np.testing.assert_array_equal(asked(short_reversal, road), short)
+    assert changed >= 5, "the state changed no decision: this test would not see it ignored"
