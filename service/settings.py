@@ -17,6 +17,9 @@ from agent.policy.registry import DEFAULT_MODEL_NAME, MODEL_NAME, SHIPPED_MODELS
 from agent.policy.shield import ShieldConfig
 from agent.policy.weights import export_path
 
+#: How pydantic spells false (``FREEWAY_SHIPPED_MODELS=0``), read before the field is parsed.
+_FALSE = frozenset({"false", "0", "no", "off", "f", "n"})
+
 
 class Settings(BaseSettings):
     """Everything the service can be told; limits bound the work one request may cause."""
@@ -102,7 +105,7 @@ class Settings(BaseSettings):
             if not shipped:
                 given[own] = path
             default = default or own
-        if str(data.get("shipped_models", True)).lower() not in ("false", "0", "no", "off"):
+        if str(data.get("shipped_models", True)).strip().lower() not in _FALSE:
             given = {**given, **{k: v for k, v in SHIPPED_MODELS.items() if k not in given}}
         data["models"] = given
         if default is not None:
