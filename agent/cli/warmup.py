@@ -32,7 +32,7 @@ MODULES = (
     "agent.contract.blame",
     "agent.sim.freeway",
     "agent.sim.dp",
-    "agent.policy.shield",
+    "agent.policy.search",
     "service.fastjson",
 )
 
@@ -98,7 +98,7 @@ STEPS = (
     ),
     Step("RSS's blame", _blame, ("agent.contract.blame",), 1),
     Step("the grid of one scene", _grid, ("agent.contract.grid",), 1),
-    Step("the supervisor's search", _shield, ("agent.policy.shield",), 20),
+    Step("the supervisor's search", _shield, ("agent.policy.search",), 20),
     Step("the service's JSON parser", _json, ("service.fastjson",), 10),
 )
 
