@@ -1,6 +1,12 @@
 """The house's floors: the contract at the ground, each wing imports only from floors below it
 (or from itself), no import cycles, and the service (no torch, no SUMO) and the envs'
-registration stay light."""
+registration stay light.
+
+Both the floors and the cycles count every import statement of a module: top-level ones, those
+inside functions (lazy imports) and those under ``if TYPE_CHECKING:``. A lazy import only defers
+a circle to the first call, and a type-only one is still a dependency the reader must follow.
+Names computed at run time (``importlib.import_module(f"agent.cli.{name}")``) are not seen.
+"""
 
 import ast
 import subprocess
@@ -35,12 +41,11 @@ def _modules() -> dict[str, Path]:
     return out
 
 
-def _imports(path: Path, top_level_only: bool = False) -> set[str]:
-    """The project modules ``path`` imports (``from x import y`` also counts x.y if a module)."""
-    tree = ast.parse(path.read_text())
-    nodes = tree.body if top_level_only else list(ast.walk(tree))
+def _imports(path: Path) -> set[str]:
+    """The project modules ``path`` imports anywhere in it (``from x import y`` also counts x.y
+    if a module)."""
     found = set()
-    for node in nodes:
+    for node in ast.walk(ast.parse(path.read_text())):
         if isinstance(node, ast.Import):
             found |= {alias.name for alias in node.names}
         elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
@@ -80,25 +85,75 @@ def test_the_service_imports_only_the_contract_and_the_policy():
                 assert target.startswith(SERVICE_MAY_IMPORT), f"{module} imports {target}"
 
 
-def test_no_import_cycles():
-    graph = {
-        m: {t for t in _imports(p, top_level_only=True) if t in MODULES and t != m}
-        for m, p in MODULES.items()
-    }
-    state: dict[str, int] = {}  # 1 = on the path, 2 = done
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """One circle through each group of modules that reach each other (Tarjan's strongly
+    connected components), as ``a -> b -> a``: every circle at once, not only the first."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    groups: list[set[str]] = []
 
-    def visit(m: str, path: list[str]) -> None:
-        state[m] = 1
+    def visit(m: str) -> None:
+        index[m] = low[m] = len(index)
+        stack.append(m)
         for t in sorted(graph[m]):
-            if state.get(t) == 1:
-                raise AssertionError(" -> ".join([*path[path.index(t) :], t]))
-            if t not in state:
-                visit(t, [*path, t])
-        state[m] = 2
+            if t not in index:
+                visit(t)
+                low[m] = min(low[m], low[t])
+            elif t in stack:
+                low[m] = min(low[m], index[t])
+        if low[m] == index[m]:
+            group: set[str] = set()
+            while m not in group:
+                group.add(stack.pop())
+            if len(group) > 1:
+                groups.append(group)
 
     for m in sorted(graph):
-        if m not in state:
-            visit(m, [m])
+        if m not in index:
+            visit(m)
+    return [_circle(graph, sorted(g)[0], g) for g in groups]
+
+
+def _circle(graph: dict[str, set[str]], start: str, group: set[str]) -> list[str]:
+    """A shortest way from ``start`` back to itself inside ``group`` (breadth first)."""
+    came_from: dict[str, str] = {}
+    frontier = [start]
+    while frontier:
+        nxt = []
+        for m in frontier:
+            for t in sorted(graph[m] & group):
+                if t == start:
+                    path = [m]
+                    while path[-1] != start:
+                        path.append(came_from[path[-1]])
+                    return [start, *reversed(path[:-1]), start]
+                if t not in came_from:
+                    came_from[t] = m
+                    nxt.append(t)
+        frontier = nxt
+    raise AssertionError(f"{start} is in no circle of {sorted(group)}")
+
+
+def test_no_import_cycles():
+    """Lazy and TYPE_CHECKING imports count (see the module)."""
+    graph = {m: {t for t in _imports(p) if t in MODULES and t != m} for m, p in MODULES.items()}
+    assert [" -> ".join(c) for c in _cycles(graph)] == []
+
+
+def test_the_cycle_finder_sees_a_lazy_and_a_type_only_circle(tmp_path):
+    """The finder itself, on a made-up package: ``a`` imports ``b`` under TYPE_CHECKING, ``b``
+    imports ``a`` in a function; ``c`` imports ``a`` and is on no circle."""
+    files = {
+        "a": "from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from agent.b import B\n",
+        "b": "def f():\n    import agent.a\n",
+        "c": "from agent import a\n",
+    }
+    graph = {}
+    for name, text in files.items():
+        (tmp_path / f"{name}.py").write_text(text)
+        graph[f"agent.{name}"] = _imports(tmp_path / f"{name}.py") & {f"agent.{n}" for n in files}
+    assert _cycles(graph) == [["agent.a", "agent.b", "agent.a"]]
 
 
 HEAVY = ("traci", "libsumo", "sumolib", "agent.sumo", "agent.learn", "agent.cli")

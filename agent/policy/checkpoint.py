@@ -18,11 +18,9 @@ from agent.policy.model import QNetwork
 from agent.policy.weights import (
     FORMAT,
     CheckpointError,
-    Weights,
-    check_checksum,
-    check_meta,
     export_path,
     load_weights,
+    read_checkpoint,
     write_npz,
 )
 from agent.policy.weights import weights_checksum as arrays_checksum
@@ -89,26 +87,6 @@ def save_checkpoint(path: Path, net: QNetwork, meta: dict[str, Any]) -> str:
     torch.save({"state_dict": state, "meta": full_meta}, path)
     write_npz(export_path(path), as_arrays(state), full_meta, source=path)
     return checksum
-
-
-def read_checkpoint(path: str | Path) -> Weights:
-    """A ``.pt`` through torch, refusing any whose grid, actions or checksum do not match."""
-    path = Path(path)
-    if not path.is_file():
-        raise CheckpointError(f"checkpoint {path} does not exist")
-    try:
-        blob = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:  # torch raises many types for a corrupt or foreign file
-        raise CheckpointError(f"checkpoint {path} is not a readable torch file: {exc}") from None
-    if not isinstance(blob, dict) or "state_dict" not in blob or "meta" not in blob:
-        raise CheckpointError(f"checkpoint {path} is not a freeway-ddqn checkpoint")
-    meta, state = blob["meta"], blob["state_dict"]
-    encoding = check_meta(path, meta)
-    if not isinstance(state, dict) or not all(isinstance(v, torch.Tensor) for v in state.values()):
-        raise CheckpointError(f"checkpoint {path} is not a freeway-ddqn checkpoint")
-    arrays = as_arrays({k: v.contiguous() for k, v in state.items()})
-    check_checksum(path, arrays, meta)
-    return Weights(arrays, meta, encoding, path)
 
 
 def load_checkpoint(path: str | Path) -> tuple[QNetwork, dict[str, Any]]:

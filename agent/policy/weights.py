@@ -26,6 +26,7 @@ import numpy as np
 
 from agent.contract import ACTION_NAMES, GridSpec
 from agent.policy.encoding import ENCODINGS
+from agent.policy.forward import as_arrays
 
 FORMAT = "freeway-ddqn/1"
 EXPORT_SUFFIX = ".npz"
@@ -158,6 +159,34 @@ def fresh_export(checkpoint: Path) -> Path | None:
     return export if record.get("source_sha256") == file_sha256(checkpoint) else None
 
 
+def read_checkpoint(path: str | Path) -> Weights:
+    """A ``.pt`` through torch (imported only here), refusing any whose grid, actions or
+    checksum do not match. Here, not beside the torch writer, as :func:`load_weights` needs it."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"checkpoint {path} does not exist")
+    try:
+        import torch
+    except ImportError as exc:  # a serving install without torch
+        raise CheckpointError(
+            f"checkpoint {path} has no up-to-date export {export_path(path).name} beside it, and "
+            f"reading the .pt needs torch ({exc}); run `freeway export {path}` where torch is"
+        ) from None
+    try:
+        blob = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # torch raises many types for a corrupt or foreign file
+        raise CheckpointError(f"checkpoint {path} is not a readable torch file: {exc}") from None
+    if not isinstance(blob, dict) or "state_dict" not in blob or "meta" not in blob:
+        raise CheckpointError(f"checkpoint {path} is not a freeway-ddqn checkpoint")
+    meta, state = blob["meta"], blob["state_dict"]
+    encoding = check_meta(path, meta)
+    if not isinstance(state, dict) or not all(isinstance(v, torch.Tensor) for v in state.values()):
+        raise CheckpointError(f"checkpoint {path} is not a freeway-ddqn checkpoint")
+    arrays = as_arrays({k: v.contiguous() for k, v in state.items()})
+    check_checksum(path, arrays, meta)
+    return Weights(arrays, meta, encoding, path)
+
+
 def load_weights(path: str | Path) -> Weights:
     """A checkpoint (``.pt``) or its export (``.npz``), checked; torch only where no fresh
     export of a ``.pt`` is there (see the module)."""
@@ -167,15 +196,6 @@ def load_weights(path: str | Path) -> Weights:
     export = fresh_export(path)
     if export is not None:
         return read_npz(export)[0]
-    if not path.is_file():
-        raise CheckpointError(f"checkpoint {path} does not exist")
-    try:
-        from agent.policy.checkpoint import read_checkpoint
-    except ImportError as exc:  # a serving install without torch
-        raise CheckpointError(
-            f"checkpoint {path} has no up-to-date export {export_path(path).name} beside it, and "
-            f"reading the .pt needs torch ({exc}); run `freeway export {path}` where torch is"
-        ) from None
-    if export_path(path).is_file():
+    if export_path(path).is_file() and path.is_file():
         log.warning("%s is older than %s: reading the .pt through torch", export_path(path), path)
     return read_checkpoint(path)
