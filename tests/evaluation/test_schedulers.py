@@ -106,6 +106,6 @@ def test_a_batch_script_without_a_main_guard_fails_with_a_message_not_a_hang(tmp
     )
     assert done.returncode != 0
     last = done.stderr.strip().splitlines()[-1]
-    assert last.startswith("agent.evaluation.schedulers.WorkerStartError: no worker could start")
+    assert last.startswith("agent.evaluation.pool.WorkerStartError: no worker could start")
     assert 'if __name__ == "__main__":' in last
     assert time.perf_counter() - t0 < 30
