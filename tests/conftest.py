@@ -20,6 +20,19 @@ from agent.sumo.runner import SumoRunner, sumo_args
 from agent.sumo.scenario import EGO_TYPES, ROUTE_ID, write_variant
 
 
+@pytest.fixture(scope="module")
+def ray_head():
+    """A Ray head in this process (two CPUs, no dashboard) for one test module; its address,
+    for the pools and other drivers. Per module, so that no other test finds Ray connected."""
+    import ray
+
+    ray.init(address="local", num_cpus=2, include_dashboard=False, logging_level="WARNING")
+    try:
+        yield ray.get_runtime_context().gcs_address
+    finally:
+        ray.shutdown()
+
+
 @pytest.fixture(scope="session")
 def model_path(tmp_path_factory) -> Path:
     torch.manual_seed(0)

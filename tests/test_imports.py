@@ -210,7 +210,8 @@ def test_inference_does_not_import_the_trainer_or_torch():
 
 
 def test_ray_is_loaded_only_to_use_a_cluster():
-    """``--ray`` is an extra (``pip install '.[ray]'``): the commands, the trainer and the
-    schedulers import it only when they connect to a cluster."""
-    statement = "import agent.cli.train, agent.cli.sumo, agent.learn.train, agent.evaluation.batch"
+    """``--ray`` is an extra (``pip install '.[ray]'``): the commands, the trainer, its Ray envs
+    and the schedulers import it only when they connect to a cluster."""
+    modules = "agent.cli.train, agent.cli.sumo, agent.learn.train, agent.learn.ray_envs"
+    statement = f"import {modules}, agent.evaluation.batch"
     assert _loaded_after(statement, ("ray",)) == []

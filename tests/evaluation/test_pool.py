@@ -4,11 +4,10 @@ that fails as it starts is started again, then its place is given up and the poo
 
 import os
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
-import ray
 
 from agent.evaluation.local_pool import LocalPool
 from agent.evaluation.pool import Outcome, WorkerStartError, drain, start_error
@@ -42,15 +41,6 @@ class Flaky:
         pass
 
 
-@pytest.fixture(scope="module")
-def cluster() -> Iterator[str]:
-    ray.init(address="local", num_cpus=2, include_dashboard=False, logging_level="WARNING")
-    try:
-        yield ray.get_runtime_context().gcs_address
-    finally:
-        ray.shutdown()
-
-
 MakePool = Callable[..., LocalPool | RayPool]
 
 
@@ -64,7 +54,7 @@ def pool(kind, request) -> MakePool:
     """A pool of one worker of ``kind``, with these start settings."""
     if kind == "local":
         return lambda **kw: LocalPool(1, **kw)
-    address = request.getfixturevalue("cluster")
+    address = request.getfixturevalue("ray_head")
     return lambda **kw: RayPool(address, 1, **kw)
 
 

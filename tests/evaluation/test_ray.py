@@ -11,23 +11,12 @@ import time
 from pathlib import Path
 
 import pytest
-import ray
 
 from agent.evaluation.batch import BatchConfig, Worker, make_tasks, run_batch
 from agent.evaluation.conditions import SumoCondition
 from agent.evaluation.schedulers import RayPool, WorkerStartError, drain
 
 COND = SumoCondition(16.0, 0.5)
-
-
-@pytest.fixture(scope="module")
-def cluster() -> str:
-    """A Ray head in this process (two CPUs, no dashboard); its address, for other drivers."""
-    ray.init(address="local", num_cpus=2, include_dashboard=False, logging_level="WARNING")
-    try:
-        yield ray.get_runtime_context().gcs_address
-    finally:
-        ray.shutdown()
 
 
 def _holders(path: Path) -> list[int]:
@@ -61,7 +50,7 @@ def _without_attempts(records) -> list[dict]:
 
 
 def test_a_ray_batch_gives_the_local_episodes_and_retries_a_killed_worker(
-    cluster, tmp_path, model_path
+    ray_head, tmp_path, model_path
 ):
     tasks = make_tasks(["rl", "sumo-manual"], [COND], 2, seed=1)
     local = run_batch(tasks, BatchConfig(out=tmp_path / "local", model=model_path), workers=2)
@@ -69,7 +58,7 @@ def test_a_ray_batch_gives_the_local_episodes_and_retries_a_killed_worker(
     victim = cfg.out.resolve() / "collisions" / f"{tasks[1].episode_id}.xml"
     killer = threading.Thread(target=_kill_the_worker_running, args=(victim,), daemon=True)
     killer.start()
-    remote = run_batch(tasks, cfg, workers=2, scheduler=RayPool(cluster, 2))
+    remote = run_batch(tasks, cfg, workers=2, scheduler=RayPool(ray_head, 2))
     killer.join()
     assert _without_attempts(remote.records) == _without_attempts(local.records)
     assert [f["episode"] for f in remote.failures] == [tasks[1].episode_id]
@@ -97,14 +86,14 @@ def _numbers(out: Path) -> list[dict]:
 
 
 @pytest.mark.slow
-def test_scenario_on_ray_resumes_as_locally(cluster, tmp_path, model_path):
+def test_scenario_on_ray_resumes_as_locally(ray_head, tmp_path, model_path):
     local, remote = tmp_path / "local", tmp_path / "ray"
     assert _scenario(local, model_path, 3, "--workers", "2").returncode == 0
-    first = _scenario(remote, model_path, 2, "--ray", cluster)
+    first = _scenario(remote, model_path, 2, "--ray", ray_head)
     assert first.returncode == 0, first.stderr
     summary = json.loads((remote / "summary.json").read_text())
-    assert summary["scheduler"] == f"ray {cluster}" and summary["workers"] == 2
-    done = _scenario(remote, model_path, 3, "--ray", cluster, "--resume")
+    assert summary["scheduler"] == f"ray {ray_head}" and summary["workers"] == 2
+    done = _scenario(remote, model_path, 3, "--ray", ray_head, "--resume")
     assert done.returncode == 0, done.stderr
     assert json.loads((remote / "summary.json").read_text())["episodes_resumed"] == 2
     assert _numbers(remote) == _numbers(local)
@@ -134,7 +123,7 @@ def _episodes(out: Path) -> list[dict]:
 
 
 @pytest.mark.slow
-def test_evaluate_on_ray_and_on_local_workers_gives_the_in_process_episodes(cluster, tmp_path):
+def test_evaluate_on_ray_and_on_local_workers_gives_the_in_process_episodes(ray_head, tmp_path):
     def evaluate(out: Path, *extra: str) -> None:
         command = [sys.executable, "-m", "agent.cli", "evaluate", "--policy", "rl"]
         command += ["--entry-interval", "1", "--noise", "0.1", "--episodes", "24", "--seed", "4"]
@@ -148,7 +137,7 @@ def test_evaluate_on_ray_and_on_local_workers_gives_the_in_process_episodes(clus
 
     evaluate(tmp_path / "here")
     evaluate(tmp_path / "pool", "--workers", "2")
-    evaluate(tmp_path / "ray", "--ray", cluster)
+    evaluate(tmp_path / "ray", "--ray", ray_head)
     expected = _episodes(tmp_path / "here")
     assert len(expected) == 24
     for other in ("pool", "ray"):
@@ -157,12 +146,12 @@ def test_evaluate_on_ray_and_on_local_workers_gives_the_in_process_episodes(clus
             assert (tmp_path / other / "trajectories" / traj.name).read_text() == traj.read_text()
 
 
-def test_an_actor_that_dies_as_it_starts_fails_the_pool_not_a_hang(cluster, tmp_path):
+def test_an_actor_that_dies_as_it_starts_fails_the_pool_not_a_hang(ray_head, tmp_path):
     """A worker whose constructor fails (here: its scratch folder cannot be made) is started
     again, then the pool fails naming why; no job was handed to it."""
     (tmp_path / "file").write_text("")
     args = (BatchConfig(out=tmp_path / "out"), tmp_path / "file" / "scratch", {})
-    workers = RayPool(cluster, 1, start_attempts=2).start(Worker, args, 1)
+    workers = RayPool(ray_head, 1, start_attempts=2).start(Worker, args, 1)
     outcomes = []
     try:
         with pytest.raises(WorkerStartError, match="2 times in a row") as err:

@@ -2,7 +2,6 @@
 workers a cluster takes, what ``--ray`` accepts, and that closing gives the CPUs back."""
 
 import time
-from collections.abc import Iterator
 
 import pytest
 import ray
@@ -20,15 +19,6 @@ class Square:
         pass
 
 
-@pytest.fixture(scope="module")
-def cluster() -> Iterator[str]:
-    ray.init(address="local", num_cpus=2, include_dashboard=False, logging_level="WARNING")
-    try:
-        yield ray.get_runtime_context().gcs_address
-    finally:
-        ray.shutdown()
-
-
 @pytest.mark.parametrize("text", ["auto", "10.0.0.5:6379", "head.local:1", "[::1]:65535"])
 def test_an_address_is_auto_or_host_and_port(text):
     assert parse_ray_address(text) == text
@@ -40,14 +30,14 @@ def test_anything_else_is_refused(text):
         parse_ray_address(text)
 
 
-def test_no_workers_asked_for_is_one_per_cpu_and_more_than_the_cpus_is_refused(cluster):
-    assert RayPool(cluster).connect().workers == 2
+def test_no_workers_asked_for_is_one_per_cpu_and_more_than_the_cpus_is_refused(ray_head):
+    assert RayPool(ray_head).connect().workers == 2
     with pytest.raises(UsageError, match="--workers 3: the Ray cluster at .* has 2 CPUs"):
-        RayPool(cluster, 3).connect()
+        RayPool(ray_head, 3).connect()
 
 
-def test_closing_gives_the_cpus_back_and_leaves_a_cluster_it_did_not_join(cluster):
-    pool = RayPool(cluster, 2).connect()
+def test_closing_gives_the_cpus_back_and_leaves_a_cluster_it_did_not_join(ray_head):
+    pool = RayPool(ray_head, 2).connect()
     workers = pool.start(Square, (), 2)
     outcomes = []
     drain(workers, [1, 2, 3], outcomes.append)

@@ -1,7 +1,6 @@
 """Training's envs as Ray actors, on a head this module starts in-process (two CPUs): stepped as
 gymnasium's own vector env steps them, and an actor that dies ends training naming its env."""
 
-from collections.abc import Iterator
 from functools import partial
 from typing import Any
 
@@ -23,15 +22,6 @@ def _broken() -> gym.Env:
     raise OSError("no SUMO on this node")
 
 
-@pytest.fixture(scope="module")
-def cluster() -> Iterator[str]:
-    ray.init(address="local", num_cpus=2, include_dashboard=False, logging_level="WARNING")
-    try:
-        yield ray.get_runtime_context().gcs_address
-    finally:
-        ray.shutdown()
-
-
 def _same(a: Any, b: Any) -> bool:
     """Equal, arrays and dicts of them included."""
     if isinstance(a, dict):
@@ -50,26 +40,26 @@ def _run(env: gym.vector.VectorEnv, steps: int) -> list[tuple]:
     return out
 
 
-def test_ray_actors_give_what_gymnasiums_own_vector_env_gives(cluster):
+def test_ray_actors_give_what_gymnasiums_own_vector_env_gives(ray_head):
     here = _run(SyncVectorEnv([CARTPOLE] * 2, autoreset_mode=AutoresetMode.SAME_STEP), 40)
-    there = _run(RayVectorEnv([CARTPOLE] * 2, cluster), 40)
+    there = _run(RayVectorEnv([CARTPOLE] * 2, ray_head), 40)
     assert any(step[2].any() for step in here[1:])  # an episode ended, and its env was reset
     for i, (ours, theirs) in enumerate(zip(there, here, strict=True)):
         assert len(ours) == len(theirs) and all(map(_same, ours, theirs)), f"step {i}"
 
 
-def test_more_envs_than_cpus_is_refused_naming_the_cluster(cluster):
+def test_more_envs_than_cpus_is_refused_naming_the_cluster(ray_head):
     with pytest.raises(UsageError, match="--num-envs 3: the Ray cluster at .* has 2 CPUs"):
-        RayVectorEnv([CARTPOLE] * 3, cluster)
+        RayVectorEnv([CARTPOLE] * 3, ray_head)
 
 
-def test_an_env_that_cannot_be_built_is_a_start_error_naming_why(cluster):
+def test_an_env_that_cannot_be_built_is_a_start_error_naming_why(ray_head):
     with pytest.raises(WorkerStartError, match="OSError: no SUMO on this node"):
-        RayVectorEnv([CARTPOLE, _broken], cluster)
+        RayVectorEnv([CARTPOLE, _broken], ray_head)
 
 
-def test_an_actor_that_dies_ends_training_naming_its_env(cluster):
-    env = RayVectorEnv([CARTPOLE] * 2, cluster)
+def test_an_actor_that_dies_ends_training_naming_its_env(ray_head):
+    env = RayVectorEnv([CARTPOLE] * 2, ray_head)
     try:
         env.reset(seed=1)
         ray.kill(env.actors[1])
