@@ -141,7 +141,7 @@ class RayPool:
             except ray.exceptions.AuthenticationError as exc:
                 raise UsageError(
                     f"--ray {self.address}: the cluster wants its auth token on this machine "
-                    f"(README, 'Running a sweep on a cluster'): {exc}"
+                    f"(docs/cluster.md): {exc}"
                 ) from None
             except (ConnectionError, RuntimeError, ValueError) as exc:
                 raise UsageError(f"--ray {self.address}: no Ray cluster there ({exc})") from None
