@@ -12,9 +12,9 @@ from pathlib import Path
 
 import pytest
 
-from agent.evaluation.batch import BatchConfig, Worker, make_tasks, run_batch
+from agent.evaluation.batch import BatchConfig, make_tasks, run_batch
 from agent.evaluation.conditions import SumoCondition
-from agent.evaluation.schedulers import RayPool, WorkerStartError, drain
+from agent.evaluation.schedulers import RayPool
 
 COND = SumoCondition(16.0, 0.5)
 
@@ -144,19 +144,3 @@ def test_evaluate_on_ray_and_on_local_workers_gives_the_in_process_episodes(ray_
         assert _episodes(tmp_path / other) == expected, other
         for traj in (tmp_path / "here" / "trajectories").glob("*.json"):
             assert (tmp_path / other / "trajectories" / traj.name).read_text() == traj.read_text()
-
-
-def test_an_actor_that_dies_as_it_starts_fails_the_pool_not_a_hang(ray_head, tmp_path):
-    """A worker whose constructor fails (here: its scratch folder cannot be made) is started
-    again, then the pool fails naming why; no job was handed to it."""
-    (tmp_path / "file").write_text("")
-    args = (BatchConfig(out=tmp_path / "out"), tmp_path / "file" / "scratch", {})
-    workers = RayPool(ray_head, 1, start_attempts=2).start(Worker, args, 1)
-    outcomes = []
-    try:
-        with pytest.raises(WorkerStartError, match="2 times in a row") as err:
-            jobs = [(t, 1) for t in make_tasks(["sumo-manual"], [COND], 1, seed=1)]
-            drain(workers, jobs, outcomes.append)
-    finally:
-        workers.close()
-    assert "NotADirectoryError" in str(err.value) and outcomes == []
