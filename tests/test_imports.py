@@ -85,9 +85,9 @@ def test_the_service_imports_only_the_contract_and_the_policy():
                 assert target.startswith(SERVICE_MAY_IMPORT), f"{module} imports {target}"
 
 
-def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
-    """One circle through each group of modules that reach each other (Tarjan's strongly
-    connected components), as ``a -> b -> a``: every circle at once, not only the first."""
+def _cycles(graph: dict[str, set[str]]) -> list[tuple[list[str], list[str]]]:
+    """Each group of modules that reach each other (Tarjan's strongly connected components),
+    with a shortest circle through its first module: every group at once, not only the first."""
     index: dict[str, int] = {}
     low: dict[str, int] = {}
     stack: list[str] = []
@@ -112,7 +112,7 @@ def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
     for m in sorted(graph):
         if m not in index:
             visit(m)
-    return [_circle(graph, sorted(g)[0], g) for g in groups]
+    return [(_circle(graph, sorted(g)[0], g), sorted(g)) for g in groups]
 
 
 def _circle(graph: dict[str, set[str]], start: str, group: set[str]) -> list[str]:
@@ -138,7 +138,8 @@ def _circle(graph: dict[str, set[str]], start: str, group: set[str]) -> list[str
 def test_no_import_cycles():
     """Lazy and TYPE_CHECKING imports count (see the module)."""
     graph = {m: {t for t in _imports(p) if t in MODULES and t != m} for m, p in MODULES.items()}
-    assert [" -> ".join(c) for c in _cycles(graph)] == []
+    found = [f"{' -> '.join(c)} (of {', '.join(g)})" for c, g in _cycles(graph)]
+    assert found == []
 
 
 def test_the_cycle_finder_sees_a_lazy_and_a_type_only_circle(tmp_path):
@@ -153,7 +154,7 @@ def test_the_cycle_finder_sees_a_lazy_and_a_type_only_circle(tmp_path):
     for name, text in files.items():
         (tmp_path / f"{name}.py").write_text(text)
         graph[f"agent.{name}"] = _imports(tmp_path / f"{name}.py") & {f"agent.{n}" for n in files}
-    assert _cycles(graph) == [["agent.a", "agent.b", "agent.a"]]
+    assert _cycles(graph) == [(["agent.a", "agent.b", "agent.a"], ["agent.a", "agent.b"])]
 
 
 HEAVY = ("traci", "libsumo", "sumolib", "agent.sumo", "agent.learn", "agent.cli")
