@@ -24,9 +24,9 @@ import numpy as np
 import orjson
 
 from agent.contract import ACTION_NAMES
-from agent.contract.feasible import feasible_actions
 from agent.contract.road import RoadContext
 from agent.policy.policies import QPolicy
+from agent.policy.shield import ShieldConfig, decide
 from service.grids import (
     ROWS,
     SIZE,
@@ -34,9 +34,10 @@ from service.grids import (
     InputError,
     check_count,
     check_range,
+    first_bool,
     parse_json,
 )
-from service.shielding import asks_for_road, road_from, shielded
+from service.shielding import asks_for_road, road_from
 
 HEADER_LENGTH = "inference-header-content-length"
 INPUT = "grid"
@@ -220,22 +221,12 @@ def _from_json(data: Any, shape: list[int], n: int, bools: bool) -> np.ndarray:
     if array is None or array.shape not in ((n * SIZE,), tuple(shape)):
         got = "ragged arrays" if array is None else f"shape {list(array.shape)}"
         raise ProtocolError(f"input {INPUT}'s data has {got}; it must be {expected}")
-    if array.dtype.kind not in "iuf" or (bools and _has_bool(data)):
-        raise ProtocolError(f"input {INPUT}'s data holds values that are not numbers")
+    found = first_bool(data) if bools and array.dtype.kind in "iuf" else None
+    if array.dtype.kind not in "iuf" or found is not None:
+        at = f" (data{found[0]} is {str(found[1]).lower()})" if found is not None else ""
+        raise ProtocolError(f"input {INPUT}'s data holds values that are not numbers{at}")
     check_range(array.reshape(n, SIZE), INPUT)
     return array.reshape(n, SIZE).astype(np.float32)
-
-
-def _has_bool(data: list) -> bool:
-    """numpy reads ``true`` as 1.0 beside numbers; JSON's booleans are no FP32 data."""
-    stack = [data]
-    while stack:
-        items = stack.pop()
-        if items and type(items[0]) is list:
-            stack.extend(items)
-        elif any(type(v) is bool for v in items):
-            return True
-    return False
 
 
 def _outputs(requested: Any, binary_default: bool, shield: bool) -> tuple[tuple[str, bool], ...]:
@@ -268,25 +259,24 @@ def _outputs(requested: Any, binary_default: bool, shield: bool) -> tuple[tuple[
 
 
 def infer(
-    policy: QPolicy, grids: np.ndarray, road: RoadContext | None = None
+    policy: QPolicy,
+    grids: np.ndarray,
+    road: RoadContext | None = None,
+    shield: ShieldConfig | None = None,
 ) -> dict[str, np.ndarray]:
-    """The outputs from one forward pass: exactly what the policy chooses in-process, or with
-    ``road`` what its supervisor chooses (rl-shield, without the in-process tracker)."""
-    if road is None:
-        actions, q_values, feasible = policy.evaluate(grids)
-        return {
-            "action": actions.astype(np.int64, copy=False),
-            "q_values": q_values.astype(np.float32, copy=False),
-            "feasible": feasible.astype(bool, copy=False),
-        }
-    decision, q_values = shielded(policy, grids, road)
-    return {
-        "action": decision.actions.astype(np.int64, copy=False),
-        "q_values": q_values.astype(np.float32, copy=False),
-        "feasible": feasible_actions(grids),
-        "proposed": decision.proposed.astype(np.int64, copy=False),
-        "safe": decision.safe.astype(bool, copy=False),
+    """The outputs of the one decision (:func:`agent.policy.shield.decide`): exactly what the
+    policy chooses in-process, or with ``road`` what its supervisor chooses (rl-shield, without
+    the in-process tracker)."""
+    d = decide(policy, grids, road, shield)
+    outputs = {
+        "action": d.actions.astype(np.int64, copy=False),
+        "q_values": d.q_values.astype(np.float32, copy=False),
+        "feasible": d.feasible.astype(bool, copy=False),
     }
+    if d.safe is not None:
+        outputs["proposed"] = d.proposed.astype(np.int64, copy=False)
+        outputs["safe"] = d.safe.astype(bool, copy=False)
+    return outputs
 
 
 def encode_response(

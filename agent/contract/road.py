@@ -4,7 +4,8 @@ The grid shows where the others are and how fast they go, not how they will move
 ego may drive, or which lanes lead along its route. Our simulator's traffic keeps its speed on a
 road without a limit; SUMO's bridge knows its drivers' deceleration, the lane's speed limit and
 the route's lanes. Envs hand this over in ``info["road"]`` (and the route's lanes in
-``info["action_mask"]``); the service takes the same fields in a request.
+``info["action_mask"]``); the service takes the same fields in a request, in the wire format
+of :mod:`agent.contract.wire`.
 """
 
 from dataclasses import dataclass
@@ -46,8 +47,9 @@ class RoadContext:
     :param others_accel_mps2: how hard a follower may accelerate during its reaction time
         before it brakes (RSS's response; SUMO: its drivers' accel); ``nan``: 0.
     :param recent_lane_change: the supervisor's own state, which a client of the service sends:
-        the lane change (+1 left, -1 right, 0 none) the ego made within the last
-        ``ShieldConfig.reversal_s`` seconds, which a smooth supervisor does not reverse.
+        the ego's last lane change (+1 left, -1 right, 0 none), which a smooth supervisor does
+        not reverse within ``ShieldConfig.reversal_s`` of it (of ``lane_change_age_s``; without
+        an age: at all).
     :param lane_change_age_s: the same state: seconds since that lane change began (inf: none);
         within a follower's response time the ego's fallback counts a rear-end as its cut-in.
     :param action_mask: (N, 7) the env's feasible actions (in SUMO: lanes that lead along the
