@@ -153,7 +153,8 @@ class Worker:
         if self._site is None:
             from agent.evaluation.sumo_site import SumoSite  # SUMO loads with a SUMO task
 
-            self._site = SumoSite(self.cfg, self.scratch)
+            c = self.cfg
+            self._site = SumoSite(c.runner, c.sumo, c.driving, c.out, self.scratch)
         return self._site
 
     def _source(self, policy: str) -> Policy:

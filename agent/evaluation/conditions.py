@@ -7,7 +7,7 @@ unique within an output folder: the same (seed, index) is the same traffic for e
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import Any, ClassVar, Protocol
 
 import gymnasium as gym
 from gymnasium.vector import AutoresetMode, SyncVectorEnv
@@ -17,11 +17,21 @@ from agent.policy.registry import POLICIES
 from agent.sim.env import FreewayVectorEnv
 from agent.sumo.config import DEFAULT_NET, EgoDriver, SumoConfig
 
-if TYPE_CHECKING:
-    from agent.evaluation.sumo_site import SumoSite
-
 #: The network of ``SumoCondition.net`` when none is given (our freeway).
 DEFAULT_NET_NAME = DEFAULT_NET.name
+
+
+class SumoSite(Protocol):
+    """A worker's SUMO that SUMO conditions run on, kept between episodes and cells
+    (:class:`agent.evaluation.sumo_site.SumoSite`)."""
+
+    def env(
+        self,
+        cond: "SumoCondition",
+        policy: str,
+        record_trajectories: int,
+        stream: Stream,
+    ) -> gym.vector.VectorEnv: ...
 
 
 @dataclass(frozen=True)
@@ -43,7 +53,7 @@ class Condition:
         record_trajectories: int = 0,
         policy: str = "rl",
         stream: Stream = Stream.EVALUATE,
-        site: "SumoSite | None" = None,
+        site: SumoSite | None = None,
     ) -> gym.vector.VectorEnv:
         """The env of this cell: ``num_envs`` scenarios at once of ``stream``, driven by
         ``policy`` (SUMO's own drivers for its baselines); ``site``: a worker's SUMO that a
@@ -72,7 +82,7 @@ class FreewayCondition(Condition):
         record_trajectories: int = 0,
         policy: str = "rl",
         stream: Stream = Stream.EVALUATE,
-        site: "SumoSite | None" = None,
+        site: SumoSite | None = None,
     ) -> FreewayVectorEnv:
         return FreewayVectorEnv(
             num_envs,
@@ -135,7 +145,7 @@ class SumoCondition(Condition):
         record_trajectories: int = 0,
         policy: str = "rl",
         stream: Stream = Stream.EVALUATE,
-        site: "SumoSite | None" = None,
+        site: SumoSite | None = None,
     ) -> gym.vector.VectorEnv:
         """One SUMO episode at a time: on ``site`` (a worker's SUMO, kept between episodes and
         cells), else on a SUMO of its own; SUMO's own driver for the baselines."""

@@ -10,7 +10,6 @@ import shutil
 import tempfile
 import time
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import gymnasium as gym
 
@@ -18,50 +17,54 @@ from agent.contract import DrivingConfig
 from agent.contract.streams import Stream
 from agent.evaluation.conditions import SumoCondition, ego_driver, single_env
 from agent.sumo.bridge import SumoEpisode
-from agent.sumo.config import SumoConfig, SumoMode
+from agent.sumo.config import RunnerConfig, SumoConfig, SumoMode
 from agent.sumo.env import SumoEnv
 from agent.sumo.runner import SumoRunner
 from agent.sumo.scenario import ScenarioFiles, write_variant
-
-if TYPE_CHECKING:
-    from agent.evaluation.batch import BatchConfig
 
 
 class SumoSite:
     """One SUMO for one worker process; :meth:`restart` after it dies, :meth:`close` at the end.
 
+    :param runner: how SUMO runs; ``sumo``: the batch's SUMO settings (a condition sets its
+        traffic and network); ``driving``: the contract.
+    :param out: the results folder, whose ``collisions/`` keeps SUMO's collision output (None:
+        nothing is kept).
     :param scratch: the batch's scratch folder (the parent removes it even when this process is
         killed before :meth:`close`); the scenario files go in a folder of this site's there, or
         in the folder shared with an attached SUMO.
     """
 
-    def __init__(self, cfg: "BatchConfig", scratch: Path | None = None):
-        self.cfg = cfg
+    def __init__(
+        self,
+        runner: RunnerConfig,
+        sumo: SumoConfig,
+        driving: DrivingConfig,
+        out: Path | None = None,
+        scratch: Path | None = None,
+    ):
+        self.runner_cfg, self.sumo, self.driving, self.out = runner, sumo, driving, out
         if scratch is not None:
             scratch.mkdir(parents=True, exist_ok=True)
-        where = scratch if scratch is not None else cfg.runner.shared_dir
+        where = scratch if scratch is not None else runner.shared_dir
         self.tmp = Path(tempfile.mkdtemp(prefix="freeway-sumo-", dir=where))
-        self.runner = SumoRunner(cfg.runner)
+        self.runner = SumoRunner(runner)
         self.files: dict[SumoCondition, ScenarioFiles] = {}
         self._last_collision_file: Path | None = None
         self._episode: SumoEpisode | None = None
 
-    @property
-    def driving(self) -> DrivingConfig:
-        return self.cfg.driving
-
     def sumo_config(self, cond: SumoCondition) -> SumoConfig:
-        return cond.sumo_config(self.cfg.sumo)
+        return cond.sumo_config(self.sumo)
 
     def _files(self, cond: SumoCondition) -> ScenarioFiles:
         if cond not in self.files:
             self.files[cond] = write_variant(
                 self.tmp,
                 self.sumo_config(cond),
-                self.cfg.driving,
+                self.driving,
                 route_edges=cond.route_edges,
                 routes_file=cond.routes_file,
-                self_contained=self.cfg.runner.shared_dir is not None,
+                self_contained=self.runner_cfg.shared_dir is not None,
             )
         return self.files[cond]
 
@@ -76,7 +79,7 @@ class SumoSite:
             self._files(cond),
             ego_driver(policy),
             self.sumo_config(cond),
-            self.cfg.driving,
+            self.driving,
             collision_dir=self._collision_dir(),
         )
         env = SumoEnv(
@@ -96,18 +99,18 @@ class SumoSite:
     def restart(self) -> None:
         """A fresh SUMO after the last one died."""
         self.runner.close()
-        self.runner = SumoRunner(self.cfg.runner)
+        self.runner = SumoRunner(self.runner_cfg)
 
     def _collision_dir(self) -> Path:
         """Where SUMO writes collision output: the results' ``collisions/``, or this worker's
         folder in the shared one where SUMO sees only that (kept files are moved out)."""
-        if self.cfg.runner.shared_dir is None:
+        if self.runner_cfg.shared_dir is None:
             return self._out / "collisions"
         return self.tmp / "collisions"
 
     @property
     def _out(self) -> Path:
-        return self.cfg.out if self.cfg.out is not None else self.tmp
+        return self.out if self.out is not None else self.tmp
 
     def _prune_collision_file(self, wait_s: float = 0.0) -> None:
         """SUMO closes an episode's collision output on the next load: drop it if empty, else
@@ -130,6 +133,6 @@ class SumoSite:
 
     def close(self) -> None:
         self.runner.close()
-        attached = self.cfg.runner.mode is SumoMode.ATTACH
+        attached = self.runner_cfg.mode is SumoMode.ATTACH
         self._prune_collision_file(wait_s=5.0 if attached else 0.0)
         shutil.rmtree(self.tmp, ignore_errors=True)
