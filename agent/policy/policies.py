@@ -12,6 +12,7 @@ import numpy as np
 
 from agent.contract import ACTION_NAMES, Action, GridSpec
 from agent.contract.feasible import feasible_actions
+from agent.contract.policies import PolicyName
 from agent.policy.forward import NumpyQ, value_unrescale
 from agent.policy.weights import CheckpointError, Weights, load_weights
 
@@ -46,7 +47,7 @@ class KeepPolicy:
     """Keeps speed and lane: the ego drives like a manual vehicle of our simulator. (SUMO's own
     drivers act through it too: their env ignores the actions.)"""
 
-    def __init__(self, name: str = "keep"):
+    def __init__(self, name: str = PolicyName.KEEP):
         self.name = name
 
     def act(self, grids: np.ndarray) -> np.ndarray:
@@ -60,7 +61,7 @@ class QPolicy:
         :class:`NumpyQ` as it is.
     """
 
-    name = "rl"
+    name = PolicyName.RL
 
     def __init__(self, net: object, meta: dict | None = None, path: str | Path | None = None):
         self.meta = meta or {}

@@ -24,6 +24,7 @@ import orjson
 
 from agent.contract import ACTION_NAMES
 from agent.contract.errors import UsageError
+from agent.contract.policies import PolicyName
 from agent.contract.road import RoadContext
 from agent.contract.wire import SPEC, to_wire
 from agent.policy.shield import LaneChangeMemory, SupervisorCounts
@@ -267,7 +268,7 @@ class ServicePolicy:
         timeout_s: float = 5.0,
         retries: int = 3,
         backoff_s: float = 0.2,
-        name: str = "rl",
+        name: str = PolicyName.RL,
         binary: bool = True,
         sleep: Callable[[float], None] = time.sleep,
         model: str | None = None,
@@ -298,7 +299,7 @@ class ServicePolicy:
     @property
     def reads_road(self) -> bool:
         """``rl-shield`` asks the service's supervisor (``?shield=true``), which needs the road."""
-        return self.name == "rl-shield"
+        return self.name == PolicyName.RL_SHIELD
 
     # -- the Policy protocol -------------------------------------------------------------------
     def act(self, grids: np.ndarray, context: RoadContext | None = None) -> np.ndarray:

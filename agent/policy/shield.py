@@ -30,6 +30,7 @@ from agent.contract.actions import (
     step_lane_delta,
 )
 from agent.contract.feasible import SPEED_SLACK_MPS, ego_speed, feasible_actions, front_tile
+from agent.contract.policies import PolicyName
 from agent.contract.road import RoadContext
 from agent.policy.policies import Decision, QPolicy, masked_argmax
 from agent.policy.tracking import carry_forward, track
@@ -113,7 +114,7 @@ class ShieldedPolicy:
     often it intervened, found no safe high-level action and braked in emergency; the rollout
     adds them to each episode's record (:meth:`finish`)."""
 
-    name = "rl-shield"
+    name = PolicyName.RL_SHIELD
     #: The rollout hands :meth:`act` the env's :class:`RoadContext`.
     reads_road = True
 
