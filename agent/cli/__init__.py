@@ -1,4 +1,8 @@
-"""The ``freeway`` command line: one subcommand per module, each with ``register``."""
+"""The ``freeway`` command line: one subcommand per :data:`~agent.cli.common.COMMANDS` entry.
+
+``freeway NAME ...`` imports the module of NAME alone, and that module imports what its command
+runs only when it runs, so that ``--help`` and a refused command cost a fraction of a second.
+"""
 
 import argparse
 import copy
@@ -8,42 +12,25 @@ import signal
 import subprocess
 import sys
 import threading
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any, NoReturn
 
-from agent.cli.common import set_argv
-from agent.contract.errors import IncompleteRun, UsageError
-
-#: Modules under agent.cli that each add one or more subcommands.
-COMMANDS = (
-    "train",
-    "evaluate",
-    "tables",
-    "plot",
-    "report",
-    "sumo",
-    "serve",
-    "cosim",
-    "export",
-    "warmup",
-)
-#: Commands whose module of the same name adds them alone: ``freeway serve ...`` parses with that
-#: module only, so that the service starts without importing the other commands (torch, SUMO)
-#: and runs where only ``pip install .[serve]``'s list is installed.
-STANDALONE = ("serve",)
-#: Commands that run our simulator, SUMO or the supervisor: with numba's cache cold (after
-#: ``make clean``, or an install without ``freeway warm-up``) they compile it first, saying so.
-SIMULATING = ("evaluate", "table1", "table2", "table3", "scenario", "train", "cosim")
+from agent.cli.common import COMMANDS, set_argv
 
 
 class DefaultsHelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
     """``--help`` shows every option's default, also where the option has no help text.
 
     Left out: a default of None (the help says what "not given" means), a flag's (store_true
-    and the like: off unless given), and a help that already names its default.
+    and the like: off unless given), and a help that already names its default. A help may be
+    a function, called only when the help is shown.
     """
 
     def _format_action(self, action: argparse.Action) -> str:
+        if callable(action.help):  # a help that names what only the command's modules know
+            action = copy.copy(action)
+            action.help = action.help()
         if not action.help and _shows_default(action):
             action = copy.copy(action)
             action.help = "(default: %(default)s)"
@@ -104,7 +91,9 @@ class _Version(argparse.Action):
         parser.exit(0)
 
 
-def build_parser(modules: tuple[str, ...] = COMMANDS) -> argparse.ArgumentParser:
+def build_parser(commands: Iterable[str] | None = None) -> argparse.ArgumentParser:
+    """``freeway``'s parser, with the options of ``commands`` (default: every command's, as the
+    tests and the docs read them); the other commands are listed by name and help only."""
     parser = Parser(
         prog="freeway",
         description="Double-DQN driving policy for a freeway, co-simulated with SUMO.",
@@ -113,8 +102,14 @@ def build_parser(modules: tuple[str, ...] = COMMANDS) -> argparse.ArgumentParser
         "--version", action=_Version, help="print the version (and git commit) and exit"
     )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for name in modules:
-        importlib.import_module(f"agent.cli.{name}").register(sub)
+    loaded = {COMMANDS[c].module for c in (COMMANDS if commands is None else commands)}
+    registered: set[str] = set()
+    for name, command in COMMANDS.items():
+        if command.module not in loaded:
+            sub.add_parser(name, help=command.help)
+        elif command.module not in registered:  # a module adds all of its commands at once
+            importlib.import_module(f"agent.cli.{command.module}").register(sub)
+            registered.add(command.module)
     return parser
 
 
@@ -124,18 +119,14 @@ def _terminate(signum: int, frame: object) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     given = sys.argv[1:] if argv is None else argv
-    if given[:1] == ["--version"]:  # no command module needed (nor torch, nor SUMO)
-        build_parser(()).parse_args(given)
-    parser = build_parser((given[0],) if given[:1] and given[0] in STANDALONE else COMMANDS)
-    args = parser.parse_args(argv)
+    parser = build_parser([c for c in given[:1] if c in COMMANDS])
+    args = parser.parse_args(given)
     set_argv(argv)
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, _terminate)
-    try:
-        if args.command in SIMULATING:  # cold, it compiles first and says so
-            from agent.cli.warmup import ensure_warm
+    from agent.contract.errors import IncompleteRun, UsageError  # the command runs now
 
-            ensure_warm(lambda line: print(line, file=sys.stderr, flush=True))
+    try:
         return int(args.func(args) or 0)
     except UsageError as exc:
         parser.exit(2, f"freeway {args.command}: error: {exc}\n")

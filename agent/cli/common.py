@@ -1,30 +1,97 @@
-"""Argument types that validate ranges, so every bad option gets exit code 2 and a clear message."""
+"""The commands by name, and argument types that validate ranges, so that every bad option gets
+exit code 2 and a clear message. Light: ``freeway --help`` imports this module alone."""
 
 import argparse
 import os
 import shlex
 import sys
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
+
+from agent.learn.settings import Range, coerce
 
 if TYPE_CHECKING:
     from agent.evaluation.schedulers import Scheduler
     from agent.sumo.config import SumoConfig
 
 
-def int_at_least(low: int) -> Callable[[str], int]:
-    def parse(text: str) -> int:
+@dataclass(frozen=True)
+class Command:
+    """A subcommand: the module under agent.cli that adds it, and its line in ``freeway --help``."""
+
+    module: str
+    help: str
+
+
+#: Every subcommand; ``freeway NAME`` imports only its own module (and that module, what it runs).
+COMMANDS: dict[str, Command] = {
+    "train": Command("train", "train the DDQN policy"),
+    "evaluate": Command("evaluate", "evaluate a policy on our simulator"),
+    "table1": Command("tables", "reproduce the paper's table1: RL vs DP at four densities"),
+    "table2": Command("tables", "reproduce the paper's table2: collisions under position errors"),
+    "plot": Command("plot", "draw a trajectory file as a space-time diagram (PNG) or an animation"),
+    "report": Command(
+        "report", "refresh docs/results.md and the README's headline table from table folders"
+    ),
+    "scenario": Command("sumo", "a batch of SUMO scenarios on any network"),
+    "table3": Command("sumo", "the paper's Table 3 in SUMO (12 rows)"),
+    "serve": Command(
+        "serve", "serve the policy over HTTP (/v1/act, KServe v2 /v2/models/NAME/infer)"
+    ),
+    "cosim": Command(
+        "cosim", "SUMO, the policy service and the bridge as three processes (make cosim)"
+    ),
+    "export": Command(
+        "export", "write MODEL.npz beside each MODEL.pt (the service loads it with numpy alone)"
+    ),
+    "warm-up": Command(
+        "warmup", "compile what numba caches (make setup runs it), so no start compiles"
+    ),
+}
+
+
+def add_command(
+    sub: argparse._SubParsersAction, name: str, **kwargs: Any
+) -> argparse.ArgumentParser:
+    """The parser of command ``name``, with its line from :data:`COMMANDS`."""
+    return sub.add_parser(name, help=COMMANDS[name].help, **kwargs)
+
+
+def compile_cold() -> None:
+    """Compile what numba's cache lacks, saying so on stderr (after a command's options are
+    checked: a refused command compiles nothing)."""
+    from agent.cli.warmup import ensure_warm
+
+    ensure_warm(lambda line: print(line, file=sys.stderr, flush=True))
+
+
+def checked(kind: Any, check: Callable[[Any], None] | None, name: str) -> Callable[[str], Any]:
+    """An argument type: text as ``kind`` (:func:`~agent.learn.settings.coerce`), then
+    ``check``; a failure says what is wrong with the value."""
+
+    def parse(text: str) -> Any:
         try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
-        if value < low:
-            raise argparse.ArgumentTypeError(f"must be >= {low}, got {value}")
+            value = coerce(kind, text)
+            if check is not None:
+                check(value)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
         return value
 
-    parse.__name__ = f"integer >= {low}"
+    parse.__name__ = name
     return parse
+
+
+def int_at_least(low: int) -> Callable[[str], int]:
+    return checked(int, Range(low=low), f"integer >= {low}")
+
+
+def float_in(
+    low: float, high: float, low_open: bool = False, high_open: bool = True
+) -> Callable[[str], float]:
+    return checked(float, Range(low, high, low_open, high_open), "number")
 
 
 def tcp_port(text: str) -> int:
@@ -38,41 +105,30 @@ def tcp_port(text: str) -> int:
     return value
 
 
-def float_in(low: float, high: float, low_open: bool = False, high_open: bool = True):
-    def parse(text: str) -> float:
-        try:
-            value = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-        below = value <= low if low_open else value < low
-        above = value >= high if high_open else value > high
-        if below or above or value != value:
-            lo, hi = "(" if low_open else "[", ")" if high_open else "]"
-            raise argparse.ArgumentTypeError(f"must be in {lo}{low}, {high}{hi}, got {text}")
-        return value
+def choice_list(
+    allowed: Sequence[str] | Callable[[], Sequence[str]], one: bool = False
+) -> Callable[[str], Any]:
+    """Comma-separated names, each one of ``allowed`` (or of what it returns, asked only when
+    a value is checked); ``one``: a single name."""
 
-    parse.__name__ = "number"
-    return parse
-
-
-def choice_list(allowed: Sequence[str]) -> Callable[[str], list[str]]:
-    """Comma-separated names, each one of ``allowed``."""
-
-    def parse(text: str) -> list[str]:
+    def parse(text: str) -> list[str] | str:
         names = [n.strip() for n in text.split(",") if n.strip()]
         if not names:
             raise argparse.ArgumentTypeError("expected at least one name")
-        bad = [n for n in names if n not in allowed]
+        known = allowed() if callable(allowed) else allowed
+        bad = [n for n in names if n not in known]
         if bad:
             raise argparse.ArgumentTypeError(
-                f"unknown {', '.join(map(repr, bad))}; choose from {', '.join(allowed)}"
+                f"unknown {', '.join(map(repr, bad))}; choose from {', '.join(known)}"
             )
+        if one and len(names) > 1:
+            raise argparse.ArgumentTypeError(f"one of {', '.join(known)}, got {text!r}")
         twice = sorted({n for n in names if names.count(n) > 1})
         if twice:
             raise argparse.ArgumentTypeError(f"{', '.join(map(repr, twice))} given twice")
-        return names
+        return names[0] if one else names
 
-    parse.__name__ = "list"
+    parse.__name__ = "name" if one else "list"
     return parse
 
 

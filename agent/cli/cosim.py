@@ -25,7 +25,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
 
-from agent.cli.common import add_sumo_options, int_at_least
+from agent.cli.common import add_command, add_sumo_options, compile_cold, int_at_least
 from agent.policy.registry import DEFAULT_SUMO_MODEL, MODEL_POLICIES
 
 REPO = Path(__file__).resolve().parents[2]
@@ -373,9 +373,9 @@ def _interrupt(signum: int, frame: object) -> None:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "cosim",
-        help="SUMO, the policy service and the bridge as three processes (make cosim)",
         description="SUMO, the policy service and the bridge as three processes, then the table",
     )
     p.add_argument("--episodes", type=int_at_least(1), default=2)
@@ -414,6 +414,7 @@ def main(args: argparse.Namespace) -> int:
     if args.cosim_command == "compose":
         Path(args.compose_out).write_text(compose_text())
         return 0
+    compile_cold()  # before the service and the bridge start, each of which would compile it
     plan = CosimPlan(
         sumo_port=free_port(),
         service_port=free_port(),

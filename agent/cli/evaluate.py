@@ -3,26 +3,22 @@
 import argparse
 import json
 
-from tqdm import tqdm
-
 from agent.cli.common import (
+    add_command,
     add_overwrite,
     add_workers,
     chunk_scheduler,
     command_line,
+    compile_cold,
     float_in,
     int_at_least,
     writable_dir,
 )
-from agent.evaluation.conditions import FreewayCondition
-from agent.evaluation.evaluate import cell_keys, run_cells
-from agent.evaluation.results import ResultsDir, model_checksums, run_description
-from agent.policy.checkpoint import git_commit
-from agent.policy.registry import DEFAULT_MODEL, FREEWAY_POLICIES, make_policy
+from agent.policy.registry import DEFAULT_MODEL, FREEWAY_POLICIES
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("evaluate", help="evaluate a policy on our simulator")
+    p = add_command(sub, "evaluate")
     p.add_argument("--policy", choices=FREEWAY_POLICIES, default="rl")
     p.add_argument("--model", default=str(DEFAULT_MODEL), help="checkpoint of the rl policies")
     p.add_argument(
@@ -49,12 +45,21 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from agent.evaluation.conditions import FreewayCondition
+    from agent.evaluation.evaluate import cell_keys, run_cells
+    from agent.evaluation.results import ResultsDir, model_checksums, run_description
+    from agent.policy.checkpoint import git_commit
+    from agent.policy.registry import make_policy
+
     policy = make_policy(args.policy, args.model)
     results = ResultsDir(args.out)
     cond = FreewayCondition(args.entry_interval, args.noise)
     cells = [(policy, cond)]
     run = run_description(model_checksums([policy]), args.seed, [cond], command_line())
     scheduler = chunk_scheduler(args)  # --ray: a cluster that cannot be reached fails here
+    compile_cold()
     results.begin(run, overwrite=args.overwrite)
     with tqdm(total=args.episodes, desc=f"{args.policy} {cond.as_dict()}", unit="ep") as bar:
         try:

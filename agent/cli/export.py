@@ -3,13 +3,13 @@
 import argparse
 from pathlib import Path
 
-from agent.contract.errors import UsageError
+from agent.cli.common import add_command
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "export",
-        help="write MODEL.npz beside each MODEL.pt (the service loads it with numpy alone)",
         description=(
             "Reads each checkpoint through torch and writes its weights (float32, the same "
             "keys), metadata and checksum as MODEL.npz beside it; loading the export checks the "
@@ -27,6 +27,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from agent.contract.errors import UsageError
     from agent.policy.checkpoint import export_checkpoint, read_checkpoint
     from agent.policy.weights import CheckpointError, export_path, fresh_export, read_npz
 

@@ -4,9 +4,7 @@ import argparse
 import json
 from pathlib import Path
 
-from agent.cli.common import existing_file, float_in
-from agent.contract.errors import UsageError
-from agent.evaluation.plots import animate_trajectory, ffmpeg_binary, plot_trajectory
+from agent.cli.common import add_command, existing_file, float_in
 
 
 def animation_path(text: str) -> Path:
@@ -15,15 +13,15 @@ def animation_path(text: str) -> Path:
     suffix = path.suffix.lower()
     if suffix not in (".gif", ".mp4"):
         raise argparse.ArgumentTypeError(f"{text}: expected a .gif or .mp4 file")
+    from agent.evaluation.plots import ffmpeg_binary
+
     if suffix == ".mp4" and ffmpeg_binary() is None:
         raise argparse.ArgumentTypeError(f"{text}: an MP4 needs ffmpeg, not installed; use .gif")
     return path
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
-        "plot", help="draw a trajectory file as a space-time diagram (PNG) or an animation"
-    )
+    p = add_command(sub, "plot")
     p.add_argument("trajectory", type=existing_file, help="a DIR/trajectories/EPISODE.json file")
     p.add_argument(
         "--out",
@@ -49,6 +47,9 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from agent.contract.errors import UsageError
+    from agent.evaluation.plots import animate_trajectory, plot_trajectory
+
     outs = []
     if args.out is not None or args.animate is None:
         outs.append((plot_trajectory, args.out or args.trajectory.with_suffix(".png"), {}))

@@ -2,7 +2,7 @@
 
 import argparse
 
-from agent.cli.common import int_at_least
+from agent.cli.common import add_command, int_at_least
 from agent.contract.errors import UsageError
 from agent.policy.registry import DEFAULT_MODEL_NAME, SHIPPED_MODELS
 from service.settings import Settings
@@ -11,9 +11,9 @@ DEFAULTS = Settings.model_fields
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "serve",
-        help="serve the policy over HTTP (/v1/act, KServe v2 /v2/models/NAME/infer)",
         description=(
             f"Loads every shipped model ({', '.join(SHIPPED_MODELS)}) from its .npz export, "
             "plus --model, and serves each under its name with uvicorn: /v1/act?model=NAME and "

@@ -1,51 +1,60 @@
 """``freeway scenario`` and ``freeway table3``: batches of SUMO episodes (paper, Table 3).
 
-Part of the ``freeway`` command line (``python -m agent.cli`` runs it too).
+Part of the ``freeway`` command line (``python -m agent.cli`` runs it too). SUMO, the batch
+runner and the models load when a batch runs, after its options are checked.
 """
 
 import argparse
 import os
 import sys
+from collections.abc import Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
-
-from tqdm import tqdm
+from typing import TYPE_CHECKING
 
 from agent.cli.common import (
+    add_command,
     add_overwrite,
     add_ray,
     add_sumo_options,
     choice_list,
     command_line,
+    compile_cold,
+    existing_file,
     float_in,
     int_at_least,
     sumo_config,
     tcp_port,
     writable_dir,
 )
-from agent.contract.errors import UsageError
-from agent.evaluation.batch import (
-    MAX_ATTEMPTS,
-    BatchConfig,
-    Task,
-    make_tasks,
-    run_batch,
-    write_summary,
-)
-from agent.evaluation.conditions import SumoCondition
-from agent.evaluation.results import ResultsDir, run_description
-from agent.evaluation.schedulers import scheduler
-from agent.evaluation.table3 import chart, conditions, markdown
-from agent.policy.checkpoint import CheckpointError, git_commit
-from agent.policy.policies import policy_provenance
 from agent.policy.registry import SUMO_POLICIES
-from agent.sumo.config import RunnerConfig, SumoMode
-from agent.sumo.network import choose_route, load_network, parse_route_option
-from agent.sumo.runner import display_available
-from agent.sumo.scenario import DEFAULT_NET, NetworkError, check_user_routes
+from agent.sumo.config import SumoMode
+
+if TYPE_CHECKING:
+    from agent.evaluation.batch import BatchConfig, Task
+    from agent.evaluation.schedulers import Scheduler
+    from agent.sumo.config import RunnerConfig
+
+
+def _max_attempts() -> int:
+    from agent.evaluation.batch import MAX_ATTEMPTS
+
+    return MAX_ATTEMPTS
+
+
+def _default_net() -> Path:
+    from agent.sumo.scenario import DEFAULT_NET
+
+    return DEFAULT_NET
 
 
 def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
-    p.add_argument("--net", default=str(DEFAULT_NET), help="SUMO network (.net.xml)")
+    p.add_argument(
+        "--net",
+        type=existing_file,
+        default=None,
+        help=lambda: f"SUMO network (.net.xml) (default: {_default_net()})",
+    )
     p.add_argument(
         "--model",
         default=None,
@@ -109,14 +118,14 @@ def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
     p.add_argument(
         "--max-attempts",
         type=int_at_least(1),
-        default=MAX_ATTEMPTS,
-        help="tries per episode when SUMO dies",
+        default=None,
+        help=lambda: f"tries per episode when SUMO dies (default: {_max_attempts()})",
     )
     add_sumo_options(p)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("scenario", help="a batch of SUMO scenarios on any network")
+    p = add_command(sub, "scenario")
     p.add_argument("--policy", choices=SUMO_POLICIES, default="rl")
     p.add_argument(
         "--slow-speed",
@@ -140,6 +149,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument(
         "--routes",
+        type=existing_file,
         default=None,
         metavar="FILE.rou.xml",
         help="your own traffic (SUMO routes file); default: flows along the ego's route",
@@ -148,69 +158,130 @@ def register(sub: argparse._SubParsersAction) -> None:
     _common(p, episodes=100, workers=1)
     p.set_defaults(func=run_scenario)
 
-    t = sub.add_parser("table3", help="the paper's Table 3 in SUMO (12 rows)")
+    t = add_command(sub, "table3")
     t.add_argument("--policies", type=choice_list(SUMO_POLICIES), default=list(SUMO_POLICIES))
     t.add_argument("--out", type=writable_dir, default="runs/table3")
     _common(t, episodes=100, workers=2)
     t.set_defaults(func=run_table3)
 
 
-def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchConfig, dict]:
-    """Validate the network, the route, the model and the SUMO options; a problem is a UsageError.
-    Returns the batch's settings and the road its conditions run on (:meth:`SumoCondition.on`'s
-    keywords).
+@dataclass
+class Batch:
+    """A checked batch: its config, where it runs, and what its records and summary report."""
 
-    Sets ``args.route_info`` (the ego's route, reported in summary.json).
-    """
+    cfg: "BatchConfig"
+    #: The road its conditions run on: :meth:`SumoCondition.on`'s keywords.
+    road: dict
+    scheduler: "Scheduler"
+    #: policy -> its weights' checksum ("none" for SUMO's drivers), for run.json.
+    models: dict[str, str] = field(default_factory=dict)
+    #: The ego's route, and the routes file, for summary.json.
+    route: dict = field(default_factory=dict)
+    #: What the service said of itself (``--service``), for summary.json.
+    service: dict | None = None
+
+
+def prepare(args: argparse.Namespace, policies: Sequence[str]) -> Batch:
+    """Check the network, the route, the models and where SUMO runs; a problem is a
+    UsageError (exit 2), found before anything compiles or starts."""
+    from agent.contract.errors import UsageError
+    from agent.evaluation.batch import BatchConfig
+    from agent.policy.checkpoint import git_commit
+
     if args.resume and args.overwrite:
         raise UsageError(
             "--resume keeps the results --out holds, --overwrite replaces them: give one of them"
         )
-    net_path = Path(args.net)
-    routes_file = Path(args.routes) if getattr(args, "routes", None) else None
+    road, route = _road(
+        args.net or _default_net(), getattr(args, "route", None), getattr(args, "routes", None)
+    )
+    model, service_url, api_key, models, service = _models(args, policies)
+    runner, workers = _runner(args)
+    from agent.evaluation.schedulers import scheduler
+
+    cfg = BatchConfig(
+        out=args.out,
+        model=model,
+        runner=runner,
+        trajectories=args.trajectories,
+        max_attempts=args.max_attempts or _max_attempts(),
+        service_url=service_url,
+        service_api_key=api_key,
+        provenance={"commit": git_commit(), "command": command_line()},
+        sumo=sumo_config(args),
+    )
+    # --ray: connected now, or exit 2
+    return Batch(cfg, road, scheduler(args.ray, workers), models, route, service)
+
+
+def _road(net_path: Path, route: str | None, routes: Path | None) -> tuple[dict, dict]:
+    """The road the conditions run on (:meth:`SumoCondition.on`'s keywords: the network, the
+    ego's route on it, the user's routes file, checked against it) and its account for
+    summary.json."""
+    from agent.contract.errors import UsageError
+    from agent.sumo.network import choose_route, load_network, parse_route_option
+    from agent.sumo.scenario import NetworkError, check_user_routes
+
     try:
         net = load_network(net_path)
-        route = choose_route(net, parse_route_option(getattr(args, "route", None)))
-        if routes_file is not None:
-            check_user_routes(net, routes_file)
+        chosen = choose_route(net, parse_route_option(route))
+        if routes is not None:
+            check_user_routes(net, routes)
     except NetworkError as exc:
         raise UsageError(str(exc)) from None
-    args.route_info = {**route.describe(), "routes_file": str(routes_file) if routes_file else None}
+    road = {
+        "net_file": net_path.resolve(),
+        "route_edges": tuple(chosen.edges),
+        "routes_file": routes.resolve() if routes else None,
+    }
+    return road, {**chosen.describe(), "routes_file": str(routes) if routes else None}
+
+
+def _models(
+    args: argparse.Namespace, policies: Sequence[str]
+) -> tuple[Path | None, str | None, str | None, dict[str, str], dict | None]:
+    """The rl model (a path, or None: the shipped SUMO model), the service URL the workers ask
+    and its API key, each learned policy's weights' checksum, and the service's own account."""
+    from agent.contract.errors import UsageError
+    from agent.policy.checkpoint import CheckpointError
+    from agent.policy.policies import policy_provenance
     from agent.policy.registry import DEFAULT_SUMO_MODEL, MODEL_POLICIES, make_policy, model_path
 
     model = model_path(args.model) if args.model else None
-    args.service_info = None
-    service = args.service
+    api_key = args.api_key
     if args.service:
         from agent.policy.remote import API_KEY_ENV
 
-        args.api_key = args.api_key or os.environ.get(API_KEY_ENV)
-    args.models = {}  # policy -> weights' checksum, for run.json
+        api_key = api_key or os.environ.get(API_KEY_ENV)
     learned = [p for p in dict.fromkeys(policies) if p in MODEL_POLICIES]
     if learned and args.service:
-        service = _checked_service(args)
-        args.models.update({p: args.service_info["model_checksum"] for p in learned})
-    elif learned:
+        url, service = _checked_service(args.service, api_key, args.model)
+        return model, url, api_key, dict.fromkeys(learned, service["model_checksum"]), service
+    if learned:
         try:
             rl = make_policy("rl", model or DEFAULT_SUMO_MODEL)
         except CheckpointError as exc:
             raise UsageError(str(exc)) from None
-        args.models.update({p: policy_provenance(rl)["model_sha256"] for p in learned})
-    mode = SumoMode(args.sumo_mode)
-    if args.sumo_port is not None:
-        mode = SumoMode.ATTACH
+        checksum = policy_provenance(rl)["model_sha256"]
+        return model, args.service, api_key, dict.fromkeys(learned, checksum), None
+    return model, args.service, api_key, {}, None
+
+
+def _runner(args: argparse.Namespace) -> tuple["RunnerConfig", int]:
+    """How SUMO runs (in-process, its own process, attached, with a GUI) and how many workers."""
+    from agent.contract.errors import UsageError
+    from agent.sumo.config import RunnerConfig
+    from agent.sumo.runner import display_available
+
+    mode = SumoMode.ATTACH if args.sumo_port is not None else SumoMode(args.sumo_mode)
     if args.gui:
         if not display_available():
             raise UsageError("--gui needs a display (DISPLAY or WAYLAND_DISPLAY is not set)")
         if mode is SumoMode.LIBSUMO:
             mode = SumoMode.TRACI  # libsumo has no GUI
-    if args.ray and (args.gui or mode is SumoMode.ATTACH):
+    one_sumo = args.gui or mode is SumoMode.ATTACH
+    if args.ray and one_sumo:
         raise UsageError("--ray runs SUMO on the cluster's workers: not with --gui or --sumo-port")
-    workers = args.workers or (0 if args.ray else args.local_workers)
-    if args.gui or mode is SumoMode.ATTACH:
-        workers = 1
-    args.scheduler = scheduler(args.ray, workers)  # --ray: connected now, or exit 2
-    args.workers = args.scheduler.workers
     shared = args.sumo_shared
     if shared is not None and mode is not SumoMode.ATTACH:
         raise UsageError("--sumo-shared is the folder shared with the SUMO of --sumo-port")
@@ -218,37 +289,24 @@ def batch_config(args: argparse.Namespace, policies: list[str]) -> tuple[BatchCo
         raise UsageError(f"--sumo-shared {shared} is not a folder this process can write")
     shared = shared.resolve() if shared is not None else None
     runner = RunnerConfig(mode=mode, port=args.sumo_port, gui=args.gui, shared_dir=shared)
-    cfg = BatchConfig(
-        out=args.out,
-        model=model,
-        runner=runner,
-        trajectories=args.trajectories,
-        max_attempts=args.max_attempts,
-        service_url=service,
-        service_api_key=args.api_key,
-        provenance={"commit": git_commit(), "command": command_line()},
-        sumo=sumo_config(args),
-    )
-    road = {
-        "net_file": net_path.resolve(),
-        "route_edges": tuple(route.edges),
-        "routes_file": routes_file.resolve() if routes_file else None,
-    }
-    return cfg, road
+    workers = 1 if one_sumo else args.workers or (0 if args.ray else args.local_workers)
+    return runner, workers
 
 
-def _checked_service(args: argparse.Namespace) -> str:
+def _checked_service(url: str, api_key: str | None, asked: str | None) -> tuple[str, dict]:
     """``--service``: the service must serve the model the in-process run would use (``sumo``,
     or ``--model NAME``, or the weights of ``--model PATH``), else exit 2 naming both checksums.
 
-    Sets ``args.service_info``; returns the URL the workers get, naming the model and its
-    checksum (``?model=NAME&sha256=HEX``), so that each worker asks for that model and checks it.
+    Returns the URL the workers get, naming the model and its checksum
+    (``?model=NAME&sha256=HEX``), so that each worker asks for that model and checks it, and
+    what the service said of itself.
     """
+    from agent.contract.errors import UsageError
     from agent.policy.registry import SHIPPED_MODELS, SUMO_MODEL_NAME, model_path
     from agent.policy.remote import check_service, service_url
-    from agent.policy.weights import export_path, load_weights
+    from agent.policy.weights import CheckpointError, export_path, load_weights
 
-    asked = args.model or SUMO_MODEL_NAME
+    asked = asked or SUMO_MODEL_NAME
     name = asked if asked in SHIPPED_MODELS else None
     path = model_path(asked)
     checksum = None
@@ -257,53 +315,56 @@ def _checked_service(args: argparse.Namespace) -> str:
             checksum = str(load_weights(path).meta["checksum"])
         except CheckpointError as exc:
             raise UsageError(f"{exc} (--model, which the service's model must match)") from None
-    info = check_service(args.service, args.api_key, name, checksum, source=str(path))
-    args.service_info = info.as_dict()
-    return service_url(args.service, info.name, info.checksum)
+    info = check_service(url, api_key, name, checksum, source=str(path))
+    return service_url(url, info.name, info.checksum), info.as_dict()
 
 
-def _begin(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig) -> None:
+def _begin(args: argparse.Namespace, tasks: "list[Task]", batch: Batch) -> None:
     """Refuse an output folder that holds another run (:meth:`ResultsDir.begin`); the models'
-    checksums are those :func:`batch_config` found when it checked them."""
-    models = {t.policy: args.models.get(t.policy, "none") for t in tasks}
+    checksums are those :func:`prepare` found when it checked them."""
+    from agent.evaluation.results import ResultsDir, run_description
+
+    cfg = batch.cfg
+    models = {t.policy: batch.models.get(t.policy, "none") for t in tasks}
     conditions = list(dict.fromkeys(t.condition for t in tasks))
     run = run_description(models, args.seed, conditions, command_line(), cfg.stream)
     run["lane_changes_counted"] = cfg.sumo.lane_changes_counted
     ResultsDir(cfg.out).begin(run, resume=args.resume, overwrite=args.overwrite)
 
 
-def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: str) -> dict:
-    _begin(args, tasks, cfg)
-    done_before = 0
-    done = ResultsDir(cfg.out).done_keys() if args.resume else set()
-    resumed = sum(t.key() in done for t in tasks)  # a finished --resume shows a full bar
-    with tqdm(total=len(tasks), initial=resumed, desc=desc, unit="ep") as bar:
+def _run(args: argparse.Namespace, tasks: "list[Task]", batch: Batch, desc: str) -> dict:
+    from tqdm import tqdm
 
-        def tick(_record) -> None:
-            bar.update(1)
+    from agent.evaluation.batch import run_batch, write_summary
+    from agent.evaluation.results import ResultsDir
 
-        try:
+    cfg, scheduler = batch.cfg, batch.scheduler
+    try:
+        _begin(args, tasks, batch)
+        compile_cold()
+        done = ResultsDir(cfg.out).done_keys() if args.resume else set()
+        resumed = sum(t.key() in done for t in tasks)  # a finished --resume shows a full bar
+        with tqdm(total=len(tasks), initial=resumed, desc=desc, unit="ep") as bar:
             result = run_batch(
                 tasks,
                 cfg,
-                workers=args.workers,
+                workers=scheduler.workers,
                 resume=args.resume,
-                on_episode=tick,
-                scheduler=args.scheduler,
+                on_episode=lambda _record: bar.update(1),
+                scheduler=scheduler,
             )
-        finally:
-            args.scheduler.close()
-        done_before = result.skipped
+    finally:
+        scheduler.close()
     extra = {
         "sumo_mode": cfg.runner.mode.value,
-        "workers": args.workers,
-        "scheduler": args.scheduler.describe(),
+        "workers": scheduler.workers,
+        "scheduler": scheduler.describe(),
         "wall_s": round(result.wall_s, 2),
         "episodes_run": len(result.records),
-        "episodes_resumed": done_before,
+        "episodes_resumed": result.skipped,
         "failures": result.failures,
-        "service": args.service_info,
-        "route": args.route_info,
+        "service": batch.service,
+        "route": batch.route,
         "lane_changes_counted": cfg.sumo.lane_changes_counted,
     }
     summary = write_summary(ResultsDir(cfg.out), tasks, args.seed, command_line(), extra)
@@ -311,7 +372,7 @@ def _run(args: argparse.Namespace, tasks: list[Task], cfg: BatchConfig, desc: st
     return summary
 
 
-def _complete(summary: dict, tasks: list[Task], out: Path) -> int:
+def _complete(summary: dict, tasks: "list[Task]", out: Path) -> int:
     """0 when every episode asked for is in ``out``; else say how many are, and 1."""
     if summary["finished"] == len(tasks):
         return 0
@@ -325,25 +386,32 @@ def _complete(summary: dict, tasks: list[Task], out: Path) -> int:
 
 
 def run_scenario(args: argparse.Namespace) -> int:
-    cfg, road = batch_config(args, [args.policy])
-    cond = SumoCondition.on(slow_speed_mps=args.slow_speed, sigma=args.sigma, **road)
-    net = cond.net
+    from agent.evaluation.batch import make_tasks
+    from agent.evaluation.conditions import SumoCondition
+    from agent.evaluation.table3 import markdown
+
+    batch = prepare(args, [args.policy])
+    cond = SumoCondition.on(slow_speed_mps=args.slow_speed, sigma=args.sigma, **batch.road)
     tasks = make_tasks([args.policy], [cond], args.episodes, args.seed)
-    summary = _run(args, tasks, cfg, f"{args.policy} v{args.slow_speed:g} s{args.sigma:g}")
+    summary = _run(args, tasks, batch, f"{args.policy} v{args.slow_speed:g} s{args.sigma:g}")
     table = markdown(
-        summary["rows"], args.seed, summary["command"], cfg.sumo.lane_changes_counted
-    ).replace("# Table 3 (SUMO)", f"# {net}", 1)
+        summary["rows"], args.seed, summary["command"], batch.cfg.sumo.lane_changes_counted
+    ).replace("# Table 3 (SUMO)", f"# {cond.net}", 1)
     (args.out / "table.md").write_text(table)
     print(table)  # as make demo prints its table; summary.json has every figure
-    return _complete(summary, tasks, cfg.out)
+    return _complete(summary, tasks, batch.cfg.out)
 
 
 def run_table3(args: argparse.Namespace) -> int:
-    cfg, road = batch_config(args, args.policies)
-    tasks = make_tasks(args.policies, conditions(**road), args.episodes, args.seed)
-    summary = _run(args, tasks, cfg, "table3")
-    table = markdown(summary["rows"], args.seed, summary["command"], cfg.sumo.lane_changes_counted)
+    from agent.evaluation.batch import make_tasks
+    from agent.evaluation.table3 import chart, conditions, markdown
+
+    batch = prepare(args, args.policies)
+    tasks = make_tasks(args.policies, conditions(**batch.road), args.episodes, args.seed)
+    summary = _run(args, tasks, batch, "table3")
+    counted = batch.cfg.sumo.lane_changes_counted
+    table = markdown(summary["rows"], args.seed, summary["command"], counted)
     (args.out / "table.md").write_text(table)
     chart(summary["rows"], args.out / "table3.png")
     print(table)
-    return _complete(summary, tasks, cfg.out)
+    return _complete(summary, tasks, batch.cfg.out)

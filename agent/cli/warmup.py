@@ -23,7 +23,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from types import ModuleType
 
-from agent.policy.jitcache import cached_functions, cold
+from agent.cli.common import add_command
 
 #: Every module of ours that defines a ``numba.njit(cache=True)`` function.
 MODULES = (
@@ -109,6 +109,8 @@ def _modules(names: tuple[str, ...]) -> list[ModuleType]:
 
 def cold_steps(steps: tuple[Step, ...] = STEPS) -> list[Step]:
     """The steps that would compile: some function of theirs has no cached code."""
+    from agent.policy.jitcache import cached_functions, cold  # numba
+
     return [s for s in steps if cold(cached_functions(_modules(s.modules)))]
 
 
@@ -140,9 +142,9 @@ def ensure_warm(say: Callable[[str], None]) -> None:
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
+    p = add_command(
+        sub,
         "warm-up",
-        help="compile what numba caches (make setup runs it), so no start compiles",
         description=(
             "Compiles every function numba caches (our simulator, the DP, the supervisor's "
             "search, the service's JSON parser) into numba's cache, so that `freeway serve` and "
@@ -165,6 +167,8 @@ def run(args: argparse.Namespace) -> int:
     for step, took in warm_up().items():
         done = "compiled" if step in names else "loaded"
         print(f"  {step}: {done} in {took:.1f} s", file=sys.stderr)
+    from agent.policy.jitcache import cached_functions, cold
+
     left = cold(cached_functions(_modules(MODULES)))
     if left:  # nothing the product calls should be left: tests/cli/test_warmup.py
         print(f"not in the cache after the warm-up: {', '.join(left)}", file=sys.stderr)

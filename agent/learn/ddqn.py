@@ -1,7 +1,6 @@
 """Double DQN (van Hasselt et al., 2016): replay, the double target, and one learner update."""
 
 from collections import deque
-from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
@@ -10,8 +9,8 @@ import torch.nn.functional as F
 
 from agent.contract import Action, GridSpec
 from agent.contract.feasible import feasible_actions
+from agent.learn.config import LearnerConfig
 from agent.policy.model import (
-    Encoding,
     QNetwork,
     extend_first_layer,
     extends,
@@ -246,40 +245,6 @@ def action_gaps(
     q = target(obs)
     best = q.masked_fill(~feasible, -torch.inf).max(dim=1).values
     return best - q.gather(1, actions.unsqueeze(1)).squeeze(1)
-
-
-@dataclass(frozen=True)
-class LearnerConfig:
-    learning_rate: float = 3e-4
-    gamma: float = 0.95
-    #: Transitions span this many steps (n-step returns).
-    n_step: int = 3
-    #: The paper synchronises the target net every 1000 updates.
-    target_sync_updates: int = 1000
-    max_grad_norm: float = 10.0
-    #: Rewards are multiplied by this before learning; a crash costs thousands of units.
-    reward_scale: float = 0.01
-    #: The learner charges a crash this many times the contract's ``crash_penalty`` (1 = as
-    #: the contract); validation, checkpoint selection and the tables keep the contract's.
-    crash_weight: float = 1.0
-    #: The learner's traffic counts a gap of delta0 + this many metres as a collision, and its
-    #: danger term is reckoned from that gap too: a policy that keeps that much more room
-    #: leaves a margin for the 1 m tiles and for sensor noise. In SUMO it is the ego's minGap,
-    #: SUMO's collision gap when the ego is the follower (manual drivers keep theirs).
-    #: Validation, selection and the tables keep the contract's delta0.
-    crash_margin_m: float = 0.0
-    #: Learn h(Q) (:func:`value_rescale`) rather than Q.
-    value_rescaling: bool = True
-    #: The learning rate falls linearly to this fraction of itself over the run.
-    lr_final_fraction: float = 0.1
-    #: Replay each sampled transition mirrored (left and right swapped) with probability 1/2;
-    #: only where traffic is left-right symmetric, as on our freeway (not in SUMO).
-    mirror: bool = True
-    #: Advantage learning's alpha (:func:`action_gaps`); 0 = the plain Double-DQN target.
-    action_gap: float = 0.9
-    #: How the nets encode a grid (:data:`agent.policy.model.ENCODINGS`); "speed-detail" resolves
-    #: the speeds that "scaled" (the models before it) barely told apart.
-    input_encoding: Encoding = "speed-detail"
 
 
 class DoubleDQN:

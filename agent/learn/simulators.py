@@ -13,13 +13,14 @@ from typing import Protocol
 import gymnasium as gym
 
 from agent.evaluation.conditions import Condition, FreewayCondition, SumoCondition
+from agent.learn.config import ON_RAY, SYMMETRIC
 
 #: Validation scenarios come from this seed (SUMO's condition k from this + k).
 VALIDATION_SEED = 999_983
 
 
 class SimulatorConfig(Protocol):
-    """What a simulator reads of a training config (:class:`agent.learn.train.TrainConfig` is
+    """What a simulator reads of a training config (:class:`agent.learn.config.TrainConfig` is
     one): named here, so that this module needs nothing of the trainer that reads it."""
 
     @property
@@ -118,7 +119,13 @@ def _sumo_validation(cfg: SimulatorConfig) -> list[Validation]:
     return [c for c in cells if c.episodes > 0]
 
 
+#: Each simulator's training envs and validation cells; what it allows is the config's (which
+#: checks a run against it without loading any simulator).
+_BUILDERS = {
+    "freeway": (_freeway_envs, _freeway_validation),
+    "sumo": (_sumo_envs, _sumo_validation),
+}
 SIMULATORS: dict[str, Simulator] = {
-    "freeway": Simulator("freeway", _freeway_envs, _freeway_validation, symmetric=True),
-    "sumo": Simulator("sumo", _sumo_envs, _sumo_validation, symmetric=False, on_ray=True),
+    name: Simulator(name, envs, cells, symmetric=name in SYMMETRIC, on_ray=name in ON_RAY)
+    for name, (envs, cells) in _BUILDERS.items()
 }

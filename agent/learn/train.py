@@ -7,7 +7,7 @@ validation scenarios), ``train_log.csv`` and ``learning_curve.png``.
 import csv
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, replace
 from pathlib import Path
 
 import gymnasium as gym
@@ -20,9 +20,9 @@ from agent.contract.feasible import feasible_actions
 from agent.contract.streams import Stream
 from agent.evaluation.evaluate import run_condition
 from agent.evaluation.results import summarize
+from agent.learn.config import LearnerConfig, TrainConfig
 from agent.learn.ddqn import (
     DoubleDQN,
-    LearnerConfig,
     NStepTransitions,
     PrioritizedReplayBuffer,
     ReplayBuffer,
@@ -51,67 +51,6 @@ def charged_rewards(
         return rewards
     penalty = crash_penalty(contract or DrivingConfig())
     return rewards - (crash_weight - 1.0) * penalty * terminated
-
-
-@dataclass(frozen=True)
-class TrainConfig:
-    sim: str = "freeway"
-    total_env_steps: int = 3_000_000
-    num_envs: int = 64
-    #: (entry interval s, noise) of the trained traffic, one share of the envs each: the paper
-    #: trains at one vehicle every 2 s; the mix adds the other densities and sensor noise.
-    conditions: tuple[tuple[float, float], ...] = (
-        (2.0, 0.0),
-        (2.0, 0.0),
-        (1.0, 0.0),
-        (4.0, 0.0),
-        (8.0, 0.0),
-        (2.0, 0.1),
-        (1.0, 0.05),
-        (2.0, 0.15),
-    )
-    buffer_size: int = 300_000
-    batch_size: int = 256
-    learning_starts: int = 10_000
-    updates_per_step: int = 4
-    #: Prioritised replay (alpha 0 = uniform); beta anneals from ``per_beta_start`` to 1.
-    per_alpha: float = 0.6
-    per_beta_start: float = 0.4
-    eps_start: float = 1.0
-    eps_end: float = 0.02
-    eps_fraction: float = 0.25
-    eval_every_steps: int = 100_000
-    eval_episodes: int = 100
-    seed: int = 0
-    torch_threads: int = 1
-    #: Stop early after this many seconds of wall time (0 = no limit); for equal-time benchmarks.
-    max_wall_s: float = 0.0
-    #: Also keep every validated checkpoint as ``checkpoints/step-NNNNNNNN.pt``: validation
-    #: is noisy, so a run's candidates can be compared again on more episodes afterwards.
-    keep_checkpoints: bool = False
-    #: Start from this checkpoint's weights (fine-tuning, e.g. in SUMO from our simulator's model).
-    init_model: str | None = None
-    learner: LearnerConfig = field(default_factory=LearnerConfig)
-    #: ``auto`` or ``HOST:PORT`` of a Ray cluster: the envs run there, one actor each (SUMO
-    #: only); the learner and the validation stay in this process. None: subprocesses here.
-    ray: str | None = None
-
-    def __post_init__(self) -> None:
-        if self.sim not in SIMULATORS:
-            raise ValueError(f"unknown simulator {self.sim!r}; choose from {', '.join(SIMULATORS)}")
-        if self.learner.mirror and not SIMULATORS[self.sim].symmetric:
-            raise ValueError(f"{self.sim}: {NOT_SYMMETRIC}")
-        if self.ray is not None and not SIMULATORS[self.sim].on_ray:
-            raise ValueError(f"{self.sim}: {NOT_ON_RAY}")
-
-
-NOT_SYMMETRIC = (
-    "mirrored replay needs left-right symmetric traffic, and SUMO's drivers keep right and "
-    "overtake on the left"
-)
-
-
-NOT_ON_RAY = "our simulator steps its envs in one numpy batch in this process: --ray is for SUMO"
 
 
 LOG_FIELDS = [

@@ -59,10 +59,11 @@ def test_mirrored_replay_only_where_traffic_is_symmetric_and_ray_only_for_sumo()
     """SUMO's drivers keep right: mirroring its replay would teach the wrong side. Our
     simulator steps in one numpy batch: no Ray actors."""
     assert SIMULATORS["freeway"].symmetric and not SIMULATORS["sumo"].symmetric
+    assert SIMULATORS["sumo"].on_ray and not SIMULATORS["freeway"].on_ray
     with pytest.raises(ValueError, match="symmetric"):
         TrainConfig(sim="sumo")  # mirrored replay is the learner's default
-    with pytest.raises(ValueError, match="--ray is for SUMO"):
+    with pytest.raises(ValueError, match="ray is for SUMO"):
         TrainConfig(ray="auto")
     TrainConfig(sim="sumo", learner=LearnerConfig(mirror=False), ray="auto")  # allowed
-    with pytest.raises(ValueError, match="unknown simulator 'carla'; choose from freeway, sumo"):
+    with pytest.raises(ValueError, match="sim: 'carla' is not one of freeway, sumo"):
         TrainConfig(sim="carla")

@@ -36,6 +36,8 @@ TIMINGS = ("steps_per_s", "wall_s")
 
 @pytest.mark.slow
 def test_training_writes_model_log_and_curve(tmp_path):
+    config = tmp_path / "run.toml"
+    config.write_text("[learner]\nmirror = true\naction_gap = 0.9\n")
     code = main(
         [
             "train",
@@ -51,9 +53,8 @@ def test_training_writes_model_log_and_curve(tmp_path):
             "1024",
             "--eval-episodes",
             "4",
-            "--mirror",
-            "--action-gap",
-            "0.9",
+            "--config",
+            str(config),
         ]
     )
     assert code == 0

@@ -1,6 +1,7 @@
-"""``freeway train --sim sumo --ray``: the SUMO envs as Ray actors on a head this module starts
-in-process on loopback (two CPUs), the learner in the driver: the same transitions, so the same
-log and weights as with local subprocesses; a cluster that cannot be reached is exit 2."""
+"""``freeway train --sim sumo`` with ``ray`` set (``--config``): the SUMO envs as Ray actors
+on a head this module starts in-process on loopback (two CPUs), the learner in the driver: the
+same transitions, so the same log and weights as with local subprocesses; a cluster that cannot
+be reached is exit 2."""
 
 import csv
 import subprocess
@@ -28,6 +29,13 @@ def _train(out: Path, *extra: str) -> subprocess.CompletedProcess:
     )
 
 
+def _on_ray(folder: Path, address: str) -> list[str]:
+    """``--config`` of a file that sets ``ray`` to ``address``."""
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "ray.toml").write_text(f'ray = "{address}"\n')
+    return ["--config", str(folder / "ray.toml")]
+
+
 def _run(out: Path) -> tuple[list[dict], str]:
     with (out / "train_log.csv").open() as f:
         rows = [{k: v for k, v in r.items() if k not in TIMINGS} for r in csv.DictReader(f)]
@@ -41,7 +49,8 @@ def test_training_on_ray_actors_learns_what_it_learns_locally(tmp_path):
     assert local.returncode == 0, local.stderr
     ray.init(address="local", num_cpus=2, include_dashboard=False, logging_level="WARNING")
     try:
-        remote = _train(tmp_path / "ray", "--ray", ray.get_runtime_context().gcs_address)
+        address = ray.get_runtime_context().gcs_address
+        remote = _train(tmp_path / "ray", *_on_ray(tmp_path, address))
     finally:
         ray.shutdown()
     assert remote.returncode == 0, remote.stderr
@@ -53,13 +62,13 @@ def test_training_on_ray_actors_learns_what_it_learns_locally(tmp_path):
 
 
 @pytest.mark.parametrize(
-    ("extra", "says"),
+    ("address", "extra", "says"),
     [
-        (["--ray", "127.0.0.1:9"], "--ray 127.0.0.1:9: cannot reach a Ray cluster there"),
-        (["--ray", "auto", "--sim", "freeway"], "--ray with --sim freeway"),
+        ("127.0.0.1:9", [], "127.0.0.1:9: cannot reach a Ray cluster there"),
+        ("auto", ["--sim", "freeway"], "ray with sim freeway"),
     ],
 )
-def test_training_on_a_cluster_that_is_not_there_exits_2_naming_it(tmp_path, extra, says):
-    done = _train(tmp_path, *extra)
+def test_training_on_a_cluster_that_is_not_there_exits_2_naming_it(tmp_path, address, extra, says):
+    done = _train(tmp_path, *_on_ray(tmp_path, address), *extra)
     assert done.returncode == 2 and says in done.stderr, done.stderr
     assert not (tmp_path / "train_log.csv").exists()
