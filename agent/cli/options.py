@@ -37,7 +37,7 @@ def add_flags(parser: argparse.ArgumentParser, cls: type, flags: Mapping[str, st
         parser.add_argument(
             flag,
             dest=key,
-            type=checked(kind, f.metadata.get("check"), f.name),
+            type=str if choices else checked(kind, f.metadata.get("check"), f.name),
             choices=choices,
             default=argparse.SUPPRESS,
             metavar=None if choices else flag[2:].upper().replace("-", "_"),

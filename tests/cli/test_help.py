@@ -31,7 +31,8 @@ def test_every_command_shows_every_default() -> None:
         for action in parser._actions:
             if not _shows_default(action):
                 continue
-            if "default" in (action.help or "").lower():  # the help says it in its own words
+            shown = action.help() if callable(action.help) else action.help  # one read when shown
+            if "default" in (shown or "").lower():  # the help says it in its own words
                 continue
             expected = f"(default: {action.default})"
             assert _squeezed(expected) in _squeezed(text), (name, action.dest, expected)
@@ -51,7 +52,10 @@ def test_train_and_scenario_help_from_the_command_line() -> None:
         return _squeezed(done.stdout)
 
     train = help_of("train")
-    for shown in ("--outOUT(default:runs/train)", "--num-envsNUM_ENVS(default:64)"):
+    for shown in (
+        "--outOUT(default:runs/train)",
+        "NUM_ENVSenvironmentssteppedsidebyside(default:64)",
+    ):
         assert shown in train
     scenario = help_of("scenario")
     assert "--episodesEPISODES(default:100)" in scenario
@@ -72,3 +76,43 @@ def test_version_names_the_package_and_the_commit_without_the_commands() -> None
     assert printed == f"freeway 0.1.0 (commit {commit})"
     assert exited == "0 False False"  # exit 0, and neither torch nor a command module loaded
     assert "--version" in build_parser().format_help()
+
+
+#: What a command loads only when it runs (gymnasium: unless ``import agent`` itself loads it).
+HEAVY = ("torch", "numba", "gymnasium", "sumolib", "traci", "libsumo", "matplotlib", "ray")
+
+
+def _loaded(*argv: str) -> tuple[int, set[str]]:
+    """The exit code of ``freeway ARGV`` and the HEAVY modules it loaded, in a fresh Python."""
+    code = (
+        "import sys\nfrom agent.cli import main\n"
+        "try:\n    code = main(sys.argv[1:])\nexcept SystemExit as exc:\n    code = exc.code\n"
+        f"print(code, *sorted(m for m in {HEAVY!r} if m in sys.modules), file=sys.stderr)"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code, *argv], capture_output=True, text=True, timeout=120
+    )
+    exited, *modules = done.stderr.splitlines()[-1].split()  # after the help or the refusal
+    return int(exited), set(modules)
+
+
+def _loaded_by_the_package() -> set[str]:
+    code = f"import sys, agent\nprint(*(m for m in {HEAVY!r} if m in sys.modules))"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    return set(done.stdout.split())
+
+
+def test_help_loads_no_command_and_nothing_heavy() -> None:
+    assert _loaded("--help") == (0, _loaded_by_the_package())
+    assert not {"torch", "numba", "sumolib"} & _loaded_by_the_package()
+
+
+def test_a_refused_command_loads_none_of_what_it_would_run() -> None:
+    for argv, unused in (
+        (["train", "--steps", "-1"], {"torch", "sumolib", "matplotlib", "ray"}),
+        (["evaluate", "--policy", "nope"], {"torch", "sumolib", "matplotlib", "ray"}),
+        (["scenario", "--net", "missing.net.xml"], {"torch", "sumolib", "traci", "matplotlib"}),
+        (["table1", "--episodes", "0"], {"torch", "sumolib", "matplotlib", "ray"}),
+    ):
+        exited, modules = _loaded(*argv)
+        assert exited == 2 and not modules & unused, (argv, modules)
