@@ -105,30 +105,24 @@ def tcp_port(text: str) -> int:
     return value
 
 
-def choice_list(
-    allowed: Sequence[str] | Callable[[], Sequence[str]], one: bool = False
-) -> Callable[[str], Any]:
-    """Comma-separated names, each one of ``allowed`` (or of what it returns, asked only when
-    a value is checked); ``one``: a single name."""
+def choice_list(allowed: Sequence[str]) -> Callable[[str], list[str]]:
+    """Comma-separated names, each one of ``allowed``."""
 
-    def parse(text: str) -> list[str] | str:
+    def parse(text: str) -> list[str]:
         names = [n.strip() for n in text.split(",") if n.strip()]
         if not names:
             raise argparse.ArgumentTypeError("expected at least one name")
-        known = allowed() if callable(allowed) else allowed
-        bad = [n for n in names if n not in known]
+        bad = [n for n in names if n not in allowed]
         if bad:
             raise argparse.ArgumentTypeError(
-                f"unknown {', '.join(map(repr, bad))}; choose from {', '.join(known)}"
+                f"unknown {', '.join(map(repr, bad))}; choose from {', '.join(allowed)}"
             )
-        if one and len(names) > 1:
-            raise argparse.ArgumentTypeError(f"one of {', '.join(known)}, got {text!r}")
         twice = sorted({n for n in names if names.count(n) > 1})
         if twice:
             raise argparse.ArgumentTypeError(f"{', '.join(map(repr, twice))} given twice")
-        return names[0] if one else names
+        return names
 
-    parse.__name__ = "name" if one else "list"
+    parse.__name__ = "list"
     return parse
 
 

@@ -150,7 +150,7 @@ def test_same_seed_same_scenarios_for_every_policy(tmp_path, model):
         (["train", "--input-encoding", "polar"], "--input-encoding: invalid choice"),
         (["train", "--config", "none.toml"], "--config: none.toml does not exist"),
         (["scenario", "--net", "missing.net.xml"], "--net: missing.net.xml does not exist"),
-        (["scenario", "--policy", "fast"], "--policy: unknown 'fast'; choose from rl"),
+        (["scenario", "--policy", "fast"], "--policy: invalid choice: 'fast'"),
         (["table3", "--policies", "rl,fast"], "--policies: unknown 'fast'"),
     ],
 )
