@@ -20,7 +20,6 @@ from agent.cli.common import (
     choice_list,
     command_line,
     compile_cold,
-    existing_file,
     float_in,
     int_at_least,
     sumo_config,
@@ -51,7 +50,7 @@ def _default_net() -> Path:
 def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
     p.add_argument(
         "--net",
-        type=existing_file,
+        type=Path,
         default=None,
         help=lambda: f"SUMO network (.net.xml) (default: {_default_net()})",
     )
@@ -149,7 +148,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument(
         "--routes",
-        type=existing_file,
+        type=Path,
         default=None,
         metavar="FILE.rou.xml",
         help="your own traffic (SUMO routes file); default: flows along the ego's route",
@@ -185,8 +184,6 @@ def prepare(args: argparse.Namespace, policies: Sequence[str]) -> Batch:
     """Check the network, the route, the models and where SUMO runs; a problem is a
     UsageError (exit 2), found before anything compiles or starts."""
     from agent.contract.errors import UsageError
-    from agent.evaluation.batch import BatchConfig
-    from agent.policy.checkpoint import git_commit
 
     if args.resume and args.overwrite:
         raise UsageError(
@@ -197,7 +194,9 @@ def prepare(args: argparse.Namespace, policies: Sequence[str]) -> Batch:
     )
     model, service_url, api_key, models, service = _models(args, policies)
     runner, workers = _runner(args)
+    from agent.evaluation.batch import BatchConfig
     from agent.evaluation.schedulers import scheduler
+    from agent.policy.checkpoint import git_commit
 
     cfg = BatchConfig(
         out=args.out,
@@ -219,8 +218,8 @@ def _road(net_path: Path, route: str | None, routes: Path | None) -> tuple[dict,
     ego's route on it, the user's routes file, checked against it) and its account for
     summary.json."""
     from agent.contract.errors import UsageError
-    from agent.sumo.network import choose_route, load_network, parse_route_option
-    from agent.sumo.scenario import NetworkError, check_user_routes
+    from agent.sumo.network import NetworkError, choose_route, load_network, parse_route_option
+    from agent.sumo.scenario import check_user_routes
 
     try:
         net = load_network(net_path)
@@ -243,9 +242,9 @@ def _models(
     """The rl model (a path, or None: the shipped SUMO model), the service URL the workers ask
     and its API key, each learned policy's weights' checksum, and the service's own account."""
     from agent.contract.errors import UsageError
-    from agent.policy.checkpoint import CheckpointError
     from agent.policy.policies import policy_provenance
     from agent.policy.registry import DEFAULT_SUMO_MODEL, MODEL_POLICIES, make_policy, model_path
+    from agent.policy.weights import CheckpointError
 
     model = model_path(args.model) if args.model else None
     api_key = args.api_key

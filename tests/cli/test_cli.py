@@ -149,7 +149,7 @@ def test_same_seed_same_scenarios_for_every_policy(tmp_path, model):
         (["train", "--gamma", "1"], "--gamma: must be in (0, 1), got 1.0"),
         (["train", "--input-encoding", "polar"], "--input-encoding: invalid choice"),
         (["train", "--config", "none.toml"], "--config: none.toml does not exist"),
-        (["scenario", "--net", "missing.net.xml"], "--net: missing.net.xml does not exist"),
+        (["scenario", "--net", "missing.net.xml"], "network file not found: missing.net.xml"),
         (["scenario", "--policy", "fast"], "--policy: invalid choice: 'fast'"),
         (["table3", "--policies", "rl,fast"], "--policies: unknown 'fast'"),
     ],

@@ -111,7 +111,7 @@ def test_a_refused_command_loads_none_of_what_it_would_run() -> None:
     for argv, unused in (
         (["train", "--steps", "-1"], {"torch", "sumolib", "matplotlib", "ray"}),
         (["evaluate", "--policy", "nope"], {"torch", "sumolib", "matplotlib", "ray"}),
-        (["scenario", "--net", "missing.net.xml"], {"torch", "sumolib", "traci", "matplotlib"}),
+        (["scenario", "--net", "missing.net.xml"], {"torch", "traci", "libsumo", "matplotlib"}),
         (["table1", "--episodes", "0"], {"torch", "sumolib", "matplotlib", "ray"}),
     ):
         exited, modules = _loaded(*argv)
