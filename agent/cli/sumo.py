@@ -22,6 +22,7 @@ from agent.cli.common import (
     compile_cold,
     float_in,
     int_at_least,
+    plain,
     sumo_config,
     tcp_port,
     writable_dir,
@@ -125,7 +126,7 @@ def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = add_command(sub, "scenario")
-    p.add_argument("--policy", choices=SUMO_POLICIES, default="rl")
+    p.add_argument("--policy", choices=plain(SUMO_POLICIES), default="rl")
     p.add_argument(
         "--slow-speed",
         type=float_in(0, 25, low_open=True, high_open=False),
@@ -158,7 +159,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run_scenario)
 
     t = add_command(sub, "table3")
-    t.add_argument("--policies", type=choice_list(SUMO_POLICIES), default=list(SUMO_POLICIES))
+    t.add_argument("--policies", type=choice_list(SUMO_POLICIES), default=plain(SUMO_POLICIES))
     t.add_argument("--out", type=writable_dir, default="runs/table3")
     _common(t, episodes=100, workers=2)
     t.set_defaults(func=run_table3)
