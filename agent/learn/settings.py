@@ -82,6 +82,15 @@ def annotation(cls: type, name: str) -> Any:
     return get_type_hints(cls)[name]
 
 
+#: A scalar setting's type: the values a TOML file may give for it, and its name in an error.
+_SCALARS: dict[type, tuple[tuple[type, ...], str]] = {
+    bool: ((bool,), "true or false"),
+    int: ((int,), "an integer"),
+    float: ((int, float), "a number"),
+    str: ((str,), "a string"),
+}
+
+
 def coerce(kind: Any, value: Any) -> Any:
     """``value`` as ``kind`` (int, float, bool, str, a Literal, ``X | None``, a tuple of
     them), as TOML gives it or as text from the command line; ValueError if it is not one."""
@@ -101,32 +110,16 @@ def coerce(kind: Any, value: Any) -> Any:
         if len(value) != len(args):
             raise ValueError(f"expected {len(args)} values, got {value!r}")
         return tuple(coerce(a, v) for a, v in zip(args, value, strict=True))
-    if kind is bool:
-        if isinstance(value, bool):
-            return value
-        raise ValueError(f"expected true or false, got {value!r}")
-    if kind is int:
-        if isinstance(value, str):
+    if kind in _SCALARS:
+        accepted, word = _SCALARS[kind]
+        if isinstance(value, str) and kind in (int, float):  # text from the command line
             try:
-                return int(value)
+                return kind(value)
             except ValueError:
-                raise ValueError(f"expected an integer, got {value!r}") from None
-        if isinstance(value, int) and not isinstance(value, bool):
-            return value
-        raise ValueError(f"expected an integer, got {value!r}")
-    if kind is float:
-        if isinstance(value, str):
-            try:
-                return float(value)
-            except ValueError:
-                raise ValueError(f"expected a number, got {value!r}") from None
-        if isinstance(value, int | float) and not isinstance(value, bool):
-            return float(value)
-        raise ValueError(f"expected a number, got {value!r}")
-    if kind is str:
-        if isinstance(value, str):
-            return value
-        raise ValueError(f"expected a string, got {value!r}")
+                pass
+        elif isinstance(value, accepted) and (kind is bool or not isinstance(value, bool)):
+            return kind(value)
+        raise ValueError(f"expected {word}, got {value!r}")
     raise TypeError(f"no rule for settings of type {kind!r}")
 
 
