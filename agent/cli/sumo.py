@@ -10,7 +10,7 @@ import sys
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NamedTuple
 
 from agent.cli.common import (
     add_command,
@@ -193,7 +193,7 @@ def prepare(args: argparse.Namespace, policies: Sequence[str]) -> Batch:
     road, route = _road(
         args.net or _default_net(), getattr(args, "route", None), getattr(args, "routes", None)
     )
-    model, service_url, api_key, models, service = _models(args, policies)
+    acting = _acting(args, policies)
     runner, workers = _runner(args)
     from agent.evaluation.batch import BatchConfig
     from agent.evaluation.schedulers import scheduler
@@ -201,17 +201,17 @@ def prepare(args: argparse.Namespace, policies: Sequence[str]) -> Batch:
 
     cfg = BatchConfig(
         out=args.out,
-        model=model,
+        model=acting.model,
         runner=runner,
         trajectories=args.trajectories,
         max_attempts=args.max_attempts or _max_attempts(),
-        service_url=service_url,
-        service_api_key=api_key,
+        service_url=acting.service_url,
+        service_api_key=acting.api_key,
         provenance={"commit": git_commit(), "command": command_line()},
         sumo=sumo_config(args),
     )
     # --ray: connected now, or exit 2
-    return Batch(cfg, road, scheduler(args.ray, workers), models, route, service)
+    return Batch(cfg, road, scheduler(args.ray, workers), acting.checksums, route, acting.service)
 
 
 def _road(net_path: Path, route: str | None, routes: Path | None) -> tuple[dict, dict]:
@@ -237,11 +237,22 @@ def _road(net_path: Path, route: str | None, routes: Path | None) -> tuple[dict,
     return road, {**chosen.describe(), "routes_file": str(routes) if routes else None}
 
 
-def _models(
-    args: argparse.Namespace, policies: Sequence[str]
-) -> tuple[Path | None, str | None, str | None, dict[str, str], dict | None]:
-    """The rl model (a path, or None: the shipped SUMO model), the service URL the workers ask
-    and its API key, each learned policy's weights' checksum, and the service's own account."""
+class Acting(NamedTuple):
+    """Who acts for the learned policies: a model here, or the service."""
+
+    #: The rl policy's checkpoint; None: the shipped SUMO model.
+    model: Path | None
+    #: The URL the workers ask (``--service``, naming the model it must serve), and its key.
+    service_url: str | None
+    api_key: str | None
+    #: policy -> its weights' checksum, for run.json.
+    checksums: dict[str, str]
+    #: What the service said of itself, for summary.json.
+    service: dict | None
+
+
+def _acting(args: argparse.Namespace, policies: Sequence[str]) -> Acting:
+    """Load the model, or check that the service serves the model the run would load."""
     from agent.contract.errors import UsageError
     from agent.policy.policies import policy_provenance
     from agent.policy.registry import DEFAULT_SUMO_MODEL, MODEL_POLICIES, make_policy, model_path
@@ -256,15 +267,17 @@ def _models(
     learned = [p for p in dict.fromkeys(policies) if p in MODEL_POLICIES]
     if learned and args.service:
         url, service = _checked_service(args.service, api_key, args.model)
-        return model, url, api_key, dict.fromkeys(learned, service["model_checksum"]), service
+        return Acting(
+            model, url, api_key, dict.fromkeys(learned, service["model_checksum"]), service
+        )
     if learned:
         try:
             rl = make_policy("rl", model or DEFAULT_SUMO_MODEL)
         except CheckpointError as exc:
             raise UsageError(str(exc)) from None
         checksum = policy_provenance(rl)["model_sha256"]
-        return model, args.service, api_key, dict.fromkeys(learned, checksum), None
-    return model, args.service, api_key, {}, None
+        return Acting(model, args.service, api_key, dict.fromkeys(learned, checksum), None)
+    return Acting(model, args.service, api_key, {}, None)
 
 
 def _runner(args: argparse.Namespace) -> tuple["RunnerConfig", int]:
