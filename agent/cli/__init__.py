@@ -118,6 +118,8 @@ def _terminate(signum: int, frame: object) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run ``freeway ARGV``: parsed with the named command's options alone; what is the user's
+    to fix exits 2 with a message, a run with failed episodes 1, an interrupt 130."""
     given = sys.argv[1:] if argv is None else argv
     parser = build_parser([c for c in given[:1] if c in COMMANDS])
     args = parser.parse_args(given)
