@@ -109,10 +109,11 @@ def test_help_loads_no_command_and_nothing_heavy() -> None:
 
 def test_a_refused_command_loads_none_of_what_it_would_run() -> None:
     for argv, unused in (
-        (["train", "--steps", "-1"], {"torch", "sumolib", "matplotlib", "ray"}),
-        (["evaluate", "--policy", "nope"], {"torch", "sumolib", "matplotlib", "ray"}),
+        (["train", "--steps", "-1"], set(HEAVY)),
+        (["evaluate", "--policy", "nope"], set(HEAVY)),
+        (["table1", "--episodes", "0"], set(HEAVY)),
+        # the SUMO wing reads the network to refuse it (sumolib), and runs nothing
         (["scenario", "--net", "missing.net.xml"], {"torch", "traci", "libsumo", "matplotlib"}),
-        (["table1", "--episodes", "0"], {"torch", "sumolib", "matplotlib", "ray"}),
     ):
         exited, modules = _loaded(*argv)
         assert exited == 2 and not modules & unused, (argv, modules)
