@@ -59,14 +59,6 @@ def add_command(
     return sub.add_parser(name, help=COMMANDS[name].help, **kwargs)
 
 
-def compile_cold() -> None:
-    """Compile what numba's cache lacks, saying so on stderr (after a command's options are
-    checked: a refused command compiles nothing)."""
-    from agent.cli.warmup import ensure_warm
-
-    ensure_warm(lambda line: print(line, file=sys.stderr, flush=True))
-
-
 def checked(kind: Any, check: Callable[[Any], None] | None, name: str) -> Callable[[str], Any]:
     """An argument type: text as ``kind`` (:func:`~agent.learn.settings.coerce`), then
     ``check``; a failure says what is wrong with the value."""

@@ -25,7 +25,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
 
-from agent.cli.common import add_command, add_sumo_options, compile_cold, int_at_least, plain
+from agent.cli.common import add_command, add_sumo_options, int_at_least, plain
+from agent.cli.warmup import compile_cold
 from agent.policy.registry import DEFAULT_SUMO_MODEL, MODEL_POLICIES
 
 REPO = Path(__file__).resolve().parents[2]

@@ -9,12 +9,12 @@ from agent.cli.common import (
     add_workers,
     chunk_scheduler,
     command_line,
-    compile_cold,
     float_in,
     int_at_least,
     plain,
     writable_dir,
 )
+from agent.cli.warmup import compile_cold
 from agent.policy.registry import DEFAULT_MODEL, FREEWAY_POLICIES
 
 

@@ -19,7 +19,6 @@ from agent.cli.common import (
     add_sumo_options,
     choice_list,
     command_line,
-    compile_cold,
     float_in,
     int_at_least,
     plain,
@@ -27,6 +26,7 @@ from agent.cli.common import (
     tcp_port,
     writable_dir,
 )
+from agent.cli.warmup import compile_cold
 from agent.policy.registry import SUMO_POLICIES
 from agent.sumo.config import SumoMode
 

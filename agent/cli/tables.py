@@ -10,10 +10,10 @@ from agent.cli.common import (
     choice_list,
     chunk_scheduler,
     command_line,
-    compile_cold,
     int_at_least,
     writable_dir,
 )
+from agent.cli.warmup import compile_cold
 from agent.policy.registry import DEFAULT_MODEL, FREEWAY_POLICIES
 
 if TYPE_CHECKING:

@@ -8,8 +8,9 @@ import argparse
 import json
 from pathlib import Path
 
-from agent.cli.common import add_command, existing_file, writable_dir
+from agent.cli.common import add_command, command_line, existing_file, writable_dir
 from agent.cli.options import add_flags, given
+from agent.cli.warmup import compile_cold
 from agent.contract.errors import UsageError
 from agent.learn.config import TrainConfig, train_config
 from agent.learn.settings import SettingError
@@ -77,8 +78,6 @@ def _source(key: str, flags: dict, config: Path | None) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from agent.cli.common import command_line, compile_cold
-
     cfg = configured(args)
     compile_cold()
     from agent.learn.train import train

@@ -141,6 +141,12 @@ def ensure_warm(say: Callable[[str], None]) -> None:
     warm_up(steps, say)
 
 
+def compile_cold() -> None:
+    """:func:`ensure_warm`, saying so on stderr: a command calls it once its options are
+    checked, so that a refused command compiles nothing."""
+    ensure_warm(lambda line: print(line, file=sys.stderr, flush=True))
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     p = add_command(
         sub,
