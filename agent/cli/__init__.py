@@ -132,8 +132,9 @@ def main(argv: list[str] | None = None) -> int:
         return int(args.func(args) or 0)
     except UsageError as exc:
         parser.exit(2, f"freeway {args.command}: error: {exc}\n")
-    except IncompleteRun as exc:
-        parser.exit(1, f"freeway {args.command}: {exc}\n")
+    except IncompleteRun as exc:  # what finished is kept and reported: a result, not an error
+        print(f"freeway {args.command}: {exc}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         parser.exit(130, "interrupted: finished episodes are kept; rerun with --resume\n")
 

@@ -6,8 +6,7 @@ runner and the models load when a batch runs, after its options are checked.
 
 import argparse
 import os
-import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, NamedTuple
@@ -31,8 +30,10 @@ from agent.policy.registry import SUMO_POLICIES
 from agent.sumo.config import SumoMode
 
 if TYPE_CHECKING:
-    from agent.evaluation.batch import BatchConfig, Task
+    from agent.evaluation.batch import BatchConfig
+    from agent.evaluation.conditions import SumoCondition
     from agent.evaluation.schedulers import Scheduler
+    from agent.evaluation.tables import TableSpec
     from agent.sumo.config import RunnerConfig
 
 
@@ -332,99 +333,67 @@ def _checked_service(url: str, api_key: str | None, asked: str | None) -> tuple[
     return service_url(url, info.name, info.checksum), info.as_dict()
 
 
-def _begin(args: argparse.Namespace, tasks: "list[Task]", batch: Batch) -> None:
-    """Refuse an output folder that holds another run (:meth:`ResultsDir.begin`); the models'
-    checksums are those :func:`prepare` found when it checked them."""
-    from agent.evaluation.results import ResultsDir, run_description
+def _run_table(
+    args: argparse.Namespace,
+    policies: Sequence[str],
+    table: "Callable[[dict], tuple[TableSpec, list[SumoCondition]]]",
+) -> int:
+    """A checked batch as a table (:func:`agent.evaluation.tables.run_table`): ``table`` gives
+    the spec and its conditions on the road :func:`prepare` checked. Printed as ``make demo``
+    prints it (``summary.json`` has every figure); a batch that finished less than asked still
+    prints what finished, then exits 1 (:class:`IncompleteRun`)."""
+    from agent.contract.errors import IncompleteRun
 
-    cfg = batch.cfg
-    models = {t.policy: batch.models.get(t.policy, "none") for t in tasks}
-    conditions = list(dict.fromkeys(t.condition for t in tasks))
-    run = run_description(models, args.seed, conditions, command_line(), cfg.stream)
-    run["lane_changes_counted"] = cfg.sumo.lane_changes_counted
-    ResultsDir(cfg.out).begin(run, resume=args.resume, overwrite=args.overwrite)
+    batch = prepare(args, policies)  # checked before the batch runner and its tables load
+    spec, conditions = table(batch.road)
+    from agent.evaluation.tables import run_table
 
-
-def _run(args: argparse.Namespace, tasks: "list[Task]", batch: Batch, desc: str) -> dict:
-    from tqdm import tqdm
-
-    from agent.evaluation.batch import run_batch, write_summary
-    from agent.evaluation.results import ResultsDir
-
-    cfg, scheduler = batch.cfg, batch.scheduler
-    try:
-        _begin(args, tasks, batch)
-        compile_cold()
-        done = ResultsDir(cfg.out).done_keys() if args.resume else set()
-        resumed = sum(t.key() in done for t in tasks)  # a finished --resume shows a full bar
-        with tqdm(total=len(tasks), initial=resumed, desc=desc, unit="ep") as bar:
-            result = run_batch(
-                tasks,
-                cfg,
-                workers=scheduler.workers,
-                resume=args.resume,
-                on_episode=lambda _record: bar.update(1),
-                scheduler=scheduler,
-            )
-    finally:
-        scheduler.close()
     extra = {
-        "sumo_mode": cfg.runner.mode.value,
-        "workers": scheduler.workers,
-        "scheduler": scheduler.describe(),
-        "wall_s": round(result.wall_s, 2),
-        "episodes_run": len(result.records),
-        "episodes_resumed": result.skipped,
-        "failures": result.failures,
+        "sumo_mode": batch.cfg.runner.mode.value,
+        "workers": batch.scheduler.workers,
         "service": batch.service,
         "route": batch.route,
-        "lane_changes_counted": cfg.sumo.lane_changes_counted,
     }
-    summary = write_summary(ResultsDir(cfg.out), tasks, args.seed, command_line(), extra)
-    summary["finished"] = sum(r["episodes"] for r in summary["rows"])
-    return summary
-
-
-def _complete(summary: dict, tasks: "list[Task]", out: Path) -> int:
-    """0 when every episode asked for is in ``out``; else say how many are, and 1."""
-    if summary["finished"] == len(tasks):
-        return 0
-    failed = len({f["episode"] for f in summary["failures"] if not f.get("retried", True)})
-    print(
-        f"freeway: only {summary['finished']} of {len(tasks)} episodes finished ({failed} failed "
-        f"every attempt: {out / 'failures.jsonl'}); rerun with --resume to finish them",
-        file=sys.stderr,
-    )
-    return 1
+    try:
+        compile_cold()
+        run_table(
+            spec,
+            list(policies),
+            args.episodes,
+            args.seed,
+            batch.cfg,
+            command_line(),
+            conditions=conditions,
+            scheduler=batch.scheduler,
+            resume=args.resume,
+            overwrite=args.overwrite,
+            models=batch.models,
+            extra=extra,
+        )
+    except IncompleteRun:
+        print((args.out / "table.md").read_text())
+        raise
+    finally:
+        batch.scheduler.close()
+    print((args.out / "table.md").read_text())
+    return 0
 
 
 def run_scenario(args: argparse.Namespace) -> int:
-    from agent.evaluation.batch import make_tasks
-    from agent.evaluation.conditions import SumoCondition
-    from agent.evaluation.table3 import markdown
+    def table(road: dict) -> "tuple[TableSpec, list[SumoCondition]]":
+        from agent.evaluation.conditions import SumoCondition
+        from agent.evaluation.table3 import scenario_spec
 
-    batch = prepare(args, [args.policy])
-    cond = SumoCondition.on(slow_speed_mps=args.slow_speed, sigma=args.sigma, **batch.road)
-    tasks = make_tasks([args.policy], [cond], args.episodes, args.seed)
-    summary = _run(args, tasks, batch, f"{args.policy} v{args.slow_speed:g} s{args.sigma:g}")
-    table = markdown(
-        summary["rows"], args.seed, summary["command"], batch.cfg.sumo.lane_changes_counted
-    ).replace("# Table 3 (SUMO)", f"# {cond.net}", 1)
-    (args.out / "table.md").write_text(table)
-    print(table)  # as make demo prints its table; summary.json has every figure
-    return _complete(summary, tasks, batch.cfg.out)
+        cond = SumoCondition.on(slow_speed_mps=args.slow_speed, sigma=args.sigma, **road)
+        return scenario_spec(cond), [cond]
+
+    return _run_table(args, [args.policy], table)
 
 
 def run_table3(args: argparse.Namespace) -> int:
-    from agent.evaluation.batch import make_tasks
-    from agent.evaluation.table3 import chart, conditions, markdown
+    def table(road: dict) -> "tuple[TableSpec, list[SumoCondition]]":
+        from agent.evaluation.table3 import TABLE3_SPEC, conditions
 
-    batch = prepare(args, args.policies)
-    tasks = make_tasks(args.policies, conditions(**batch.road), args.episodes, args.seed)
-    summary = _run(args, tasks, batch, "table3")
-    counted = batch.cfg.sumo.lane_changes_counted
-    table = markdown(summary["rows"], args.seed, summary["command"], counted)
-    (args.out / "table.md").write_text(table)
-    chart(summary["rows"], args.out / "table3.png")
-    print(table)
-    return _complete(summary, tasks, batch.cfg.out)
+        return TABLE3_SPEC, conditions(**road)
+
+    return _run_table(args, args.policies, table)

@@ -49,6 +49,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from agent.evaluation.batch import BatchConfig
     from agent.evaluation.tables import run_table
     from agent.policy.registry import make_policy
 
@@ -63,10 +64,10 @@ def run(args: argparse.Namespace) -> int:
             policies,
             args.episodes,
             args.seed,
-            args.out,
+            BatchConfig(out=args.out),
             command_line(),
-            args.overwrite,
             scheduler=scheduler,
+            overwrite=args.overwrite,
         )
     finally:
         if scheduler is not None:

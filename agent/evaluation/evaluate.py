@@ -46,7 +46,7 @@ def run_cells(
     seen: set[tuple[str, str]] = set()
     for policy, condition in cells:
         if by_name.setdefault(policy.name, policy) is not policy:
-            raise ValueError(f"two policies are named {policy.name!r}: a cell's records would mix")
+            raise ValueError(f"two policies are named '{policy.name}': a cell's records would mix")
         cell = (policy.name, condition_key(condition.as_dict()))
         if cell in seen:
             raise ValueError(f"the cell {policy.name} {condition.as_dict()} is given twice")

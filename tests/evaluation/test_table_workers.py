@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+from agent.evaluation.batch import BatchConfig
 from agent.evaluation.evaluate import cell_keys, run_cells
 from agent.evaluation.results import ResultsDir
 from agent.evaluation.schedulers import LocalPool
@@ -40,9 +41,10 @@ def _episodes(out: Path) -> list[str]:
 def test_table1_on_two_workers_starts_them_once_and_gives_the_in_process_table(tmp_path):
     policies = [make_policy(name, str(DEFAULT_MODEL)) for name in ("rl", "keep")]
     here, pool_out = tmp_path / "here", tmp_path / "pool"
-    run_table(TABLE1_SPEC, policies, 6, 3, here, "freeway table1 (test)")
+    run_table(TABLE1_SPEC, policies, 6, 3, BatchConfig(out=here), "freeway table1 (test)")
     pool = CountingPool(workers=2)
-    run_table(TABLE1_SPEC, policies, 6, 3, pool_out, "freeway table1 (test)", scheduler=pool)
+    cfg = BatchConfig(out=pool_out)
+    run_table(TABLE1_SPEC, policies, 6, 3, cfg, "freeway table1 (test)", scheduler=pool)
 
     assert pool.starts == [2]  # 4 conditions x 2 policies, 16 chunks, one start of 2 workers
     assert _episodes(pool_out) == _episodes(here) and len(_episodes(here)) == 4 * 2 * 6
