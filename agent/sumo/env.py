@@ -276,7 +276,7 @@ def make_vector_env(
     Autoreset in the same step and episode statistics in ``info["episode"]``, as
     :class:`agent.sim.env.FreewayVectorEnv` gives them, so the trainer drives either unchanged.
     ``vectorise`` runs the envs' makers elsewhere, with the same autoreset (``freeway train
-    --ray``: :class:`agent.evaluation.schedulers.RayVectorEnv`, one Ray actor each); default an
+    --ray``: :class:`agent.learn.ray_envs.RayVectorEnv`, one Ray actor each); default an
     ``AsyncVectorEnv`` of spawned subprocesses.
     """
     from functools import partial

@@ -1,4 +1,4 @@
-"""The README's Ray commands as a new user runs them: a fresh HOME, `ray get-auth-token
+"""The Ray commands of docs/cluster.md as a new user runs them: a fresh HOME, `ray get-auth-token
 --generate`, `ray start --head`, then `freeway evaluate --ray HEAD:PORT`, which gives the local
 run's episodes; a driver without the token is refused at once, naming the address.
 
@@ -41,7 +41,7 @@ def _fresh_env(home: Path) -> dict[str, str]:
 
 @pytest.fixture(scope="module")
 def head() -> Iterator[tuple[str, dict[str, str]]]:
-    """A head started as the README says, in a fresh HOME; its address and that environment."""
+    """A head started as docs/cluster.md says, in a fresh HOME; its address and that environment."""
     # short paths: Ray's unix sockets live under the temp dir (at most 107 characters)
     root = Path(tempfile.mkdtemp(prefix="rayh"))
     home = root / "home"
@@ -54,7 +54,7 @@ def head() -> Iterator[tuple[str, dict[str, str]]]:
     start += ["--temp-dir", str(root / "ray"), "--include-dashboard=false"]
     start += ["--disable-usage-stats", "--node-ip-address", "127.0.0.1"]
     refused = subprocess.run(start, env=env, capture_output=True, text=True, timeout=120)
-    assert refused.returncode != 0, "Ray started without a token: the README's step is moot"
+    assert refused.returncode != 0, "Ray started without a token: docs/cluster.md's step is moot"
     assert "no authentication token was found" in refused.stdout + refused.stderr
     token = subprocess.run(
         [RAY, "get-auth-token", "--generate"], env=env, capture_output=True, timeout=60
