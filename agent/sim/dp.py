@@ -17,6 +17,7 @@ import numpy as np
 from agent.contract import ACCELERATION_MPS2, LANE_DELTA, DrivingConfig, crash_penalty
 from agent.contract.collision import step_range
 from agent.contract.policies import PolicyName
+from agent.contract.sensing import in_window_compiled
 from agent.sim.scenario import Scenario, TrafficConfig
 
 
@@ -144,7 +145,7 @@ def _danger_table(
         for p in range(n_pos):
             x = p / 2.0 + phase[t1]
             rel = xm - x
-            if rel - length < ahead and rel > -behind:
+            if in_window_compiled(rel, length, ahead, behind):
                 gap = abs(rel) - length
                 if gap < 0.0:
                     gap = 0.0

@@ -18,6 +18,7 @@ from gymnasium.vector import AutoresetMode
 from agent.contract import Action, DrivingConfig
 from agent.contract.actions import SUPERVISOR_ACTION_NAMES
 from agent.contract.render import Window, render_grid, require_display
+from agent.contract.sensing import in_window
 from agent.contract.spaces import observation_space
 from agent.contract.streams import Stream
 from agent.sim.freeway import FreewayBatch
@@ -43,9 +44,7 @@ def snapshot(
     cfg = batch.cfg
     x, exists = batch.positions() if positions is None else positions
     rel = x[i] - batch.ego_x[i]
-    sensed = (
-        exists[i] & (rel - cfg.vehicle_length_m < cfg.grid.ahead_m) & (rel > -cfg.grid.behind_m)
-    )
+    sensed = exists[i] & in_window(rel, cfg.vehicle_length_m, cfg.grid.ahead_m, cfg.grid.behind_m)
     return {
         "t": float(batch.t[i]),
         "ego": {

@@ -21,6 +21,7 @@ from agent.contract.actions import step_acceleration, step_lane_delta
 from agent.contract.blame import RSS, CollisionClass, safe_distance
 from agent.contract.collision import meets, step_range
 from agent.contract.feasible import applied_actions, feasible_mask
+from agent.contract.sensing import in_window
 from agent.contract.stats import EpisodeStats
 from agent.contract.streams import Stream
 from agent.sim.scenario import Scenario, TrafficConfig, draw_scenario, episode_rng, n_manual
@@ -203,7 +204,7 @@ class FreewayBatch:
         x_m, exists = now = self.positions()
         rel = x_m - self.ego_x[:, None]
         gap = np.abs(rel) - cfg.vehicle_length_m
-        sensed = (rel - cfg.vehicle_length_m < cfg.grid.ahead_m) & (rel > -cfg.grid.behind_m)
+        sensed = in_window(rel, cfg.vehicle_length_m, cfg.grid.ahead_m, cfg.grid.behind_m)
         valid = exists & sensed & (self.veh_lane == self.ego_lane[:, None])
         steps_left = cfg.horizon_steps - np.rint(self.t / dt)
         terms = step_reward(

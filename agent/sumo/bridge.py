@@ -32,6 +32,7 @@ from agent.contract.actions import (
 from agent.contract.blame import RSS, Blame, CollisionScene, classify
 from agent.contract.feasible import SPEED_SLACK_MPS, applied_actions, feasible_mask
 from agent.contract.grid import VehicleView
+from agent.contract.sensing import in_window
 from agent.contract.stats import EpisodeStats, kind_code, per_km
 from agent.contract.streams import Stream, seed_sequence
 from agent.sumo.config import EgoDriver, SumoConfig
@@ -461,7 +462,7 @@ class SumoEpisode:
 
     def _sensed(self, rel_m: float, length_m: float) -> bool:
         g = self.cfg.grid
-        return rel_m - length_m < g.ahead_m and rel_m > -g.behind_m
+        return bool(in_window(rel_m, length_m, g.ahead_m, g.behind_m))
 
     # -- trajectories ------------------------------------------------------------------------
     def snapshot(self, action: int | None) -> dict:
