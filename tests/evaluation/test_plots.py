@@ -89,9 +89,8 @@ def test_table_charts_are_written(tmp_path):
     rows = [{**r, "condition": {"entry_interval_s": 2.0, "noise": 0.0}} for r in ROWS[:2]]
     for r in rows:
         r.update(lane_changes=10, desired_speed_pct=80.0)
-    spec = tables.TABLE1_SPEC
-    plots.plot_rows(rows, tables.chart_label, spec.chart_metrics, tmp_path / "t1.png")
-    for name in ("table3.png", "t1.png"):
+    assert tables.TABLE1_SPEC.chart(rows, tmp_path).name == "chart.png"
+    for name in ("table3.png", "chart.png"):
         assert Image.open(tmp_path / name).size[0] > 400
 
 
