@@ -41,7 +41,7 @@ def episodes_s(cfg: BatchConfig) -> tuple[float, int]:
         worker.run(tasks[0], 1)  # warm: SUMO started, policy built
         t0, steps = time.perf_counter(), 0
         for task in tasks:
-            steps += worker.run(task, 1)["record"].steps
+            steps += sum(r.steps for r in worker.run(task, 1)["records"])
         return time.perf_counter() - t0, steps
     finally:
         worker.close()
