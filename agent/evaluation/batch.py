@@ -53,15 +53,13 @@ MAX_ATTEMPTS = 3
 @dataclass(frozen=True)
 class Task:
     """Episodes ``index .. index + n - 1`` of ``seed`` under ``condition`` for one policy, in one
-    env (``n`` scenarios side by side in ours; always one in SUMO). Those of the cell's first
-    ``tracked`` episodes record their trajectories."""
+    env (``n`` scenarios side by side in ours; always one in SUMO)."""
 
     policy: str
     condition: Condition
     index: int
     seed: int
     n: int = 1
-    tracked: int = 0
 
     @property
     def episode_id(self) -> str:
@@ -95,7 +93,8 @@ class BatchConfig:
     out: Path | None
     model: Path | None = None
     runner: RunnerConfig = field(default_factory=RunnerConfig)
-    trajectories: bool = False
+    #: Trajectory files: True for every episode, an integer for each cell's first n.
+    trajectories: bool | int = False
     sumo: SumoConfig = field(default_factory=SumoConfig)
     driving: DrivingConfig = field(default_factory=DrivingConfig)
     #: Attempts per task (a SUMO or worker death costs one).
@@ -193,10 +192,10 @@ class Worker:
         cond = task.condition
         site = self._site_for(cond)
         source = self._source(task.policy)
-        tracked = max(task.tracked, task.index + task.n) if self.cfg.trajectories else task.tracked
+        every = self.cfg.trajectories is True
         env = cond.make_env(
             task.n,
-            record_trajectories=tracked,
+            record_trajectories=task.index + task.n if every else int(self.cfg.trajectories),
             policy=task.policy,
             stream=self.cfg.stream,
             site=site,
@@ -280,6 +279,11 @@ class BatchResult:
     failures: list[dict]
     skipped: int
     wall_s: float
+
+    @property
+    def failed(self) -> list[dict]:
+        """The failures of tasks that failed every attempt (the others were retried)."""
+        return [f for f in self.failures if not f["retried"]]
 
 
 def run_batch(
@@ -402,16 +406,13 @@ def make_tasks(
     conditions: Sequence[Condition],
     episodes: int,
     seed: int,
-    trajectories: bool | int = False,
     workers: int | None = None,
     chunk: int = 256,
 ) -> list[Task]:
     """Every (condition, policy) cell's ``episodes`` as tasks, cell after cell, each cell's in
     episode order. A SUMO cell's tasks are one episode each (a SUMO that dies costs one); ours
     are ``chunk`` scenarios side by side, and with ``workers`` small enough that each gets a
-    share. ``trajectories``: True records every episode's trajectory, an integer each cell's
-    first n."""
-    tracked = episodes if trajectories is True else int(trajectories)
+    share."""
     tasks = []
     for cond in conditions:
         span = 1 if cond.max_envs == 1 else min(chunk, cond.max_envs, episodes)
@@ -419,7 +420,6 @@ def make_tasks(
             span = min(span, -(-episodes // max(workers, 1)))
         for p in policies:
             tasks += [
-                Task(p, cond, i, seed, min(span, episodes - i), tracked)
-                for i in range(0, episodes, span)
+                Task(p, cond, i, seed, min(span, episodes - i)) for i in range(0, episodes, span)
             ]
     return tasks

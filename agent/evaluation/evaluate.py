@@ -55,25 +55,21 @@ def run_cells(
     tasks = [
         task
         for policy, condition in cells
-        for task in make_tasks(
-            [policy.name], [condition], episodes, seed, trajectories, workers, chunk
-        )
+        for task in make_tasks([policy.name], [condition], episodes, seed, workers, chunk)
     ]
-    cfg = BatchConfig(
-        out=None if results is None else results.out, stream=stream, provenance=provenance or {}
-    )
+    out = None if results is None else results.out
+    cfg = BatchConfig(out, trajectories=trajectories, stream=stream, provenance=provenance or {})
     tick = None if on_episodes is None else (lambda _record: on_episodes(1))
     result = run_batch(
         tasks,
         cfg,
-        workers=scheduler.workers if scheduler is not None else 1,
+        workers=workers or 1,
         resume=True,  # the folder's run was begun by the caller; keep what it holds
         on_episode=tick,
         scheduler=scheduler or InProcess(),
         policies=by_name,
     )
-    failed = [f for f in result.failures if not f["retried"]]
-    if failed:
+    if failed := result.failed:
         where = f" ({results.out / 'failures.jsonl'})" if results is not None else ""
         raise IncompleteRun(
             f"{len(failed)} of {len(tasks)} tasks failed every attempt{where}, the first "

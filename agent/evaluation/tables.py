@@ -104,8 +104,9 @@ def run_table(
         lane_changes = run["lane_changes_counted"] = cfg.sumo.lane_changes_counted
     results.begin(run, resume=resume, overwrite=overwrite)
     workers = None if scheduler is None else scheduler.workers
-    tracked = 1 if spec.space_time_plots else cfg.trajectories
-    tasks = make_tasks(names, conditions, episodes, seed, tracked, workers)
+    if spec.space_time_plots:  # each cell's first episode
+        cfg = replace(cfg, trajectories=1)
+    tasks = make_tasks(names, conditions, episodes, seed, workers)
     asked = sum(t.n for t in tasks)
     done = results.done_keys()
     resumed = sum(k in done for t in tasks for k in t.keys())
@@ -149,7 +150,7 @@ def run_table(
     finished = sum(r["episodes"] for r in summary["rows"])
     summary["finished"] = finished
     if finished < asked:  # the table holds what finished; the run still did less than asked
-        failed = len({f["episode"] for f in result.failures if not f["retried"]})
+        failed = len({f["episode"] for f in result.failed})
         raise IncompleteRun(
             f"only {finished} of {asked} episodes finished ({failed} tasks failed every "
             f"attempt: {out / 'failures.jsonl'}); rerun with --resume to finish them"
