@@ -123,6 +123,8 @@ class RayPool:
     workers: int = 0
     start_timeout_s: float = START_TIMEOUT_S
     start_attempts: int = START_ATTEMPTS
+    #: Where the address came from, as the messages name it (default ``--ray ADDRESS``).
+    given_as: str = ""
     _connected: bool = field(default=False, repr=False)
 
     def connect(self) -> "RayPool":
@@ -130,6 +132,7 @@ class RayPool:
         ``workers`` 0 becomes the cluster's CPUs, more workers than CPUs is refused."""
         if self._connected:
             return self
+        given = self.given_as or f"--ray {self.address}"
         try:
             import ray
         except ImportError:
@@ -140,15 +143,15 @@ class RayPool:
                 ray.init(address=self.address, logging_level="WARNING", configure_logging=True)
             except ray.exceptions.AuthenticationError as exc:
                 raise UsageError(
-                    f"--ray {self.address}: the cluster wants its auth token on this machine "
+                    f"{given}: the cluster wants its auth token on this machine "
                     f"(docs/cluster.md): {exc}"
                 ) from None
             except (ConnectionError, RuntimeError, ValueError) as exc:
-                raise UsageError(f"--ray {self.address}: no Ray cluster there ({exc})") from None
+                raise UsageError(f"{given}: no Ray cluster there ({exc})") from None
             self._connected = True
         cpus = int(ray.cluster_resources().get("CPU", 0))
         if cpus < 1:
-            raise UsageError(f"--ray {self.address}: the cluster has no CPUs to run workers on")
+            raise UsageError(f"{given}: the cluster has no CPUs to run workers on")
         if self.workers == 0:
             self.workers = cpus
         elif self.workers > cpus:

@@ -67,7 +67,8 @@ class RayVectorEnv(gym.vector.VectorEnv):
         address: str,
         start_timeout_s: float = START_TIMEOUT_S,
     ):
-        self._pool = RayPool(address).connect()  # an address that cannot be reached: exit 2
+        # an address that cannot be reached: exit 2, naming the training config's key
+        self._pool = RayPool(address, given_as=f'ray = "{address}" (train\'s config)').connect()
         import ray
 
         self.num_envs = n = len(env_fns)
