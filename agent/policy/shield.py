@@ -68,6 +68,11 @@ class ShieldConfig:
     #: The following distance (s at the desired speed) below which a slower leader holds the
     #: ego up: the two-second rule of driving schools.
     headway_s: float = 2.0
+    #: Keep a way out: where the others keep their speed (our simulator's traffic), a faster
+    #: car behind the ego in its lane meets the slower one ahead of it within this many
+    #: seconds, with the ego between them, is a squeeze forming. A lane change out of it into a
+    #: lane where none forms is then taken wherever it is safe, whatever its Q-value. 0: off.
+    squeeze_s: float = 20.0
 
     def __post_init__(self) -> None:
         if not 1 <= self.horizon_s <= 120:  # the search's table holds depths as int8
@@ -258,6 +263,7 @@ def supervise(
         middle = replace(cfg, tile_slack_m=-0.5 * driving.grid.tile_m)
         hopeful[rows] = safety(grids[rows], sub, middle, driving, 0.0, subset)[1]
     purpose = _purposeful(vehicles, grids, driving, cfg, ctx)
+    escape = _escapes(vehicles, grids, driving, cfg, ctx)
     # the delta that would undo a lane change of the last reversal_s seconds (no age: recent)
     age = np.asarray(ctx.lane_change_age_s)
     within = ~(np.isfinite(age) & (age > cfg.reversal_s))
@@ -269,6 +275,10 @@ def supervise(
             actions[i] = _fallback(depth[i], blameless[i], hopeful[i], q[i], permitted[i], cfg)
             continue
         in_lane = allowed[i] & ~changes
+        out = allowed[i] & escape[i]
+        if out.any():  # a squeeze is forming: leave it while a safe way out is there
+            actions[i] = int(masked_argmax(q[i : i + 1], out[None])[0])
+            continue
         smooth = allowed[i].copy()
         if in_lane.any():  # safety does not need a lane change: only a smooth one
             smooth &= ~changes | (purpose[i] & (LANE_DELTA != reversal[i]))
@@ -346,13 +356,17 @@ def _fallback(
     rear-end in the lane it keeps) beats one that hits something ahead; then the longest
     clear time, then the longest blameless time, then the grid's middle reading (each vehicle
     half a tile smaller at both ends); Q-value only breaks what ties are left. The emergency
-    brake where it alone is best."""
+    brake where it alone is best, and where it ties the best when every option meets something
+    the ego would be blamed for within the first second: the collision is then this second
+    whatever is chosen, and the option that sheds the most speed is the one that may still
+    avoid it (the grid's reading was the worst) or hits the slowest."""
     never = blameless >= cfg.horizon_s
     keys = [(never[k], depth[k], blameless[k], hopeful[k]) for k in range(_OPTIONS)]
     ok = np.r_[permitted, True]  # the emergency brake is always permitted
     best = max(keys[k] for k in range(_OPTIONS) if ok[k])
     high = [k for k in range(EMERGENCY_BRAKE) if ok[k] and keys[k] == best]
-    if not high:
+    hopeless = best[2] == 0 and keys[EMERGENCY_BRAKE] == best
+    if not high or hopeless:
         return EMERGENCY_BRAKE
     return int(max(high, key=lambda k: q[k]))
 
@@ -389,6 +403,48 @@ def _purposeful(
             yield_ = behind[1] <= cfg.purpose_s and behind[target] > cfg.purpose_s
             out[i, action] = ends or overtake or yield_
     return out
+
+
+def _escapes(
+    vehicles: list[np.ndarray],
+    grids: np.ndarray,
+    driving: DrivingConfig,
+    cfg: ShieldConfig,
+    ctx: RoadContext,
+) -> np.ndarray:
+    """(N, 7): the lane changes out of a squeeze that is forming in the ego's lane into a lane
+    where none is (:attr:`ShieldConfig.squeeze_s`); all False where the others brake (SUMO:
+    a follower there brakes for the ego) or the setting is off."""
+    out = np.zeros((len(grids), len(LANE_DELTA)), dtype=bool)
+    if cfg.squeeze_s <= 0:
+        return out
+    rows = driving.grid.rows
+    for i, seen in enumerate(vehicles):
+        if not np.isnan(ctx.others_decel_mps2[i]):
+            continue
+        meets = [_squeeze_s(seen, row, driving) <= cfg.squeeze_s for row in range(rows)]
+        if not meets[1]:
+            continue
+        for action in np.flatnonzero(LANE_DELTA != 0):
+            target = 1 - int(LANE_DELTA[action])  # row 0 is the lane to the left
+            out[i, action] = not meets[target]  # whether it is feasible: `allowed`'s business
+    return out
+
+
+def _squeeze_s(vehicles: np.ndarray, row: int, driving: DrivingConfig) -> float:
+    """Seconds until the nearest vehicle behind the ego's rear in a grid row reaches the
+    nearest one ahead of its front at today's speeds (inf: no such pair, or not closing)."""
+    in_row = vehicles[vehicles[:, 0] == row]
+    behind = in_row[in_row[:, 2] <= -driving.vehicle_length_m]
+    ahead = in_row[in_row[:, 1] >= 0.0]
+    if not len(behind) or not len(ahead):
+        return np.inf
+    follower = behind[int(np.argmax(behind[:, 2]))]
+    leader = ahead[int(np.argmin(ahead[:, 1]))]
+    closing = follower[3] - leader[3]
+    if closing <= SPEED_SLACK_MPS:
+        return np.inf
+    return float((leader[1] - follower[2]) / closing)
 
 
 def _held_up(

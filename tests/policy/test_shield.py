@@ -290,6 +290,21 @@ def test_fallback_takes_the_longest_surviving_option():
     assert fallback(depth, q, permitted) == EMERGENCY_BRAKE
 
 
+def test_fallback_brakes_when_every_option_is_hit_within_the_second():
+    """Every option, the brake included, meets something the ego would be blamed for within
+    the first second, under the worst reading and the middle one alike (the grid network's
+    at-fault collision, docs/results.md): the brake, not Q's choice, sheds the most speed. Where
+    the middle reading tells one option apart, or the first second is blameless, Q still
+    breaks the tie as before."""
+    permitted = np.ones(7, dtype=bool)
+    q = prefer(KEEP, DEC1)[0]
+    assert fallback(np.zeros(8, np.int64), q, permitted) == EMERGENCY_BRAKE
+    hopeful = np.array([0, 0, 0, 0, 0, 0, 1, 0])
+    assert fallback(np.zeros(8, np.int64), q, permitted, hopeful=hopeful) == KEEP
+    blameless = np.full(8, 2)
+    assert fallback(np.zeros(8, np.int64), q, permitted, blameless) == KEEP
+
+
 def test_fallback_chooses_by_blame_first():
     """An option blameless through the horizon (all it meets is a rear-end in the lane it
     keeps) beats any that hits something, however long that one stays clear; then clear time,
@@ -374,13 +389,18 @@ def test_lane_change_into_a_fast_car_from_behind_is_refused():
 def test_sandwich_forming_ahead():
     """A slower car (10 m/s) 40 m ahead, a faster one (21 m/s) 20 m behind, in the ego's lane:
     braking for the one ahead gets the ego rear-ended, keeping speed runs into it; the way out
-    (go, then change lanes) is safe. The network wants to brake: the supervisor does not."""
+    (go, then change lanes) is safe. The network wants to brake: the supervisor does not. The
+    two meet in 60 / 11 = 5.5 s, a squeeze forming: it leaves the lane at once (the best of the
+    ways out by Q); without the squeeze rule, it goes."""
     ahead, behind = V(1, 45.0, 10.0), V(1, -20.0, 21.0)
     grid = scene(15.0, [ahead, behind])
     strict = safe_set(grid, margin_m=CFG.plan_margin_m)
     assert not strict & {KEEP, DEC1, DEC2}
     assert {LEFT, RIGHT, ACC1, ACC2} <= strict
-    chosen, d = decide(grid, prefer(DEC2, DEC1, KEEP, ACC1, LEFT))
+    q = prefer(DEC2, DEC1, KEEP, ACC1, LEFT)
+    chosen, d = decide(grid, q)
+    assert chosen == LEFT and d.intervened[0] and not d.emergency[0]
+    chosen, d = decide(grid, q, cfg=ShieldConfig(squeeze_s=0.0))
     assert chosen == ACC1 and d.intervened[0] and not d.emergency[0]
     # No one behind: braking for the car ahead is what it should do.
     alone = scene(15.0, [ahead])
@@ -859,20 +879,48 @@ def test_a_safe_option_leaves_a_safe_option_next_step():
     assert ok[0].any(), f"nothing safe one step later; best depth {depth[0].max()}"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="the horizon without recursive feasibility (the xfail above) in closed loop: seed 0 "
-    "at 1 veh./s, episode 8 still collides; episodes 5 and 11 collided before the 5-tile run "
-    "was stretched and the fallback broke ties by the grid's middle reading",
-)
-def test_supervisor_collision_free_where_it_now_collides():
+def test_supervisor_collision_free_where_it_used_to_collide():
     """Seed 0 at 1 veh./s, episodes 5 and 8, and seed 1 at 1 veh./2 s, episode 11 (train
-    stream), under the reckless network: each collides under the supervisor today."""
-    policy = ShieldedPolicy(FixedQ(RECKLESS))
+    stream), under the reckless network: each collided under an earlier supervisor (5 and 11
+    before the 5-tile run was stretched and the fallback broke ties by the grid's middle
+    reading; 8, a squeeze, until the ego left squeezes: ``squeeze_s``, which it still needs)."""
     collided = np.concatenate(
-        [drive(policy, 1.0, 0, [5, 8]), drive(ShieldedPolicy(FixedQ(RECKLESS)), 2.0, 1, [11])]
+        [
+            drive(ShieldedPolicy(FixedQ(RECKLESS)), 1.0, 0, [5, 8]),
+            drive(ShieldedPolicy(FixedQ(RECKLESS)), 2.0, 1, [11]),
+        ]
     )
     assert not collided.any(), f"collided: {collided.tolist()}"
+    off = ShieldedPolicy(FixedQ(RECKLESS), ShieldConfig(squeeze_s=0.0))
+    assert drive(off, 1.0, 0, [8]).all()
+
+
+def squeeze_right_lane(beside=()):
+    """The ego at 14 m/s in the right lane between a car at 12.9 m/s (its rear 23 m ahead)
+    and a faster one at 15.8 m/s (its front 20 m behind the ego's rear): at today's speeds the
+    follower reaches the leader in 48 / 2.9 = 16.6 s, whatever the ego does in its lane. The
+    case of docs/shield.md ("What it cannot see"), seen earlier."""
+    return scene(14.0, [V(0, 28.0, 12.9), V(0, -25.0, 15.8), *beside], ego_lane=0)
+
+
+def test_supervisor_leaves_a_squeeze_while_the_way_out_is_open():
+    """With ``squeeze_s`` 20 s the ego changes left out of the forming squeeze, though the
+    network prefers to keep its lane by more than the lane-change margin; off (0), or where the
+    others brake (SUMO), or where the lane beside squeezes as well, it keeps its lane."""
+    q = prefer(KEEP, LEFT)
+    on = ShieldConfig(squeeze_s=20.0)
+    grid = squeeze_right_lane()
+    assert LEFT in safe_set(grid)
+    chosen, d = decide(grid, q, cfg=on)
+    assert chosen == LEFT and d.intervened[0]
+    assert decide(grid, q, cfg=ShieldConfig(squeeze_s=0.0))[0] == KEEP
+    assert decide(grid, q, sumo(), cfg=on)[0] == KEEP
+    also_left = squeeze_right_lane([V(1, 40.0, 12.0), V(1, -30.0, 16.0)])
+    assert LEFT in safe_set(also_left)
+    assert decide(also_left, q, cfg=on)[0] == KEEP
+    # A follower no faster than the leader forms no squeeze.
+    calm = scene(14.0, [V(0, 28.0, 12.9), V(0, -25.0, 12.9)], ego_lane=0)
+    assert decide(calm, q, cfg=on)[0] == KEEP
 
 
 def test_no_purposeful_change_into_a_lane_that_ends_first():
