@@ -21,6 +21,15 @@ KEEP = int(Action.KEEP)
 SPEED_SLACK_MPS = 1e-3
 
 
+def speed_feasible(speed_mps, delta_mps, max_speed_mps):
+    """THE speed half of the rule: whether a speed changed by ``delta_mps`` (an action's
+    acceleration over a step) stays in [0, max_speed_mps], to within :data:`SPEED_SLACK_MPS`.
+    Python numbers or numpy arrays alike; the supervisor's search compiles it from this source
+    (:mod:`agent.policy.search`), so that its continuations keep the rule the first action does."""
+    v_next = speed_mps + delta_mps
+    return (v_next >= -SPEED_SLACK_MPS) & (v_next <= max_speed_mps + SPEED_SLACK_MPS)
+
+
 def feasible_mask(
     speed_mps: np.ndarray,
     left_ok: np.ndarray,
@@ -29,8 +38,8 @@ def feasible_mask(
 ) -> np.ndarray:
     """(N, 7) bool: the rule itself, for N egos' speeds and whether each may go left / right."""
     speed = np.asarray(speed_mps, dtype=np.float64).reshape(-1)
-    v_next = speed[:, None] + ACCELERATION_MPS2[None, :] * cfg.step_s
-    feasible = (v_next >= -SPEED_SLACK_MPS) & (v_next <= cfg.max_speed_mps + SPEED_SLACK_MPS)
+    delta = ACCELERATION_MPS2[None, :] * cfg.step_s
+    feasible = speed_feasible(speed[:, None], delta, cfg.max_speed_mps)
     feasible[:, LANE_DELTA == 1] &= np.asarray(left_ok, dtype=bool).reshape(-1, 1)
     feasible[:, LANE_DELTA == -1] &= np.asarray(right_ok, dtype=bool).reshape(-1, 1)
     feasible[:, KEEP] = True  # always, even off the speed range: a grid may show any speed

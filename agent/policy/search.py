@@ -13,7 +13,7 @@ from agent.contract import ACCELERATION_MPS2, LANE_DELTA, Action, DrivingConfig
 from agent.contract.actions import EMERGENCY_BRAKE, EMERGENCY_DECEL_MPS2
 from agent.contract.blame import RSS
 from agent.contract.collision import parabola_range
-from agent.contract.feasible import SPEED_SLACK_MPS
+from agent.contract.feasible import SPEED_SLACK_MPS, speed_feasible
 
 _DEFAULT = DrivingConfig()
 _NO_LIMIT = 1e9
@@ -61,6 +61,8 @@ _PRESENT_S = 0.1
 _CUT_IN_S = RSS.other_response_s
 #: A tile (m): a run of tiles places a vehicle to within one.
 _TILE_M = DrivingConfig().grid.tile_m
+#: The contract's speed rule, compiled from its source and inlined into :func:`_move`.
+_speed_feasible = numba.njit(inline="always")(speed_feasible)
 
 
 @numba.njit(cache=True)
@@ -192,10 +194,10 @@ def _move(option, row, v, p):
     new_row = row - LANE_DELTA[option]  # grid row 0 is the lane to the left
     if new_row < 0 or new_row > 2:
         return False, row, 0.0
-    a = ACCELERATION_MPS2[option]
-    v1 = v + a
-    slack = SPEED_SLACK_MPS
-    if v1 < -slack or (a > 0 and (v1 > p[_VMAX] + slack or v1 > p[_LIMIT] + slack)):
+    a = ACCELERATION_MPS2[option]  # over the search's 1 s step
+    if not _speed_feasible(v, a, p[_VMAX]):  # the contract's rule, as for the first action
+        return False, row, 0.0
+    if a > 0 and v + a > p[_LIMIT] + SPEED_SLACK_MPS:  # lawful: never accelerate past the limit
         return False, row, 0.0
     return True, new_row, a
 
