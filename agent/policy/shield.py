@@ -263,7 +263,7 @@ def supervise(
         middle = replace(cfg, tile_slack_m=-0.5 * driving.grid.tile_m)
         hopeful[rows] = safety(grids[rows], sub, middle, driving, 0.0, subset)[1]
     purpose = _purposeful(vehicles, grids, driving, cfg, ctx)
-    escape = _escapes(vehicles, grids, driving, cfg, ctx)
+    escape = _escapes(vehicles, ctx, cfg, driving)
     # the delta that would undo a lane change of the last reversal_s seconds (no age: recent)
     age = np.asarray(ctx.lane_change_age_s)
     within = ~(np.isfinite(age) & (age > cfg.reversal_s))
@@ -406,16 +406,12 @@ def _purposeful(
 
 
 def _escapes(
-    vehicles: list[np.ndarray],
-    grids: np.ndarray,
-    driving: DrivingConfig,
-    cfg: ShieldConfig,
-    ctx: RoadContext,
+    vehicles: list[np.ndarray], ctx: RoadContext, cfg: ShieldConfig, driving: DrivingConfig
 ) -> np.ndarray:
     """(N, 7): the lane changes out of a squeeze that is forming in the ego's lane into a lane
     where none is (:attr:`ShieldConfig.squeeze_s`); all False where the others brake (SUMO:
     a follower there brakes for the ego) or the setting is off."""
-    out = np.zeros((len(grids), len(LANE_DELTA)), dtype=bool)
+    out = np.zeros((len(vehicles), len(LANE_DELTA)), dtype=bool)
     if cfg.squeeze_s <= 0:
         return out
     rows = driving.grid.rows
