@@ -148,7 +148,13 @@ def test_stable_baselines3_check_env_passes():
     check_env_sb3(gym.make("freeway/Freeway-v0", render_mode="rgb_array").unwrapped, warn=True)
 
 
-def test_maskable_ppo_learns_on_the_feasible_actions_only():
+@pytest.fixture
+def sb3_logs(tmp_path, monkeypatch):
+    """SB3's logger writes into a new /tmp/SB3-<time> folder per model unless told where: here."""
+    monkeypatch.setenv("SB3_LOGDIR", str(tmp_path))
+
+
+def test_maskable_ppo_learns_on_the_feasible_actions_only(sb3_logs):
     from sb3_contrib import MaskablePPO
 
     env = gym.make("freeway/Freeway-v0", entry_interval_s=2.0)
@@ -166,7 +172,7 @@ def test_maskable_ppo_learns_on_the_feasible_actions_only():
     assert env.unwrapped.action_masks()[int(action)]
 
 
-def test_sb3_dqn_learns_a_few_hundred_steps():
+def test_sb3_dqn_learns_a_few_hundred_steps(sb3_logs):
     from stable_baselines3 import DQN
 
     env = gym.make("freeway/Freeway-v0")
