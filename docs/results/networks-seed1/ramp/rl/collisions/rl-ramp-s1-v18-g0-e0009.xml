@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-24T01:46:22.360619+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-24T02:49:18.255540+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
         <net-file value="/work/main/.venv/lib/python3.11/site-packages/sumo/tools/game/ramp/ramp.net.xml"/>
-        <route-files value="/tmp/freeway-batch-1a8xh6v_/freeway-sumo-x37uzgv0/routes_v18_g0_f0.1_gneE2.rou.xml"/>
-        <additional-files value="/tmp/freeway-batch-1a8xh6v_/freeway-sumo-x37uzgv0/vtypes_v18_g0_f0.1.add.xml"/>
+        <route-files value="/tmp/freeway-batch-3jqdr1dz/freeway-sumo-3sbnp3v_/routes_v18_g0_f0.1_gneE2.rou.xml"/>
+        <additional-files value="/tmp/freeway-batch-3jqdr1dz/freeway-sumo-3sbnp3v_/vtypes_v18_g0_f0.1.add.xml"/>
     </input>
 
     <output>
