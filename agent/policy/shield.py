@@ -211,7 +211,7 @@ def decide(
     network = policy.decide(grids)
     if road is None:
         return network
-    return supervise(grids, network.q_values, road, cfg, driving, vehicles)
+    return supervise(grids, network.q_values, road, cfg, driving, vehicles, network.feasible)
 
 
 def supervise(
@@ -221,9 +221,12 @@ def supervise(
     cfg: ShieldConfig | None = None,
     driving: DrivingConfig = _DEFAULT,
     vehicles: list[np.ndarray] | None = None,
+    by_grid: np.ndarray | None = None,
 ) -> Decision:
     """The supervisor on its own: grids (N, 525) and their Q-values (N, 7) in reward units;
-    ``vehicles``: each grid's vehicles, if not the ones it shows (a tracker's). A lane change of
+    ``vehicles``: each grid's vehicles, if not the ones it shows (a tracker's); ``by_grid``:
+    the grids' feasible actions, if already read (the network's forward pass reads them, which
+    :func:`decide` passes on). A lane change of
     the last ``reversal_s`` seconds (``context.recent_lane_change``, ``lane_change_age_s``) it
     reverses only where safety needs it.
 
@@ -235,7 +238,8 @@ def supervise(
     cfg = cfg or ShieldConfig()
     n = len(grids)
     ctx = context or RoadContext.open_road(n)
-    by_grid = feasible_actions(grids, driving)
+    if by_grid is None:
+        by_grid = feasible_actions(grids, driving)
     feasible = by_grid.copy()
     if ctx.action_mask is not None:
         feasible &= ctx.action_mask[:, : feasible.shape[1]]
@@ -414,28 +418,23 @@ def _escapes(
     out = np.zeros((len(vehicles), len(LANE_DELTA)), dtype=bool)
     if cfg.squeeze_s <= 0:
         return out
-    rows = driving.grid.rows
     for i, seen in enumerate(vehicles):
-        if not np.isnan(ctx.others_decel_mps2[i]):
-            continue
-        meets = [_squeeze_s(seen, row, driving) <= cfg.squeeze_s for row in range(rows)]
-        if not meets[1]:
-            continue
+        if not np.isnan(ctx.others_decel_mps2[i]) or _squeeze_s(seen, 1, driving) > cfg.squeeze_s:
+            continue  # the others brake, or no squeeze in the ego's lane: the lanes beside unread
         for action in np.flatnonzero(LANE_DELTA != 0):
             target = 1 - int(LANE_DELTA[action])  # row 0 is the lane to the left
-            out[i, action] = not meets[target]  # whether it is feasible: `allowed`'s business
+            # whether the change is feasible and safe is `allowed`'s business
+            out[i, action] = _squeeze_s(seen, target, driving) > cfg.squeeze_s
     return out
 
 
 def _squeeze_s(vehicles: np.ndarray, row: int, driving: DrivingConfig) -> float:
     """Seconds until the nearest vehicle behind the ego's rear in a grid row reaches the
     nearest one ahead of its front at today's speeds (inf: no such pair, or not closing)."""
-    in_row = vehicles[vehicles[:, 0] == row]
-    behind = in_row[in_row[:, 2] <= -driving.vehicle_length_m]
-    ahead = in_row[in_row[:, 1] >= 0.0]
-    if not len(behind) or not len(ahead):
+    follower = _nearest_behind(vehicles, row, driving)
+    ahead = vehicles[(vehicles[:, 0] == row) & (vehicles[:, 1] >= 0.0)]
+    if follower is None or not len(ahead):
         return np.inf
-    follower = behind[int(np.argmax(behind[:, 2]))]
     leader = ahead[int(np.argmin(ahead[:, 1]))]
     closing = follower[3] - leader[3]
     if closing <= SPEED_SLACK_MPS:
@@ -465,14 +464,19 @@ def _held_up(
 def _caught_s(vehicles: np.ndarray, row: int, speed: float, driving: DrivingConfig) -> float:
     """Seconds until the nearest vehicle behind the ego's rear in a grid row would reach it at
     today's speeds (inf: none, or not faster than the ego)."""
-    rear = -driving.vehicle_length_m
-    behind = vehicles[(vehicles[:, 0] == row) & (vehicles[:, 2] <= rear)]
-    if not len(behind):
+    follower = _nearest_behind(vehicles, row, driving)
+    if follower is None:
         return np.inf
-    k = int(np.argmax(behind[:, 2]))
-    closing = behind[k, 3] - speed
-    gap = rear - behind[k, 2]
+    closing = follower[3] - speed
+    gap = -driving.vehicle_length_m - follower[2]
     return float(gap / closing) if closing > SPEED_SLACK_MPS else np.inf
+
+
+def _nearest_behind(vehicles: np.ndarray, row: int, driving: DrivingConfig) -> np.ndarray | None:
+    """The vehicle (row, rear, front, speed) whose front is nearest behind the ego's rear in a
+    grid row; None if there is none."""
+    behind = vehicles[(vehicles[:, 0] == row) & (vehicles[:, 2] <= -driving.vehicle_length_m)]
+    return behind[int(np.argmax(behind[:, 2]))] if len(behind) else None
 
 
 def _lawful(grids: np.ndarray, ctx: RoadContext, driving: DrivingConfig) -> np.ndarray:
