@@ -195,13 +195,13 @@ def first_bool(value: list) -> tuple[str, bool] | None:
     stack = [(value, "")]
     while stack:
         items, where = stack.pop()
-        nested = []
-        for i, v in enumerate(items):
-            if isinstance(v, bool):
-                return f"{where}[{i}]", v
-            if isinstance(v, list):
-                nested.append((v, f"{where}[{i}]"))
-        stack.extend(reversed(nested))  # in reading order
+        kinds = set(map(type, items))  # at C speed: most lists hold numbers only
+        if bool in kinds:
+            i = next(i for i, v in enumerate(items) if type(v) is bool)
+            return f"{where}[{i}]", items[i]
+        if list in kinds:
+            nested = [(v, f"{where}[{i}]") for i, v in enumerate(items) if type(v) is list]
+            stack.extend(reversed(nested))  # in reading order
     return None
 
 

@@ -8,14 +8,14 @@ RoadContext`) as ``/v1/act`` query values or v2 ``parameters``. The client
 import json
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
 
 from agent.contract.actions import ACTION_NAMES
 from agent.contract.config import GridSpec
-from agent.contract.road import NUMBERS, RoadContext
+from agent.contract.road import RoadContext
 
 SPEC = GridSpec()
 ROWS, TILES = SPEC.shape
@@ -91,16 +91,17 @@ FEASIBLE = "feasible"
 #: Every field of the wire format.
 WIRE_FIELDS = (*WIRE, FEASIBLE)
 _N = len(ACTION_NAMES)
+#: What :func:`to_wire` leaves out: the values of an open road.
+_OPEN_ROAD = RoadContext.open_road(1)
 
 
 def to_wire(road: RoadContext, i: int) -> dict[str, str]:
     """Scene ``i``'s context as query values: only those that differ from an open road (what
     :func:`from_wire` reads back as the same context)."""
-    open_road = RoadContext.open_road(1)
     out = {}
     for key, spec in WIRE.items():
         value = float(getattr(road, key)[i])
-        default = float(getattr(open_road, key)[0])
+        default = float(getattr(_OPEN_ROAD, key)[0])
         if value == default or (math.isnan(value) and math.isnan(default)):
             continue
         out[key] = str(int(value)) if spec.whole else repr(value)
@@ -116,14 +117,8 @@ def from_wire(values: Mapping[str, Any], n: int, where: str) -> RoadContext:
     for key, spec in WIRE.items():
         if key in values:
             fields[key] = np.full(n, spec.check(values[key], key, where))
-    road = RoadContext.open_road(n)
-    return RoadContext(
-        **{
-            key: fields.get(key, getattr(road, key) if key in NUMBERS[:3] else None)
-            for key in NUMBERS
-        },
-        action_mask=_feasible(values.get(FEASIBLE), n, where),
-    )
+    mask = _feasible(values.get(FEASIBLE), n, where)
+    return replace(RoadContext.open_road(n), **fields, action_mask=mask)
 
 
 def _feasible(raw: Any, n: int, where: str) -> np.ndarray | None:
