@@ -97,11 +97,6 @@ def tcp_port(text: str) -> int:
     return value
 
 
-def plain(names: Sequence[str]) -> list[str]:
-    """Names as plain strings: a ``StrEnum``'s repr would show in ``--help`` and in errors."""
-    return [str(n) for n in names]
-
-
 def choice_list(allowed: Sequence[str]) -> Callable[[str], list[str]]:
     """Comma-separated names, each one of ``allowed``."""
 

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
 
-from agent.cli.common import add_command, add_sumo_options, int_at_least, plain
+from agent.cli.common import add_command, add_sumo_options, int_at_least
 from agent.cli.warmup import compile_cold
 from agent.policy.registry import DEFAULT_SUMO_MODEL, MODEL_POLICIES
 
@@ -384,7 +384,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--model", default=None, help="checkpoint (default: the shipped SUMO model)")
     p.add_argument(
         "--policy",
-        choices=plain(MODEL_POLICIES),
+        choices=MODEL_POLICIES,
         default="rl",
         help="rl, or rl-shield: the service's supervisor, told the bridge's road (docs/shield.md)",
     )

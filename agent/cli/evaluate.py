@@ -11,7 +11,6 @@ from agent.cli.common import (
     command_line,
     float_in,
     int_at_least,
-    plain,
     writable_dir,
 )
 from agent.cli.warmup import compile_cold
@@ -20,7 +19,7 @@ from agent.policy.registry import DEFAULT_MODEL, FREEWAY_POLICIES
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = add_command(sub, "evaluate")
-    p.add_argument("--policy", choices=plain(FREEWAY_POLICIES), default="rl")
+    p.add_argument("--policy", choices=FREEWAY_POLICIES, default="rl")
     p.add_argument("--model", default=str(DEFAULT_MODEL), help="checkpoint of the rl policies")
     p.add_argument(
         "--entry-interval",

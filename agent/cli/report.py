@@ -4,6 +4,7 @@ table (used by ``make tables``)."""
 import argparse
 from pathlib import Path
 
+from agent.cli.common import add_command
 from agent.contract.errors import UsageError
 
 #: The repository, wherever the command is run from (the package lives in it).
@@ -13,9 +14,7 @@ REPO_PAGES = (REPO / "docs" / "results.md", REPO / "README.md")
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
-        "report", help="refresh docs/results.md and the README's headline table from table folders"
-    )
+    p = add_command(sub, "report")
     p.add_argument("tables", nargs="+", type=Path, help="folders holding a table.md")
     p.add_argument(
         "--page",

@@ -20,14 +20,14 @@ from agent.cli.common import (
     command_line,
     float_in,
     int_at_least,
-    plain,
     sumo_config,
     tcp_port,
     writable_dir,
 )
 from agent.cli.warmup import compile_cold
+from agent.contract.errors import IncompleteRun, UsageError
 from agent.policy.registry import SUMO_POLICIES
-from agent.sumo.config import SumoMode
+from agent.sumo.config import DEFAULT_NET, SumoMode
 
 if TYPE_CHECKING:
     from agent.evaluation.batch import BatchConfig
@@ -43,18 +43,12 @@ def _max_attempts() -> int:
     return MAX_ATTEMPTS
 
 
-def _default_net() -> Path:
-    from agent.sumo.scenario import DEFAULT_NET
-
-    return DEFAULT_NET
-
-
 def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
     p.add_argument(
         "--net",
         type=Path,
-        default=None,
-        help=lambda: f"SUMO network (.net.xml) (default: {_default_net()})",
+        default=DEFAULT_NET,
+        help="SUMO network (.net.xml)",
     )
     p.add_argument(
         "--model",
@@ -127,7 +121,7 @@ def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = add_command(sub, "scenario")
-    p.add_argument("--policy", choices=plain(SUMO_POLICIES), default="rl")
+    p.add_argument("--policy", choices=SUMO_POLICIES, default="rl")
     p.add_argument(
         "--slow-speed",
         type=float_in(0, 25, low_open=True, high_open=False),
@@ -160,7 +154,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run_scenario)
 
     t = add_command(sub, "table3")
-    t.add_argument("--policies", type=choice_list(SUMO_POLICIES), default=plain(SUMO_POLICIES))
+    t.add_argument("--policies", type=choice_list(SUMO_POLICIES), default=list(SUMO_POLICIES))
     t.add_argument("--out", type=writable_dir, default="runs/table3")
     _common(t, episodes=100, workers=2)
     t.set_defaults(func=run_table3)
@@ -185,20 +179,16 @@ class Batch:
 def prepare(args: argparse.Namespace, policies: Sequence[str]) -> Batch:
     """Check the network, the route, the models and where SUMO runs; a problem is a
     UsageError (exit 2), found before anything compiles or starts."""
-    from agent.contract.errors import UsageError
 
     if args.resume and args.overwrite:
         raise UsageError(
             "--resume keeps the results --out holds, --overwrite replaces them: give one of them"
         )
-    road, route = _road(
-        args.net or _default_net(), getattr(args, "route", None), getattr(args, "routes", None)
-    )
+    road, route = _road(args.net, getattr(args, "route", None), getattr(args, "routes", None))
     acting = _acting(args, policies)
     runner, workers = _runner(args)
     from agent.evaluation.batch import BatchConfig
     from agent.evaluation.schedulers import scheduler
-    from agent.policy.checkpoint import git_commit
 
     cfg = BatchConfig(
         out=args.out,
@@ -208,7 +198,6 @@ def prepare(args: argparse.Namespace, policies: Sequence[str]) -> Batch:
         max_attempts=args.max_attempts or _max_attempts(),
         service_url=acting.service_url,
         service_api_key=acting.api_key,
-        provenance={"commit": git_commit(), "command": command_line()},
         sumo=sumo_config(args),
     )
     # --ray: connected now, or exit 2
@@ -219,7 +208,6 @@ def _road(net_path: Path, route: str | None, routes: Path | None) -> tuple[dict,
     """The road the conditions run on (:meth:`SumoCondition.on`'s keywords: the network, the
     ego's route on it, the user's routes file, checked against it) and its account for
     summary.json."""
-    from agent.contract.errors import UsageError
     from agent.sumo.network import NetworkError, choose_route, load_network, parse_route_option
     from agent.sumo.scenario import check_user_routes
 
@@ -254,7 +242,6 @@ class Acting(NamedTuple):
 
 def _acting(args: argparse.Namespace, policies: Sequence[str]) -> Acting:
     """Load the model, or check that the service serves the model the run would load."""
-    from agent.contract.errors import UsageError
     from agent.policy.policies import policy_provenance
     from agent.policy.registry import DEFAULT_SUMO_MODEL, MODEL_POLICIES, make_policy, model_path
     from agent.policy.weights import CheckpointError
@@ -283,7 +270,6 @@ def _acting(args: argparse.Namespace, policies: Sequence[str]) -> Acting:
 
 def _runner(args: argparse.Namespace) -> tuple["RunnerConfig", int]:
     """How SUMO runs (in-process, its own process, attached, with a GUI) and how many workers."""
-    from agent.contract.errors import UsageError
     from agent.sumo.config import RunnerConfig
     from agent.sumo.runner import display_available
 
@@ -315,7 +301,6 @@ def _checked_service(url: str, api_key: str | None, asked: str | None) -> tuple[
     (``?model=NAME&sha256=HEX``), so that each worker asks for that model and checks it, and
     what the service said of itself.
     """
-    from agent.contract.errors import UsageError
     from agent.policy.registry import SHIPPED_MODELS, SUMO_MODEL_NAME, model_path
     from agent.policy.remote import check_service, service_url
     from agent.policy.weights import CheckpointError, export_path, load_weights
@@ -342,8 +327,6 @@ def _run_table(
     the spec and its conditions on the road :func:`prepare` checked. Printed as ``make demo``
     prints it (``summary.json`` has every figure); a batch that finished less than asked still
     prints what finished, then exits 1 (:class:`IncompleteRun`)."""
-    from agent.contract.errors import IncompleteRun
-
     batch = prepare(args, policies)  # checked before the batch runner and its tables load
     spec, conditions = table(batch.road)
     from agent.evaluation.tables import run_table

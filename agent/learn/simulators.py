@@ -8,39 +8,14 @@ imported only when a SUMO simulator builds its envs.
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import partial
-from typing import Protocol
 
 import gymnasium as gym
 
 from agent.evaluation.conditions import Condition, FreewayCondition, SumoCondition
-from agent.learn.config import ON_RAY, SYMMETRIC
+from agent.learn.config import ON_RAY, SYMMETRIC, TrainConfig
 
 #: Validation scenarios come from this seed (SUMO's condition k from this + k).
 VALIDATION_SEED = 999_983
-
-
-class SimulatorConfig(Protocol):
-    """What a simulator reads of a training config (:class:`agent.learn.config.TrainConfig` is
-    one): named here, so that this module needs nothing of the trainer that reads it."""
-
-    @property
-    def num_envs(self) -> int: ...
-
-    @property
-    def conditions(self) -> tuple[tuple[float, float], ...]:
-        """(entry interval s, noise) of our simulator's trained traffic."""
-        ...
-
-    @property
-    def eval_episodes(self) -> int: ...
-
-    @property
-    def seed(self) -> int: ...
-
-    @property
-    def ray(self) -> str | None:
-        """``auto`` or ``HOST:PORT``: the envs run as actors on that Ray cluster."""
-        ...
 
 
 @dataclass(frozen=True)
@@ -58,16 +33,16 @@ class Simulator:
 
     name: str
     #: The training envs for a config and the learner's delta0 (widened by a crash margin).
-    make_envs: Callable[[SimulatorConfig, float], list[gym.vector.VectorEnv]]
+    make_envs: Callable[[TrainConfig, float], list[gym.vector.VectorEnv]]
     #: The held-out cells a checkpoint is validated on.
-    validation: Callable[[SimulatorConfig], list[Validation]]
+    validation: Callable[[TrainConfig], list[Validation]]
     #: Left-right symmetric traffic, so mirrored replay is sound.
     symmetric: bool
     #: Its envs can run as Ray actors (``TrainConfig.ray``); ours step in one numpy batch.
     on_ray: bool = False
 
 
-def _freeway_envs(cfg: SimulatorConfig, delta0_m: float) -> list[gym.vector.VectorEnv]:
+def _freeway_envs(cfg: TrainConfig, delta0_m: float) -> list[gym.vector.VectorEnv]:
     """One natively batched env per trained condition, an equal share of the envs each."""
     share = max(1, cfg.num_envs // len(cfg.conditions))
     return [
@@ -82,7 +57,7 @@ def _freeway_envs(cfg: SimulatorConfig, delta0_m: float) -> list[gym.vector.Vect
     ]
 
 
-def _freeway_validation(cfg: SimulatorConfig) -> list[Validation]:
+def _freeway_validation(cfg: TrainConfig) -> list[Validation]:
     """Every distinct trained condition: selecting on one density alone picked models that
     crash at the others."""
     return [
@@ -91,7 +66,7 @@ def _freeway_validation(cfg: SimulatorConfig) -> list[Validation]:
     ]
 
 
-def _sumo_envs(cfg: SimulatorConfig, delta0_m: float) -> list[gym.vector.VectorEnv]:
+def _sumo_envs(cfg: TrainConfig, delta0_m: float) -> list[gym.vector.VectorEnv]:
     """One libsumo per subprocess, or per Ray actor on the cluster at ``cfg.ray``."""
     from agent.sumo.env import make_vector_env
 
@@ -103,7 +78,7 @@ def _sumo_envs(cfg: SimulatorConfig, delta0_m: float) -> list[gym.vector.VectorE
     return [make_vector_env(cfg.num_envs, seed=cfg.seed, delta0_m=delta0_m, vectorise=vectorise)]
 
 
-def _sumo_validation(cfg: SimulatorConfig) -> list[Validation]:
+def _sumo_validation(cfg: TrainConfig) -> list[Validation]:
     """The paper's four SUMO conditions, the episodes shared out among them."""
     from agent.sumo.env import TRAIN_CONDITIONS
 

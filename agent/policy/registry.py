@@ -96,9 +96,10 @@ POLICIES: dict[str, PolicyKind] = {
 
 def policy_names(runs_on: str | None = None, learned: bool | None = None) -> tuple[str, ...]:
     """The names of the policies that run on ``runs_on`` (and are, or are not, ``learned``), in
-    :data:`POLICIES`' order: what a command offers as choices."""
+    :data:`POLICIES`' order: what a command offers as choices. Plain strings: a ``StrEnum``'s
+    repr would show in ``--help`` and in errors."""
     return tuple(
-        name
+        str(name)
         for name, kind in POLICIES.items()
         if (runs_on is None or runs_on in kind.runs_on)
         and (learned is None or kind.learned == learned)
