@@ -1,9 +1,10 @@
 """Evaluate policies on conditions (cells): the same seed gives the same scenarios for every policy.
 
-The tables' and ``freeway evaluate``'s front to the one episode pipeline
-(:func:`agent.evaluation.batch.run_batch`): cells of policy objects in, records out. In this
-process by default; with a scheduler (``--workers``, ``--ray``) every cell's episodes are cut
-into tasks that share one start of its workers.
+``freeway evaluate``'s, validation's and the benchmarks' front to the one episode pipeline
+(:func:`agent.evaluation.batch.run_batch`): cells of policy objects in, records out (the tables
+go through :func:`agent.evaluation.tables.run_table`). In this process by default; with a
+scheduler (``--workers``, ``--ray``) every cell's episodes are cut into tasks that share one
+start of its workers.
 """
 
 from collections.abc import Callable, Sequence
@@ -51,11 +52,11 @@ def run_cells(
         if cell in seen:
             raise ValueError(f"the cell {policy.name} {condition.as_dict()} is given twice")
         seen.add(cell)
-    workers = None if scheduler is None else scheduler.workers
+    scheduler = scheduler or InProcess()
     tasks = [
         task
         for policy, condition in cells
-        for task in make_tasks([policy.name], [condition], episodes, seed, workers, chunk)
+        for task in make_tasks([policy.name], [condition], episodes, seed, scheduler.workers, chunk)
     ]
     out = None if results is None else results.out
     cfg = BatchConfig(out, trajectories=trajectories, stream=stream, provenance=provenance or {})
@@ -63,10 +64,10 @@ def run_cells(
     result = run_batch(
         tasks,
         cfg,
-        workers=workers or 1,
+        workers=scheduler.workers,
         resume=True,  # the folder's run was begun by the caller; keep what it holds
         on_episode=tick,
-        scheduler=scheduler or InProcess(),
+        scheduler=scheduler,
         policies=by_name,
     )
     if failed := result.failed:

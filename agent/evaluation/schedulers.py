@@ -12,7 +12,7 @@ from collections.abc import Callable, Sequence
 from typing import Any, Protocol
 
 from agent.evaluation.local_pool import LocalPool
-from agent.evaluation.pool import Outcome, PoolWorker, Workers, WorkerStartError, drain
+from agent.evaluation.pool import Outcome, PoolWorker, Workers, drain
 from agent.evaluation.ray_pool import RayPool, parse_ray_address
 
 __all__ = [
@@ -21,7 +21,6 @@ __all__ = [
     "PoolWorker",
     "RayPool",
     "Scheduler",
-    "WorkerStartError",
     "Workers",
     "drain",
     "parse_ray_address",

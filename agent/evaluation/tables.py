@@ -15,7 +15,7 @@ from tqdm import tqdm
 
 from agent.contract.errors import IncompleteRun
 from agent.contract.policies import PolicyName
-from agent.evaluation.batch import BatchConfig, InProcess, make_tasks, run_batch
+from agent.evaluation.batch import BatchConfig, InProcess, make_tasks, run_batch, write_summary
 from agent.evaluation.conditions import Condition, FreewayCondition, SumoCondition
 from agent.evaluation.paper import TABLE1, TABLE2
 from agent.evaluation.plots import COLLISION_RATE, MEAN_SPEED, Metric, plot_rows, plot_trajectory
@@ -40,11 +40,10 @@ NOISES = (0.05, 0.10, 0.15)
 
 @dataclass(frozen=True)
 class TableOutputs:
-    """What a table's text may cite: its seed, the command that ran it, each cell's space-time
-    plot (episode id -> path in the folder) and how SUMO changed lanes (None: our simulator)."""
+    """What a table's text may cite: its seed, each cell's space-time plot (episode id -> path
+    in the folder) and how SUMO changed lanes (None: our simulator)."""
 
     seed: int
-    command: str
     plots: dict[str, str]
     lane_changes: str | None = None
 
@@ -89,6 +88,7 @@ def run_table(
     (:meth:`ResultsDir.begin`). The table is written from what finished; if episodes failed
     every attempt, :class:`IncompleteRun` says so after it is written.
     """
+    scheduler = scheduler or InProcess()
     objects = {p.name: p for p in policies if not isinstance(p, str)}
     cfg = replace(cfg, provenance={"commit": git_commit(), "command": command, **cfg.provenance})
     names = [p if isinstance(p, str) else p.name for p in policies]
@@ -103,10 +103,9 @@ def run_table(
     if any(isinstance(c, SumoCondition) for c in conditions):
         lane_changes = run["lane_changes_counted"] = cfg.sumo.lane_changes_counted
     results.begin(run, resume=resume, overwrite=overwrite)
-    workers = None if scheduler is None else scheduler.workers
     if spec.space_time_plots:  # each cell's first episode
         cfg = replace(cfg, trajectories=1)
-    tasks = make_tasks(names, conditions, episodes, seed, workers)
+    tasks = make_tasks(names, conditions, episodes, seed, scheduler.workers)
     asked = sum(t.n for t in tasks)
     done = results.done_keys()
     resumed = sum(k in done for t in tasks for k in t.keys())
@@ -120,15 +119,15 @@ def run_table(
         result = run_batch(
             tasks,
             cfg,
-            workers=workers or 1,
+            workers=scheduler.workers,
             resume=True,  # begin() above kept or cleared the folder
             on_episode=tick,
-            scheduler=scheduler or InProcess(),
+            scheduler=scheduler,
             policies=objects or None,
         )
     run_extra = {
         "table": spec.name,
-        "scheduler": (scheduler or InProcess()).describe(),
+        "scheduler": scheduler.describe(),
         "wall_s": round(result.wall_s, 2),
         "episodes_run": len(result.records),
         "episodes_resumed": result.skipped,
@@ -136,15 +135,14 @@ def run_table(
         **({"lane_changes_counted": lane_changes} if lane_changes else {}),
         **(extra or {}),
     }
-    order = [k for t in tasks for k in t.keys()]
-    summary = results.write_summary(seed, command, run_extra, order=order)
+    summary = write_summary(results, tasks, seed, command, run_extra)
     plots = {}
     if spec.space_time_plots:
         for traj in sorted((out / "trajectories").glob("*.json")):
             png = plot_trajectory(traj, out / "plots" / f"{traj.stem}.png")
             plots[traj.stem] = str(png.relative_to(out))
     chart = spec.chart(summary["rows"], out)
-    md = spec.render(summary["rows"], TableOutputs(seed, command, plots, lane_changes))
+    md = spec.render(summary["rows"], TableOutputs(seed, plots, lane_changes))
     md += f"\n![chart]({chart.name})\n\nProduced by `{command}` (seed {seed}).\n"
     (out / "table.md").write_text(md)
     finished = sum(r["episodes"] for r in summary["rows"])

@@ -44,7 +44,7 @@ def test_table1_shows_ours_per_100_with_its_interval_beside_the_papers():
     """2 of 100 crashed: Wilson's 95 % interval by hand is 0.55 % to 7.00 % (p = 0.02,
     centre (0.02 + 0.019207) / 1.038415 = 0.037757, half 0.032252)."""
     rows = summarize(records("rl", 2.0, 0.0, 2) + records("dp", 2.0, 0.0, 0))
-    md = render_table1(rows, TableOutputs(0, "test", PLOTS))
+    md = render_table1(rows, TableOutputs(0, PLOTS))
     lines = md.splitlines()
     assert lines[0] == "# Table 1: RL vs DP (100 scenarios per density)"
     rl = next(line for line in lines if line.startswith("| 1 veh./2 s | rl |"))
@@ -61,7 +61,7 @@ def test_table1_shows_ours_per_100_with_its_interval_beside_the_papers():
 
 
 def test_a_policy_the_paper_did_not_run_has_no_published_figure():
-    md = render_table1(summarize(records("keep", 8.0, 0.0, 0, n=10)), TableOutputs(0, "t", {}))
+    md = render_table1(summarize(records("keep", 8.0, 0.0, 0, n=10)), TableOutputs(0, {}))
     row = next(line for line in md.splitlines() if "| keep |" in line)
     assert "| — |" in row and row.endswith("| [plot]() |")
     assert md.splitlines()[0] == "# Table 1: RL vs DP (10 scenarios per density)"
@@ -71,7 +71,7 @@ def test_table2_puts_the_three_position_errors_of_a_density_on_one_line():
     rows = summarize(
         records("rl", 1.0, 0.05, 1) + records("rl", 1.0, 0.10, 0) + records("rl", 1.0, 0.15, 10)
     )
-    lines = render_table2(rows, TableOutputs(0, "t", {})).splitlines()
+    lines = render_table2(rows, TableOutputs(0, {})).splitlines()
     assert lines[0] == "# Table 2: collisions under position errors (100 scenarios per cell)"
     body = [line for line in lines if line.startswith("| 1 veh./")]
     assert len(body) == 1  # only the density that has rows
