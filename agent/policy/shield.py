@@ -69,10 +69,14 @@ class ShieldConfig:
     #: ego up: the two-second rule of driving schools.
     headway_s: float = 2.0
     #: Keep a way out: where the others keep their speed (our simulator's traffic), a faster
-    #: car behind the ego in its lane meets the slower one ahead of it within this many
-    #: seconds, with the ego between them, is a squeeze forming. A lane change out of it into a
+    #: car behind the ego in its lane that within this many seconds leaves less room between
+    #: it and the slower one ahead than the ego needs there is a squeeze forming. A lane change out of it into a
     #: lane where none forms is then taken wherever it is safe, whatever its Q-value. 0: off.
     squeeze_s: float = 20.0
+    #: Keep a way out: where the others keep their speed, a change from an edge lane into the
+    #: middle one has a purpose (two ways out of it, not one) while a squeeze can form in the
+    #: ego's lane, at whatever time (a faster car behind it than ahead of it).
+    middle_way_out: bool = True
 
     def __post_init__(self) -> None:
         if not 1 <= self.horizon_s <= 120:  # the search's table holds depths as int8
@@ -396,6 +400,16 @@ def _purposeful(
         desired = min(driving.desired_speed_mps, float(ctx.speed_limit_mps[i]))
         ahead = [_held_up(seen, row, road_ends[row], desired, cfg) for row in range(spec.rows)]
         behind = [_caught_s(seen, row, float(v[i]), driving) for row in range(spec.rows)]
+        # keep a way out (others at their speed): from an edge lane towards the other lanes
+        # while a squeeze can form in the ego's lane
+        edge = np.isinf(road_ends[[0, 2]]) & (road_ends[[0, 2]] < 0)  # no road left / right
+        toward_middle = int(Action.LANE_RIGHT) if edge[0] else int(Action.LANE_LEFT)
+        way_out = (
+            cfg.middle_way_out
+            and edge.sum() == 1
+            and bool(np.isnan(ctx.others_decel_mps2[i]))
+            and _squeeze_s(seen, 1, driving) < inf
+        )
         for action in np.flatnonzero(LANE_DELTA != 0):
             target = 1 - int(LANE_DELTA[action])  # row 0 is the lane to the left
             if road_ends[target] < inf and road_ends[target] <= road_ends[1]:
@@ -405,7 +419,7 @@ def _purposeful(
                 ahead[target] is None or ahead[target] > ahead[1]  # a faster or farther leader
             )
             yield_ = behind[1] <= cfg.purpose_s and behind[target] > cfg.purpose_s
-            out[i, action] = ends or overtake or yield_
+            out[i, action] = ends or overtake or yield_ or (way_out and action == toward_middle)
     return out
 
 
@@ -429,8 +443,10 @@ def _escapes(
 
 
 def _squeeze_s(vehicles: np.ndarray, row: int, driving: DrivingConfig) -> float:
-    """Seconds until the nearest vehicle behind the ego's rear in a grid row reaches the
-    nearest one ahead of its front at today's speeds (inf: no such pair, or not closing)."""
+    """Seconds until, at today's speeds, the room between the nearest vehicle behind the ego's
+    rear in a grid row and the nearest one ahead of its front is less than the ego needs
+    there: its length and delta0 at both ends, the contract's collision gap (inf: no such
+    pair, or not closing; 0: too little already)."""
     follower = _nearest_behind(vehicles, row, driving)
     ahead = vehicles[(vehicles[:, 0] == row) & (vehicles[:, 1] >= 0.0)]
     if follower is None or not len(ahead):
@@ -439,7 +455,8 @@ def _squeeze_s(vehicles: np.ndarray, row: int, driving: DrivingConfig) -> float:
     closing = follower[3] - leader[3]
     if closing <= SPEED_SLACK_MPS:
         return np.inf
-    return float((leader[1] - follower[2]) / closing)
+    spare = leader[1] - follower[2] - (driving.vehicle_length_m + 2 * driving.delta0_m)
+    return max(0.0, float(spare / closing))
 
 
 def _held_up(

@@ -390,8 +390,9 @@ def test_sandwich_forming_ahead():
     """A slower car (10 m/s) 40 m ahead, a faster one (21 m/s) 20 m behind, in the ego's lane:
     braking for the one ahead gets the ego rear-ended, keeping speed runs into it; the way out
     (go, then change lanes) is safe. The network wants to brake: the supervisor does not. The
-    two meet in 60 / 11 = 5.5 s, a squeeze forming: it leaves the lane at once (the best of the
-    ways out by Q); without the squeeze rule, it goes."""
+    room between the two is less than the ego needs in (60 - 9) / 11 = 4.6 s, a squeeze
+    forming: it leaves the lane at once (the best of the ways out by Q); without the squeeze
+    rule, it goes."""
     ahead, behind = V(1, 45.0, 10.0), V(1, -20.0, 21.0)
     grid = scene(15.0, [ahead, behind])
     strict = safe_set(grid, margin_m=CFG.plan_margin_m)
@@ -898,8 +899,9 @@ def test_supervisor_collision_free_where_it_used_to_collide():
 def squeeze_right_lane(beside=()):
     """The ego at 14 m/s in the right lane between a car at 12.9 m/s (its rear 23 m ahead)
     and a faster one at 15.8 m/s (its front 20 m behind the ego's rear): at today's speeds the
-    follower reaches the leader in 48 / 2.9 = 16.6 s, whatever the ego does in its lane. The
-    case of docs/shield.md ("What it cannot see"), seen earlier."""
+    room between them is less than the ego needs (its length and delta0 at both ends, 9 m) in
+    (48 - 9) / 2.9 = 13.4 s, whatever the ego does in its lane. The case of docs/shield.md
+    ("What it cannot see"), seen earlier."""
     return scene(14.0, [V(0, 28.0, 12.9), V(0, -25.0, 15.8), *beside], ego_lane=0)
 
 
@@ -921,6 +923,37 @@ def test_supervisor_leaves_a_squeeze_while_the_way_out_is_open():
     # A follower no faster than the leader forms no squeeze.
     calm = scene(14.0, [V(0, 28.0, 12.9), V(0, -25.0, 12.9)], ego_lane=0)
     assert decide(calm, q, cfg=on)[0] == KEEP
+
+
+def test_a_squeeze_counts_the_room_the_ego_needs():
+    """Boxed in the right lane at 16 m/s between a 15.7 m/s car (its rear 6 m ahead) and a
+    16.2 m/s one (its front 6 m behind the ego's rear): the two are 17 m apart and close at
+    0.5 m/s. The ego needs 9 m of it (its length and delta0 at both ends), so the squeeze comes
+    in 16 s, not the 34 s in which the follower would reach the leader; in-lane plans still
+    stay clear for the horizon. It leaves while the lane beside is open (validate stream,
+    1 veh./s, episode 97: boxed at 2-6 m for 20 s, rear-ended)."""
+    grid = scene(16.0, [V(0, 11.0, 15.7), V(0, -11.0, 16.2)], ego_lane=0)
+    assert {KEEP, LEFT} <= safe_set(grid, margin_m=CFG.plan_margin_m)
+    chosen, d = decide(grid, prefer(KEEP, LEFT))
+    assert chosen == LEFT and d.intervened[0]
+
+
+def test_an_edge_lane_where_a_squeeze_can_form_is_left_for_the_middle():
+    """In the right lane, a slower car far ahead (15.5 m/s, 90 m: it holds nobody up yet) and
+    a faster one far behind (16.5 m/s, 65 m: it reaches nobody soon) form a squeeze in 151 s:
+    no purpose of the others, no way out forced, but a way out to keep. A change into the middle
+    has a purpose then (``middle_way_out``); not where the others brake (SUMO), not from the
+    middle lane (two ways out already), not off."""
+    cars = [V(0, 95.0, 15.5), V(0, -70.0, 16.5)]
+    q = prefer(LEFT, KEEP)
+    grid = scene(16.0, cars, ego_lane=0)
+    assert decide(grid, q)[0] == LEFT
+    assert decide(grid, q, cfg=ShieldConfig(middle_way_out=False))[0] == KEEP
+    assert decide(grid, q, sumo())[0] == KEEP
+    middle = scene(16.0, [V(1, 95.0, 15.5), V(1, -70.0, 16.5)], ego_lane=1)
+    assert decide(middle, q)[0] == KEEP
+    calm = scene(16.0, [V(0, 95.0, 15.5), V(0, -70.0, 15.5)], ego_lane=0)  # nobody closing
+    assert decide(calm, q)[0] == KEEP
 
 
 def test_no_purposeful_change_into_a_lane_that_ends_first():
