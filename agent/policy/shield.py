@@ -70,8 +70,9 @@ class ShieldConfig:
     headway_s: float = 2.0
     #: Keep a way out: where the others keep their speed (our simulator's traffic), a faster
     #: car behind the ego in its lane that within this many seconds leaves less room between
-    #: it and the slower one ahead than the ego needs there is a squeeze forming. A lane change out of it into a
-    #: lane where none forms is then taken wherever it is safe, whatever its Q-value. 0: off.
+    #: it and the slower one ahead than the ego needs there is a squeeze forming. A lane
+    #: change out of it into a lane where none forms is then taken wherever it is safe,
+    #: whatever its Q-value. 0: off.
     squeeze_s: float = 20.0
     #: Keep a way out: where the others keep their speed, a change from an edge lane into the
     #: middle one has a purpose (two ways out of it, not one) while a squeeze can form in the
