@@ -179,7 +179,6 @@ class Batch:
 def prepare(args: argparse.Namespace, policies: Sequence[str]) -> Batch:
     """Check the network, the route, the models and where SUMO runs; a problem is a
     UsageError (exit 2), found before anything compiles or starts."""
-
     if args.resume and args.overwrite:
         raise UsageError(
             "--resume keeps the results --out holds, --overwrite replaces them: give one of them"

@@ -71,6 +71,12 @@ class RoadContext:
             if getattr(self, name) is None:
                 object.__setattr__(self, name, np.full(n, default))
 
+    @property
+    def others_keep_speed(self) -> np.ndarray:
+        """(N,) bool: the others keep their speed (our simulator's traffic), which the
+        supervisor may then predict exactly; else they may brake (``others_decel_mps2``)."""
+        return np.isnan(self.others_decel_mps2)
+
     @classmethod
     def open_road(cls, n: int) -> "RoadContext":
         """No limit, others that keep their speed, an exact sensor, the grid's rule."""

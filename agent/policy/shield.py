@@ -153,7 +153,8 @@ class ShieldedPolicy:
         ctx = context or RoadContext.open_road(n)
         self._grow(n)
         speeds = ego_speed(grids, self.driving)
-        vehicles = [self._vehicles(i, grids[i], float(speeds[i]), ctx) for i in range(n)]
+        keep = ctx.others_keep_speed
+        vehicles = [self._vehicles(i, grids[i], float(speeds[i]), ctx, keep[i]) for i in range(n)]
         ctx = self.lane_changes.context(ctx, n)
         decision = decide(self.base, grids, ctx, self.cfg, self.driving, vehicles)
         self.last_decision = decision
@@ -163,12 +164,14 @@ class ShieldedPolicy:
         self.counts.add(decision.actions, decision.proposed, decision.emergency)
         return decision.actions
 
-    def _vehicles(self, slot: int, grid: np.ndarray, now: float, ctx: RoadContext) -> np.ndarray:
+    def _vehicles(
+        self, slot: int, grid: np.ndarray, now: float, ctx: RoadContext, keep_speed: bool
+    ) -> np.ndarray:
         """The slot's sensed vehicles, and, where the others keep their speed, the ghosts of
         those its last grid showed and this one hides (:mod:`agent.policy.tracking`)."""
         sensed = sensed_vehicles(grid, self.driving, float(ctx.position_error[slot]))
         memory = self._memory[slot]
-        if memory is None or not np.isnan(ctx.others_decel_mps2[slot]):
+        if memory is None or not keep_speed:
             return sensed
         before, action, speed_before = memory
         predicted = carry_forward(before, action, speed_before, now, self.driving.step_s)
@@ -271,8 +274,9 @@ def supervise(
         # the grid's middle reading, to break the fallback's remaining ties
         middle = replace(cfg, tile_slack_m=-0.5 * driving.grid.tile_m)
         hopeful[rows] = safety(grids[rows], sub, middle, driving, 0.0, subset)[1]
-    purpose = _purposeful(vehicles, grids, driving, cfg, ctx)
-    escape = _escapes(vehicles, ctx, cfg, driving)
+    squeeze = _squeezes(vehicles, ctx, driving)
+    purpose = _purposeful(vehicles, grids, driving, cfg, ctx, squeeze)
+    escape = _escapes(vehicles, squeeze, cfg, driving)
     # the delta that would undo a lane change of the last reversal_s seconds (no age: recent)
     age = np.asarray(ctx.lane_change_age_s)
     within = ~(np.isfinite(age) & (age > cfg.reversal_s))
@@ -386,10 +390,11 @@ def _purposeful(
     driving: DrivingConfig,
     cfg: ShieldConfig,
     ctx: RoadContext,
+    squeeze: np.ndarray,
 ) -> np.ndarray:
     """(N, 7): the lane changes that have a purpose (:attr:`ShieldConfig.purpose_s`); the
     other actions always have one. The ego's desired speed is capped by the speed limit: a car
-    at the limit holds nobody up."""
+    at the limit holds nobody up. ``squeeze``: :func:`_squeezes`, for the way out."""
     spec = driving.grid
     g = np.asarray(grids).reshape(-1, spec.rows, spec.tiles)
     out = np.ones((len(g), len(LANE_DELTA)), dtype=bool)
@@ -403,14 +408,9 @@ def _purposeful(
         behind = [_caught_s(seen, row, float(v[i]), driving) for row in range(spec.rows)]
         # keep a way out (others at their speed): from an edge lane towards the other lanes
         # while a squeeze can form in the ego's lane
-        edge = np.isinf(road_ends[[0, 2]]) & (road_ends[[0, 2]] < 0)  # no road left / right
+        edge = road_ends[[0, 2]] == -inf  # no road to the left / right (lane_extent)
         toward_middle = int(Action.LANE_RIGHT) if edge[0] else int(Action.LANE_LEFT)
-        way_out = (
-            cfg.middle_way_out
-            and edge.sum() == 1
-            and bool(np.isnan(ctx.others_decel_mps2[i]))
-            and _squeeze_s(seen, 1, driving) < inf
-        )
+        way_out = cfg.middle_way_out and edge.sum() == 1 and squeeze[i] < inf
         for action in np.flatnonzero(LANE_DELTA != 0):
             target = 1 - int(LANE_DELTA[action])  # row 0 is the lane to the left
             if road_ends[target] < inf and road_ends[target] <= road_ends[1]:
@@ -424,18 +424,28 @@ def _purposeful(
     return out
 
 
+def _squeezes(vehicles: list[np.ndarray], ctx: RoadContext, driving: DrivingConfig) -> np.ndarray:
+    """(N,) seconds until a squeeze closes in the ego's lane (:func:`_squeeze_s`), read once
+    for both ways out (:func:`_escapes`, ``middle_way_out``); inf where the others brake (SUMO:
+    a follower there brakes for the ego, no squeeze forms)."""
+    keep = ctx.others_keep_speed
+    return np.array(
+        [_squeeze_s(seen, 1, driving) if keep[i] else np.inf for i, seen in enumerate(vehicles)]
+    )
+
+
 def _escapes(
-    vehicles: list[np.ndarray], ctx: RoadContext, cfg: ShieldConfig, driving: DrivingConfig
+    vehicles: list[np.ndarray], squeeze: np.ndarray, cfg: ShieldConfig, driving: DrivingConfig
 ) -> np.ndarray:
-    """(N, 7): the lane changes out of a squeeze that is forming in the ego's lane into a lane
-    where none is (:attr:`ShieldConfig.squeeze_s`); all False where the others brake (SUMO:
-    a follower there brakes for the ego) or the setting is off."""
+    """(N, 7): the lane changes out of a squeeze that is forming in the ego's lane
+    (``squeeze``: :func:`_squeezes`) into a lane where none is (:attr:`ShieldConfig.squeeze_s`);
+    all False where the others brake or the setting is off."""
     out = np.zeros((len(vehicles), len(LANE_DELTA)), dtype=bool)
     if cfg.squeeze_s <= 0:
         return out
     for i, seen in enumerate(vehicles):
-        if not np.isnan(ctx.others_decel_mps2[i]) or _squeeze_s(seen, 1, driving) > cfg.squeeze_s:
-            continue  # the others brake, or no squeeze in the ego's lane: the lanes beside unread
+        if squeeze[i] > cfg.squeeze_s:
+            continue  # no squeeze in the ego's lane (or the others brake): the lanes beside unread
         for action in np.flatnonzero(LANE_DELTA != 0):
             target = 1 - int(LANE_DELTA[action])  # row 0 is the lane to the left
             # whether the change is feasible and safe is `allowed`'s business
@@ -532,6 +542,7 @@ def safety(
     n = len(g)
     depth = np.zeros((n, _OPTIONS), dtype=np.int64)
     front = front_tile(driving)
+    keep = ctx.others_keep_speed
     for i in range(n):
         if vehicles is None:
             seen = sensed_vehicles(g[i], driving, ctx.position_error[i])
@@ -541,7 +552,7 @@ def safety(
             seen,
             lane_extent(g[i], driving),
             float(g[i, 1, front - 1]),
-            _others(ctx, i),
+            _others(ctx, i, bool(keep[i])),
             horizon_s=cfg.horizon_s,
             reaction_s=cfg.reaction_s,
             tile_slack_m=cfg.tile_slack_m,
@@ -555,12 +566,13 @@ def safety(
     return depth >= cfg.horizon_s, depth
 
 
-def _others(ctx: RoadContext, i: int) -> np.ndarray:
+def _others(ctx: RoadContext, i: int, keep_speed: bool) -> np.ndarray:
     """The model of the others of scene ``i`` as the search takes it: (braking at all, a
-    follower's braking, a leader's braking, a follower's acceleration before it brakes)."""
-    decel = float(ctx.others_decel_mps2[i])
-    if np.isnan(decel):  # they keep their speed (our simulator)
+    follower's braking, a leader's braking, a follower's acceleration before it brakes);
+    ``keep_speed``: the scene's :attr:`RoadContext.others_keep_speed`."""
+    if keep_speed:  # our simulator
         return np.array([0.0, 1.0, 1.0, 0.0])
+    decel = float(ctx.others_decel_mps2[i])
     leader = float(ctx.leaders_decel_mps2[i])
     accel = float(ctx.others_accel_mps2[i])
     return np.array(
