@@ -7,9 +7,9 @@ with a collision (the ego at fault in how many), lane changes and time at the de
 average speed) per episode, the supervisor's interventions and emergency brakes, mean return.
 docs/shield.md quotes its output.
 
-    python scripts/shield_validate.py --vary lane_change_margin=0,5,10 --intervals 1,4
-    python scripts/shield_validate.py --vary purpose_s=5,8 --vary headway_s=0,2 --episodes 200
-    python scripts/shield_validate.py --sumo --episodes 50
+    .venv/bin/python scripts/shield_validate.py --vary lane_change_margin=0,5,10 --intervals 1,4
+    .venv/bin/python scripts/shield_validate.py --vary purpose_s=5,8 --vary headway_s=0,2 --episodes 200
+    .venv/bin/python scripts/shield_validate.py --sumo --episodes 50
 """
 
 import argparse
