@@ -8,7 +8,7 @@ average speed) per episode, the supervisor's interventions and emergency brakes,
 docs/shield.md quotes its output.
 
     .venv/bin/python scripts/shield_validate.py --vary lane_change_margin=0,5,10 --intervals 1,4
-    .venv/bin/python scripts/shield_validate.py --vary purpose_s=5,8 --vary headway_s=0,2 --episodes 200
+    .venv/bin/python scripts/shield_validate.py --vary purpose_s=5,8 --vary headway_s=0,2
     .venv/bin/python scripts/shield_validate.py --sumo --episodes 50
 """
 
