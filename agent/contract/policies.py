@@ -18,6 +18,8 @@ class PolicyName(StrEnum):
     RL_SHIELD = "rl-shield"
     #: The exact dynamic-programming optimum of our simulator.
     DP = "dp"
+    #: The DP's recursion, receding, over only what is sensed now (:mod:`agent.sim.mpc`).
+    MPC = "mpc"
     #: Keeps speed and lane.
     KEEP = "keep"
     #: SUMO's own driver models at the ego's wheel (Table 3's baselines).

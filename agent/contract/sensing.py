@@ -1,5 +1,6 @@
 """THE sensing window, once: which vehicles the ego senses (paper: 75 m behind and 100 m ahead
-of it, in its own and both adjacent lanes; :class:`~agent.contract.config.GridSpec`).
+of it, in its own and both adjacent lanes; :class:`~agent.contract.config.GridSpec`), and the
+list sensor over the same window in every lane (:class:`SensedScene`).
 
 The grid paints exactly these vehicles (:func:`agent.contract.grid.build_grids` clips each to
 the window), and the reward's danger term (our simulator), the DP's danger table and SUMO's
@@ -7,7 +8,11 @@ bridge count exactly these: one rule, so that the supervisor, the DP and both si
 against the road the policy sees.
 """
 
+from dataclasses import dataclass, fields
+from typing import Any
+
 import numba
+import numpy as np
 
 
 def in_window(rel_front_m, length_m, ahead_m, behind_m):
@@ -20,3 +25,38 @@ def in_window(rel_front_m, length_m, ahead_m, behind_m):
 #: :func:`in_window` compiled from the same source, inlined into the numba kernels that need it
 #: (the DP's danger table); not cached itself: its callers' cached code holds it.
 in_window_compiled = numba.njit(inline="always", nogil=True)(in_window)
+
+
+@dataclass(frozen=True)
+class SensedScene:
+    """THE list sensor, once: the vehicles within the grid's window in every lane of the road
+    (the lane two over too, which the grid does not show), each as the grid would place it
+    (the same sensor error), with the ego's own state and the episode's clock. What a planner
+    over the sensed traffic needs (``mpc``); our simulator's env gives it as ``info["scene"]``.
+
+    Per scene (N,): ``ego_lane`` (SUMO's numbering, 0 = rightmost), ``ego_speed_mps``,
+    ``n_lanes``, ``steps_left`` (decisions left in the episode). Per scene and vehicle (N, M):
+    ``lane``, ``front_m`` (ahead of the ego's front; negative behind), ``speed_mps``,
+    ``length_m``, and ``sensed`` (in the window now; the other entries are then meaningless).
+    """
+
+    ego_lane: np.ndarray
+    ego_speed_mps: np.ndarray
+    n_lanes: np.ndarray
+    steps_left: np.ndarray
+    lane: np.ndarray
+    front_m: np.ndarray
+    speed_mps: np.ndarray
+    length_m: np.ndarray
+    sensed: np.ndarray
+
+    def as_info(self) -> dict[str, np.ndarray]:
+        """The scene as an env's ``info["scene"]`` entry."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+    @classmethod
+    def from_info(cls, info: dict[str, Any]) -> "SensedScene":
+        """The scene of a vector env's ``info``; a clear error if the env senses none."""
+        if "scene" not in info:
+            raise ValueError("this env gives no info['scene'] (only our simulator's does)")
+        return cls(**info["scene"])

@@ -18,6 +18,7 @@ import numpy as np
 from gymnasium.vector import AutoresetMode
 
 from agent.contract.road import RoadContext
+from agent.contract.sensing import SensedScene
 from agent.policy.policies import Policy
 
 
@@ -54,9 +55,9 @@ def rollout(
     ended: list[EpisodeEnd] = []
     finish = getattr(policy, "finish", None)  # a policy's own counts of a slot's episode
     # The road beyond the grid, kept only for a policy that reads it (rl-shield).
-    road = RoadContext.from_info(info, env.num_envs) if _reads_road(policy) else None
+    road = RoadContext.from_info(info, env.num_envs) if _reads(policy, "road") else None
     while len(ended) < episodes:
-        obs, _, terminated, truncated, info = env.step(_act(policy, obs, road))
+        obs, _, terminated, truncated, info = env.step(_act(policy, obs, road, info))
         road = None if road is None else road.updated(info)
         done = (terminated | truncated) & live
         final = info.get("final_info", info)
@@ -88,13 +89,17 @@ def rollout(
     return ended
 
 
-def _reads_road(policy: Policy) -> bool:
-    return bool(getattr(policy, "reads_road", False))
+def _reads(policy: Policy, what: str) -> bool:
+    """Whether the policy reads the env's ``road`` or ``scene`` besides the grids."""
+    return bool(getattr(policy, f"reads_{what}", False))
 
 
-def _act(policy: Policy, obs: np.ndarray, road: RoadContext | None) -> np.ndarray:
+def _act(policy: Policy, obs: np.ndarray, road: RoadContext | None, info: dict) -> np.ndarray:
     """The policy's actions; one that reads the road beyond the grid (``rl-shield``) gets the
-    env's :class:`RoadContext`."""
+    env's :class:`RoadContext`, one that plans over the sensed traffic (``mpc``) the env's
+    :class:`SensedScene` of this step."""
+    if _reads(policy, "scene"):
+        return policy.act(obs, SensedScene.from_info(info))
     return policy.act(obs) if road is None else policy.act(obs, road)
 
 

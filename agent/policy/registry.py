@@ -61,6 +61,12 @@ def _dp(_: PolicyOptions) -> Policy:
     return DPPolicy()
 
 
+def _mpc(_: PolicyOptions) -> Policy:
+    from agent.sim.mpc import MPCPolicy  # numba, as the DP's
+
+    return MPCPolicy()
+
+
 def _learned(name: PolicyName) -> Callable[[PolicyOptions], Policy]:
     def build(opts: PolicyOptions) -> Policy:
         if opts.service_url is not None:
@@ -85,6 +91,7 @@ POLICIES: dict[str, PolicyKind] = {
         PolicyKind(PolicyName.RL, _BOTH, True, _learned(PolicyName.RL)),
         PolicyKind(PolicyName.RL_SHIELD, _BOTH, True, _learned(PolicyName.RL_SHIELD)),
         PolicyKind(PolicyName.DP, _OURS, False, _dp),
+        PolicyKind(PolicyName.MPC, _OURS, False, _mpc),
         PolicyKind(PolicyName.KEEP, _OURS, False, lambda _: KeepPolicy()),
         *(
             PolicyKind(n, _SUMO, False, lambda _, n=n: KeepPolicy(name=n), sumo_drives=True)

@@ -5,6 +5,9 @@ states lie on a lattice and a backward recursion over it (numba) is the exact op
 same reward (docs/decisions.md; ``tests/sim/test_dp.py`` checks it against exhaustive search).
 State at decision t: (lane, speed index k, position index p) with v = v0 - k0 + k and
 x = p / 2 + phase(t), phase(t) = t v0 - floor(2 t v0) / 2. Lanes are SUMO's (0 = rightmost).
+:func:`plan` runs the recursion from any ego state among any traffic known to keep its speed:
+:func:`solve` from a scenario's start, its whole future known (``dp``); :mod:`agent.sim.mpc`
+each second from what is sensed then (``mpc``).
 """
 
 import os
@@ -79,26 +82,60 @@ def solve(
     ``keep_table`` also returns the optimal action of every lattice state (:meth:`DPSolution.
     action_at`), for demonstrations that leave the optimal path.
     """
+    traffic_now = Traffic(
+        scenario.lanes,
+        scenario.speeds_mps,
+        np.zeros(len(scenario.lanes)),
+        scenario.entry_times_s,
+    )
+    return plan(
+        traffic_now, scenario.ego_lane, scenario.ego_speed_mps, traffic.n_lanes, cfg, keep_table
+    )
+
+
+@dataclass(frozen=True)
+class Traffic:
+    """The vehicles a plan knows of, relative to the ego's front at the plan's start: each one's
+    lane (SUMO's numbering), speed, and front ``front_m`` at time ``since_s`` (it exists from
+    then on, at that speed: our simulator's traffic). The DP's are a scenario's every vehicle,
+    each from its entry on (front 0 at its entry time); the MPC's the ones sensed now (time 0)."""
+
+    lanes: np.ndarray
+    speeds_mps: np.ndarray
+    front_m: np.ndarray
+    since_s: np.ndarray
+
+
+def plan(
+    traffic: Traffic,
+    ego_lane: int,
+    ego_speed_mps: float,
+    n_lanes: int,
+    cfg: DrivingConfig | None = None,
+    keep_table: bool = False,
+) -> DPSolution:
+    """The optimal actions over ``cfg.horizon_steps`` from the ego's state (its front at x = 0,
+    t = 0) among ``traffic``, which keeps its speed and lane: the backward recursion."""
     cfg = cfg or DrivingConfig()
     if cfg.step_s != 1.0:
         raise ValueError("the lattice DP assumes 1 s decisions")
-    lat = _lattice(scenario.ego_speed_mps, cfg)
-    speeds = scenario.ego_speed_mps + lat.k_min + np.arange(lat.n_speeds)
-    lane0 = scenario.ego_lane
+    lat = _lattice(ego_speed_mps, cfg)
+    speeds = ego_speed_mps + lat.k_min + np.arange(lat.n_speeds)
     k0 = -lat.k_min
     p_lo, p_hi = _position_bounds(speeds, k0, lat, cfg.horizon_steps)
     value, actions, table = _solve(
-        scenario.lanes.astype(np.int64),
-        scenario.speeds_mps.astype(np.float64),
-        scenario.entry_times_s.astype(np.float64),
+        np.asarray(traffic.lanes, dtype=np.int64),
+        np.asarray(traffic.speeds_mps, dtype=np.float64),
+        np.asarray(traffic.since_s, dtype=np.float64),
+        np.asarray(traffic.front_m, dtype=np.float64),
         speeds,
         lat.base,
         lat.phase,
         lat.n_pos,
         p_lo,
         p_hi,
-        traffic.n_lanes,
-        lane0,
+        n_lanes,
+        int(ego_lane),
         k0,
         cfg.horizon_steps,
         cfg.vehicle_length_m,
@@ -132,7 +169,7 @@ def _position_bounds(speeds: np.ndarray, k0: int, lat: _Lattice, horizon: int):
 
 @numba.njit(cache=True, nogil=True)
 def _danger_table(
-    t1, lanes, vspeed, t0, n_lanes, base, phase, n_pos, length, delta0, ahead, behind
+    t1, lanes, vspeed, t0, x0, n_lanes, base, phase, n_pos, length, delta0, ahead, behind
 ):
     """Sum of f(delta) at time t1 for the ego in each lane at each lattice position."""
     out = np.zeros((n_lanes, n_pos))
@@ -140,7 +177,7 @@ def _danger_table(
         age = t1 - t0[m]
         if age < 0:
             continue
-        xm = vspeed[m] * age
+        xm = x0[m] + vspeed[m] * age
         lane = lanes[m]
         for p in range(n_pos):
             x = p / 2.0 + phase[t1]
@@ -154,7 +191,7 @@ def _danger_table(
 
 
 @numba.njit(cache=True, nogil=True)
-def _collision_table(t, lanes, vspeed, t0, n_lanes, speeds, base, phase, n_pos, reach, accels):
+def _collision_table(t, lanes, vspeed, t0, x0, n_lanes, speeds, base, phase, n_pos, reach, accels):
     """Obstacles hit during step t for the ego in lane l with speed index k, acceleration a and
     position p: :func:`agent.contract.collision.meets`, the ego's start x within reach of the
     range of g(tau) = x_m(t + tau) - (v tau + a tau^2 / 2) over the part of the step the
@@ -172,7 +209,7 @@ def _collision_table(t, lanes, vspeed, t0, n_lanes, speeds, base, phase, n_pos, 
             v = speeds[k]
             for ia in range(n_acc):
                 a = accels[ia]
-                lo, hi = step_range(vm * age, vm, v, a, tau_s, 1.0)  # the contract's test
+                lo, hi = step_range(x0[m] + vm * age, vm, v, a, tau_s, 1.0)  # the contract's test
                 # x = p / 2 + phase  =>  p = 2 (x - phase)
                 p_lo = int(np.ceil(2.0 * (lo - reach - phase[t])))
                 p_hi = int(np.floor(2.0 * (hi + reach - phase[t])))
@@ -198,6 +235,7 @@ def _solve(
     lanes,
     vspeed,
     t0,
+    x0,
     speeds,
     base,
     phase,
@@ -227,10 +265,10 @@ def _solve(
     reach = length + delta0
     for t in range(horizon - 1, -1, -1):
         danger = _danger_table(
-            t + 1, lanes, vspeed, t0, n_lanes, base, phase, n_pos, length, delta0, ahead, behind
+            t + 1, lanes, vspeed, t0, x0, n_lanes, base, phase, n_pos, length, delta0, ahead, behind
         )
         coll = _collision_table(
-            t, lanes, vspeed, t0, n_lanes, speeds, base, phase, n_pos, reach, accels
+            t, lanes, vspeed, t0, x0, n_lanes, speeds, base, phase, n_pos, reach, accels
         )
         shift = base[t + 1] - base[t]
         value = np.full((n_lanes, n_speeds, n_pos), -np.inf)

@@ -136,9 +136,11 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
         self._tracks = {}
         info: dict[str, Any] = {}
         self._load(np.arange(self.num_envs), info)
+        obs = self.batch.observe()
         info["action_mask"] = self.batch.action_masks()
         info["road"] = self.road()
-        return self.batch.observe(), info
+        info["scene"] = self.batch.scene().as_info()
+        return obs, info
 
     def road(self) -> dict[str, np.ndarray]:
         """``info["road"]``: the sensor's error bound, for a supervisor (rl-shield); our road
@@ -183,6 +185,7 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
             obs[slots] = self.batch.observe(slots=slots)  # a fresh array every step
         info["action_mask"] = self.batch.action_masks()
         info["road"] = self.road()
+        info["scene"] = self.batch.scene().as_info()
         return obs, res.reward, res.terminated, res.truncated, info
 
     def _episode_info(self, done: np.ndarray) -> dict[str, np.ndarray]:

@@ -21,7 +21,7 @@ from agent.contract.actions import step_acceleration, step_lane_delta
 from agent.contract.blame import RSS, CollisionClass, safe_distance
 from agent.contract.collision import meets, step_range
 from agent.contract.feasible import applied_actions, feasible_mask
-from agent.contract.sensing import in_window
+from agent.contract.sensing import SensedScene, in_window
 from agent.contract.stats import EpisodeStats
 from agent.contract.streams import Stream
 from agent.sim.scenario import Scenario, TrafficConfig, draw_scenario, episode_rng, n_manual
@@ -74,6 +74,9 @@ class FreewayBatch:
         self.change_v = np.zeros(self.n)
         self.stats = EpisodeStats.zeros(self.n)
         self.noise_rngs: list[np.random.Generator | None] = [None] * self.n
+        #: The fronts the last grid of each scene showed (the sensor's error applied): the
+        #: list sensor (:meth:`scene`) reports the same.
+        self.shown_front = np.zeros((self.n, self.m))
 
     # -- scenarios -------------------------------------------------------------------------
     def load(self, idx: np.ndarray | list[int], scenarios: list[Scenario], noise_rngs=None) -> None:
@@ -132,6 +135,7 @@ class FreewayBatch:
                 if rng is not None:
                     err[i] = rng.uniform(-self.traffic.noise, self.traffic.noise, size=self.m)
             x = x + err * (x - ego_x[:, None])
+        self.shown_front[sel] = x
         grids = build_grids(
             ego_lane=self.ego_lane[sel],
             ego_front_m=ego_x,
@@ -146,6 +150,26 @@ class FreewayBatch:
             spec=self.cfg.grid,
         )
         return grids.reshape(len(ego_x), -1)
+
+    def scene(self) -> SensedScene:
+        """The list sensor now (:class:`~agent.contract.sensing.SensedScene`): the vehicles the
+        last grids' window holds in every lane, where those grids showed them."""
+        cfg = self.cfg
+        _, exists = self.positions()
+        rel = self.shown_front - self.ego_x[:, None]
+        sensed = exists & in_window(rel, self.veh_length, cfg.grid.ahead_m, cfg.grid.behind_m)
+        steps = cfg.horizon_steps - np.rint(self.t / cfg.step_s).astype(np.int64)
+        return SensedScene(
+            ego_lane=self.ego_lane.copy(),
+            ego_speed_mps=self.ego_v.copy(),
+            n_lanes=np.full(self.n, self.traffic.n_lanes),
+            steps_left=steps,
+            lane=self.veh_lane.copy(),
+            front_m=rel,
+            speed_mps=self.veh_speed.copy(),
+            length_m=self.veh_length.copy(),
+            sensed=sensed,
+        )
 
     def action_masks(self) -> np.ndarray:
         """(N, 7) feasibility of every action now: the contract's rule on the ego's state."""

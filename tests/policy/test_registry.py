@@ -20,7 +20,7 @@ from agent.policy.shield import ShieldedPolicy
 def test_every_name_is_registered_once_and_the_choices_follow_from_the_kinds():
     assert set(POLICIES) == set(PolicyName)
     assert MODEL_POLICIES == ("rl", "rl-shield")
-    assert FREEWAY_POLICIES == ("rl", "rl-shield", "dp", "keep")
+    assert FREEWAY_POLICIES == ("rl", "rl-shield", "dp", "mpc", "keep")
     assert SUMO_POLICIES == ("rl", "rl-shield", "sumo-default", "sumo-manual")
     assert policy_names("sumo", learned=False) == ("sumo-default", "sumo-manual")
     assert [n for n, k in POLICIES.items() if k.sumo_drives] == ["sumo-default", "sumo-manual"]
