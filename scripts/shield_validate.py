@@ -10,6 +10,7 @@ docs/shield.md quotes its output.
     .venv/bin/python scripts/shield_validate.py --vary lane_change_margin=0,5,10 --intervals 1,4
     .venv/bin/python scripts/shield_validate.py --vary purpose_s=5,8 --vary headway_s=0,2
     .venv/bin/python scripts/shield_validate.py --sumo --episodes 50
+    .venv/bin/python scripts/shield_validate.py --baselines dp,mpc --intervals 8,4,2
 """
 
 import argparse
@@ -47,11 +48,13 @@ def line(name: str, records: list) -> str:
     )
 
 
-def freeway(settings: list[dict[str, float]], intervals: list[float], episodes: int) -> None:
+def freeway(
+    settings: list[dict[str, float]], intervals: list[float], episodes: int, baselines: list[str]
+) -> None:
     base = make_policy("rl")
     for interval in intervals:
         cond = FreewayCondition(interval)
-        for baseline in (base, make_policy("dp")):
+        for baseline in [make_policy(name) for name in baselines]:
             records = run_condition(
                 baseline, cond, episodes, VALIDATION_SEED, stream=Stream.VALIDATE
             )
@@ -108,6 +111,11 @@ def main() -> None:
     )
     p.add_argument("--intervals", default="1,2,4,8", help="seconds between entries")
     p.add_argument("--episodes", type=int, default=200)
+    p.add_argument(
+        "--baselines",
+        default="rl,dp",
+        help="policies run beside rl-shield in our simulator (e.g. rl,dp,mpc)",
+    )
     p.add_argument("--sumo", action="store_true", help="SUMO's Table 3 conditions instead")
     args = p.parse_args()
     if args.sumo:
@@ -116,7 +124,10 @@ def main() -> None:
         sumo(args.episodes)
     else:
         freeway(
-            settings_of(args.vary), [float(i) for i in args.intervals.split(",")], args.episodes
+            settings_of(args.vary),
+            [float(i) for i in args.intervals.split(",")],
+            args.episodes,
+            [name for name in args.baselines.split(",") if name],
         )
 
 

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from agent.contract import DrivingConfig
+from agent.contract.sensing import SensedScene
 from agent.contract.streams import Stream
 from agent.evaluation.conditions import FreewayCondition
 from agent.evaluation.evaluate import run_condition
@@ -88,3 +89,21 @@ def test_the_mpc_runs_through_the_rollout_without_a_collision():
     )
     assert [r.to_json()["collisions"] for r in records] == [0, 0]
     assert all(r.to_json()["desired_speed_pct"] > 50 for r in records)
+
+
+def test_the_vector_env_gives_its_scene_every_step_and_an_env_without_one_is_named():
+    import gymnasium as gym
+
+    import agent  # noqa: F401  (registers the envs)
+
+    env = gym.make_vec("freeway/Freeway-v0", num_envs=3, entry_interval_s=1.0)
+    _, info = env.reset(seed=0)
+    for _ in range(3):
+        _, _, _, _, info = env.step(np.full(3, 6))
+        scene = SensedScene.from_info(info)
+        assert scene.sensed.shape == scene.front_m.shape and scene.sensed.shape[0] == 3
+        assert ((scene.steps_left >= 1) & (scene.steps_left <= 60)).all()
+        inside = scene.front_m[scene.sensed]
+        assert ((inside > -75.0) & (inside < 105.0)).all()
+    with pytest.raises(ValueError, match=r"no info\['scene'\]"):
+        SensedScene.from_info({"road": {}})
