@@ -52,9 +52,10 @@ def freeway(
     settings: list[dict[str, float]], intervals: list[float], episodes: int, baselines: list[str]
 ) -> None:
     base = make_policy("rl")
+    beside = [base if name == "rl" else make_policy(name) for name in baselines]
     for interval in intervals:
         cond = FreewayCondition(interval)
-        for baseline in [make_policy(name) for name in baselines]:
+        for baseline in beside:
             records = run_condition(
                 baseline, cond, episodes, VALIDATION_SEED, stream=Stream.VALIDATE
             )

@@ -8,8 +8,7 @@ bridge count exactly these: one rule, so that the supervisor, the DP and both si
 against the road the policy sees.
 """
 
-from dataclasses import dataclass, fields
-from typing import Any
+from dataclasses import dataclass
 
 import numba
 import numpy as np
@@ -32,12 +31,14 @@ class SensedScene:
     """THE list sensor, once: the vehicles within the grid's window in every lane of the road
     (the lane two over too, which the grid does not show), each as the grid would place it
     (the same sensor error), with the ego's own state and the episode's clock. What a planner
-    over the sensed traffic needs (``mpc``); our simulator's env gives it as ``info["scene"]``.
+    over the sensed traffic needs (``mpc``); our simulator's vector env gives it on request
+    (``FreewayVectorEnv.scene()``), not every step.
 
     Per scene (N,): ``ego_lane`` (SUMO's numbering, 0 = rightmost), ``ego_speed_mps``,
     ``n_lanes``, ``steps_left`` (decisions left in the episode). Per scene and vehicle (N, M):
     ``lane``, ``front_m`` (ahead of the ego's front; negative behind), ``speed_mps``,
     ``length_m``, and ``sensed`` (in the window now; the other entries are then meaningless).
+    (The DP's recursion takes every vehicle as the contract's length, as our simulator's are.)
     """
 
     ego_lane: np.ndarray
@@ -49,14 +50,3 @@ class SensedScene:
     speed_mps: np.ndarray
     length_m: np.ndarray
     sensed: np.ndarray
-
-    def as_info(self) -> dict[str, np.ndarray]:
-        """The scene as an env's ``info["scene"]`` entry."""
-        return {f.name: getattr(self, f.name) for f in fields(self)}
-
-    @classmethod
-    def from_info(cls, info: dict[str, Any]) -> "SensedScene":
-        """The scene of a vector env's ``info``; a clear error if the env senses none."""
-        if "scene" not in info:
-            raise ValueError("this env gives no info['scene'] (only our simulator's does)")
-        return cls(**info["scene"])

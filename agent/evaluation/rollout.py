@@ -18,7 +18,6 @@ import numpy as np
 from gymnasium.vector import AutoresetMode
 
 from agent.contract.road import RoadContext
-from agent.contract.sensing import SensedScene
 from agent.policy.policies import Policy
 
 
@@ -57,7 +56,7 @@ def rollout(
     # The road beyond the grid, kept only for a policy that reads it (rl-shield).
     road = RoadContext.from_info(info, env.num_envs) if _reads(policy, "road") else None
     while len(ended) < episodes:
-        obs, _, terminated, truncated, info = env.step(_act(policy, obs, road, info))
+        obs, _, terminated, truncated, info = env.step(_act(policy, obs, road, env))
         road = None if road is None else road.updated(info)
         done = (terminated | truncated) & live
         final = info.get("final_info", info)
@@ -94,12 +93,17 @@ def _reads(policy: Policy, what: str) -> bool:
     return bool(getattr(policy, f"reads_{what}", False))
 
 
-def _act(policy: Policy, obs: np.ndarray, road: RoadContext | None, info: dict) -> np.ndarray:
+def _act(
+    policy: Policy, obs: np.ndarray, road: RoadContext | None, env: gym.vector.VectorEnv
+) -> np.ndarray:
     """The policy's actions; one that reads the road beyond the grid (``rl-shield``) gets the
     env's :class:`RoadContext`, one that plans over the sensed traffic (``mpc``) the env's
-    :class:`SensedScene` of this step."""
+    :class:`SensedScene` now (our simulator's vector env alone has one)."""
     if _reads(policy, "scene"):
-        return policy.act(obs, SensedScene.from_info(info))
+        scene = getattr(env.unwrapped, "scene", None)
+        if scene is None:
+            raise ValueError(f"{policy.name} plans over a sensed scene, which this env lacks")
+        return policy.act(obs, scene())
     return policy.act(obs) if road is None else policy.act(obs, road)
 
 
@@ -111,7 +115,7 @@ def _started(index: np.ndarray, info: dict, policy: Policy, last: int) -> None:
     index[mask] = np.asarray(info["episode_index"])[mask]
     start = getattr(policy, "start", None)
     wanted = mask & (index < last)
-    if start is not None and wanted.any():
+    if start is not None and mask.any():  # a restarted slot not wanted is idle from now on
         start(wanted, info)
 
 

@@ -11,8 +11,10 @@ each second from what is sensed then (``mpc``).
 """
 
 import os
+from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
+from typing import TypeVar
 
 import numba
 import numpy as np
@@ -22,6 +24,9 @@ from agent.contract.collision import step_range
 from agent.contract.policies import PolicyName
 from agent.contract.sensing import in_window_compiled
 from agent.sim.scenario import Scenario, TrafficConfig
+
+T = TypeVar("T")
+R = TypeVar("R")
 
 
 @dataclass(frozen=True)
@@ -60,8 +65,7 @@ class _Lattice:
     phase: np.ndarray  # (H + 1,) t v0 - base[t] / 2 in [0, 0.5): index p means x = p / 2 + phase
 
 
-def _lattice(v0: float, cfg: DrivingConfig) -> _Lattice:
-    h = cfg.horizon_steps
+def _lattice(v0: float, cfg: DrivingConfig, h: int) -> _Lattice:
     k_min = -int(np.floor(v0))
     k_max = int(np.floor(cfg.max_speed_mps - v0))
     t = np.arange(h + 1)
@@ -113,16 +117,22 @@ def plan(
     n_lanes: int,
     cfg: DrivingConfig | None = None,
     keep_table: bool = False,
+    steps: int | None = None,
 ) -> DPSolution:
-    """The optimal actions over ``cfg.horizon_steps`` from the ego's state (its front at x = 0,
-    t = 0) among ``traffic``, which keeps its speed and lane: the backward recursion."""
+    """The optimal actions over ``steps`` decisions (default: the whole episode,
+    ``cfg.horizon_steps``) from the ego's state (its front at x = 0, t = 0) among ``traffic``,
+    which keeps its speed and lane: the backward recursion. The reward is the episode's, its
+    crash penalty too, however few steps are left."""
     cfg = cfg or DrivingConfig()
     if cfg.step_s != 1.0:
         raise ValueError("the lattice DP assumes 1 s decisions")
-    lat = _lattice(ego_speed_mps, cfg)
+    steps = cfg.horizon_steps if steps is None else steps
+    if steps < 1:
+        raise ValueError(f"a plan needs at least one step, got {steps}")
+    lat = _lattice(ego_speed_mps, cfg, steps)
     speeds = ego_speed_mps + lat.k_min + np.arange(lat.n_speeds)
     k0 = -lat.k_min
-    p_lo, p_hi = _position_bounds(speeds, k0, lat, cfg.horizon_steps)
+    p_lo, p_hi = _position_bounds(speeds, k0, lat, steps)
     value, actions, table = _solve(
         np.asarray(traffic.lanes, dtype=np.int64),
         np.asarray(traffic.speeds_mps, dtype=np.float64),
@@ -137,7 +147,7 @@ def plan(
         n_lanes,
         int(ego_lane),
         k0,
-        cfg.horizon_steps,
+        steps,
         cfg.vehicle_length_m,
         cfg.delta0_m,
         float(cfg.grid.ahead_m),
@@ -325,6 +335,17 @@ def _solve(
     return total, actions, policy
 
 
+def in_threads(fn: Callable[[T], R], items: Sequence[T], workers: int) -> list[R]:
+    """``fn`` of every item, in ``workers`` threads: the compiled recursion releases the GIL."""
+    with ThreadPoolExecutor(workers) as pool:
+        return list(pool.map(fn, items))
+
+
+def default_workers() -> int:
+    """Threads a planner uses: two (the machines this runs on), or fewer CPUs."""
+    return min(2, os.cpu_count() or 1)
+
+
 class DPPolicy:
     """Replays the DP optimum of each scenario: it knows the traffic's future, the learner does not.
 
@@ -341,7 +362,7 @@ class DPPolicy:
         traffic: TrafficConfig | None = None,
         cfg: DrivingConfig | None = None,
     ):
-        self.workers = workers or min(2, os.cpu_count() or 1)
+        self.workers = workers or default_workers()
         self.traffic = traffic or TrafficConfig()
         self.cfg = cfg or DrivingConfig()
         self.plans = np.zeros((0, self.cfg.horizon_steps), dtype=np.int64)
@@ -356,8 +377,7 @@ class DPPolicy:
             self.values, self.t = np.zeros(n), np.zeros(n, dtype=np.int64)
         idx = np.nonzero(slots)[0]
         scenarios = [info["scenario"][i] for i in idx]
-        with ThreadPoolExecutor(self.workers) as pool:
-            sols = list(pool.map(lambda sc: solve(sc, self.traffic, self.cfg), scenarios))
+        sols = in_threads(lambda sc: solve(sc, self.traffic, self.cfg), scenarios, self.workers)
         for i, sol in zip(idx, sols, strict=True):
             self.plans[i], self.values[i], self.t[i] = sol.actions, sol.value, 0
 

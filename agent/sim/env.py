@@ -18,7 +18,7 @@ from gymnasium.vector import AutoresetMode
 from agent.contract import Action, DrivingConfig
 from agent.contract.actions import SUPERVISOR_ACTION_NAMES
 from agent.contract.render import Window, render_grid, require_display
-from agent.contract.sensing import in_window
+from agent.contract.sensing import SensedScene, in_window
 from agent.contract.spaces import observation_space
 from agent.contract.streams import Stream
 from agent.sim.freeway import FreewayBatch
@@ -136,16 +136,20 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
         self._tracks = {}
         info: dict[str, Any] = {}
         self._load(np.arange(self.num_envs), info)
-        obs = self.batch.observe()
         info["action_mask"] = self.batch.action_masks()
         info["road"] = self.road()
-        info["scene"] = self.batch.scene().as_info()
-        return obs, info
+        return self.batch.observe(), info
 
     def road(self) -> dict[str, np.ndarray]:
         """``info["road"]``: the sensor's error bound, for a supervisor (rl-shield); our road
         has no limit and its traffic keeps its speed (:class:`agent.contract.road.RoadContext`)."""
         return {"position_error": np.full(self.num_envs, self.batch.traffic.noise)}
+
+    def scene(self) -> SensedScene:
+        """The list sensor now (:class:`~agent.contract.sensing.SensedScene`): the vehicles of
+        the last grids' window in every lane, where those grids showed them; for a planner over
+        them (``mpc``). Built when asked, not every step."""
+        return self.batch.scene()
 
     def action_masks(self) -> np.ndarray:
         """(N, 7) feasible actions now (the contract's rule), for maskable learners."""
@@ -185,7 +189,6 @@ class FreewayVectorEnv(gym.vector.VectorEnv):
             obs[slots] = self.batch.observe(slots=slots)  # a fresh array every step
         info["action_mask"] = self.batch.action_masks()
         info["road"] = self.road()
-        info["scene"] = self.batch.scene().as_info()
         return obs, res.reward, res.terminated, res.truncated, info
 
     def _episode_info(self, done: np.ndarray) -> dict[str, np.ndarray]:

@@ -91,6 +91,7 @@ class FreewayBatch:
             self.noise_rngs[i] = None if noise_rngs is None else noise_rngs[k]
         self.ego_x[idx] = 0.0
         self.t[idx] = 0.0
+        self.shown_front[idx] = np.nan  # until their first grid (observe)
         self.change_t[idx] = -np.inf
         mask = np.zeros(self.n, dtype=bool)
         mask[idx] = True
@@ -151,19 +152,24 @@ class FreewayBatch:
         )
         return grids.reshape(len(ego_x), -1)
 
+    def steps_left(self) -> np.ndarray:
+        """(N,) decisions left in each scene's episode."""
+        return self.cfg.horizon_steps - np.rint(self.t / self.cfg.step_s).astype(np.int64)
+
     def scene(self) -> SensedScene:
         """The list sensor now (:class:`~agent.contract.sensing.SensedScene`): the vehicles the
         last grids' window holds in every lane, where those grids showed them."""
         cfg = self.cfg
+        if np.isnan(self.shown_front).any():
+            raise RuntimeError("scene() of a scenario no grid has shown yet: observe() first")
         _, exists = self.positions()
         rel = self.shown_front - self.ego_x[:, None]
         sensed = exists & in_window(rel, self.veh_length, cfg.grid.ahead_m, cfg.grid.behind_m)
-        steps = cfg.horizon_steps - np.rint(self.t / cfg.step_s).astype(np.int64)
         return SensedScene(
             ego_lane=self.ego_lane.copy(),
             ego_speed_mps=self.ego_v.copy(),
             n_lanes=np.full(self.n, self.traffic.n_lanes),
-            steps_left=steps,
+            steps_left=self.steps_left(),
             lane=self.veh_lane.copy(),
             front_m=rel,
             speed_mps=self.veh_speed.copy(),
@@ -230,7 +236,7 @@ class FreewayBatch:
         gap = np.abs(rel) - cfg.vehicle_length_m
         sensed = in_window(rel, cfg.vehicle_length_m, cfg.grid.ahead_m, cfg.grid.behind_m)
         valid = exists & sensed & (self.veh_lane == self.ego_lane[:, None])
-        steps_left = cfg.horizon_steps - np.rint(self.t / dt)
+        steps_left = self.steps_left()
         terms = step_reward(
             end_gap_m=gap,
             end_gap_valid=valid,

@@ -6,39 +6,50 @@ SensedScene`: the grid's window, in every lane of the road), as if they kept the
 lane (our simulator's traffic does) and nothing else existed or would enter, and takes the
 plan's first action. It is causal where the DP is not: the DP knows every vehicle that will
 enter, the MPC none it has not sensed. Between the two it measures what the traffic's future
-is worth, and beside the learner what a planner with the same window reaches (docs/results.md).
+is worth, and beside the learner what a planner with the grid's window, in every lane, reaches
+(docs/results.md).
 """
-
-import os
-from concurrent.futures import ThreadPoolExecutor
-from dataclasses import replace
 
 import numpy as np
 
-from agent.contract import DrivingConfig
+from agent.contract import Action, DrivingConfig
 from agent.contract.policies import PolicyName
 from agent.contract.sensing import SensedScene
-from agent.sim.dp import Traffic, plan
+from agent.sim.dp import Traffic, default_workers, in_threads, plan
 
 
 class MPCPolicy:
-    """Plans every slot's next action from its sensed scene, in threads (the compiled
-    recursion releases the GIL). The rollout hands :meth:`act` the env's scene."""
+    """Plans every live slot's next action from its sensed scene, in threads. The rollout hands
+    :meth:`act` the env's scene, and :meth:`start` the slots that begin an episode."""
 
     name = PolicyName.MPC
     #: The rollout hands :meth:`act` the env's :class:`SensedScene`.
     reads_scene = True
 
     def __init__(self, workers: int | None = None, cfg: DrivingConfig | None = None):
-        self.workers = workers or min(2, os.cpu_count() or 1)
+        self.workers = workers or default_workers()
         self.cfg = cfg or DrivingConfig()
+        #: Per slot: it holds an episode somebody asked for (a slot past the last one idles).
+        self.live = np.zeros(0, dtype=bool)
+
+    def start(self, slots: np.ndarray, info: dict) -> None:
+        """Episodes begin in ``slots``; a slot the env restarted beyond them idles (keeps)."""
+        slots = np.asarray(slots, dtype=bool)
+        if len(self.live) != len(slots):
+            self.live = np.zeros(len(slots), dtype=bool)
+        restarted = np.asarray(info.get("_episode_index", slots), dtype=bool)
+        self.live[restarted] = False
+        self.live[slots] = True
 
     def act(self, grids: np.ndarray, scene: SensedScene) -> np.ndarray:
-        """The first action of each slot's plan (the grids are not read: the scene holds
-        more)."""
-        with ThreadPoolExecutor(self.workers) as pool:
-            actions = list(pool.map(lambda i: self.first_action(scene, i), range(len(grids))))
-        return np.array(actions, dtype=np.int64)
+        """The first action of each live slot's plan, keep elsewhere (the grids are not read:
+        the scene holds more). Without :meth:`start` every slot is live."""
+        n = len(grids)
+        live = self.live if len(self.live) == n else np.ones(n, dtype=bool)
+        actions = np.full(n, int(Action.KEEP), dtype=np.int64)
+        slots = np.flatnonzero(live)
+        actions[slots] = in_threads(lambda i: self.first_action(scene, i), slots, self.workers)
+        return actions
 
     def first_action(self, scene: SensedScene, i: int) -> int:
         """The first action of the plan over the rest of scene ``i``'s episode."""
@@ -49,16 +60,12 @@ class MPCPolicy:
             front_m=scene.front_m[i][known],
             since_s=np.zeros(int(known.sum())),
         )
-        # a slot past its last episode still asks: plan a step
-        steps = max(int(scene.steps_left[i]), 1)
-        cfg = (
-            self.cfg if steps == self.cfg.horizon_steps else replace(self.cfg, horizon_steps=steps)
-        )
         solution = plan(
             traffic,
             int(scene.ego_lane[i]),
             float(scene.ego_speed_mps[i]),
             int(scene.n_lanes[i]),
-            cfg,
+            self.cfg,
+            steps=int(scene.steps_left[i]),
         )
         return int(solution.actions[0])

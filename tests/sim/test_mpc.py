@@ -1,16 +1,19 @@
 """The MPC: the DP's recursion over what is sensed now; the list sensor it reads."""
 
+import gymnasium as gym
 import numpy as np
 import pytest
 
-from agent.contract import DrivingConfig
-from agent.contract.sensing import SensedScene
+from agent.contract import Action, DrivingConfig
+from agent.contract.grid import build_grids
 from agent.contract.streams import Stream
 from agent.evaluation.conditions import FreewayCondition
 from agent.evaluation.evaluate import run_condition
+from agent.evaluation.rollout import rollout
 from agent.policy.registry import make_policy
 from agent.policy.shield import sensed_vehicles
 from agent.sim.dp import solve
+from agent.sim.env import FreewayEnv, FreewayVectorEnv
 from agent.sim.freeway import FreewayBatch
 from agent.sim.mpc import MPCPolicy
 from agent.sim.scenario import Scenario, TrafficConfig, n_manual
@@ -32,14 +35,19 @@ def _scenario(
     )
 
 
-def _scene_run(scenario: Scenario, traffic: TrafficConfig, cfg: DrivingConfig) -> float:
-    """The MPC's return on one scenario, stepped by hand."""
+def _scene_run(
+    scenario: Scenario, traffic: TrafficConfig, cfg: DrivingConfig, sensed: int
+) -> float:
+    """The MPC's return on one scenario, stepped by hand, ``sensed`` vehicles in its window
+    throughout."""
     batch = FreewayBatch(1, traffic, cfg)
     batch.load([0], [scenario])
     mpc, total = MPCPolicy(workers=1, cfg=cfg), 0.0
     grids = batch.observe()
     for _ in range(cfg.horizon_steps):
-        res = batch.step(mpc.act(grids, batch.scene()))
+        scene = batch.scene()
+        assert scene.sensed.sum() == sensed  # none has left the window
+        res = batch.step(mpc.act(grids, scene))
         grids, total = res.obs, total + float(res.reward[0])
         if res.terminated[0] or res.truncated[0]:
             break
@@ -52,13 +60,14 @@ def test_where_everything_is_sensed_the_mpc_drives_as_the_dp():
     cfg = DrivingConfig(horizon_steps=8)
     traffic = TrafficConfig(entry_interval_s=1.0)
     rng = np.random.default_rng(5)
-    for _ in range(4):
+    for ego_lane in (0, 1, 2, 0):  # from an edge lane the lane two over matters
         lanes = rng.integers(0, 3, 6)
         speeds = rng.uniform(12.0, 17.0, 6)
-        ahead_m = rng.uniform(8.0, 40.0, 6)  # fronts ahead of the ego's at its entry
-        scenario = _scenario(1, 16.0, lanes, speeds, ahead_m, traffic, cfg)
+        ahead_m = rng.uniform(15.0, 40.0, 6)  # fronts ahead of the ego's at its entry
+        scenario = _scenario(ego_lane, 16.0, lanes, speeds, ahead_m, traffic, cfg)
         dp = solve(scenario, traffic, cfg).value
-        assert _scene_run(scenario, traffic, cfg) == pytest.approx(dp, abs=1e-6)
+        assert dp > -100.0  # no crash the optimum could not avoid
+        assert _scene_run(scenario, traffic, cfg, 6) == pytest.approx(dp, abs=1e-6)
 
 
 def test_the_list_sensor_shows_the_lane_two_over_where_the_grid_shows_it():
@@ -91,19 +100,40 @@ def test_the_mpc_runs_through_the_rollout_without_a_collision():
     assert all(r.to_json()["desired_speed_pct"] > 50 for r in records)
 
 
-def test_the_vector_env_gives_its_scene_every_step_and_an_env_without_one_is_named():
-    import gymnasium as gym
+def test_the_vector_env_scene_rebuilds_its_grids_exactly_through_noise_and_autoresets():
+    """At every step, autoresets included, the scene's vehicles painted by the contract's grid
+    builder are exactly the grids the env showed (the same sensor error), and its clock counts
+    down from the horizon."""
+    cfg = DrivingConfig()
+    env = FreewayVectorEnv(num_envs=4, entry_interval_s=1.0, noise=0.1)
+    obs, _ = env.reset(seed=3)
+    age = np.zeros(4, dtype=int)
+    resets = 0
+    for _ in range(70):
+        scene = env.scene()
+        rebuilt = build_grids(
+            ego_lane=scene.ego_lane,
+            ego_front_m=np.zeros(4),
+            ego_speed_mps=scene.ego_speed_mps,
+            ego_length_m=cfg.vehicle_length_m,
+            veh_lane=scene.lane,
+            veh_front_m=scene.front_m,
+            veh_length_m=scene.length_m,
+            veh_speed_mps=scene.speed_mps,
+            veh_valid=scene.sensed,
+            n_lanes=3,
+            spec=cfg.grid,
+        ).reshape(4, -1)
+        assert np.array_equal(rebuilt, obs)
+        assert np.array_equal(scene.steps_left, cfg.horizon_steps - age)
+        obs, _, terminated, truncated, _ = env.step(np.full(4, int(Action.KEEP)))
+        done = terminated | truncated
+        age = np.where(done, 0, age + 1)
+        resets += int(done.sum())
+    assert resets >= 4  # every slot restarted at least once (60 s episodes)
 
-    import agent  # noqa: F401  (registers the envs)
 
-    env = gym.make_vec("freeway/Freeway-v0", num_envs=3, entry_interval_s=1.0)
-    _, info = env.reset(seed=0)
-    for _ in range(3):
-        _, _, _, _, info = env.step(np.full(3, 6))
-        scene = SensedScene.from_info(info)
-        assert scene.sensed.shape == scene.front_m.shape and scene.sensed.shape[0] == 3
-        assert ((scene.steps_left >= 1) & (scene.steps_left <= 60)).all()
-        inside = scene.front_m[scene.sensed]
-        assert ((inside > -75.0) & (inside < 105.0)).all()
-    with pytest.raises(ValueError, match=r"no info\['scene'\]"):
-        SensedScene.from_info({"road": {}})
+def test_a_policy_that_plans_over_a_scene_is_refused_an_env_without_one():
+    env = gym.vector.SyncVectorEnv([lambda: FreewayEnv(entry_interval_s=4.0)])
+    with pytest.raises(ValueError, match="mpc plans over a sensed scene, which this env lacks"):
+        rollout(env, MPCPolicy(workers=1), 1, 0)
