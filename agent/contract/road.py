@@ -9,6 +9,7 @@ of :mod:`agent.contract.wire`.
 """
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -71,7 +72,7 @@ class RoadContext:
             if getattr(self, name) is None:
                 object.__setattr__(self, name, np.full(n, default))
 
-    @property
+    @cached_property  # read per scene by the supervisor: once per context, not once per scene
     def others_keep_speed(self) -> np.ndarray:
         """(N,) bool: the others keep their speed (our simulator's traffic), which the
         supervisor may then predict exactly; else they may brake (``others_decel_mps2``)."""

@@ -153,8 +153,7 @@ class ShieldedPolicy:
         ctx = context or RoadContext.open_road(n)
         self._grow(n)
         speeds = ego_speed(grids, self.driving)
-        keep = ctx.others_keep_speed
-        vehicles = [self._vehicles(i, grids[i], float(speeds[i]), ctx, keep[i]) for i in range(n)]
+        vehicles = [self._vehicles(i, grids[i], float(speeds[i]), ctx) for i in range(n)]
         ctx = self.lane_changes.context(ctx, n)
         decision = decide(self.base, grids, ctx, self.cfg, self.driving, vehicles)
         self.last_decision = decision
@@ -164,14 +163,12 @@ class ShieldedPolicy:
         self.counts.add(decision.actions, decision.proposed, decision.emergency)
         return decision.actions
 
-    def _vehicles(
-        self, slot: int, grid: np.ndarray, now: float, ctx: RoadContext, keep_speed: bool
-    ) -> np.ndarray:
+    def _vehicles(self, slot: int, grid: np.ndarray, now: float, ctx: RoadContext) -> np.ndarray:
         """The slot's sensed vehicles, and, where the others keep their speed, the ghosts of
         those its last grid showed and this one hides (:mod:`agent.policy.tracking`)."""
         sensed = sensed_vehicles(grid, self.driving, float(ctx.position_error[slot]))
         memory = self._memory[slot]
-        if memory is None or not keep_speed:
+        if memory is None or not ctx.others_keep_speed[slot]:
             return sensed
         before, action, speed_before = memory
         predicted = carry_forward(before, action, speed_before, now, self.driving.step_s)
@@ -542,7 +539,6 @@ def safety(
     n = len(g)
     depth = np.zeros((n, _OPTIONS), dtype=np.int64)
     front = front_tile(driving)
-    keep = ctx.others_keep_speed
     for i in range(n):
         if vehicles is None:
             seen = sensed_vehicles(g[i], driving, ctx.position_error[i])
@@ -552,7 +548,7 @@ def safety(
             seen,
             lane_extent(g[i], driving),
             float(g[i, 1, front - 1]),
-            _others(ctx, i, bool(keep[i])),
+            _others(ctx, i),
             horizon_s=cfg.horizon_s,
             reaction_s=cfg.reaction_s,
             tile_slack_m=cfg.tile_slack_m,
@@ -566,11 +562,10 @@ def safety(
     return depth >= cfg.horizon_s, depth
 
 
-def _others(ctx: RoadContext, i: int, keep_speed: bool) -> np.ndarray:
+def _others(ctx: RoadContext, i: int) -> np.ndarray:
     """The model of the others of scene ``i`` as the search takes it: (braking at all, a
-    follower's braking, a leader's braking, a follower's acceleration before it brakes);
-    ``keep_speed``: the scene's :attr:`RoadContext.others_keep_speed`."""
-    if keep_speed:  # our simulator
+    follower's braking, a leader's braking, a follower's acceleration before it brakes)."""
+    if ctx.others_keep_speed[i]:  # our simulator
         return np.array([0.0, 1.0, 1.0, 0.0])
     decel = float(ctx.others_decel_mps2[i])
     leader = float(ctx.leaders_decel_mps2[i])

@@ -336,7 +336,10 @@ def _solve(
 
 
 def in_threads(fn: Callable[[T], R], items: Sequence[T], workers: int) -> list[R]:
-    """``fn`` of every item, in ``workers`` threads: the compiled recursion releases the GIL."""
+    """``fn`` of every item, in ``workers`` threads: the compiled recursion releases the GIL
+    (no pool for no item: a rollout tells a planner of slots that start nothing, too)."""
+    if len(items) == 0:
+        return []
     with ThreadPoolExecutor(workers) as pool:
         return list(pool.map(fn, items))
 
