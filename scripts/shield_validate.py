@@ -11,6 +11,7 @@ docs/shield.md quotes its output.
     .venv/bin/python scripts/shield_validate.py --vary purpose_s=5,8 --vary headway_s=0,2
     .venv/bin/python scripts/shield_validate.py --sumo --episodes 50
     .venv/bin/python scripts/shield_validate.py --baselines dp,mpc --intervals 8,4,2
+    .venv/bin/python scripts/shield_validate.py --vary plan_ahead=0,1 --noise 0.05,0.1,0.15
 """
 
 import argparse
@@ -49,23 +50,28 @@ def line(name: str, records: list) -> str:
 
 
 def freeway(
-    settings: list[dict[str, float]], intervals: list[float], episodes: int, baselines: list[str]
+    settings: list[dict[str, float]],
+    intervals: list[float],
+    episodes: int,
+    baselines: list[str],
+    noises: list[float],
 ) -> None:
     base = make_policy("rl")
     beside = [base if name == "rl" else make_policy(name) for name in baselines]
-    for interval in intervals:
-        cond = FreewayCondition(interval)
+    for interval, noise in itertools.product(intervals, noises):
+        cond = FreewayCondition(interval, noise)
+        where = f"1 veh./{interval:g} s" + (f", noise {noise:g}" if noise else "")
         for baseline in beside:
             records = run_condition(
                 baseline, cond, episodes, VALIDATION_SEED, stream=Stream.VALIDATE
             )
-            name = f"freeway 1 veh./{interval:g} s  {baseline.name}"
+            name = f"freeway {where}  {baseline.name}"
             print(line(name, [r.to_json() for r in records]), flush=True)
         for setting in settings:
             shield = ShieldedPolicy(base, ShieldConfig(**setting))
             records = run_condition(shield, cond, episodes, VALIDATION_SEED, stream=Stream.VALIDATE)
             named = " ".join(f"{k} {v:g}" for k, v in setting.items()) or "defaults"
-            name = f"freeway 1 veh./{interval:g} s  rl-shield {named}"
+            name = f"freeway {where}  rl-shield {named}"
             print(line(name, [r.to_json() for r in records]), flush=True)
 
 
@@ -111,6 +117,9 @@ def main() -> None:
         "the defaults only",
     )
     p.add_argument("--intervals", default="1,2,4,8", help="seconds between entries")
+    p.add_argument(
+        "--noise", default="0", help="sensor errors, fractions of distance (Table 2: 0.05,0.1,0.15)"
+    )
     p.add_argument("--episodes", type=int, default=200)
     p.add_argument(
         "--baselines",
@@ -129,6 +138,7 @@ def main() -> None:
             [float(i) for i in args.intervals.split(",")],
             args.episodes,
             [name for name in args.baselines.split(",") if name],
+            [float(e) for e in args.noise.split(",")],
         )
 
 

@@ -97,14 +97,14 @@ def _act(
     policy: Policy, obs: np.ndarray, road: RoadContext | None, env: gym.vector.VectorEnv
 ) -> np.ndarray:
     """The policy's actions; one that reads the road beyond the grid (``rl-shield``) gets the
-    env's :class:`RoadContext`, one that plans over the sensed traffic (``mpc``) the env's
-    :class:`SensedScene` now (our simulator's vector env alone has one)."""
+    env's :class:`RoadContext`, one that reads the sensed traffic (``mpc``, ``rl-shield`` with
+    ``clear_s``) the env's :class:`SensedScene` now, or None where the env has none (our
+    simulator's vector env alone has one)."""
+    kwargs = {}
     if _reads(policy, "scene"):
         scene = getattr(env.unwrapped, "scene", None)
-        if scene is None:
-            raise ValueError(f"{policy.name} plans over a sensed scene, which this env lacks")
-        return policy.act(obs, scene())
-    return policy.act(obs) if road is None else policy.act(obs, road)
+        kwargs["scene"] = None if scene is None else scene()
+    return policy.act(obs, **kwargs) if road is None else policy.act(obs, road, **kwargs)
 
 
 def _started(index: np.ndarray, info: dict, policy: Policy, last: int) -> None:

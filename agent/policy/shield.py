@@ -32,6 +32,7 @@ from agent.contract.actions import (
 from agent.contract.feasible import SPEED_SLACK_MPS, ego_speed, feasible_actions, front_tile
 from agent.contract.policies import PolicyName
 from agent.contract.road import RoadContext
+from agent.contract.sensing import SensedScene
 from agent.policy.policies import Decision, QPolicy, masked_argmax
 from agent.policy.tracking import carry_forward, track
 
@@ -78,6 +79,12 @@ class ShieldConfig:
     #: middle one has a purpose (two ways out of it, not one) while a squeeze can form in the
     #: ego's lane, at whatever time (a faster car behind it than ahead of it).
     middle_way_out: bool = True
+    #: Plan the lane ahead to the episode's end: where the others keep their speed and the list
+    #: sensor is read (:class:`SensedScene`, our simulator), an action is safe only if some
+    #: continuation of high-level actions after it stays clear of every vehicle the list
+    #: shows, in every lane of the road, until the episode ends
+    #: (:func:`agent.sim.dp.clear_actions`), wherever some action has one.
+    plan_ahead: bool = True
 
     def __post_init__(self) -> None:
         if not 1 <= self.horizon_s <= 120:  # the search's table holds depths as int8
@@ -125,7 +132,8 @@ class ShieldedPolicy:
     adds them to each episode's record (:meth:`finish`)."""
 
     name = PolicyName.RL_SHIELD
-    #: The rollout hands :meth:`act` the env's :class:`RoadContext`.
+    #: The rollout hands :meth:`act` the env's :class:`RoadContext`, and its
+    #: :class:`SensedScene` where the env has one (our simulator's) for ``plan_ahead``.
     reads_road = True
 
     def __init__(
@@ -145,7 +153,16 @@ class ShieldedPolicy:
     def provenance(self) -> dict[str, str]:
         return self.base.provenance()
 
-    def act(self, grids: np.ndarray, context: RoadContext | None = None) -> np.ndarray:
+    @property
+    def reads_scene(self) -> bool:
+        return bool(self.cfg.plan_ahead)
+
+    def act(
+        self,
+        grids: np.ndarray,
+        context: RoadContext | None = None,
+        scene: SensedScene | None = None,
+    ) -> np.ndarray:
         """The supervisor's actions for the grids of the env's slots, one step after another:
         it remembers each slot's vehicles to keep track of those the next grid hides."""
         grids = np.asarray(grids, dtype=np.float32).reshape(len(grids), -1)
@@ -155,7 +172,7 @@ class ShieldedPolicy:
         speeds = ego_speed(grids, self.driving)
         vehicles = [self._vehicles(i, grids[i], float(speeds[i]), ctx) for i in range(n)]
         ctx = self.lane_changes.context(ctx, n)
-        decision = decide(self.base, grids, ctx, self.cfg, self.driving, vehicles)
+        decision = decide(self.base, grids, ctx, self.cfg, self.driving, vehicles, scene)
         self.last_decision = decision
         self.lane_changes.add(decision.actions)
         for i in range(n):
@@ -205,6 +222,7 @@ def decide(
     cfg: ShieldConfig | None = None,
     driving: DrivingConfig = _DEFAULT,
     vehicles: list[np.ndarray] | None = None,
+    scene: SensedScene | None = None,
 ) -> Decision:
     """THE decision of a served or in-process model: one forward pass of ``policy``, its best
     feasible action (``rl``), or with ``road`` the supervisor's choice over it (``rl-shield``).
@@ -216,7 +234,7 @@ def decide(
     network = policy.decide(grids)
     if road is None:
         return network
-    return supervise(grids, network.q_values, road, cfg, driving, vehicles, network.feasible)
+    return supervise(grids, network.q_values, road, cfg, driving, vehicles, network.feasible, scene)
 
 
 def supervise(
@@ -227,6 +245,7 @@ def supervise(
     driving: DrivingConfig = _DEFAULT,
     vehicles: list[np.ndarray] | None = None,
     by_grid: np.ndarray | None = None,
+    scene: SensedScene | None = None,
 ) -> Decision:
     """The supervisor on its own: grids (N, 525) and their Q-values (N, 7) in reward units;
     ``vehicles``: each grid's vehicles, if not the ones it shows (a tracker's); ``by_grid``:
@@ -256,9 +275,11 @@ def supervise(
     strict, _ = safety(grids, ctx, cfg, driving, cfg.plan_margin_m, vehicles)
     relaxed, depth = safety(grids, ctx, cfg, driving, 0.0, vehicles)
     permitted = feasible & _lawful(grids, ctx, driving)
-    allowed = permitted & strict[:, :EMERGENCY_BRAKE]
+    tiers = [permitted & strict[:, :EMERGENCY_BRAKE], permitted & relaxed[:, :EMERGENCY_BRAKE]]
+    allowed = tiers[0].copy()
     loose = ~allowed.any(axis=1)
-    allowed[loose] = permitted[loose] & relaxed[loose, :EMERGENCY_BRAKE]
+    allowed[loose] = tiers[1][loose]
+    allowed = _clear_ahead(allowed, tiers, permitted, scene, ctx, cfg, driving)
     emergency = ~allowed.any(axis=1)
     hopeful = np.zeros_like(depth)
     blameless = np.zeros_like(depth)
@@ -351,6 +372,45 @@ class LaneChangeMemory:
         if len(self._state) < n:
             more = np.tile([0, self.LONG_AGO], (n - len(self._state), 1))
             self._state = np.vstack([self._state, more])
+
+
+def _clear_ahead(
+    allowed: np.ndarray,
+    tiers: list[np.ndarray],
+    permitted: np.ndarray,
+    scene: SensedScene | None,
+    ctx: RoadContext,
+    cfg: ShieldConfig,
+    driving: DrivingConfig,
+) -> np.ndarray:
+    """(N, 7): the plan of the lane ahead over the search's choice (``plan_ahead``). Where the
+    others keep their speed and a scene is read: the actions after which some continuation
+    stays clear, until the episode ends, of every vehicle of the scene wherever the sensor's
+    error bound lets it be. Of the search's ``tiers`` (safe with the plan margin, then
+    without), the first that has such actions; where none has, the ``permitted`` ones (the
+    search sees three lanes for ``horizon_s``, the plan every lane to the end). The search's
+    ``allowed`` where no action is clear, elsewhere, and without a scene or the setting."""
+    out = allowed.copy()
+    if scene is None or not cfg.plan_ahead:
+        return out
+    from agent.sim.dp import Traffic, clear_actions  # numba: loaded at the first decision
+
+    for i in np.flatnonzero(ctx.others_keep_speed):
+        known = scene.sensed[i]
+        traffic = Traffic(
+            scene.lane[i][known],
+            scene.speed_mps[i][known],
+            scene.front_m[i][known],
+            np.zeros(int(known.sum())),
+        )
+        ego = (int(scene.ego_lane[i]), float(scene.ego_speed_mps[i]), int(scene.n_lanes[i]))
+        steps = max(1, int(scene.steps_left[i]))
+        clear = clear_actions(traffic, *ego, steps, driving, float(ctx.position_error[i]))
+        for tier in [*tiers, permitted]:  # a millisecond or less each: no threads
+            if (tier[i] & clear).any():
+                out[i] = tier[i] & clear
+                break
+    return out
 
 
 def _fallback(

@@ -241,6 +241,25 @@ def _collision_table(t, lanes, vspeed, t0, x0, n_lanes, speeds, base, phase, n_p
 
 
 @numba.njit(cache=True, nogil=True)
+def _successor(lane, k, p, act, coll, acc_of, dl_of, n_lanes, n_speeds, n_pos, shift, k0):
+    """Where action ``act`` takes the ego from lattice state (lane, k, p) in a step, and how
+    many obstacles it meets on the way (in the lane it leaves too); lane -1: infeasible (the
+    simulator turns it into keep, so the recursion never chooses it) or off the lattice."""
+    a = acc_of[act]
+    nl = lane + dl_of[act]
+    nk = k + a
+    if nl < 0 or nl >= n_lanes or nk < 0 or nk >= n_speeds:
+        return -1, 0, 0, 0
+    np_ = p + shift + 2 * (k - k0) + a
+    if np_ >= n_pos:
+        return -1, 0, 0, 0
+    hits = coll[lane, k, a + 2, p]
+    if nl != lane:
+        hits += coll[nl, k, 2, p]
+    return nl, nk, np_, hits
+
+
+@numba.njit(cache=True, nogil=True)
 def _solve(
     lanes,
     vspeed,
@@ -291,18 +310,23 @@ def _solve(
                     best = -np.inf
                     best_a = keep
                     for act in range(n_act):
-                        a = acc_of[act]
-                        nl = lane + dl_of[act]
-                        nk = k + a
-                        if nl < 0 or nl >= n_lanes or nk < 0 or nk >= n_speeds:
-                            continue  # infeasible: the simulator turns it into keep
-                        np_ = p + shift + 2 * (k - k0) + a
-                        if np_ >= n_pos:
+                        nl, nk, np_, hits = _successor(
+                            lane,
+                            k,
+                            p,
+                            act,
+                            coll,
+                            acc_of,
+                            dl_of,
+                            n_lanes,
+                            n_speeds,
+                            n_pos,
+                            shift,
+                            k0,
+                        )
+                        if nl < 0:
                             continue
-                        ia = a + 2
-                        hits = coll[lane, k, ia, p]
-                        if nl != lane:
-                            hits += coll[nl, k, 2, p]
+                        a = acc_of[act]
                         v1 = speeds[nk]
                         r = (
                             -w[0] * danger[nl, np_]
@@ -333,6 +357,164 @@ def _solve(
         k = k + a
         lane = lane + dl_of[act]
     return total, actions, policy
+
+
+def clear_actions(
+    traffic: Traffic,
+    ego_lane: int,
+    ego_speed_mps: float,
+    n_lanes: int,
+    steps: int,
+    cfg: DrivingConfig | None = None,
+    error: float = 0.0,
+) -> np.ndarray:
+    """(7,) for each first action: whether some continuation of high-level actions stays clear
+    of every vehicle of ``traffic`` (which keeps its speed and lane) for ``steps`` decisions,
+    the contract's collision test at every step, wherever each vehicle may be: a sensor of
+    error bound ``error`` shows a front at distance d at d (1 + e), |e| <= error, so a shown
+    front f lies in f / (1 +- error). The lattice of
+    :func:`plan`, searched depth first for one clear path (keep first: on an open road the
+    first path tried is clear) rather than swept whole: the supervisor asks it every second.
+    An infeasible action is never clear."""
+    cfg = cfg or DrivingConfig()
+    if cfg.step_s != 1.0:
+        raise ValueError("the lattice recursion assumes 1 s decisions")
+    if steps < 1:
+        raise ValueError(f"a continuation needs at least one step, got {steps}")
+    if not 0.0 <= error < 1.0:
+        raise ValueError(f"a sensor's error bound is a fraction in [0, 1), got {error}")
+    lat = _lattice(ego_speed_mps, cfg, steps)
+    speeds = ego_speed_mps + lat.k_min + np.arange(lat.n_speeds)
+    shown = np.asarray(traffic.front_m, dtype=np.float64)
+    spans = np.stack([shown / (1.0 + error), shown / (1.0 - error)])
+    return _clear(
+        np.asarray(traffic.lanes, dtype=np.int64),
+        np.asarray(traffic.speeds_mps, dtype=np.float64),
+        np.asarray(traffic.since_s, dtype=np.float64),
+        spans.min(axis=0),
+        spans.max(axis=0),
+        speeds,
+        lat.base,
+        lat.phase,
+        lat.n_pos,
+        n_lanes,
+        int(ego_lane),
+        -lat.k_min,
+        steps,
+        cfg.vehicle_length_m + cfg.delta0_m,
+        ACCELERATION_MPS2.astype(np.int64),
+        LANE_DELTA.astype(np.int64),
+    )
+
+
+#: The order the search tries actions in: keep, then the gentle ones, the lane changes last.
+_SEARCH_ORDER = np.array([6, 4, 2, 5, 3, 0, 1], dtype=np.int64)
+
+
+@numba.njit(cache=True, nogil=True)
+def _moves_clear(
+    t, lane, k, p, act, lanes, vspeed, t0, x_lo, x_hi, speeds, phase, reach, acc_of, dl_of
+):
+    """Whether action ``act`` from lattice state (lane, k, p) at decision t meets nothing during
+    the step, in the lane it keeps or in both lanes of a change: the same test, obstacle by
+    obstacle, as :func:`_collision_table` makes for every state at once, each obstacle's front
+    anywhere in [x_lo, x_hi] at its time t0."""
+    a = acc_of[act]
+    nl = lane + dl_of[act]
+    v = speeds[k]
+    for m in range(lanes.shape[0]):
+        if lanes[m] != lane and lanes[m] != nl:
+            continue
+        age = t - t0[m]
+        if age <= -1.0:
+            continue
+        tau_s = -age if age < 0 else 0.0
+        lo = step_range(x_lo[m] + vspeed[m] * age, vspeed[m], v, a, tau_s, 1.0)[0]
+        hi = step_range(x_hi[m] + vspeed[m] * age, vspeed[m], v, a, tau_s, 1.0)[1]
+        p_lo = int(np.ceil(2.0 * (lo - reach - phase[t])))
+        p_hi = int(np.floor(2.0 * (hi + reach - phase[t])))
+        if p_lo <= p <= p_hi:
+            return False
+    return True
+
+
+@numba.njit(cache=True, nogil=True)
+def _clear(
+    lanes,
+    vspeed,
+    t0,
+    x_lo,
+    x_hi,
+    speeds,
+    base,
+    phase,
+    n_pos,
+    n_lanes,
+    lane0,
+    k0,
+    horizon,
+    reach,
+    acc_of,
+    dl_of,
+):
+    n_speeds = speeds.shape[0]
+    n_act = acc_of.shape[0]
+    #: states from which no clear path to the horizon exists (found so, shared by all paths)
+    dead = np.zeros((horizon + 1, n_lanes, n_speeds, n_pos), dtype=np.bool_)
+    # the path being tried: the state at each decision d and how many actions it has tried
+    at = np.empty((horizon + 1, 3), dtype=np.int64)
+    tried = np.zeros(horizon + 1, dtype=np.int64)
+    first = np.zeros(n_act, dtype=np.bool_)
+    for a0 in range(n_act):
+        at[0, 0], at[0, 1], at[0, 2] = lane0, k0, 0
+        d, act = 0, a0
+        while True:
+            if d > 0:
+                if tried[d] == n_act:  # every action from here meets something: dead
+                    dead[d, at[d, 0], at[d, 1], at[d, 2]] = True
+                    d -= 1
+                    if d == 0:
+                        break  # so is the first action's state
+                    continue
+                act = _SEARCH_ORDER[tried[d]]
+                tried[d] += 1
+            lane, k, p = at[d, 0], at[d, 1], at[d, 2]
+            nl = lane + dl_of[act]
+            nk = k + acc_of[act]
+            np_ = p + base[d + 1] - base[d] + 2 * (k - k0) + acc_of[act]
+            clear = (
+                0 <= nl < n_lanes
+                and 0 <= nk < n_speeds
+                and np_ < n_pos
+                and not dead[d + 1, nl, nk, np_]
+                and _moves_clear(
+                    d,
+                    lane,
+                    k,
+                    p,
+                    act,
+                    lanes,
+                    vspeed,
+                    t0,
+                    x_lo,
+                    x_hi,
+                    speeds,
+                    phase,
+                    reach,
+                    acc_of,
+                    dl_of,
+                )
+            )
+            if clear and d + 1 == horizon:
+                first[a0] = True
+                break
+            if clear:
+                d += 1
+                at[d, 0], at[d, 1], at[d, 2] = nl, nk, np_
+                tried[d] = 0
+            elif d == 0:
+                break  # the first action itself meets something
+    return first
 
 
 def in_threads(fn: Callable[[T], R], items: Sequence[T], workers: int) -> list[R]:

@@ -41,9 +41,11 @@ class MPCPolicy:
         self.live[restarted] = False
         self.live[slots] = True
 
-    def act(self, grids: np.ndarray, scene: SensedScene) -> np.ndarray:
+    def act(self, grids: np.ndarray, scene: SensedScene | None = None) -> np.ndarray:
         """The first action of each live slot's plan, keep elsewhere (the grids are not read:
         the scene holds more). Without :meth:`start` every slot is live."""
+        if scene is None:
+            raise ValueError(f"{self.name} plans over a sensed scene, which this env lacks")
         n = len(grids)
         live = self.live if len(self.live) == n else np.ones(n, dtype=bool)
         actions = np.full(n, int(Action.KEEP), dtype=np.int64)

@@ -989,3 +989,24 @@ def test_a_car_at_the_speed_limit_holds_nobody_up():
     q = prefer(LEFT, KEEP)
     assert decide(grid, q, road(limit=14.0))[0] == KEEP
     assert decide(grid, q)[0] == LEFT  # without the limit it is a slow car to pass
+
+
+@pytest.mark.parametrize("episode", [36, 106])
+def test_planning_the_lane_ahead_leaves_a_squeeze_the_search_cannot_see_out_of(episode):
+    """Two validate scenarios at 1 veh./s where the shipped network, under the 8 s search over
+    the grid's three rows alone, is rear-ended in a squeeze; planned to the episode's end over
+    every lane of the list sensor (``plan_ahead``, our simulator's scene), the same network
+    drives them without a collision (docs/shield.md, "Plan the lane ahead")."""
+    from agent.evaluation.rollout import rollout
+    from agent.learn.simulators import VALIDATION_SEED
+    from agent.policy.registry import make_policy
+    from agent.sim.env import FreewayVectorEnv
+
+    base = make_policy("rl")
+    collisions = {}
+    for plan_ahead in (False, True):
+        policy = ShieldedPolicy(base, ShieldConfig(plan_ahead=plan_ahead))
+        env = FreewayVectorEnv(num_envs=1, entry_interval_s=1.0, stream="validate")
+        (end,) = rollout(env, policy, 1, VALIDATION_SEED, episode)
+        collisions[plan_ahead] = end.metrics["collisions"]
+    assert collisions == {False: 1, True: 0}

@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 import torch
 
-from agent.contract import DrivingConfig
+from agent.contract import LANE_DELTA, DrivingConfig
 from agent.evaluation.conditions import FreewayCondition
 from agent.evaluation.evaluate import run_condition
 from agent.policy.model import QNetwork
 from agent.policy.policies import KeepPolicy, QPolicy
-from agent.sim.dp import DPPolicy, solve
+from agent.sim.dp import DPPolicy, Traffic, clear_actions, solve
 from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import TrafficConfig, draw_scenario, episode_rng
 
@@ -44,6 +44,39 @@ def test_dp_equals_exhaustive_search(horizon, interval):
         assert solve(sc, traffic, cfg).value == pytest.approx(
             exhaustive_best(sc, traffic, cfg), abs=1e-9
         )
+
+
+def exhaustive_clear(scenario, traffic, cfg) -> np.ndarray:
+    """(7,) per first action: whether some sequence of feasible actions starting with it
+    meets nothing through the horizon, by stepping all 7^H of them in the simulator."""
+    seqs = np.array(list(itertools.product(range(7), repeat=cfg.horizon_steps)))
+    b = FreewayBatch(len(seqs), traffic, cfg)
+    b.load(range(len(seqs)), [scenario] * len(seqs))
+    ok = np.ones(len(seqs), bool)
+    for k in range(cfg.horizon_steps):
+        res = b.step(seqs[:, k])
+        ok &= ~res.terminated & (res.applied == seqs[:, k])
+    return np.array([ok[seqs[:, 0] == a].any() for a in range(7)])
+
+
+@pytest.mark.parametrize("horizon", [3, 4])
+def test_clear_actions_equal_exhaustive_search(horizon):
+    """The supervisor's plan of the lane ahead (:func:`clear_actions`) against every action
+    sequence the simulator can step, in scenes dense enough that some in-lane actions are
+    doomed and others not."""
+    cfg = DrivingConfig(horizon_steps=horizon)
+    mixed = 0
+    for interval, episode in itertools.product((1.0, 2.0), range(12)):
+        traffic = TrafficConfig(entry_interval_s=interval)
+        sc = draw_scenario(episode_rng(11, episode), traffic, cfg.horizon_steps)
+        ahead = sc.entry_times_s < 0
+        sc.entry_times_s[ahead] = sc.entry_times_s[ahead] / 4
+        known = Traffic(sc.lanes, sc.speeds_mps, np.zeros(len(sc.lanes)), sc.entry_times_s)
+        clear = clear_actions(known, sc.ego_lane, sc.ego_speed_mps, traffic.n_lanes, horizon, cfg)
+        assert np.array_equal(clear, exhaustive_clear(sc, traffic, cfg)), (interval, episode)
+        in_lane = clear[LANE_DELTA == 0]  # always feasible at these speeds
+        mixed += in_lane.any() and not in_lane.all()
+    assert mixed >= 2
 
 
 class RandomPolicy:
@@ -96,3 +129,25 @@ def test_table_labels_states_off_the_optimal_path_optimally(interval):
             assert follow_table(sc, traffic, cfg, first) == pytest.approx(
                 exhaustive_best(sc, traffic, cfg, first), abs=1e-9
             )
+
+
+def test_clear_actions_hold_wherever_the_sensor_error_lets_each_vehicle_be():
+    """With a sensor error bound, an action is clear only if it is clear with every vehicle at
+    either end of its span of true fronts and between (each checked exactly, at error 0), and
+    some action clear without the error is not with it."""
+    cfg = DrivingConfig()
+    traffic = TrafficConfig(entry_interval_s=1.0)
+    error, narrower = 0.15, 0
+    for episode in range(12):
+        sc = draw_scenario(episode_rng(11, episode), traffic, cfg.horizon_steps)
+        entered = sc.entry_times_s < 0  # ahead of the ego at its entry: a front to misjudge
+        front = np.where(entered, -sc.entry_times_s * sc.speeds_mps, 0.0)
+        since = np.where(entered, 0.0, sc.entry_times_s)
+        known = Traffic(sc.lanes, sc.speeds_mps, front, since)
+        ego = (sc.ego_lane, sc.ego_speed_mps, traffic.n_lanes, 20, cfg)
+        wide = clear_actions(known, *ego, error)
+        for scale in (1 / (1 + error), 1.0, 1 / (1 - error)):
+            at = Traffic(sc.lanes, sc.speeds_mps, front * scale, since)
+            assert not (wide & ~clear_actions(at, *ego)).any(), (episode, scale)
+        narrower += int((clear_actions(known, *ego) & ~wide).any())
+    assert narrower >= 1
