@@ -25,6 +25,7 @@ import orjson
 
 from agent.contract import ACTION_NAMES
 from agent.contract.road import RoadContext
+from agent.contract.sensing import SensedScene
 from agent.policy.policies import QPolicy
 from agent.policy.shield import ShieldConfig, decide
 from service.grids import (
@@ -37,7 +38,7 @@ from service.grids import (
     first_bool,
     parse_json,
 )
-from service.shielding import asks_for_road, road_from
+from service.shielding import asks_for_road, road_from, scene_from
 
 HEADER_LENGTH = "inference-header-content-length"
 INPUT = "grid"
@@ -91,6 +92,8 @@ class InferRequest:
     id: str | None
     #: ``parameters.shield``: the supervisor's context (:mod:`service.shielding`); None: off.
     road: RoadContext | None = None
+    #: ``parameters.scene``: the list sensor's scene, for the supervisor's plan of the lane ahead.
+    scene: SensedScene | None = None
 
 
 def parse_request(body: bytes, header_length: str | None, limit: int) -> InferRequest:
@@ -136,7 +139,8 @@ def parse_request(body: bytes, header_length: str | None, limit: int) -> InferRe
         raise ProtocolError("'id' must be a string")
     outputs = _outputs(document.get("outputs"), binary_default, shield)
     road = road_from(parameters, len(grids), "parameters") if shield else None
-    return InferRequest(grids, outputs, request_id, road)
+    scene = scene_from(parameters, len(grids), "parameters") if shield else None
+    return InferRequest(grids, outputs, request_id, road, scene)
 
 
 def _object(value: Any, where: str) -> dict[str, Any]:
@@ -263,11 +267,12 @@ def infer(
     grids: np.ndarray,
     road: RoadContext | None = None,
     shield: ShieldConfig | None = None,
+    scene: SensedScene | None = None,
 ) -> dict[str, np.ndarray]:
     """The outputs of the one decision (:func:`agent.policy.shield.decide`): exactly what the
-    policy chooses in-process, or with ``road`` what its supervisor chooses (rl-shield, without
-    the in-process tracker)."""
-    d = decide(policy, grids, road, shield)
+    policy chooses in-process, or with ``road`` (and ``scene``) what its supervisor chooses
+    (rl-shield, without the in-process tracker)."""
+    d = decide(policy, grids, road, shield, scene=scene)
     outputs = {
         "action": d.actions.astype(np.int64, copy=False),
         "q_values": d.q_values.astype(np.float32, copy=False),

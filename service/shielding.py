@@ -20,6 +20,12 @@ WIRE`, which :class:`agent.policy.remote.ServicePolicy` writes):
   change without an age counts as recent);
 - ``feasible``: the env's 7 feasible actions (in SUMO: lanes that lead along the route), as
   seven 0/1 (v1: ``1111111``; v2: a list of booleans); default: the grid's own rule.
+- ``scene``: the list sensor's scene of the grid (:class:`agent.contract.sensing.SensedScene`,
+  :func:`agent.contract.wire.scene_to_wire`), one JSON object (v1: its text): ``ego_lane``,
+  ``ego_speed_mps``, ``n_lanes``, ``steps_left`` and ``vehicles``, each ``[lane, front_m,
+  speed_mps, length_m]``. Where the others keep their speed, the supervisor plans the lane
+  ahead over it to the episode's end (``plan_ahead``), as in-process in our simulator;
+  without it, it plans over the grid alone. It describes every grid of its request.
 
 The supervisor's settings are the service's (``Settings.shield``). The service keeps no state
 between requests, so it has no tracker: a vehicle our simulator hides under another's paint is
@@ -30,7 +36,16 @@ from collections.abc import Mapping
 from typing import Any
 
 from agent.contract.road import RoadContext
-from agent.contract.wire import FEASIBLE, WIRE, WIRE_FIELDS, WireError, from_wire
+from agent.contract.sensing import SensedScene
+from agent.contract.wire import (
+    FEASIBLE,
+    SCENE,
+    WIRE,
+    WIRE_FIELDS,
+    WireError,
+    from_wire,
+    scene_from_wire,
+)
 from service.grids import InputError
 
 
@@ -39,6 +54,17 @@ def road_from(values: Mapping[str, Any], n: int, where: str) -> RoadContext:
     a value out of its range is a 400 that names it."""
     try:
         return from_wire(values, n, where)
+    except WireError as exc:
+        raise InputError(str(exc), 400) from None
+
+
+def scene_from(values: Mapping[str, Any], n: int, where: str) -> SensedScene | None:
+    """The scene ``values`` send for ``n`` grids (None: none); a malformed one is a 400 that
+    names what is wrong."""
+    if SCENE not in values:
+        return None
+    try:
+        return scene_from_wire(values[SCENE], n, where)
     except WireError as exc:
         raise InputError(str(exc), 400) from None
 
@@ -74,6 +100,15 @@ QUERY_PARAMETERS: list[dict[str, Any]] = [
         "schema": {"type": "string"},
         "description": "with shield=true: the env's feasible actions, 7 characters 0/1 in "
         "action order",
+    },
+    {
+        "name": SCENE,
+        "in": "query",
+        "required": False,
+        "schema": {"type": "string"},
+        "description": "with shield=true: the list sensor's scene, a JSON object (ego_lane, "
+        "ego_speed_mps, n_lanes, steps_left, vehicles: [lane, front_m, speed_mps, length_m]) "
+        "for the supervisor's plan of the lane ahead (docs/shield.md)",
     },
 ]
 

@@ -1,6 +1,8 @@
 """What crosses the wire between a client and the service, defined once: the grid (its shape,
-its values' range, float32 bytes) and the road's context (:class:`agent.contract.road.
-RoadContext`) as ``/v1/act`` query values or v2 ``parameters``. The client
+its values' range, float32 bytes), the road's context (:class:`agent.contract.road.
+RoadContext`) as ``/v1/act`` query values or v2 ``parameters``, and the list sensor's scene
+(:class:`agent.contract.sensing.SensedScene`, for the supervisor's plan of the lane ahead) as
+one JSON object, a query value's text or a v2 parameter. The client
 (:mod:`agent.policy.remote`) writes them, the service (:mod:`service.grids`,
 :mod:`service.fastjson`, :mod:`service.shielding`) reads them.
 """
@@ -16,6 +18,7 @@ import numpy as np
 from agent.contract.actions import ACTION_NAMES
 from agent.contract.config import GridSpec
 from agent.contract.road import RoadContext
+from agent.contract.sensing import SensedScene
 
 SPEC = GridSpec()
 ROWS, TILES = SPEC.shape
@@ -88,8 +91,12 @@ WIRE: dict[str, WireNumber] = {
 }
 #: The env's feasible actions on the wire: seven flags in action order (query: ``1111111``).
 FEASIBLE = "feasible"
+#: The list sensor's scene on the wire (:func:`scene_to_wire`).
+SCENE = "scene"
 #: Every field of the wire format.
-WIRE_FIELDS = (*WIRE, FEASIBLE)
+WIRE_FIELDS = (*WIRE, FEASIBLE, SCENE)
+#: The most vehicles a scene on the wire may list.
+MAX_SCENE_VEHICLES = 1000
 _N = len(ACTION_NAMES)
 #: What :func:`to_wire` leaves out: the values of an open road.
 _OPEN_ROAD = RoadContext.open_road(1)
@@ -148,3 +155,96 @@ def _show(raw: Any) -> str:
     except (TypeError, ValueError):
         text = str(raw)
     return text if len(text) <= 40 else text[:37] + "..."
+
+
+def scene_to_wire(scene: SensedScene, i: int) -> str:
+    """Scene ``i`` as the JSON text :func:`scene_from_wire` reads back exactly: the ego's lane,
+    speed, the road's lanes and the decisions left, and each sensed vehicle as ``[lane, front_m,
+    speed_mps, length_m]`` (SUMO's lane numbers; fronts relative to the ego's)."""
+    known = scene.sensed[i]
+    vehicles = np.stack(
+        [
+            scene.lane[i][known],
+            scene.front_m[i][known],
+            scene.speed_mps[i][known],
+            scene.length_m[i][known],
+        ],
+        axis=1,
+    )
+    document = {
+        "ego_lane": int(scene.ego_lane[i]),
+        "ego_speed_mps": float(scene.ego_speed_mps[i]),
+        "n_lanes": int(scene.n_lanes[i]),
+        "steps_left": int(scene.steps_left[i]),
+        "vehicles": [[int(v[0]), float(v[1]), float(v[2]), float(v[3])] for v in vehicles],
+    }
+    return json.dumps(document, separators=(",", ":"))
+
+
+def scene_from_wire(raw: Any, n: int, where: str) -> SensedScene:
+    """The scene that ``raw`` (query text holding a JSON object, or a v2 parameter's object)
+    gives each of ``n`` grids; a :class:`WireError` naming what is wrong."""
+    key = f"{where} {SCENE}"
+    if isinstance(raw, str):
+        try:
+            raw = json.loads(raw)
+        except ValueError:
+            raise WireError(f"{key} is {_show(raw)}; it must be a JSON object") from None
+    if not isinstance(raw, dict):
+        raise WireError(f"{key} is {_show(raw)}; it must be a JSON object")
+    fields = {"ego_lane", "ego_speed_mps", "n_lanes", "steps_left", "vehicles"}
+    if set(raw) != fields:
+        missing, extra = sorted(fields - set(raw)), sorted(set(raw) - fields)
+        raise WireError(
+            f"{key} must have exactly {sorted(fields)}; missing {missing}, extra {extra}"
+        )
+    n_lanes = _whole(raw["n_lanes"], f"{key}.n_lanes", 1, 16)
+    ego_lane = _whole(raw["ego_lane"], f"{key}.ego_lane", 0, n_lanes - 1)
+    steps_left = _whole(raw["steps_left"], f"{key}.steps_left", 1, 100_000)
+    ego_speed = _real(raw["ego_speed_mps"], f"{key}.ego_speed_mps", 0.0)
+    vehicles = raw["vehicles"]
+    if not isinstance(vehicles, list) or len(vehicles) > MAX_SCENE_VEHICLES:
+        raise WireError(
+            f"{key}.vehicles is {_show(vehicles)}; it must be a list of at most "
+            f"{MAX_SCENE_VEHICLES} vehicles"
+        )
+    rows = []
+    for j, v in enumerate(vehicles):
+        at = f"{key}.vehicles[{j}]"
+        if not isinstance(v, list) or len(v) != 4:
+            raise WireError(f"{at} is {_show(v)}; it must be [lane, front_m, speed_mps, length_m]")
+        rows.append(
+            (
+                _whole(v[0], f"{at} lane", 0, n_lanes - 1),
+                _real(v[1], f"{at} front_m", -math.inf),
+                _real(v[2], f"{at} speed_mps", 0.0),
+                _real(v[3], f"{at} length_m", 0.0, above=True),
+            )
+        )
+    table = np.array(rows, dtype=np.float64).reshape(-1, 4)
+    m = len(table)
+    return SensedScene(
+        ego_lane=np.full(n, ego_lane),
+        ego_speed_mps=np.full(n, ego_speed),
+        n_lanes=np.full(n, n_lanes),
+        steps_left=np.full(n, steps_left),
+        lane=np.tile(table[:, 0].astype(np.int64), (n, 1)),
+        front_m=np.tile(table[:, 1], (n, 1)),
+        speed_mps=np.tile(table[:, 2], (n, 1)),
+        length_m=np.tile(table[:, 3], (n, 1)),
+        sensed=np.ones((n, m), dtype=bool),
+    )
+
+
+def _whole(raw: Any, key: str, low: int, high: int) -> int:
+    if isinstance(raw, bool) or not isinstance(raw, int) or not low <= raw <= high:
+        raise WireError(f"{key} is {_show(raw)}; it must be a whole number {low} to {high}")
+    return raw
+
+
+def _real(raw: Any, key: str, low: float, above: bool = False) -> float:
+    ok = isinstance(raw, int | float) and not isinstance(raw, bool) and math.isfinite(raw)
+    if not ok or raw < low or (above and raw == low):
+        bound = f"{'above' if above else 'at least'} {low:g}" if math.isfinite(low) else "finite"
+        raise WireError(f"{key} is {_show(raw)}; it must be a number, {bound}")
+    return float(raw)

@@ -26,7 +26,8 @@ from agent.contract import ACTION_NAMES
 from agent.contract.errors import UsageError
 from agent.contract.policies import PolicyName
 from agent.contract.road import RoadContext
-from agent.contract.wire import SPEC, to_wire
+from agent.contract.sensing import SensedScene
+from agent.contract.wire import SCENE, SPEC, scene_to_wire, to_wire
 from agent.policy.shield import LaneChangeMemory, SupervisorCounts
 
 #: Header the service reads the key from (``service.deps.API_KEY_HEADER``; not imported so that
@@ -301,18 +302,33 @@ class ServicePolicy:
         """``rl-shield`` asks the service's supervisor (``?shield=true``), which needs the road."""
         return self.name == PolicyName.RL_SHIELD
 
+    @property
+    def reads_scene(self) -> bool:
+        """``rl-shield`` sends the list sensor's scene where the env has one (our simulator's),
+        for the service's supervisor to plan the lane ahead over, as in-process."""
+        return self.reads_road
+
     # -- the Policy protocol -------------------------------------------------------------------
-    def act(self, grids: np.ndarray, context: RoadContext | None = None) -> np.ndarray:
+    def act(
+        self,
+        grids: np.ndarray,
+        context: RoadContext | None = None,
+        scene: SensedScene | None = None,
+    ) -> np.ndarray:
         """Actions (N,) for grids (N, 525), as the service's model chooses them (``rl-shield``:
-        its supervisor, told ``context``, one request per distinct road)."""
+        its supervisor, told ``context`` and each grid's ``scene``, one request per distinct
+        road and scene)."""
         grids = np.asarray(grids, dtype=np.float32).reshape(len(grids), -1)
         if not self.reads_road:
             return self._act(grids, self._query)
         road = context or RoadContext.open_road(len(grids))
         road = self.lane_changes.context(road, len(grids))
         sep = "&" if self._query else "?"
+        scenes = [
+            {} if scene is None else {SCENE: scene_to_wire(scene, i)} for i in range(len(grids))
+        ]
         queries = [
-            self._query + sep + urlencode({"shield": "true", **to_wire(road, i)})
+            self._query + sep + urlencode({"shield": "true", **to_wire(road, i), **scenes[i]})
             for i in range(len(grids))
         ]
         actions = np.empty(len(grids), dtype=np.int64)

@@ -18,13 +18,14 @@ from pydantic import BaseModel
 from agent.contract import ACTION_NAMES
 from agent.contract.actions import SUPERVISOR_ACTION_NAMES
 from agent.contract.road import RoadContext
+from agent.contract.sensing import SensedScene
 from agent.policy.policies import QPolicy
 from agent.policy.shield import ShieldConfig, decide
 from service.deps import REQUIRES_API_KEY, action_call
 from service.errors import ERROR_RESPONSES, NumpyJSONResponse
 from service.grids import SIZE, grid_from_body, grids_from_body, grids_from_octets
 from service.schemas import ActRequest, ActResponse, BatchActRequest, BatchActResponse
-from service.shielding import QUERY_PARAMETERS, query_road
+from service.shielding import QUERY_PARAMETERS, query_road, scene_from
 
 OCTET_STREAM = "application/octet-stream"
 #: Bodies above this are decoded and evaluated in a worker thread, keeping the event loop free.
@@ -90,7 +91,9 @@ MODEL_PARAMETER: dict[str, Any] = {
 async def act(request: Request) -> NumpyJSONResponse:
     call = await action_call(request)
     grids = grid_from_body(call.body)[None]
-    d = decide(call.policy, grids, _road(request, 1), call.settings.shield)
+    d = decide(
+        call.policy, grids, _road(request, 1), call.settings.shield, scene=_scene(request, 1)
+    )
     action = int(d.actions[0])
     if d.safe is None:  # the best *feasible* action, as in-process
         return NumpyJSONResponse(
@@ -114,13 +117,22 @@ def _road(request: Request, n: int) -> RoadContext | None:
     return query_road(request.query_params, n)
 
 
+def _scene(request: Request, n: int) -> SensedScene | None:
+    """The list sensor's scene from the query (with ``shield=true``: :func:`_road` refuses it
+    without), None without it."""
+    if not request.scope.get("query_string"):
+        return None
+    return scene_from(request.query_params, n, "query")
+
+
 def _batch_actions(
     body: bytes, binary: bool, limit: int, policy: QPolicy, shield: ShieldConfig, request: Request
 ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """The actions, and where the supervisor decided the network's proposals and which
     decisions found no safe high-level action."""
     grids = grids_from_octets(body, limit) if binary else grids_from_body(body, limit)
-    d = decide(policy, grids, _road(request, len(grids)), shield)
+    n = len(grids)
+    d = decide(policy, grids, _road(request, n), shield, scene=_scene(request, n))
     if d.safe is None:
         return d.actions, {}
     return d.actions, {"proposed": d.proposed, "emergency": d.emergency}

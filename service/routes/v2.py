@@ -215,7 +215,7 @@ def _infer(
     model: ServedModel, body: bytes, header_length: str | None, settings: Settings
 ) -> tuple[bytes, int | None, int]:
     request = parse_request(body, header_length, settings.max_batch_grids)
-    results = infer(model.policy, request.grids, request.road, settings.shield)
+    results = infer(model.policy, request.grids, request.road, settings.shield, request.scene)
     content, length = encode_response(model.name, model.version, request, results)
     return content, length, len(request.grids)
 

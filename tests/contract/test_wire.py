@@ -8,7 +8,15 @@ import numpy as np
 import pytest
 
 from agent.contract.road import NUMBERS, RoadContext
-from agent.contract.wire import WIRE, WireError, from_wire, to_wire
+from agent.contract.wire import (
+    MAX_SCENE_VEHICLES,
+    WIRE,
+    WireError,
+    from_wire,
+    scene_from_wire,
+    scene_to_wire,
+    to_wire,
+)
 
 MASK = np.ones((3, 7), dtype=bool)
 MASK[1, 5] = False  # no lane change left on scene 1
@@ -74,3 +82,52 @@ def test_a_value_out_of_range_is_refused_naming_it(values, message):
 
 def test_every_number_of_the_context_is_on_the_wire():
     assert set(WIRE) == set(NUMBERS)
+
+
+def test_a_scene_the_client_writes_the_service_reads_back_exactly():
+    """Our simulator's list sensor, noise on, through the wire: every sensed vehicle's lane and
+    float64 front, speed and length come back bit for bit, for each grid of a request."""
+    from agent.sim.env import FreewayVectorEnv
+
+    env = FreewayVectorEnv(num_envs=3, entry_interval_s=1.0, noise=0.1)
+    env.reset(seed=2)
+    for _ in range(5):
+        env.step(np.full(3, 6))
+    scene = env.scene()
+    for i in range(3):
+        text = scene_to_wire(scene, i)
+        back = scene_from_wire(text, 2, "query")
+        known = scene.sensed[i]
+        assert known.sum() > 3 and back.sensed.shape == (2, known.sum())
+        for name in ("lane", "front_m", "speed_mps", "length_m"):
+            for row in getattr(back, name):
+                assert np.array_equal(row, getattr(scene, name)[i][known])
+        for name in ("ego_lane", "ego_speed_mps", "n_lanes", "steps_left"):
+            assert (getattr(back, name) == getattr(scene, name)[i]).all()
+
+
+_SCENE = {"ego_lane": 0, "ego_speed_mps": 12.5, "n_lanes": 2, "steps_left": 9, "vehicles": []}
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ("{", "query scene is '{'; it must be a JSON object"),
+        ({"ego_lane": 0}, "must have exactly"),
+        ({**_SCENE, "extra": 1}, "extra ['extra']"),
+        ({**_SCENE, "ego_lane": 2}, "query scene.ego_lane is 2; it must be a whole number 0 to 1"),
+        ({**_SCENE, "ego_speed_mps": -1}, "ego_speed_mps is -1; it must be a number, at least 0"),
+        ({**_SCENE, "steps_left": 1.5}, "steps_left is 1.5"),
+        ({**_SCENE, "vehicles": [[0, 1.0, 2.0]]}, "vehicles[0] is [0, 1.0, 2.0]; it must be"),
+        ({**_SCENE, "vehicles": [[1, "x", 2.0, 4.0]]}, "vehicles[0] front_m is 'x'; it must be"),
+        (
+            {**_SCENE, "vehicles": [[1, 3.0, 2.0, 0.0]]},
+            "length_m is 0.0; it must be a number, above 0",
+        ),
+        ({**_SCENE, "vehicles": [[0, 1.0, 2.0, 4.0]] * (MAX_SCENE_VEHICLES + 1)}, "at most"),
+    ],
+)
+def test_a_scene_that_is_not_one_is_refused_naming_what_is_wrong(change, message):
+    with pytest.raises(WireError) as caught:
+        scene_from_wire(change, 1, "query")
+    assert message in str(caught.value)

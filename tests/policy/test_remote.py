@@ -653,3 +653,37 @@ def test_the_lane_change_state_is_the_clients_and_its_window_the_services(servic
         np.testing.assert_array_equal(short, stateless)
         np.testing.assert_array_equal(asked(short_reversal, road), short)
     assert changed >= 5, "the state changed no decision: this test would not see it ignored"
+
+
+def test_the_service_plans_the_lane_ahead_over_the_scene_its_client_sends(service):
+    """Our simulator's scenes through the service's supervisor (``ServicePolicy`` named
+    rl-shield sends each grid's scene, ``?scene=``, and its lane-change state), step by step:
+    the decisions of :func:`decide` told the same grid, road and scene, the one decision the
+    in-process supervisor makes too (which adds its tracker of hidden cars, the state the
+    service has not). A validate scenario at 1 veh./s where the plan of the lane ahead changes
+    decisions: told no scene, the service would decide otherwise."""
+    from agent.contract.road import RoadContext
+    from agent.learn.simulators import VALIDATION_SEED
+    from agent.policy.registry import SHIPPED_MODELS
+    from agent.policy.shield import LaneChangeMemory, decide
+    from agent.sim.env import FreewayVectorEnv
+
+    base = QPolicy.from_checkpoint(SHIPPED_MODELS["freeway"])
+    env = FreewayVectorEnv(num_envs=1, entry_interval_s=1.0, stream="validate")
+    grids, info = env.reset(seed=VALIDATION_SEED, options={"episode": 36})
+    road, memory = RoadContext.from_info(info, 1), LaneChangeMemory()
+    served, planned, blind = [], [], []
+    with ServicePolicy(service, name="rl-shield", model="freeway") as remote:
+        remote.start(np.ones(1, dtype=bool), {})
+        for _ in range(60):
+            scene, context = env.scene(), memory.context(road, 1)
+            planned.append(int(decide(base, grids, context, scene=scene).actions[0]))
+            blind.append(int(decide(base, grids, context).actions[0]))
+            served.append(int(remote.act(grids, road, scene)[0]))
+            memory.add(np.array(planned[-1:]))
+            grids, _, terminated, truncated, info = env.step(np.array(planned[-1:]))
+            road = road.updated(info)
+            if terminated[0] or truncated[0]:
+                break
+    assert served == planned and len(served) == 60  # no collision ended it
+    assert planned != blind

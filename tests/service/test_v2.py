@@ -154,6 +154,17 @@ def test_bad_requests_are_a_400_naming_the_problem(
     assert set(r.json()) == {"error"} and message in r.json()["error"], r.json()
 
 
+#: A scene on the wire (agent.contract.wire.scene_to_wire): the ego in the middle lane, a car
+#: 20 m ahead of it in the lane to its left.
+SCENE = {
+    "ego_lane": 1,
+    "ego_speed_mps": 15.0,
+    "n_lanes": 3,
+    "steps_left": 30,
+    "vehicles": [[2, 20.0, 14.0, 5.0]],
+}
+
+
 def test_protocol_errors_over_the_socket(address: str, client: triton.InferenceServerClient):
     base = f"http://{address}/v2/models"
     one = {"inputs": [{"name": "grid", "shape": [1, 525], "datatype": "FP32", "data": [0] * 525}]}
@@ -163,6 +174,10 @@ def test_protocol_errors_over_the_socket(address: str, client: triton.InferenceS
         ({"shield": True, "position_error": 1.5}, "position_error is 1.5; it must"),
         ({"shield": True, "feasible": [True] * 6}, "feasible is"),
         ({"speed_limit_mps": 13.9}, "speed_limit_mps need parameters.shield = true"),
+        ({"shield": True, "scene": [1]}, "parameters scene is [1]; it must be a JSON object"),
+        ({"shield": True, "scene": {**SCENE, "vehicles": [[3, 10.0, 14.0, 5.0]]}}, "lane is 3"),
+        ({"shield": True, "scene": {**SCENE, "steps_left": 0}}, "scene.steps_left is 0"),
+        ({"scene": SCENE}, "scene need parameters.shield = true"),
     ):
         r = httpx.post(f"{base}/sumo/infer", json={**one, "parameters": parameters})
         assert r.status_code == 400 and problem in r.json()["error"], r.text
