@@ -9,10 +9,11 @@ model itself, finished slots reloaded at once as the vector env does. Rows, per 
 batch size (1: one scenario at a time; 64: 64 scenarios stepped together, the per-decision
 figure being the step's time over 64):
 
-- ``ShieldedPolicy.act``: what the rollout calls in-process (the tracker included), timed while
-  it drives;
-- ``ShieldedPolicy.decide``: the supervisor on each grid alone (no tracker: what the service
-  runs), on the grids the drive saw;
+- ``ShieldedPolicy.act``: what the rollout calls in-process (the tracker and the plan of the
+  lane ahead over the list sensor's scene included), timed while it drives;
+- ``shield.decide``: the supervisor on each grid alone (no tracker: what the service runs), on
+  the grids and scenes the drive saw, with the plan of the lane ahead and without it (the
+  supervisor before ``plan_ahead``: the same inputs, so the difference is the plan's cost);
 - ``QPolicy.act``: the network alone (numpy forward pass, best feasible action), same grids;
 - through the service: ``freeway serve`` on a free loopback port, its own process, asked by
   ``ServicePolicy`` (float32 bodies, keep-alive) with ``?shield=true`` (``rl-shield``) and
@@ -37,6 +38,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))  # run as a script from anywhere
 
 from agent.contract.road import RoadContext  # noqa: E402
+from agent.contract.sensing import SensedScene  # noqa: E402
 from agent.policy.policies import QPolicy  # noqa: E402
 from agent.policy.registry import DEFAULT_MODEL  # noqa: E402
 from agent.policy.shield import ShieldedPolicy, decide  # noqa: E402
@@ -51,20 +53,21 @@ SERVICE_PLAIN = "service, network alone (`ServicePolicy` rl)"
 
 def drive(
     policy: ShieldedPolicy, interval: float, n: int, steps: int
-) -> tuple[np.ndarray, list[float]]:
-    """``steps`` decisions of ``n`` slots driven by ``policy``; the grids (steps, n, 525) it
-    saw and each call's seconds per decision."""
+) -> tuple[np.ndarray, list[SensedScene], list[float]]:
+    """``steps`` decisions of ``n`` slots driven by ``policy``; the grids (steps, n, 525) and
+    scenes it saw and each call's seconds per decision."""
     batch = FreewayBatch(n, TrafficConfig(entry_interval_s=interval))
     batch.load_seeded(range(n), SEED, range(n))
     next_episode = n
     obs = batch.observe()
     policy.start(np.ones(n, dtype=bool), {})
     road = RoadContext.open_road(n)
-    grids, per_decision = [], []
+    grids, scenes, per_decision = [], [], []
     for _ in range(steps):
         grids.append(obs.copy())
+        scenes.append(batch.scene())
         t0 = time.perf_counter()
-        actions = policy.act(obs, road)
+        actions = policy.act(obs, road, scenes[-1])
         per_decision.append((time.perf_counter() - t0) / n)
         res = batch.step(actions)
         obs = res.obs
@@ -76,15 +79,19 @@ def drive(
             mask = np.zeros(n, dtype=bool)
             mask[done] = True
             policy.start(mask, {})
-    return np.stack(grids), per_decision
+    return np.stack(grids), scenes, per_decision
 
 
-def timed(call: Callable[[np.ndarray], object], grids: np.ndarray) -> list[float]:
-    """Seconds per decision of ``call`` on each batch of ``grids`` (calls, n, 525)."""
+def timed(
+    call: Callable[..., object], grids: np.ndarray, scenes: list[SensedScene] | None = None
+) -> list[float]:
+    """Seconds per decision of ``call`` on each batch of ``grids`` (calls, n, 525), and its
+    scene if given."""
     out = []
-    for g in grids:
+    for i, g in enumerate(grids):
+        told = () if scenes is None else (scenes[i],)
         t0 = time.perf_counter()
-        call(g)
+        call(g, *told)
         out.append((time.perf_counter() - t0) / len(g))
     return out
 
@@ -152,14 +159,18 @@ def measure(args: argparse.Namespace) -> list[tuple[str, str, int, tuple[float, 
     for interval in intervals:
         for n in (1, args.batch):
             steps = STEPS * args.episodes if n == 1 else STEPS
-            grids, per = drive(ShieldedPolicy(base), interval, n, steps)
+            grids, scenes, per = drive(ShieldedPolicy(base), interval, n, steps)
             seen[(interval, n)] = grids
-            add("`ShieldedPolicy.act` (in-process, tracker)", interval, n, per)
+            add("`ShieldedPolicy.act` (in-process, tracker, plan ahead)", interval, n, per)
 
-            def alone(g: np.ndarray) -> np.ndarray:
-                return decide(base, g, RoadContext.open_road(len(g))).actions
+            def alone(g: np.ndarray, scene: SensedScene | None = None) -> np.ndarray:
+                return decide(base, g, RoadContext.open_road(len(g)), scene=scene).actions
 
-            add("`shield.decide` (each grid alone)", interval, n, timed(alone, grids))
+            planned = timed(alone, grids, scenes)
+            add("`shield.decide` (each grid alone, plan ahead)", interval, n, planned)
+            add(
+                "`shield.decide` (each grid alone, no plan ahead)", interval, n, timed(alone, grids)
+            )
             add("`QPolicy.act` (the network alone)", interval, n, timed(base.act, grids))
     if args.no_service:
         return rows
