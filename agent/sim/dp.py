@@ -241,18 +241,27 @@ def _collision_table(t, lanes, vspeed, t0, x0, n_lanes, speeds, base, phase, n_p
 
 
 @numba.njit(cache=True, nogil=True)
-def _successor(lane, k, p, act, coll, acc_of, dl_of, n_lanes, n_speeds, n_pos, shift, k0):
-    """Where action ``act`` takes the ego from lattice state (lane, k, p) in a step, and how
-    many obstacles it meets on the way (in the lane it leaves too); lane -1: infeasible (the
-    simulator turns it into keep, so the recursion never chooses it) or off the lattice."""
+def _child(lane, k, p, act, acc_of, dl_of, n_lanes, n_speeds, n_pos, shift, k0):
+    """Where action ``act`` takes the ego from lattice state (lane, k, p) in a step (``shift``:
+    base[t + 1] - base[t]); lane -1: infeasible (the simulator turns it into keep, so no plan
+    chooses it) or off the lattice."""
     a = acc_of[act]
     nl = lane + dl_of[act]
     nk = k + a
-    if nl < 0 or nl >= n_lanes or nk < 0 or nk >= n_speeds:
-        return -1, 0, 0, 0
     np_ = p + shift + 2 * (k - k0) + a
-    if np_ >= n_pos:
+    if nl < 0 or nl >= n_lanes or nk < 0 or nk >= n_speeds or np_ >= n_pos:
+        return -1, 0, 0
+    return nl, nk, np_
+
+
+@numba.njit(cache=True, nogil=True)
+def _successor(lane, k, p, act, coll, acc_of, dl_of, n_lanes, n_speeds, n_pos, shift, k0):
+    """:func:`_child`, and how many obstacles of the step's collision table the ego meets on
+    the way (in the lane it leaves too)."""
+    nl, nk, np_ = _child(lane, k, p, act, acc_of, dl_of, n_lanes, n_speeds, n_pos, shift, k0)
+    if nl < 0:
         return -1, 0, 0, 0
+    a = acc_of[act]
     hits = coll[lane, k, a + 2, p]
     if nl != lane:
         hits += coll[nl, k, 2, p]
@@ -479,13 +488,12 @@ def _clear(
                 act = _SEARCH_ORDER[tried[d]]
                 tried[d] += 1
             lane, k, p = at[d, 0], at[d, 1], at[d, 2]
-            nl = lane + dl_of[act]
-            nk = k + acc_of[act]
-            np_ = p + base[d + 1] - base[d] + 2 * (k - k0) + acc_of[act]
+            shift = base[d + 1] - base[d]
+            nl, nk, np_ = _child(
+                lane, k, p, act, acc_of, dl_of, n_lanes, n_speeds, n_pos, shift, k0
+            )
             clear = (
-                0 <= nl < n_lanes
-                and 0 <= nk < n_speeds
-                and np_ < n_pos
+                nl >= 0
                 and not dead[d + 1, nl, nk, np_]
                 and _moves_clear(
                     d,
