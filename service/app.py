@@ -33,15 +33,17 @@ startup_log = logging.getLogger("uvicorn.error")
 
 
 def compile_or_load() -> None:
-    """The JSON parser and the supervisor's search compiled, or loaded from numba's cache
-    (0.1-0.3 s), before any request. Cold (the first start after an install that did not run
-    ``freeway warm-up``, or after ``make clean``) it compiles for tens of seconds: it says so.
+    """The JSON parser and the supervisor's search and plan of the lane ahead compiled, or
+    loaded from numba's cache (0.1-0.3 s), before any request. Cold (the first start after an
+    install that did not run ``freeway warm-up``, or after ``make clean``) it compiles for tens
+    of seconds: it says so.
     numba loads here, at start-up, not when the app is imported."""
     from agent.policy import search
     from agent.policy.jitcache import cached_functions, cold
+    from agent.policy.shield import plan_kernels
     from service import fastjson
 
-    compiling = cold(cached_functions([fastjson, search]))
+    compiling = cold([*cached_functions([fastjson, search]), *plan_kernels()])
     if compiling:
         startup_log.info(
             "compiling the JSON parser and the supervisor's search into numba's cache (first "

@@ -25,7 +25,7 @@ WIRE`, which :class:`agent.policy.remote.ServicePolicy` writes):
   ``ego_speed_mps``, ``n_lanes``, ``steps_left`` and ``vehicles``, each ``[lane, front_m,
   speed_mps, length_m]``. Where the others keep their speed, the supervisor plans the lane
   ahead over it to the episode's end (``plan_ahead``), as in-process in our simulator;
-  without it, it plans over the grid alone. It describes every grid of its request.
+  without it, it plans over the grid alone. It describes one grid: its request holds one.
 
 The supervisor's settings are the service's (``Settings.shield``). The service keeps no state
 between requests, so it has no tracker: a vehicle our simulator hides under another's paint is

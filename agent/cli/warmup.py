@@ -42,14 +42,16 @@ def _simulator() -> None:
     import numpy as np
 
     from agent.contract import Action
-    from agent.sim.dp import solve
+    from agent.sim.dp import Traffic, clear_actions, solve
     from agent.sim.env import FreewayVectorEnv
 
     env = FreewayVectorEnv(num_envs=2, stream="evaluate")
     _, info = env.reset(seed=0)
     env.step(np.full(2, int(Action.KEEP)))
-    # The DP, as DPPolicy solves each episode's scenario (one of 60 s: about a second).
+    # The DP, as DPPolicy solves each episode's scenario (one of 60 s: about a second), and its
+    # lattice searched for a clear path, as the supervisor plans the lane ahead with it.
     solve(info["scenario"][0], env.traffic, env.cfg)
+    clear_actions(Traffic.sensed(env.scene(), 0), 1, 15.0, 3, 2, env.cfg, 0.1)
 
 
 def _blame() -> None:

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from agent.contract.actions import ACTION_NAMES
-from agent.contract.config import GridSpec
+from agent.contract.config import DrivingConfig, GridSpec
 from agent.contract.road import RoadContext
 from agent.contract.sensing import SensedScene
 
@@ -52,7 +52,7 @@ class WireNumber:
             if isinstance(raw, bool):
                 raise ValueError
             value = float(raw)
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             value = math.nan
         if self.whole:
             if value not in (-1.0, 0.0, 1.0):
@@ -95,8 +95,10 @@ FEASIBLE = "feasible"
 SCENE = "scene"
 #: Every field of the wire format.
 WIRE_FIELDS = (*WIRE, FEASIBLE, SCENE)
-#: The most vehicles a scene on the wire may list.
-MAX_SCENE_VEHICLES = 1000
+#: The most vehicles a scene on the wire may list, lanes its road may have, and metres a front
+#: may lie from the ego's: bounds on what one request may ask the plan to search.
+MAX_SCENE_VEHICLES, MAX_SCENE_LANES, MAX_SCENE_FRONT_M = 300, 8, 1000.0
+_DRIVING = DrivingConfig()
 _N = len(ACTION_NAMES)
 #: What :func:`to_wire` leaves out: the values of an open road.
 _OPEN_ROAD = RoadContext.open_road(1)
@@ -183,8 +185,12 @@ def scene_to_wire(scene: SensedScene, i: int) -> str:
 
 def scene_from_wire(raw: Any, n: int, where: str) -> SensedScene:
     """The scene that ``raw`` (query text holding a JSON object, or a v2 parameter's object)
-    gives each of ``n`` grids; a :class:`WireError` naming what is wrong."""
+    gives the request's one grid (``n``: how many it has); a :class:`WireError` naming what is
+    wrong. The decisions left are at most the contract's episode, the ego's speed at most its
+    top speed, so that the plan's search stays the size the contract gives it."""
     key = f"{where} {SCENE}"
+    if n != 1:
+        raise WireError(f"{key} describes one grid; the request has {n}: send one per request")
     if isinstance(raw, str):
         try:
             raw = json.loads(raw)
@@ -198,10 +204,11 @@ def scene_from_wire(raw: Any, n: int, where: str) -> SensedScene:
         raise WireError(
             f"{key} must have exactly {sorted(fields)}; missing {missing}, extra {extra}"
         )
-    n_lanes = _whole(raw["n_lanes"], f"{key}.n_lanes", 1, 16)
+    n_lanes = _whole(raw["n_lanes"], f"{key}.n_lanes", 1, MAX_SCENE_LANES)
     ego_lane = _whole(raw["ego_lane"], f"{key}.ego_lane", 0, n_lanes - 1)
-    steps_left = _whole(raw["steps_left"], f"{key}.steps_left", 1, 100_000)
-    ego_speed = _real(raw["ego_speed_mps"], f"{key}.ego_speed_mps", 0.0)
+    steps_left = _whole(raw["steps_left"], f"{key}.steps_left", 1, _DRIVING.horizon_steps)
+    top = _DRIVING.max_speed_mps
+    ego_speed = _real(raw["ego_speed_mps"], f"{key}.ego_speed_mps", 0.0, high=top)
     vehicles = raw["vehicles"]
     if not isinstance(vehicles, list) or len(vehicles) > MAX_SCENE_VEHICLES:
         raise WireError(
@@ -216,9 +223,9 @@ def scene_from_wire(raw: Any, n: int, where: str) -> SensedScene:
         rows.append(
             (
                 _whole(v[0], f"{at} lane", 0, n_lanes - 1),
-                _real(v[1], f"{at} front_m", -math.inf),
-                _real(v[2], f"{at} speed_mps", 0.0),
-                _real(v[3], f"{at} length_m", 0.0, above=True),
+                _real(v[1], f"{at} front_m", -MAX_SCENE_FRONT_M, high=MAX_SCENE_FRONT_M),
+                _real(v[2], f"{at} speed_mps", 0.0, high=HIGH),
+                _real(v[3], f"{at} length_m", 0.0, above=True, high=MAX_SCENE_FRONT_M),
             )
         )
     table = np.array(rows, dtype=np.float64).reshape(-1, 4)
@@ -242,9 +249,16 @@ def _whole(raw: Any, key: str, low: int, high: int) -> int:
     return raw
 
 
-def _real(raw: Any, key: str, low: float, above: bool = False) -> float:
-    ok = isinstance(raw, int | float) and not isinstance(raw, bool) and math.isfinite(raw)
-    if not ok or raw < low or (above and raw == low):
-        bound = f"{'above' if above else 'at least'} {low:g}" if math.isfinite(low) else "finite"
-        raise WireError(f"{key} is {_show(raw)}; it must be a number, {bound}")
-    return float(raw)
+def _real(raw: Any, key: str, low: float, above: bool = False, high: float = math.inf) -> float:
+    value = math.nan
+    if isinstance(raw, int | float) and not isinstance(raw, bool):
+        try:
+            value = float(raw)
+        except OverflowError:  # an integer of hundreds of digits
+            pass
+    if not math.isfinite(value) or value < low or (above and value == low) or value > high:
+        bound = f"{'above' if above else 'at least'} {low:g}" + (
+            f" and at most {high:g}" if math.isfinite(high) else ""
+        )
+        raise WireError(f"{key} is {_show(raw)}; it must be a number {bound}")
+    return value

@@ -97,9 +97,9 @@ def _act(
     policy: Policy, obs: np.ndarray, road: RoadContext | None, env: gym.vector.VectorEnv
 ) -> np.ndarray:
     """The policy's actions; one that reads the road beyond the grid (``rl-shield``) gets the
-    env's :class:`RoadContext`, one that reads the sensed traffic (``mpc``, ``rl-shield`` with
-    ``clear_s``) the env's :class:`SensedScene` now, or None where the env has none (our
-    simulator's vector env alone has one)."""
+    env's :class:`RoadContext`, one that reads the sensed traffic (``mpc``, ``rl-shield``'s
+    plan of the lane ahead) the env's :class:`SensedScene` now, or None where the env has
+    none (our simulator's vector env alone has one)."""
     kwargs = {}
     if _reads(policy, "scene"):
         scene = getattr(env.unwrapped, "scene", None)

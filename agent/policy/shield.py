@@ -209,10 +209,32 @@ class ShieldedPolicy:
 
 
 def warm_up(driving: DrivingConfig = _DEFAULT) -> None:
-    """Compile the search (or load it from numba's cache, a fraction of a second) now, so that
-    the first decision does not wait seconds for it: a service's first shielded request."""
+    """Compile the search and the plan of the lane ahead (or load them from numba's cache, a
+    fraction of a second) now, so that the first decision does not wait seconds for them: a
+    service's first shielded request."""
     grids = np.zeros((1, driving.grid.size), np.float32)  # free road at speed 0
-    supervise(grids, np.zeros((1, len(Action))), RoadContext.open_road(1), driving=driving)
+    one = np.ones((1, 1))
+    scene = SensedScene(  # a car 30 m ahead in the ego's lane, two decisions left
+        ego_lane=np.array([1]),
+        ego_speed_mps=np.zeros(1),
+        n_lanes=np.array([3]),
+        steps_left=np.array([2]),
+        lane=np.array([[1]]),
+        front_m=30.0 * one,
+        speed_mps=10.0 * one,
+        length_m=driving.vehicle_length_m * one,
+        sensed=np.ones((1, 1), dtype=bool),
+    )
+    q = np.zeros((1, len(Action)))
+    supervise(grids, q, RoadContext.open_road(1), driving=driving, scene=scene)
+
+
+def plan_kernels() -> list:
+    """The compiled functions of the plan of the lane ahead (the DP's lattice searched for a
+    clear path), for a cache check: the service's start-up makes one, as for the search."""
+    from agent.sim.dp import clear_kernels  # numba
+
+    return clear_kernels()
 
 
 def decide(
@@ -279,7 +301,7 @@ def supervise(
     allowed = tiers[0].copy()
     loose = ~allowed.any(axis=1)
     allowed[loose] = tiers[1][loose]
-    allowed = _clear_ahead(allowed, tiers, permitted, scene, ctx, cfg, driving)
+    allowed, planned = _clear_ahead(allowed, tiers, permitted, scene, ctx, cfg, driving)
     emergency = ~allowed.any(axis=1)
     hopeful = np.zeros_like(depth)
     blameless = np.zeros_like(depth)
@@ -319,7 +341,9 @@ def supervise(
             if q[i, best] - q[i, stay] < cfg.lane_change_margin:
                 best = stay
         actions[i] = best
-    return Decision(actions, proposed, q, by_grid, strict | relaxed, emergency)
+    safe = strict | relaxed
+    safe[planned, :EMERGENCY_BRAKE] = allowed[planned]  # clear to the episode's end, too
+    return Decision(actions, proposed, q, by_grid, safe, emergency)
 
 
 class LaneChangeMemory:
@@ -382,35 +406,30 @@ def _clear_ahead(
     ctx: RoadContext,
     cfg: ShieldConfig,
     driving: DrivingConfig,
-) -> np.ndarray:
-    """(N, 7): the plan of the lane ahead over the search's choice (``plan_ahead``). Where the
+) -> tuple[np.ndarray, np.ndarray]:
+    """(N, 7): the plan of the lane ahead over the search's choice (``plan_ahead``), and (N,)
+    where it chose. Where the
     others keep their speed and a scene is read: the actions after which some continuation
     stays clear, until the episode ends, of every vehicle of the scene wherever the sensor's
     error bound lets it be. Of the search's ``tiers`` (safe with the plan margin, then
     without), the first that has such actions; where none has, the ``permitted`` ones (the
     search sees three lanes for ``horizon_s``, the plan every lane to the end). The search's
     ``allowed`` where no action is clear, elsewhere, and without a scene or the setting."""
-    out = allowed.copy()
+    out, planned = allowed.copy(), np.zeros(len(allowed), dtype=bool)
     if scene is None or not cfg.plan_ahead:
-        return out
+        return out, planned
     from agent.sim.dp import Traffic, clear_actions  # numba: loaded at the first decision
 
     for i in np.flatnonzero(ctx.others_keep_speed):
-        known = scene.sensed[i]
-        traffic = Traffic(
-            scene.lane[i][known],
-            scene.speed_mps[i][known],
-            scene.front_m[i][known],
-            np.zeros(int(known.sum())),
-        )
+        traffic = Traffic.sensed(scene, i)
         ego = (int(scene.ego_lane[i]), float(scene.ego_speed_mps[i]), int(scene.n_lanes[i]))
         steps = max(1, int(scene.steps_left[i]))
         clear = clear_actions(traffic, *ego, steps, driving, float(ctx.position_error[i]))
         for tier in [*tiers, permitted]:  # a millisecond or less each: no threads
             if (tier[i] & clear).any():
-                out[i] = tier[i] & clear
+                out[i], planned[i] = tier[i] & clear, True
                 break
-    return out
+    return out, planned
 
 
 def _fallback(

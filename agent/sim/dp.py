@@ -22,7 +22,7 @@ import numpy as np
 from agent.contract import ACCELERATION_MPS2, LANE_DELTA, DrivingConfig, crash_penalty
 from agent.contract.collision import step_range
 from agent.contract.policies import PolicyName
-from agent.contract.sensing import in_window_compiled
+from agent.contract.sensing import SensedScene, in_window_compiled
 from agent.sim.scenario import Scenario, TrafficConfig
 
 T = TypeVar("T")
@@ -108,6 +108,17 @@ class Traffic:
     speeds_mps: np.ndarray
     front_m: np.ndarray
     since_s: np.ndarray
+
+    @classmethod
+    def sensed(cls, scene: SensedScene, i: int) -> "Traffic":
+        """The vehicles scene ``i`` lists now (the list sensor: MPC's and the supervisor's)."""
+        known = scene.sensed[i]
+        return cls(
+            scene.lane[i][known],
+            scene.speed_mps[i][known],
+            scene.front_m[i][known],
+            np.zeros(int(known.sum())),
+        )
 
 
 def plan(
@@ -201,6 +212,22 @@ def _danger_table(
 
 
 @numba.njit(cache=True, nogil=True)
+def _meeting(t, front, vm, t0m, v, a, reach, phase):
+    """The lattice positions [p_lo, p_hi] from which an ego of speed v and acceleration a meets,
+    during step t, an obstacle at speed vm whose front is ``front`` at its time ``t0m`` (it
+    exists from then on): :func:`agent.contract.collision.meets`, the ego's start x within
+    reach of the range of g(tau) = x_m(t + tau) - (v tau + a tau^2 / 2) over the part of the
+    step the obstacle exists. Empty (p_lo > p_hi) where it does not exist in the step."""
+    age = t - t0m
+    if age <= -1.0:
+        return 1, 0
+    tau_s = -age if age < 0 else 0.0
+    lo, hi = step_range(front + vm * age, vm, v, a, tau_s, 1.0)  # the contract's test
+    # x = p / 2 + phase  =>  p = 2 (x - phase)
+    return int(np.ceil(2.0 * (lo - reach - phase[t]))), int(np.floor(2.0 * (hi + reach - phase[t])))
+
+
+@numba.njit(cache=True, nogil=True)
 def _collision_table(t, lanes, vspeed, t0, x0, n_lanes, speeds, base, phase, n_pos, reach, accels):
     """Obstacles hit during step t for the ego in lane l with speed index k, acceleration a and
     position p: :func:`agent.contract.collision.meets`, the ego's start x within reach of the
@@ -210,19 +237,12 @@ def _collision_table(t, lanes, vspeed, t0, x0, n_lanes, speeds, base, phase, n_p
     n_acc = accels.shape[0]
     diff = np.zeros((n_lanes, n_speeds, n_acc, n_pos + 1), dtype=np.int32)
     for m in range(lanes.shape[0]):
-        age = t - t0[m]
-        if age <= -1.0:
-            continue
-        tau_s = -age if age < 0 else 0.0
-        vm = vspeed[m]
+        if t - t0[m] <= -1.0:
+            continue  # it does not exist in this step
         for k in range(n_speeds):
-            v = speeds[k]
             for ia in range(n_acc):
-                a = accels[ia]
-                lo, hi = step_range(x0[m] + vm * age, vm, v, a, tau_s, 1.0)  # the contract's test
-                # x = p / 2 + phase  =>  p = 2 (x - phase)
-                p_lo = int(np.ceil(2.0 * (lo - reach - phase[t])))
-                p_hi = int(np.floor(2.0 * (hi + reach - phase[t])))
+                v, a = speeds[k], accels[ia]
+                p_lo, p_hi = _meeting(t, x0[m], vspeed[m], t0[m], v, a, reach, phase)
                 if p_hi < 0 or p_lo >= n_pos:
                     continue
                 p_lo = max(p_lo, 0)
@@ -335,7 +355,6 @@ def _solve(
                         )
                         if nl < 0:
                             continue
-                        a = acc_of[act]
                         v1 = speeds[nk]
                         r = (
                             -w[0] * danger[nl, np_]
@@ -425,23 +444,18 @@ def _moves_clear(
     t, lane, k, p, act, lanes, vspeed, t0, x_lo, x_hi, speeds, phase, reach, acc_of, dl_of
 ):
     """Whether action ``act`` from lattice state (lane, k, p) at decision t meets nothing during
-    the step, in the lane it keeps or in both lanes of a change: the same test, obstacle by
-    obstacle, as :func:`_collision_table` makes for every state at once, each obstacle's front
-    anywhere in [x_lo, x_hi] at its time t0."""
+    the step, in the lane it keeps or in both lanes of a change: :func:`_meeting`, obstacle by
+    obstacle, as :func:`_collision_table` asks it for every state at once, each obstacle's
+    front anywhere in [x_lo, x_hi] at its time t0."""
     a = acc_of[act]
     nl = lane + dl_of[act]
     v = speeds[k]
     for m in range(lanes.shape[0]):
         if lanes[m] != lane and lanes[m] != nl:
             continue
-        age = t - t0[m]
-        if age <= -1.0:
-            continue
-        tau_s = -age if age < 0 else 0.0
-        lo = step_range(x_lo[m] + vspeed[m] * age, vspeed[m], v, a, tau_s, 1.0)[0]
-        hi = step_range(x_hi[m] + vspeed[m] * age, vspeed[m], v, a, tau_s, 1.0)[1]
-        p_lo = int(np.ceil(2.0 * (lo - reach - phase[t])))
-        p_hi = int(np.floor(2.0 * (hi + reach - phase[t])))
+        # the nearest its front may be, for where the span begins, the farthest, for its end
+        p_lo = _meeting(t, x_lo[m], vspeed[m], t0[m], v, a, reach, phase)[0]
+        p_hi = _meeting(t, x_hi[m], vspeed[m], t0[m], v, a, reach, phase)[1]
         if p_lo <= p <= p_hi:
             return False
     return True
@@ -523,6 +537,12 @@ def _clear(
             elif d == 0:
                 break  # the first action itself meets something
     return first
+
+
+def clear_kernels() -> list:
+    """The compiled functions :func:`clear_actions` runs: the service checks their cache at
+    start-up, as it does the supervisor's search."""
+    return [_clear, _moves_clear, _child, _meeting]
 
 
 def in_threads(fn: Callable[[T], R], items: Sequence[T], workers: int) -> list[R]:

@@ -55,15 +55,8 @@ class MPCPolicy:
 
     def first_action(self, scene: SensedScene, i: int) -> int:
         """The first action of the plan over the rest of scene ``i``'s episode."""
-        known = scene.sensed[i]
-        traffic = Traffic(
-            lanes=scene.lane[i][known],
-            speeds_mps=scene.speed_mps[i][known],
-            front_m=scene.front_m[i][known],
-            since_s=np.zeros(int(known.sum())),
-        )
         solution = plan(
-            traffic,
+            Traffic.sensed(scene, i),
             int(scene.ego_lane[i]),
             float(scene.ego_speed_mps[i]),
             int(scene.n_lanes[i]),

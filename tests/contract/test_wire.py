@@ -96,9 +96,9 @@ def test_a_scene_the_client_writes_the_service_reads_back_exactly():
     scene = env.scene()
     for i in range(3):
         text = scene_to_wire(scene, i)
-        back = scene_from_wire(text, 2, "query")
+        back = scene_from_wire(text, 1, "query")
         known = scene.sensed[i]
-        assert known.sum() > 3 and back.sensed.shape == (2, known.sum())
+        assert known.sum() > 3 and back.sensed.shape == (1, known.sum())
         for name in ("lane", "front_m", "speed_mps", "length_m"):
             for row in getattr(back, name):
                 assert np.array_equal(row, getattr(scene, name)[i][known])
@@ -116,13 +116,18 @@ _SCENE = {"ego_lane": 0, "ego_speed_mps": 12.5, "n_lanes": 2, "steps_left": 9, "
         ({"ego_lane": 0}, "must have exactly"),
         ({**_SCENE, "extra": 1}, "extra ['extra']"),
         ({**_SCENE, "ego_lane": 2}, "query scene.ego_lane is 2; it must be a whole number 0 to 1"),
-        ({**_SCENE, "ego_speed_mps": -1}, "ego_speed_mps is -1; it must be a number, at least 0"),
+        ({**_SCENE, "ego_speed_mps": -1}, "ego_speed_mps is -1; it must be a number at least 0"),
+        ({**_SCENE, "ego_speed_mps": 21.5}, "at least 0 and at most 21"),  # the contract's top
+        ({**_SCENE, "steps_left": 61}, "steps_left is 61; it must be a whole number 1 to 60"),
+        ({**_SCENE, "n_lanes": 9}, "n_lanes is 9; it must be a whole number 1 to 8"),
+        ({**_SCENE, "vehicles": [[1, 10**400, 2.0, 4.0]]}, "front_m is 1000000"),  # no overflow
+        ({**_SCENE, "vehicles": [[1, 3.0, 61.0, 4.0]]}, "speed_mps is 61.0"),
         ({**_SCENE, "steps_left": 1.5}, "steps_left is 1.5"),
         ({**_SCENE, "vehicles": [[0, 1.0, 2.0]]}, "vehicles[0] is [0, 1.0, 2.0]; it must be"),
         ({**_SCENE, "vehicles": [[1, "x", 2.0, 4.0]]}, "vehicles[0] front_m is 'x'; it must be"),
         (
             {**_SCENE, "vehicles": [[1, 3.0, 2.0, 0.0]]},
-            "length_m is 0.0; it must be a number, above 0",
+            "length_m is 0.0; it must be a number above 0",
         ),
         ({**_SCENE, "vehicles": [[0, 1.0, 2.0, 4.0]] * (MAX_SCENE_VEHICLES + 1)}, "at most"),
     ],
@@ -131,3 +136,8 @@ def test_a_scene_that_is_not_one_is_refused_naming_what_is_wrong(change, message
     with pytest.raises(WireError) as caught:
         scene_from_wire(change, 1, "query")
     assert message in str(caught.value)
+
+
+def test_a_scene_describes_one_grid():
+    with pytest.raises(WireError, match="query scene describes one grid; the request has 2"):
+        scene_from_wire(_SCENE, 2, "query")

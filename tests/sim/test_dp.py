@@ -12,6 +12,7 @@ from agent.evaluation.evaluate import run_condition
 from agent.policy.model import QNetwork
 from agent.policy.policies import KeepPolicy, QPolicy
 from agent.sim.dp import DPPolicy, Traffic, clear_actions, solve
+from agent.sim.env import FreewayVectorEnv
 from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import TrafficConfig, draw_scenario, episode_rng
 
@@ -132,22 +133,27 @@ def test_table_labels_states_off_the_optimal_path_optimally(interval):
 
 
 def test_clear_actions_hold_wherever_the_sensor_error_lets_each_vehicle_be():
-    """With a sensor error bound, an action is clear only if it is clear with every vehicle at
-    either end of its span of true fronts and between (each checked exactly, at error 0), and
-    some action clear without the error is not with it."""
+    """With a sensor error bound, an action is clear only if it is clear with every vehicle
+    anywhere in its span of true fronts, each placed on its own (checked exactly, at error 0,
+    with each vehicle at an end or the middle of its span, drawn per vehicle), vehicles behind
+    the ego too; and some action clear without the error is not with it."""
     cfg = DrivingConfig()
-    traffic = TrafficConfig(entry_interval_s=1.0)
-    error, narrower = 0.15, 0
-    for episode in range(12):
-        sc = draw_scenario(episode_rng(11, episode), traffic, cfg.horizon_steps)
-        entered = sc.entry_times_s < 0  # ahead of the ego at its entry: a front to misjudge
-        front = np.where(entered, -sc.entry_times_s * sc.speeds_mps, 0.0)
-        since = np.where(entered, 0.0, sc.entry_times_s)
-        known = Traffic(sc.lanes, sc.speeds_mps, front, since)
-        ego = (sc.ego_lane, sc.ego_speed_mps, traffic.n_lanes, 20, cfg)
+    error, narrower, behind = 0.15, 0, 0
+    rng = np.random.default_rng(3)
+    env = FreewayVectorEnv(num_envs=8, entry_interval_s=1.0, stream="validate")
+    env.reset(seed=5)
+    for _ in range(15):  # mid-episode: vehicles ahead and behind the ego
+        env.step(np.full(8, 6))
+    scene = env.scene()
+    for i in range(8):
+        known = Traffic.sensed(scene, i)
+        behind += int((known.front_m < 0).sum())
+        ego = (int(scene.ego_lane[i]), float(scene.ego_speed_mps[i]), 3, 20, cfg)
         wide = clear_actions(known, *ego, error)
-        for scale in (1 / (1 + error), 1.0, 1 / (1 - error)):
-            at = Traffic(sc.lanes, sc.speeds_mps, front * scale, since)
-            assert not (wide & ~clear_actions(at, *ego)).any(), (episode, scale)
+        scales = np.array([1 / (1 + error), 1.0, 1 / (1 - error)])
+        for draw in range(6):
+            scale = rng.choice(scales, len(known.front_m)) if draw > 1 else scales[2 * draw]
+            at = Traffic(known.lanes, known.speeds_mps, known.front_m * scale, known.since_s)
+            assert not (wide & ~clear_actions(at, *ego)).any(), (i, draw)
         narrower += int((clear_actions(known, *ego) & ~wide).any())
-    assert narrower >= 1
+    assert narrower >= 1 and behind >= 8
