@@ -20,19 +20,6 @@ def in_window(rel_front_m, length_m, ahead_m, behind_m):
     return (rel_front_m - length_m < ahead_m) & (rel_front_m > -behind_m)
 
 
-def __getattr__(name: str):
-    """``in_window_compiled``: :func:`in_window` compiled from the same source, inlined into the
-    numba kernels that need it (the DP's danger table); not cached itself: its callers' cached
-    code holds it. Made on first import, so that what reads only :class:`SensedScene` (the
-    service, the wire format) loads no numba."""
-    if name != "in_window_compiled":
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    import numba
-
-    compiled = globals()[name] = numba.njit(inline="always", nogil=True)(in_window)
-    return compiled
-
-
 @dataclass(frozen=True)
 class SensedScene:
     """THE list sensor, once: the vehicles within the grid's window in every lane of the road

@@ -40,16 +40,18 @@ class WireNumber:
     naming it) and what it says, for the service's documentation."""
 
     low: float
-    high: float = math.inf  # exclusive
+    high: float = math.inf  # exclusive, unless ``at_most``
     above: bool = False  # the value must exceed ``low``, not merely reach it
     whole: bool = False  # a lane change: -1, 0 or 1, written as an integer
     text: str = ""
+    at_most: bool = False  # the value may reach ``high``
+    json_only: bool = False  # a JSON number, not text (a scene's numbers)
 
     def check(self, raw: Any, key: str, where: str) -> float:
         """``raw`` (query text or a JSON number) as a float in range; a :class:`WireError`
         naming the field, the value as the client wrote it and the range, else."""
         try:
-            if isinstance(raw, bool):
+            if isinstance(raw, bool) or (self.json_only and isinstance(raw, str)):
                 raise ValueError
             value = float(raw)
         except (TypeError, ValueError, OverflowError):
@@ -58,10 +60,13 @@ class WireNumber:
             if value not in (-1.0, 0.0, 1.0):
                 raise WireError(f"{where} {key} is {_show(raw)}; it must be -1, 0 or 1")
             return value
-        inside = (value > self.low if self.above else value >= self.low) and value < self.high
+        below = value <= self.high if self.at_most else value < self.high
+        inside = (value > self.low if self.above else value >= self.low) and below
         if not (math.isfinite(value) and inside):
             bound = f"{'above' if self.above else 'at least'} {self.low:g}" + (
-                f" and below {self.high:g}" if math.isfinite(self.high) else ""
+                f" and {'at most' if self.at_most else 'below'} {self.high:g}"
+                if math.isfinite(self.high)
+                else ""
             )
             raise WireError(f"{where} {key} is {_show(raw)}; it must be a number {bound}")
         return value
@@ -99,6 +104,14 @@ WIRE_FIELDS = (*WIRE, FEASIBLE, SCENE)
 #: may lie from the ego's: bounds on what one request may ask the plan to search.
 MAX_SCENE_VEHICLES, MAX_SCENE_LANES, MAX_SCENE_FRONT_M = 300, 8, 1000.0
 _DRIVING = DrivingConfig()
+#: A scene's numbers on the wire, each a JSON number: the ego's speed at most the contract's
+#: top speed, a vehicle's speed at most the grid's, fronts and lengths within the bound above.
+_SCENE_NUMBERS = {
+    "ego_speed_mps": WireNumber(0.0, _DRIVING.max_speed_mps, at_most=True, json_only=True),
+    "front_m": WireNumber(-MAX_SCENE_FRONT_M, MAX_SCENE_FRONT_M, at_most=True, json_only=True),
+    "speed_mps": WireNumber(0.0, HIGH, at_most=True, json_only=True),
+    "length_m": WireNumber(0.0, MAX_SCENE_FRONT_M, above=True, at_most=True, json_only=True),
+}
 _N = len(ACTION_NAMES)
 #: What :func:`to_wire` leaves out: the values of an open road.
 _OPEN_ROAD = RoadContext.open_road(1)
@@ -188,7 +201,7 @@ def scene_from_wire(raw: Any, n: int, where: str) -> SensedScene:
     gives the request's one grid (``n``: how many it has); a :class:`WireError` naming what is
     wrong. The decisions left are at most the contract's episode, the ego's speed at most its
     top speed, so that the plan's search stays the size the contract gives it."""
-    key = f"{where} {SCENE}"
+    key, number = f"{where} {SCENE}", _SCENE_NUMBERS
     if n != 1:
         raise WireError(f"{key} describes one grid; the request has {n}: send one per request")
     if isinstance(raw, str):
@@ -207,8 +220,7 @@ def scene_from_wire(raw: Any, n: int, where: str) -> SensedScene:
     n_lanes = _whole(raw["n_lanes"], f"{key}.n_lanes", 1, MAX_SCENE_LANES)
     ego_lane = _whole(raw["ego_lane"], f"{key}.ego_lane", 0, n_lanes - 1)
     steps_left = _whole(raw["steps_left"], f"{key}.steps_left", 1, _DRIVING.horizon_steps)
-    top = _DRIVING.max_speed_mps
-    ego_speed = _real(raw["ego_speed_mps"], f"{key}.ego_speed_mps", 0.0, high=top)
+    ego_speed = number["ego_speed_mps"].check(raw["ego_speed_mps"], f"{SCENE}.ego_speed_mps", where)
     vehicles = raw["vehicles"]
     if not isinstance(vehicles, list) or len(vehicles) > MAX_SCENE_VEHICLES:
         raise WireError(
@@ -217,29 +229,25 @@ def scene_from_wire(raw: Any, n: int, where: str) -> SensedScene:
         )
     rows = []
     for j, v in enumerate(vehicles):
-        at = f"{key}.vehicles[{j}]"
+        at = f"{SCENE}.vehicles[{j}]"
         if not isinstance(v, list) or len(v) != 4:
-            raise WireError(f"{at} is {_show(v)}; it must be [lane, front_m, speed_mps, length_m]")
-        rows.append(
-            (
-                _whole(v[0], f"{at} lane", 0, n_lanes - 1),
-                _real(v[1], f"{at} front_m", -MAX_SCENE_FRONT_M, high=MAX_SCENE_FRONT_M),
-                _real(v[2], f"{at} speed_mps", 0.0, high=HIGH),
-                _real(v[3], f"{at} length_m", 0.0, above=True, high=MAX_SCENE_FRONT_M),
+            raise WireError(
+                f"{where} {at} is {_show(v)}; it must be [lane, front_m, speed_mps, length_m]"
             )
-        )
-    table = np.array(rows, dtype=np.float64).reshape(-1, 4)
-    m = len(table)
+        lane = _whole(v[0], f"{where} {at} lane", 0, n_lanes - 1)
+        values = zip(("front_m", "speed_mps", "length_m"), v[1:], strict=True)
+        rows.append((lane, *(number[f].check(x, f"{at} {f}", where) for f, x in values)))
+    table = np.array(rows, dtype=np.float64).reshape(1, -1, 4)  # one grid's
     return SensedScene(
-        ego_lane=np.full(n, ego_lane),
-        ego_speed_mps=np.full(n, ego_speed),
-        n_lanes=np.full(n, n_lanes),
-        steps_left=np.full(n, steps_left),
-        lane=np.tile(table[:, 0].astype(np.int64), (n, 1)),
-        front_m=np.tile(table[:, 1], (n, 1)),
-        speed_mps=np.tile(table[:, 2], (n, 1)),
-        length_m=np.tile(table[:, 3], (n, 1)),
-        sensed=np.ones((n, m), dtype=bool),
+        ego_lane=np.array([ego_lane]),
+        ego_speed_mps=np.array([ego_speed]),
+        n_lanes=np.array([n_lanes]),
+        steps_left=np.array([steps_left]),
+        lane=table[:, :, 0].astype(np.int64),
+        front_m=table[:, :, 1],
+        speed_mps=table[:, :, 2],
+        length_m=table[:, :, 3],
+        sensed=np.ones(table.shape[:2], dtype=bool),
     )
 
 
@@ -247,18 +255,3 @@ def _whole(raw: Any, key: str, low: int, high: int) -> int:
     if isinstance(raw, bool) or not isinstance(raw, int) or not low <= raw <= high:
         raise WireError(f"{key} is {_show(raw)}; it must be a whole number {low} to {high}")
     return raw
-
-
-def _real(raw: Any, key: str, low: float, above: bool = False, high: float = math.inf) -> float:
-    value = math.nan
-    if isinstance(raw, int | float) and not isinstance(raw, bool):
-        try:
-            value = float(raw)
-        except OverflowError:  # an integer of hundreds of digits
-            pass
-    if not math.isfinite(value) or value < low or (above and value == low) or value > high:
-        bound = f"{'above' if above else 'at least'} {low:g}" + (
-            f" and at most {high:g}" if math.isfinite(high) else ""
-        )
-        raise WireError(f"{key} is {_show(raw)}; it must be a number {bound}")
-    return value

@@ -408,13 +408,13 @@ def _clear_ahead(
     driving: DrivingConfig,
 ) -> tuple[np.ndarray, np.ndarray]:
     """(N, 7): the plan of the lane ahead over the search's choice (``plan_ahead``), and (N,)
-    where it chose. Where the
-    others keep their speed and a scene is read: the actions after which some continuation
-    stays clear, until the episode ends, of every vehicle of the scene wherever the sensor's
-    error bound lets it be. Of the search's ``tiers`` (safe with the plan margin, then
-    without), the first that has such actions; where none has, the ``permitted`` ones (the
-    search sees three lanes for ``horizon_s``, the plan every lane to the end). The search's
-    ``allowed`` where no action is clear, elsewhere, and without a scene or the setting."""
+    where it chose. Where the others keep their speed and a scene is read: the actions after
+    which some continuation stays clear, until the episode ends, of every vehicle of the scene
+    wherever the sensor's error bound lets it be. Of the search's ``tiers`` (safe with the
+    plan margin, then without), the first that has such actions; where none has, the
+    ``permitted`` ones (the search sees three lanes for ``horizon_s``, the plan every lane to
+    the end). The search's ``allowed`` where no action is clear, elsewhere, and without a
+    scene or the setting."""
     out, planned = allowed.copy(), np.zeros(len(allowed), dtype=bool)
     if scene is None or not cfg.plan_ahead:
         return out, planned

@@ -22,8 +22,12 @@ import numpy as np
 from agent.contract import ACCELERATION_MPS2, LANE_DELTA, DrivingConfig, crash_penalty
 from agent.contract.collision import step_range
 from agent.contract.policies import PolicyName
-from agent.contract.sensing import SensedScene, in_window_compiled
+from agent.contract.sensing import SensedScene, in_window
 from agent.sim.scenario import Scenario, TrafficConfig
+
+#: The contract's :func:`~agent.contract.sensing.in_window`, compiled from the same source and
+#: inlined into the danger table (not cached itself: the table's cached code holds it).
+in_window_compiled = numba.njit(inline="always", nogil=True)(in_window)
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -135,14 +139,8 @@ def plan(
     which keeps its speed and lane: the backward recursion. The reward is the episode's, its
     crash penalty too, however few steps are left."""
     cfg = cfg or DrivingConfig()
-    if cfg.step_s != 1.0:
-        raise ValueError("the lattice DP assumes 1 s decisions")
     steps = cfg.horizon_steps if steps is None else steps
-    if steps < 1:
-        raise ValueError(f"a plan needs at least one step, got {steps}")
-    lat = _lattice(ego_speed_mps, cfg, steps)
-    speeds = ego_speed_mps + lat.k_min + np.arange(lat.n_speeds)
-    k0 = -lat.k_min
+    lat, speeds, k0 = _start(ego_speed_mps, cfg, steps)
     p_lo, p_hi = _position_bounds(speeds, k0, lat, steps)
     value, actions, table = _solve(
         np.asarray(traffic.lanes, dtype=np.int64),
@@ -172,6 +170,17 @@ def plan(
     if keep_table:
         return DPSolution(float(value), actions, table, lat)
     return DPSolution(float(value), actions)
+
+
+def _start(ego_speed_mps: float, cfg: DrivingConfig, steps: int):
+    """The lattice of ``steps`` decisions from the ego's speed, its speeds and the start's
+    speed index: where :func:`plan` and :func:`clear_actions` begin."""
+    if cfg.step_s != 1.0:
+        raise ValueError("the lattice DP assumes 1 s decisions")
+    if steps < 1:
+        raise ValueError(f"a plan needs at least one step, got {steps}")
+    lat = _lattice(ego_speed_mps, cfg, steps)
+    return lat, ego_speed_mps + lat.k_min + np.arange(lat.n_speeds), -lat.k_min
 
 
 def _position_bounds(speeds: np.ndarray, k0: int, lat: _Lattice, horizon: int):
@@ -405,14 +414,9 @@ def clear_actions(
     first path tried is clear) rather than swept whole: the supervisor asks it every second.
     An infeasible action is never clear."""
     cfg = cfg or DrivingConfig()
-    if cfg.step_s != 1.0:
-        raise ValueError("the lattice recursion assumes 1 s decisions")
-    if steps < 1:
-        raise ValueError(f"a continuation needs at least one step, got {steps}")
     if not 0.0 <= error < 1.0:
         raise ValueError(f"a sensor's error bound is a fraction in [0, 1), got {error}")
-    lat = _lattice(ego_speed_mps, cfg, steps)
-    speeds = ego_speed_mps + lat.k_min + np.arange(lat.n_speeds)
+    lat, speeds, k0 = _start(ego_speed_mps, cfg, steps)
     shown = np.asarray(traffic.front_m, dtype=np.float64)
     spans = np.stack([shown / (1.0 + error), shown / (1.0 - error)])
     return _clear(
@@ -427,7 +431,7 @@ def clear_actions(
         lat.n_pos,
         n_lanes,
         int(ego_lane),
-        -lat.k_min,
+        k0,
         steps,
         cfg.vehicle_length_m + cfg.delta0_m,
         ACCELERATION_MPS2.astype(np.int64),

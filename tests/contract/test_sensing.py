@@ -5,7 +5,8 @@ import pytest
 
 from agent.contract.config import GridSpec
 from agent.contract.grid import VehicleView, build_grid
-from agent.contract.sensing import in_window, in_window_compiled
+from agent.contract.sensing import in_window
+from agent.sim.dp import in_window_compiled
 
 G = GridSpec()
 LENGTH = 5.0
