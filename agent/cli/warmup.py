@@ -51,7 +51,7 @@ def _simulator() -> None:
     # The DP, as DPPolicy solves each episode's scenario (one of 60 s: about a second), and its
     # lattice searched for a clear path, as the supervisor plans the lane ahead with it.
     solve(info["scenario"][0], env.traffic, env.cfg)
-    clear_actions(Traffic.sensed(env.scene(), 0), 1, 15.0, 3, 2, env.cfg, 0.1)
+    clear_actions(Traffic.sensed(env.scene(), 0, 0.1), 1, 15.0, 3, 2, env.cfg)
 
 
 def _blame() -> None:

@@ -20,6 +20,17 @@ def in_window(rel_front_m, length_m, ahead_m, behind_m):
     return (rel_front_m - length_m < ahead_m) & (rel_front_m > -behind_m)
 
 
+def front_span(shown_m, error: float):
+    """Where a front shown ``shown_m`` ahead of the ego's front (negative: behind) truly lies,
+    (nearest, farthest), for a sensor of error bound ``error``: it shows a front at distance d
+    at d (1 + e), |e| <= error (Table 2's noise; our simulator's ``observe``), so the truth is
+    in shown / (1 +- error). Numbers or numpy arrays."""
+    if not 0.0 <= error < 1.0:
+        raise ValueError(f"a sensor's error bound is a fraction in [0, 1), got {error}")
+    a, b = np.divide(shown_m, 1.0 + error), np.divide(shown_m, 1.0 - error)
+    return np.minimum(a, b), np.maximum(a, b)
+
+
 @dataclass(frozen=True)
 class SensedScene:
     """THE list sensor, once: the vehicles within the grid's window in every lane of the road
@@ -33,6 +44,11 @@ class SensedScene:
     ``lane``, ``front_m`` (ahead of the ego's front; negative behind), ``speed_mps``,
     ``length_m``, and ``sensed`` (in the window now; the other entries are then meaningless).
     (The DP's recursion takes every vehicle as the contract's length, as our simulator's are.)
+
+    ``front_lo_m`` / ``front_hi_m`` (N, M), if given: where each front truly lies, where that
+    is known more tightly than the sensor's error bound (:func:`front_span`) says: a tracker's
+    (:class:`agent.policy.tracking.SceneTracker`), which intersects the spans of the scenes
+    before, each carried forward at the vehicle's speed.
     """
 
     ego_lane: np.ndarray
@@ -44,3 +60,12 @@ class SensedScene:
     speed_mps: np.ndarray
     length_m: np.ndarray
     sensed: np.ndarray
+    front_lo_m: np.ndarray | None = None
+    front_hi_m: np.ndarray | None = None
+
+    def spans(self, i: int, error: float) -> tuple[np.ndarray, np.ndarray]:
+        """(M,) twice: where each front of scene ``i`` truly lies, the tracker's bounds if the
+        scene has them, else the sensor's error bound ``error`` about the shown front."""
+        if self.front_lo_m is not None and self.front_hi_m is not None:
+            return self.front_lo_m[i], self.front_hi_m[i]
+        return front_span(self.front_m[i], error)

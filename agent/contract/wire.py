@@ -112,6 +112,10 @@ _SCENE_NUMBERS = {
     "speed_mps": WireNumber(0.0, HIGH, at_most=True, json_only=True),
     "length_m": WireNumber(0.0, MAX_SCENE_FRONT_M, above=True, at_most=True, json_only=True),
 }
+_SCENE_NUMBERS["front_lo_m"] = _SCENE_NUMBERS["front_hi_m"] = _SCENE_NUMBERS["front_m"]
+#: A vehicle on the wire: these, or these and where its front truly lies (a tracker's bounds).
+_VEHICLE = ("lane", "front_m", "speed_mps", "length_m")
+_BOUNDED = (*_VEHICLE, "front_lo_m", "front_hi_m")
 _N = len(ACTION_NAMES)
 #: What :func:`to_wire` leaves out: the values of an open road.
 _OPEN_ROAD = RoadContext.open_road(1)
@@ -175,23 +179,19 @@ def _show(raw: Any) -> str:
 def scene_to_wire(scene: SensedScene, i: int) -> str:
     """Scene ``i`` as the JSON text :func:`scene_from_wire` reads back exactly: the ego's lane,
     speed, the road's lanes and the decisions left, and each sensed vehicle as ``[lane, front_m,
-    speed_mps, length_m]`` (SUMO's lane numbers; fronts relative to the ego's)."""
+    speed_mps, length_m]`` (SUMO's lane numbers; fronts relative to the ego's), followed by
+    ``front_lo_m, front_hi_m`` where the scene bounds the fronts (a tracker's)."""
     known = scene.sensed[i]
-    vehicles = np.stack(
-        [
-            scene.lane[i][known],
-            scene.front_m[i][known],
-            scene.speed_mps[i][known],
-            scene.length_m[i][known],
-        ],
-        axis=1,
-    )
+    columns = [scene.lane[i], scene.front_m[i], scene.speed_mps[i], scene.length_m[i]]
+    if scene.front_lo_m is not None and scene.front_hi_m is not None:
+        columns += [scene.front_lo_m[i], scene.front_hi_m[i]]
+    vehicles = np.stack([c[known] for c in columns], axis=1)
     document = {
         "ego_lane": int(scene.ego_lane[i]),
         "ego_speed_mps": float(scene.ego_speed_mps[i]),
         "n_lanes": int(scene.n_lanes[i]),
         "steps_left": int(scene.steps_left[i]),
-        "vehicles": [[int(v[0]), float(v[1]), float(v[2]), float(v[3])] for v in vehicles],
+        "vehicles": [[int(v[0]), *(float(x) for x in v[1:])] for v in vehicles],
     }
     return json.dumps(document, separators=(",", ":"))
 
@@ -228,16 +228,22 @@ def scene_from_wire(raw: Any, n: int, where: str) -> SensedScene:
             f"{MAX_SCENE_VEHICLES} vehicles"
         )
     rows = []
+    first = vehicles[0] if vehicles else None
+    form = _BOUNDED if isinstance(first, list) and len(first) == len(_BOUNDED) else _VEHICLE
     for j, v in enumerate(vehicles):
         at = f"{SCENE}.vehicles[{j}]"
-        if not isinstance(v, list) or len(v) != 4:
+        if not isinstance(v, list) or len(v) != len(form):
             raise WireError(
-                f"{where} {at} is {_show(v)}; it must be [lane, front_m, speed_mps, length_m]"
+                f"{where} {at} is {_show(v)}; it must be [{', '.join(form)}]"
+                + (" as the first vehicle is" if j else "")
             )
         lane = _whole(v[0], f"{where} {at} lane", 0, n_lanes - 1)
-        values = zip(("front_m", "speed_mps", "length_m"), v[1:], strict=True)
+        values = zip(form[1:], v[1:], strict=True)
         rows.append((lane, *(number[f].check(x, f"{at} {f}", where) for f, x in values)))
-    table = np.array(rows, dtype=np.float64).reshape(1, -1, 4)  # one grid's
+        if form is _BOUNDED and rows[-1][4] > rows[-1][5]:
+            raise WireError(f"{where} {at} has front_lo_m {v[4]} above front_hi_m {v[5]}")
+    table = np.array(rows, dtype=np.float64).reshape(1, -1, len(form))  # one grid's
+    bounded = form is _BOUNDED
     return SensedScene(
         ego_lane=np.array([ego_lane]),
         ego_speed_mps=np.array([ego_speed]),
@@ -248,6 +254,8 @@ def scene_from_wire(raw: Any, n: int, where: str) -> SensedScene:
         speed_mps=table[:, :, 2],
         length_m=table[:, :, 3],
         sensed=np.ones(table.shape[:2], dtype=bool),
+        front_lo_m=table[:, :, 4] if bounded else None,
+        front_hi_m=table[:, :, 5] if bounded else None,
     )
 
 

@@ -22,13 +22,14 @@ from urllib.parse import parse_qs, quote, urlencode, urlsplit, urlunsplit
 import numpy as np
 import orjson
 
-from agent.contract import ACTION_NAMES
+from agent.contract import ACTION_NAMES, DrivingConfig
 from agent.contract.errors import UsageError
 from agent.contract.policies import PolicyName
 from agent.contract.road import RoadContext
 from agent.contract.sensing import SensedScene
 from agent.contract.wire import SCENE, SPEC, scene_to_wire, to_wire
 from agent.policy.shield import LaneChangeMemory, SupervisorCounts
+from agent.policy.tracking import SceneTracker
 
 #: Header the service reads the key from (``service.deps.API_KEY_HEADER``; not imported so that
 #: the bridge's workers do not pay for importing FastAPI).
@@ -282,6 +283,9 @@ class ServicePolicy:
         #: The supervisor's one piece of state, kept here and sent with each request (how long
         #: a lane change counts is the service's setting).
         self.lane_changes = LaneChangeMemory()
+        #: The scene's tracker, the other state in-process rl-shield keeps for its plan: the
+        #: service keeps none, so each scene goes with its fronts' tracked bounds.
+        self.scenes = SceneTracker(DrivingConfig().step_s)
         base, url_model, url_checksum = split_service_url(url)
         self.url = base
         self.model, self.checksum = model or url_model, checksum or url_checksum
@@ -323,6 +327,8 @@ class ServicePolicy:
             return self._act(grids, self._query)
         road = context or RoadContext.open_road(len(grids))
         road = self.lane_changes.context(road, len(grids))
+        if scene is not None:
+            scene = self.scenes.narrow(scene, road.position_error, road.others_keep_speed)
         sep = "&" if self._query else "?"
         scenes = [
             {} if scene is None else {SCENE: scene_to_wire(scene, i)} for i in range(len(grids))
@@ -344,6 +350,7 @@ class ServicePolicy:
         """A new episode in each of ``slots``: the supervisor's counts start afresh."""
         self.counts.start(slots)
         self.lane_changes.start(slots)
+        self.scenes.start(slots)
 
     def finish(self, slot: int) -> dict[str, int]:
         """The supervisor's counts of the episode that just ended in ``slot`` (``rl-shield``)."""

@@ -34,7 +34,7 @@ from agent.contract.policies import PolicyName
 from agent.contract.road import RoadContext
 from agent.contract.sensing import SensedScene
 from agent.policy.policies import Decision, QPolicy, masked_argmax
-from agent.policy.tracking import carry_forward, track
+from agent.policy.tracking import SceneTracker, carry_forward, track
 
 _DEFAULT = DrivingConfig()
 #: The options of a decision: the 7 actions and the emergency brake (its index).
@@ -147,6 +147,7 @@ class ShieldedPolicy:
         #: Per slot: its last vehicles (ghosts included), action and ego speed; None at a start.
         self._memory: list[tuple[np.ndarray, int, float] | None] = []
         self.lane_changes = LaneChangeMemory()
+        self.scenes = SceneTracker(driving.step_s)
         #: The last :meth:`act`'s decision (why each action was taken).
         self.last_decision: Decision | None = None
 
@@ -172,6 +173,8 @@ class ShieldedPolicy:
         speeds = ego_speed(grids, self.driving)
         vehicles = [self._vehicles(i, grids[i], float(speeds[i]), ctx) for i in range(n)]
         ctx = self.lane_changes.context(ctx, n)
+        if scene is not None and self.cfg.plan_ahead:
+            scene = self.scenes.narrow(scene, ctx.position_error, ctx.others_keep_speed)
         decision = decide(self.base, grids, ctx, self.cfg, self.driving, vehicles, scene)
         self.last_decision = decision
         self.lane_changes.add(decision.actions)
@@ -200,6 +203,7 @@ class ShieldedPolicy:
         self._grow(len(slots))
         self.counts.start(slots)
         self.lane_changes.start(slots)
+        self.scenes.start(slots)
         for i in np.flatnonzero(slots):
             self._memory[i] = None
 
@@ -410,7 +414,8 @@ def _clear_ahead(
     """(N, 7): the plan of the lane ahead over the search's choice (``plan_ahead``), and (N,)
     where it chose. Where the others keep their speed and a scene is read: the actions after
     which some continuation stays clear, until the episode ends, of every vehicle of the scene
-    wherever the sensor's error bound lets it be. Of the search's ``tiers`` (safe with the
+    wherever its bounds let it be (the tracker's, :class:`SceneTracker`, which ``act`` applies;
+    else the sensor's error bound). Of the search's ``tiers`` (safe with the
     plan margin, then without), the first that has such actions; where none has, the
     ``permitted`` ones (the search sees three lanes for ``horizon_s``, the plan every lane to
     the end). The search's ``allowed`` where no action is clear, elsewhere, and without a
@@ -421,10 +426,10 @@ def _clear_ahead(
     from agent.sim.dp import Traffic, clear_actions  # numba: loaded at the first decision
 
     for i in np.flatnonzero(ctx.others_keep_speed):
-        traffic = Traffic.sensed(scene, i)
+        traffic = Traffic.sensed(scene, i, float(ctx.position_error[i]))
         ego = (int(scene.ego_lane[i]), float(scene.ego_speed_mps[i]), int(scene.n_lanes[i]))
         steps = max(1, int(scene.steps_left[i]))
-        clear = clear_actions(traffic, *ego, steps, driving, float(ctx.position_error[i]))
+        clear = clear_actions(traffic, *ego, steps, driving)
         for tier in [*tiers, permitted]:  # a millisecond or less each: no threads
             if (tier[i] & clear).any():
                 out[i], planned[i] = tier[i] & clear, True

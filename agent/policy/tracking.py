@@ -15,11 +15,14 @@ Vehicles are rows of (grid row, rear, front, speed), positions in metres relativ
 front, extents that contain the vehicle (:func:`agent.policy.shield.sensed_vehicles`).
 """
 
+from dataclasses import replace
+
 import numpy as np
 
 from agent.contract import DrivingConfig
 from agent.contract.actions import EMERGENCY_BRAKE, LANE_DELTA
 from agent.contract.feasible import front_tile
+from agent.contract.sensing import SensedScene, front_span
 
 _DEFAULT = DrivingConfig()
 #: A predicted and a sensed vehicle are the same if their speeds agree to this (m/s; a grid
@@ -80,3 +83,72 @@ def track(
     if not ghosts:
         return out
     return np.vstack([out, np.array(ghosts, dtype=np.float64)])
+
+
+class SceneTracker:
+    """The list sensor's vehicles, tracked: where each front truly lies, narrowed scene by
+    scene. A sensor of error bound e places a front anywhere in shown / (1 +- e)
+    (:func:`~agent.contract.sensing.front_span`), afresh each second (Table 2's noise is drawn
+    anew every step). Where the others keep their speed, last step's span of a vehicle, carried
+    forward at its speed and seen from the ego after its own move, holds it too, so the two
+    intersect: after a few seconds a front is known to a fraction of the bound. The plan of the
+    lane ahead (:func:`agent.sim.dp.clear_actions`) then needs a path clear of that, not of
+    every place one noisy reading allows.
+
+    A vehicle is last step's if it is in the same lane, at the same speed (the list carries
+    speeds exactly) and the spans overlap. The state is per slot of the env (:meth:`start`
+    clears it); a client of the service tracks for it (:class:`agent.policy.remote.
+    ServicePolicy`), since the service keeps no state between requests."""
+
+    def __init__(self, step_s: float) -> None:
+        self.step_s = step_s
+        #: Per slot: last step's (lanes, speeds, nearest, farthest) and the ego's speed.
+        self._last: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float] | None] = []
+
+    def start(self, slots: np.ndarray) -> None:
+        """A new episode in each of ``slots`` (bool mask): nothing is known of its vehicles."""
+        slots = np.asarray(slots, dtype=bool)
+        self._grow(len(slots))
+        for i in np.flatnonzero(slots):
+            self._last[i] = None
+
+    def narrow(self, scene: SensedScene, error: np.ndarray, keep_speed: np.ndarray) -> SensedScene:
+        """``scene`` with each front's bounds (``front_lo_m``, ``front_hi_m``): the sensor's
+        (``error``, per slot), intersected with the last step's where the slot's others keep
+        their speed (``keep_speed``); where they do not, the sensor's alone."""
+        n = len(scene.ego_lane)
+        self._grow(n)
+        lo, hi = np.zeros_like(scene.front_m), np.zeros_like(scene.front_m)
+        for i in range(n):
+            lo[i], hi[i] = front_span(scene.front_m[i], float(error[i]))
+            known = np.flatnonzero(scene.sensed[i])
+            last = self._last[i]
+            if last is not None and keep_speed[i]:
+                self._intersect(scene, i, known, lo[i], hi[i], last)
+            ego = float(scene.ego_speed_mps[i])
+            self._last[i] = (
+                scene.lane[i][known],
+                scene.speed_mps[i][known],
+                lo[i][known],
+                hi[i][known],
+                ego,
+            )
+        return replace(scene, front_lo_m=lo, front_hi_m=hi)
+
+    def _intersect(self, scene, i, known, lo, hi, last) -> None:
+        lanes, speeds, lo0, hi0, ego_before = last
+        ego_moved = 0.5 * (ego_before + float(scene.ego_speed_mps[i])) * self.step_s
+        carried_lo = lo0 + speeds * self.step_s - ego_moved
+        carried_hi = hi0 + speeds * self.step_s - ego_moved
+        for j in known:
+            same = (
+                (lanes == scene.lane[i, j])
+                & (np.abs(speeds - scene.speed_mps[i, j]) < SPEED_MATCH_MPS)
+                & (np.maximum(carried_lo, lo[j]) <= np.minimum(carried_hi, hi[j]))
+            )
+            if same.sum() == 1:  # two alike at once: which is which is not known
+                k = int(np.flatnonzero(same)[0])
+                lo[j], hi[j] = max(lo[j], carried_lo[k]), min(hi[j], carried_hi[k])
+
+    def _grow(self, n: int) -> None:
+        self._last += [None] * (n - len(self._last))

@@ -106,22 +106,31 @@ class Traffic:
     """The vehicles a plan knows of, relative to the ego's front at the plan's start: each one's
     lane (SUMO's numbering), speed, and front ``front_m`` at time ``since_s`` (it exists from
     then on, at that speed: our simulator's traffic). The DP's are a scenario's every vehicle,
-    each from its entry on (front 0 at its entry time); the MPC's the ones sensed now (time 0)."""
+    each from its entry on (front 0 at its entry time); the MPC's the ones sensed now (time 0).
+    ``front_lo_m`` / ``front_hi_m``, if given: where each front truly lies (a sensor's bounds),
+    for :func:`clear_actions`; the DP and the MPC plan with ``front_m``."""
 
     lanes: np.ndarray
     speeds_mps: np.ndarray
     front_m: np.ndarray
     since_s: np.ndarray
+    front_lo_m: np.ndarray | None = None
+    front_hi_m: np.ndarray | None = None
 
     @classmethod
-    def sensed(cls, scene: SensedScene, i: int) -> "Traffic":
-        """The vehicles scene ``i`` lists now (the list sensor: MPC's and the supervisor's)."""
+    def sensed(cls, scene: SensedScene, i: int, error: float = 0.0) -> "Traffic":
+        """The vehicles scene ``i`` lists now (the list sensor: MPC's and the supervisor's),
+        with the bounds the scene gives their fronts (:meth:`SensedScene.spans`; ``error``:
+        the sensor's error bound)."""
         known = scene.sensed[i]
+        lo, hi = scene.spans(i, error)
         return cls(
             scene.lane[i][known],
             scene.speed_mps[i][known],
             scene.front_m[i][known],
             np.zeros(int(known.sum())),
+            lo[known],
+            hi[known],
         )
 
 
@@ -403,28 +412,26 @@ def clear_actions(
     n_lanes: int,
     steps: int,
     cfg: DrivingConfig | None = None,
-    error: float = 0.0,
 ) -> np.ndarray:
     """(7,) for each first action: whether some continuation of high-level actions stays clear
     of every vehicle of ``traffic`` (which keeps its speed and lane) for ``steps`` decisions,
-    the contract's collision test at every step, wherever each vehicle may be: a sensor of
-    error bound ``error`` shows a front at distance d at d (1 + e), |e| <= error, so a shown
-    front f lies in f / (1 +- error). The lattice of
+    the contract's collision test at every step, wherever each vehicle may be: anywhere in its
+    bounds (``front_lo_m`` to ``front_hi_m``: :meth:`Traffic.sensed`), else at ``front_m``.
+    The lattice of
     :func:`plan`, searched depth first for one clear path (keep first: on an open road the
     first path tried is clear) rather than swept whole: the supervisor asks it every second.
     An infeasible action is never clear."""
     cfg = cfg or DrivingConfig()
-    if not 0.0 <= error < 1.0:
-        raise ValueError(f"a sensor's error bound is a fraction in [0, 1), got {error}")
     lat, speeds, k0 = _start(ego_speed_mps, cfg, steps)
-    shown = np.asarray(traffic.front_m, dtype=np.float64)
-    spans = np.stack([shown / (1.0 + error), shown / (1.0 - error)])
+    lo, hi = traffic.front_lo_m, traffic.front_hi_m
+    if lo is None or hi is None:
+        lo = hi = traffic.front_m
     return _clear(
         np.asarray(traffic.lanes, dtype=np.int64),
         np.asarray(traffic.speeds_mps, dtype=np.float64),
         np.asarray(traffic.since_s, dtype=np.float64),
-        spans.min(axis=0),
-        spans.max(axis=0),
+        np.asarray(lo, dtype=np.float64),
+        np.asarray(hi, dtype=np.float64),
         speeds,
         lat.base,
         lat.phase,

@@ -84,22 +84,33 @@ def test_every_number_of_the_context_is_on_the_wire():
     assert set(WIRE) == set(NUMBERS)
 
 
-def test_a_scene_the_client_writes_the_service_reads_back_exactly():
+@pytest.mark.parametrize("tracked", [False, True])
+def test_a_scene_the_client_writes_the_service_reads_back_exactly(tracked):
     """Our simulator's list sensor, noise on, through the wire: every sensed vehicle's lane and
-    float64 front, speed and length come back bit for bit, for each grid of a request."""
+    float64 front, speed and length come back bit for bit, for each grid of a request, and
+    the bounds of its front where a tracker gave them."""
+    from agent.policy.tracking import SceneTracker
     from agent.sim.env import FreewayVectorEnv
 
     env = FreewayVectorEnv(num_envs=3, entry_interval_s=1.0, noise=0.1)
     env.reset(seed=2)
+    tracker = SceneTracker(1.0)
     for _ in range(5):
+        if tracked:
+            tracker.narrow(env.scene(), np.full(3, 0.1), np.ones(3, dtype=bool))
         env.step(np.full(3, 6))
     scene = env.scene()
+    names = ["lane", "front_m", "speed_mps", "length_m"]
+    if tracked:
+        scene = tracker.narrow(scene, np.full(3, 0.1), np.ones(3, dtype=bool))
+        names += ["front_lo_m", "front_hi_m"]
     for i in range(3):
         text = scene_to_wire(scene, i)
         back = scene_from_wire(text, 1, "query")
         known = scene.sensed[i]
         assert known.sum() > 3 and back.sensed.shape == (1, known.sum())
-        for name in ("lane", "front_m", "speed_mps", "length_m"):
+        assert (back.front_lo_m is not None) == tracked
+        for name in names:
             for row in getattr(back, name):
                 assert np.array_equal(row, getattr(scene, name)[i][known])
         for name in ("ego_lane", "ego_speed_mps", "n_lanes", "steps_left"):
@@ -130,6 +141,16 @@ _SCENE = {"ego_lane": 0, "ego_speed_mps": 12.5, "n_lanes": 2, "steps_left": 9, "
             "length_m is 0.0; it must be a number above 0",
         ),
         ({**_SCENE, "vehicles": [[0, 1.0, 2.0, 4.0]] * (MAX_SCENE_VEHICLES + 1)}, "at most"),
+        (
+            {**_SCENE, "vehicles": [[0, 9.0, 2.0, 4.0, 8.5, 9.5], [1, 1.0, 2.0, 4.0]]},
+            "vehicles[1] is [1, 1.0, 2.0, 4.0]; it must be [lane, front_m, speed_mps, length_m, "
+            "front_lo_m, front_hi_m] as the first vehicle is",
+        ),
+        (
+            {**_SCENE, "vehicles": [[0, 9.0, 2.0, 4.0, 9.5, 8.5]]},
+            "vehicles[0] has front_lo_m 9.5 above front_hi_m 8.5",
+        ),
+        ({**_SCENE, "vehicles": [[0, 9.0, 2.0, 4.0, 8.5, "9"]]}, "front_hi_m is '9'"),
     ],
 )
 def test_a_scene_that_is_not_one_is_refused_naming_what_is_wrong(change, message):

@@ -655,29 +655,34 @@ def test_the_lane_change_state_is_the_clients_and_its_window_the_services(servic
     assert changed >= 5, "the state changed no decision: this test would not see it ignored"
 
 
-def test_the_service_plans_the_lane_ahead_over_the_scene_its_client_sends(service):
+@pytest.mark.parametrize(("noise", "episode"), [(0.0, 36), (0.15, 20)])
+def test_the_service_plans_the_lane_ahead_over_the_scene_its_client_sends(service, noise, episode):
     """Our simulator's scenes through the service's supervisor (``ServicePolicy`` named
-    rl-shield sends each grid's scene, ``?scene=``, and its lane-change state), step by step:
-    the decisions of :func:`decide` told the same grid, road and scene, the one decision the
-    in-process supervisor makes too (which adds its tracker of hidden cars, the state the
-    service has not). A validate scenario at 1 veh./s where the plan of the lane ahead changes
-    decisions: told no scene, the service would decide otherwise."""
+    rl-shield tracks each grid's scene and sends it, ``?scene=``, with its lane-change state),
+    step by step: the decisions of :func:`decide` told the same grid, road and tracked scene,
+    the one decision the in-process supervisor makes too (which adds its tracker of hidden
+    cars, the state the service has not). A validate scenario at 1 veh./s where the plan of
+    the lane ahead changes decisions: told no scene, the service would decide otherwise; under
+    Table 2's noise, told the scene untracked, too."""
     from agent.contract.road import RoadContext
     from agent.learn.simulators import VALIDATION_SEED
     from agent.policy.registry import SHIPPED_MODELS
     from agent.policy.shield import LaneChangeMemory, decide
+    from agent.policy.tracking import SceneTracker
     from agent.sim.env import FreewayVectorEnv
 
     base = QPolicy.from_checkpoint(SHIPPED_MODELS["freeway"])
-    env = FreewayVectorEnv(num_envs=1, entry_interval_s=1.0, stream="validate")
-    grids, info = env.reset(seed=VALIDATION_SEED, options={"episode": 36})
-    road, memory = RoadContext.from_info(info, 1), LaneChangeMemory()
-    served, planned, blind = [], [], []
+    env = FreewayVectorEnv(num_envs=1, entry_interval_s=1.0, noise=noise, stream="validate")
+    grids, info = env.reset(seed=VALIDATION_SEED, options={"episode": episode})
+    road, memory, tracker = RoadContext.from_info(info, 1), LaneChangeMemory(), SceneTracker(1.0)
+    served, planned, blind, untracked = [], [], [], []
     with ServicePolicy(service, name="rl-shield", model="freeway") as remote:
         remote.start(np.ones(1, dtype=bool), {})
         for _ in range(60):
             scene, context = env.scene(), memory.context(road, 1)
-            planned.append(int(decide(base, grids, context, scene=scene).actions[0]))
+            tracked = tracker.narrow(scene, road.position_error, road.others_keep_speed)
+            planned.append(int(decide(base, grids, context, scene=tracked).actions[0]))
+            untracked.append(int(decide(base, grids, context, scene=scene).actions[0]))
             blind.append(int(decide(base, grids, context).actions[0]))
             served.append(int(remote.act(grids, road, scene)[0]))
             memory.add(np.array(planned[-1:]))
@@ -687,3 +692,4 @@ def test_the_service_plans_the_lane_ahead_over_the_scene_its_client_sends(servic
                 break
     assert served == planned and len(served) == 60  # no collision ended it
     assert planned != blind
+    assert (planned != untracked) == (noise > 0)

@@ -781,6 +781,44 @@ def test_tracker_narrows_a_vehicle_over_two_steps():
     np.testing.assert_allclose(widths, [6.0, 5.6, 5.4], atol=1e-9)
 
 
+def test_scene_tracker_bounds_hold_every_true_front_and_narrow():
+    """Our simulator under Table 2's ±15 %, the ego changing lanes and speed: at every step the
+    tracked bounds of every listed vehicle hold its true front (the simulator's, which the
+    sensor never shows), lie within the sensor's own bound, and after 15 s are on average
+    under 60 % as wide (the vehicles sensed just now included). A new episode in a slot starts its tracks afresh."""
+    from agent.contract.sensing import front_span
+    from agent.policy.tracking import SceneTracker
+    from agent.sim.env import FreewayVectorEnv
+
+    n, error = 4, 0.15
+    env = FreewayVectorEnv(num_envs=n, entry_interval_s=1.0, noise=error, stream="validate")
+    env.reset(seed=7)
+    tracker, keep = SceneTracker(1.0), np.ones(n, dtype=bool)
+    tracker.start(keep)
+    actions = np.array([6, 2, 4, 0])  # keep, accelerate 1, decelerate 1, lane left
+    raw, tracked = [], []
+    for step in range(15):
+        scene = env.scene()
+        out = tracker.narrow(scene, np.full(n, error), keep)
+        x, _ = env.batch.positions()
+        truth = x - env.batch.ego_x[:, None]
+        lo, hi = front_span(scene.front_m, error)
+        known = scene.sensed
+        assert (out.front_lo_m[known] <= truth[known] + 1e-9).all()
+        assert (truth[known] <= out.front_hi_m[known] + 1e-9).all()
+        assert (out.front_lo_m >= lo - 1e-9).all() and (out.front_hi_m <= hi + 1e-9).all()
+        raw.append(np.mean((hi - lo)[known]))
+        tracked.append(np.mean((out.front_hi_m - out.front_lo_m)[known]))
+        env.step(actions if step == 0 else np.full(n, 6))
+    assert tracked[0] == pytest.approx(raw[0])  # nothing to narrow with yet
+    assert tracked[-1] < 0.6 * raw[-1]  # newly sensed vehicles included
+    tracker.start(np.array([True, False, False, False]))
+    again = tracker.narrow(env.scene(), np.full(n, error), keep)
+    lo, hi = front_span(env.scene().front_m, error)
+    assert np.array_equal(again.front_lo_m[0], lo[0])
+    assert not np.array_equal(again.front_lo_m[1], lo[1])
+
+
 # -- ShieldedPolicy's counts ---------------------------------------------------------------------
 
 

@@ -149,7 +149,7 @@ def test_clear_actions_hold_wherever_the_sensor_error_lets_each_vehicle_be():
         known = Traffic.sensed(scene, i)
         behind += int((known.front_m < 0).sum())
         ego = (int(scene.ego_lane[i]), float(scene.ego_speed_mps[i]), 3, 20, cfg)
-        wide = clear_actions(known, *ego, error)
+        wide = clear_actions(Traffic.sensed(scene, i, error), *ego)
         scales = np.array([1 / (1 + error), 1.0, 1 / (1 - error)])
         for draw in range(6):
             scale = rng.choice(scales, len(known.front_m)) if draw > 1 else scales[2 * draw]
