@@ -309,6 +309,7 @@ def supervise(
     emergency = ~allowed.any(axis=1)
     hopeful = np.zeros_like(depth)
     blameless = np.zeros_like(depth)
+    likely = np.zeros((n, _OPTIONS), dtype=bool)
     if emergency.any():
         rows = np.flatnonzero(emergency)
         subset = [vehicles[i] for i in rows]
@@ -318,6 +319,7 @@ def supervise(
         # the grid's middle reading, to break the fallback's remaining ties
         middle = replace(cfg, tile_slack_m=-0.5 * driving.grid.tile_m)
         hopeful[rows] = safety(grids[rows], sub, middle, driving, 0.0, subset)[1]
+        likely[rows] = _likely(scene, rows, ctx, cfg, driving)
     squeeze = _squeezes(vehicles, ctx, driving)
     purpose = _purposeful(vehicles, grids, driving, cfg, ctx, squeeze)
     escape = _escapes(vehicles, squeeze, cfg, driving)
@@ -329,7 +331,8 @@ def supervise(
     changes = LANE_DELTA != 0
     for i in range(n):
         if emergency[i]:
-            actions[i] = _fallback(depth[i], blameless[i], hopeful[i], q[i], permitted[i], cfg)
+            keys = (depth[i], blameless[i], hopeful[i], likely[i])
+            actions[i] = _fallback(*keys, q[i], permitted[i], cfg)
             continue
         in_lane = allowed[i] & ~changes
         out = allowed[i] & escape[i]
@@ -437,10 +440,40 @@ def _clear_ahead(
     return out, planned
 
 
+def _likely(
+    scene: SensedScene | None,
+    rows: np.ndarray,
+    ctx: RoadContext,
+    cfg: ShieldConfig,
+    driving: DrivingConfig,
+) -> np.ndarray:
+    """(len(rows), 8): the options after which some continuation stays clear to the episode's
+    end of every vehicle of the scene at the middle of its bounds (where it most likely is:
+    the sensor's error is uniform), for the fallback's last tie. None where the plan does not
+    run (no scene, or others that brake); never the emergency brake, which the plan's lattice
+    does not hold."""
+    out = np.zeros((len(rows), _OPTIONS), dtype=bool)
+    if scene is None or not cfg.plan_ahead:
+        return out
+    from agent.sim.dp import Traffic, clear_actions  # numba: loaded at the first decision
+
+    for j, i in enumerate(rows):
+        if not ctx.others_keep_speed[i]:
+            continue
+        bounded = Traffic.sensed(scene, i, float(ctx.position_error[i]))
+        middle = 0.5 * (bounded.front_lo_m + bounded.front_hi_m)
+        at = Traffic(bounded.lanes, bounded.speeds_mps, middle, bounded.since_s)
+        ego = (int(scene.ego_lane[i]), float(scene.ego_speed_mps[i]), int(scene.n_lanes[i]))
+        steps = max(1, int(scene.steps_left[i]))
+        out[j, :EMERGENCY_BRAKE] = clear_actions(at, *ego, steps, driving)
+    return out
+
+
 def _fallback(
     depth: np.ndarray,
     blameless: np.ndarray,
     hopeful: np.ndarray,
+    likely: np.ndarray,
     q: np.ndarray,
     permitted: np.ndarray,
     cfg: ShieldConfig,
@@ -449,13 +482,15 @@ def _fallback(
     everything the ego would be blamed for through the horizon (whatever it meets is a
     rear-end in the lane it keeps) beats one that hits something ahead; then the longest
     clear time, then the longest blameless time, then the grid's middle reading (each vehicle
-    half a tile smaller at both ends); Q-value only breaks what ties are left. The emergency
-    brake where it alone is best, and where it ties the best when every option meets something
-    the ego would be blamed for within the first second: the collision is then this second
-    whatever is chosen, and the option that sheds the most speed is the one that may still
-    avoid it (the grid's reading was the worst) or hits the slowest."""
+    half a tile smaller at both ends), then a path clear to the end with every vehicle of the
+    scene where it most likely is (``likely``, :func:`_likely`); Q-value only breaks what ties
+    are left. The emergency brake where it alone is best, and where it ties the best when
+    every option meets something the ego would be blamed for within the first second and none
+    is likely clear: the collision is then this second whatever is chosen, and the option
+    that sheds the most speed is the one that may still avoid it (the grid's reading was the
+    worst) or hits the slowest."""
     never = blameless >= cfg.horizon_s
-    keys = [(never[k], depth[k], blameless[k], hopeful[k]) for k in range(_OPTIONS)]
+    keys = [(never[k], depth[k], blameless[k], hopeful[k], likely[k]) for k in range(_OPTIONS)]
     ok = np.r_[permitted, True]  # the emergency brake is always permitted
     best = max(keys[k] for k in range(_OPTIONS) if ok[k])
     high = [k for k in range(EMERGENCY_BRAKE) if ok[k] and keys[k] == best]

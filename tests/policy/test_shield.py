@@ -261,13 +261,14 @@ def test_too_close_to_stop_the_longest_surviving_option():
     assert chosen == EMERGENCY_BRAKE and d.emergency[0]
 
 
-def fallback(depth, q, permitted, blameless=None, hopeful=None) -> int:
+def fallback(depth, q, permitted, blameless=None, hopeful=None, likely=None) -> int:
     """:func:`_fallback` on options (8,); blameless: as long as each stays clear, by default
-    (every conflict one the ego would be blamed for)."""
+    (every conflict one the ego would be blamed for); likely: none, by default."""
     depth = np.asarray(depth)
     blameless = depth if blameless is None else np.asarray(blameless)
     hopeful = np.zeros(8, dtype=np.int64) if hopeful is None else np.asarray(hopeful)
-    return _fallback(depth, blameless, hopeful, q, permitted, CFG)
+    likely = np.zeros(8, dtype=bool) if likely is None else np.asarray(likely)
+    return _fallback(depth, blameless, hopeful, likely, q, permitted, CFG)
 
 
 def test_fallback_takes_the_longest_surviving_option():
@@ -785,7 +786,8 @@ def test_scene_tracker_bounds_hold_every_true_front_and_narrow():
     """Our simulator under Table 2's ±15 %, the ego changing lanes and speed: at every step the
     tracked bounds of every listed vehicle hold its true front (the simulator's, which the
     sensor never shows), lie within the sensor's own bound, and after 15 s are on average
-    under 60 % as wide (the vehicles sensed just now included). A new episode in a slot starts its tracks afresh."""
+    under 60 % as wide (the vehicles sensed just now included). A new episode in a slot
+    starts its tracks afresh."""
     from agent.contract.sensing import front_span
     from agent.policy.tracking import SceneTracker
     from agent.sim.env import FreewayVectorEnv
@@ -1047,4 +1049,49 @@ def test_planning_the_lane_ahead_leaves_a_squeeze_the_search_cannot_see_out_of(e
         env = FreewayVectorEnv(num_envs=1, entry_interval_s=1.0, stream="validate")
         (end,) = rollout(env, policy, 1, VALIDATION_SEED, episode)
         collisions[plan_ahead] = end.metrics["collisions"]
+    assert collisions == {False: 1, True: 0}
+
+
+def test_fallback_takes_an_option_likely_clear_before_braking_when_all_are_hopeless():
+    """Every option meets something the ego would be blamed for within the first second under
+    the worst reading (a car entered close behind): the brake sheds speed into it. An option
+    whose path stays clear to the end with each vehicle at the middle of its bounds is taken
+    instead; blame still comes first (an option blameless longer wins whatever ``likely``)."""
+    permitted = np.ones(7, dtype=bool)
+    q = prefer(KEEP, ACC2)[0]
+    hopeless = np.zeros(8, np.int64)
+    assert fallback(hopeless, q, permitted) == EMERGENCY_BRAKE
+    likely = np.zeros(8, dtype=bool)
+    likely[ACC2] = True
+    assert fallback(hopeless, q, permitted, likely=likely) == ACC2
+    blameless = np.zeros(8, np.int64)
+    blameless[KEEP] = 2
+    assert fallback(hopeless, q, permitted, blameless, likely=likely) == KEEP
+
+
+@pytest.mark.parametrize("episode", [370, 950])
+def test_a_car_entering_close_behind_at_the_roads_start_is_outrun_not_braked_for(
+    episode, monkeypatch
+):
+    """Validate scenarios at 1 veh./s under ±15 %: a car enters the road 11-12 m behind the ego,
+    3-4 m/s faster, and no option is clear of every place it may be. Braking (the fallback's
+    choice when every option is hopeless) is rear-ended; with the scene's likely positions as
+    the last tie the ego outruns it or changes lane, and the episode has no collision."""
+    from agent.evaluation.rollout import rollout
+    from agent.learn.simulators import VALIDATION_SEED
+    from agent.policy.registry import make_policy
+    from agent.sim.env import FreewayVectorEnv
+
+    base = make_policy("rl")
+    collisions = {}
+    for likely in (False, True):
+        if not likely:
+            monkeypatch.setattr(
+                shield, "_likely", lambda s, rows, *a: np.zeros((len(rows), 8), bool)
+            )
+        else:
+            monkeypatch.undo()
+        env = FreewayVectorEnv(num_envs=1, entry_interval_s=1.0, noise=0.15, stream="validate")
+        (end,) = rollout(env, ShieldedPolicy(base), 1, VALIDATION_SEED, episode)
+        collisions[likely] = end.metrics["collisions"]
     assert collisions == {False: 1, True: 0}
