@@ -15,7 +15,14 @@ from tqdm import tqdm
 
 from agent.contract.errors import IncompleteRun
 from agent.contract.policies import PolicyName
-from agent.evaluation.batch import BatchConfig, InProcess, make_tasks, run_batch, write_summary
+from agent.evaluation.batch import (
+    BatchConfig,
+    BatchResult,
+    InProcess,
+    make_tasks,
+    run_batch,
+    write_summary,
+)
 from agent.evaluation.conditions import Condition, FreewayCondition, SumoCondition
 from agent.evaluation.paper import TABLE1, TABLE2
 from agent.evaluation.plots import COLLISION_RATE, MEAN_SPEED, Metric, plot_rows, plot_trajectory
@@ -136,6 +143,8 @@ def run_table(
         **(extra or {}),
     }
     summary = write_summary(results, tasks, seed, command, run_extra)
+    if not summary["rows"]:  # nothing to tabulate or chart
+        raise _incomplete(0, asked, result, out)
     plots = {}
     if spec.space_time_plots:
         for traj in sorted((out / "trajectories").glob("*.json")):
@@ -148,12 +157,17 @@ def run_table(
     finished = sum(r["episodes"] for r in summary["rows"])
     summary["finished"] = finished
     if finished < asked:  # the table holds what finished; the run still did less than asked
-        failed = len({f["episode"] for f in result.failed})
-        raise IncompleteRun(
-            f"only {finished} of {asked} episodes finished ({failed} tasks failed every "
-            f"attempt: {out / 'failures.jsonl'}); rerun with --resume to finish them"
-        )
+        raise _incomplete(finished, asked, result, out)
     return summary
+
+
+def _incomplete(finished: int, asked: int, result: BatchResult, out: Path) -> IncompleteRun:
+    """What a run that finished less than asked says: how many, where the failures are."""
+    failed = len({f["episode"] for f in result.failed})
+    return IncompleteRun(
+        f"only {finished} of {asked} episodes finished ({failed} tasks failed every "
+        f"attempt: {out / 'failures.jsonl'}); rerun with --resume to finish them"
+    )
 
 
 def _chart(metrics: tuple[Metric, ...], title: str) -> Callable[[list[dict], Path], Path]:

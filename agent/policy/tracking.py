@@ -140,15 +140,22 @@ class SceneTracker:
         ego_moved = 0.5 * (ego_before + float(scene.ego_speed_mps[i])) * self.step_s
         carried_lo = lo0 + speeds * self.step_s - ego_moved
         carried_hi = hi0 + speeds * self.step_s - ego_moved
-        for j in known:
-            same = (
-                (lanes == scene.lane[i, j])
-                & (np.abs(speeds - scene.speed_mps[i, j]) < SPEED_MATCH_MPS)
-                & (np.maximum(carried_lo, lo[j]) <= np.minimum(carried_hi, hi[j]))
+        now_lo, now_hi = lo[known], hi[known]
+        if not len(lanes) or not len(known):
+            return  # nothing to carry forward, or nothing sensed now
+        same = (
+            (scene.lane[i, known][:, None] == lanes[None])
+            & (np.abs(scene.speed_mps[i, known][:, None] - speeds[None]) < SPEED_MATCH_MPS)
+            & (
+                np.maximum(carried_lo[None], now_lo[:, None])
+                <= np.minimum(carried_hi[None], now_hi[:, None])
             )
-            if same.sum() == 1:  # two alike at once: which is which is not known
-                k = int(np.flatnonzero(same)[0])
-                lo[j], hi[j] = max(lo[j], carried_lo[k]), min(hi[j], carried_hi[k])
+        )
+        k = np.argmax(same, axis=1)
+        # one match each way: where two are alike at once, which is which is not known
+        one = (same.sum(axis=1) == 1) & (same.sum(axis=0)[k] == 1)
+        lo[known[one]] = np.maximum(now_lo[one], carried_lo[k[one]])
+        hi[known[one]] = np.minimum(now_hi[one], carried_hi[k[one]])
 
     def _grow(self, n: int) -> None:
         self._last += [None] * (n - len(self._last))

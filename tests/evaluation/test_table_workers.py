@@ -12,6 +12,7 @@ from agent.evaluation.evaluate import cell_keys, run_cells
 from agent.evaluation.results import ResultsDir
 from agent.evaluation.schedulers import LocalPool
 from agent.evaluation.tables import TABLE1_SPEC, run_table
+from agent.policy.policies import KeepPolicy
 from agent.policy.registry import DEFAULT_MODEL, make_policy
 
 
@@ -89,3 +90,22 @@ def test_a_summary_sums_in_episode_order_whatever_order_the_episodes_ended_in(tm
         )["rows"]
     assert summaries["in"][0]["mean_return"] != summaries["reversed"][0]["mean_return"]
     assert summaries["in, ordered"] == summaries["reversed, ordered"]
+
+
+class BrokenPolicy(KeepPolicy):
+    """A policy of ours with a bug: every decision raises."""
+
+    def act(self, grids):
+        raise ValueError("a bug of ours")
+
+
+def test_a_table_where_every_task_fails_says_none_finished_and_keeps_the_failures(tmp_path):
+    """No episode finished: the run says so (0 of 12) and where the failures are, instead of
+    failing to draw an empty chart."""
+    from agent.contract.errors import IncompleteRun
+
+    cfg = BatchConfig(out=tmp_path / "t", max_attempts=1)
+    with pytest.raises(IncompleteRun, match="only 0 of 12 episodes finished") as caught:
+        run_table(TABLE1_SPEC, [BrokenPolicy()], 3, 0, cfg, "freeway table1 (test)")
+    assert "failures.jsonl" in str(caught.value)
+    assert "a bug of ours" in (tmp_path / "t" / "failures.jsonl").read_text()

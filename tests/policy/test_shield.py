@@ -1095,3 +1095,36 @@ def test_a_car_entering_close_behind_at_the_roads_start_is_outrun_not_braked_for
         (end,) = rollout(env, ShieldedPolicy(base), 1, VALIDATION_SEED, episode)
         collisions[likely] = end.metrics["collisions"]
     assert collisions == {False: 1, True: 0}
+
+
+def test_scene_tracker_carries_on_when_the_road_was_or_is_empty():
+    """A step with no vehicle sensed, then one with a car, then none again: the car's first
+    bounds are the sensor's, and nothing fails for want of a vehicle to match."""
+    from agent.contract.sensing import SensedScene, front_span
+    from agent.policy.tracking import SceneTracker
+
+    def one(front: float | None) -> SensedScene:
+        seen = np.array([[front is not None]])
+        return SensedScene(
+            ego_lane=np.array([1]),
+            ego_speed_mps=np.array([15.0]),
+            n_lanes=np.array([3]),
+            steps_left=np.array([30]),
+            lane=np.array([[1]]),
+            front_m=np.array([[front or 0.0]]),
+            speed_mps=np.array([[14.0]]),
+            length_m=np.array([[5.0]]),
+            sensed=seen,
+        )
+
+    tracker, keep, error = SceneTracker(1.0), np.ones(1, dtype=bool), np.full(1, 0.1)
+    tracker.start(keep)
+    tracker.narrow(one(None), error, keep)
+    first = tracker.narrow(one(30.0), error, keep)
+    lo, hi = front_span(30.0, 0.1)
+    assert first.front_lo_m[0, 0] == pytest.approx(lo) and first.front_hi_m[0, 0] == pytest.approx(
+        hi
+    )
+    second = tracker.narrow(one(29.0), error, keep)  # 1 m/s slower than the ego: 1 m nearer
+    assert lo - 1.0 <= second.front_lo_m[0, 0] and second.front_hi_m[0, 0] <= hi - 1.0 + 1e-9
+    tracker.narrow(one(None), error, keep)
