@@ -39,6 +39,19 @@ def by_scenario(path: Path, policy: str, metric: str) -> dict[tuple[str, str], f
     return out
 
 
+def condition_value(text: str) -> tuple[str, float]:
+    """``FIELD=VALUE`` of ``--pooled``: a condition's field and its number."""
+    field, sep, value = text.partition("=")
+    try:
+        if not (sep and field):
+            raise ValueError(text)
+        return field, float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"{text!r}: give FIELD=NUMBER, e.g. entry_interval_s=1"
+        ) from None
+
+
 def line(where: str, d: list[float], args: argparse.Namespace) -> str:
     d = np.array(d)
     half = 1.96 * d.std(ddof=1) / np.sqrt(len(d)) if len(d) > 1 else float("nan")
@@ -54,11 +67,13 @@ def main() -> None:
     p.add_argument("--a", required=True, help="policy read from the first file")
     p.add_argument("--b", required=True, help="policy read from the second file")
     p.add_argument("--metric", default="lane_changes")
-    p.add_argument("--pooled", metavar="FIELD=VALUE", action="append", default=[])
+    p.add_argument(
+        "--pooled", metavar="FIELD=VALUE", action="append", default=[], type=condition_value
+    )
     args = p.parse_args()
     if len(args.files) % 2:
         p.error(f"give the files in pairs (first second ...); got {len(args.files)}")
-    want = {k: float(v) for k, v in (w.split("=", 1) for w in args.pooled)}
+    want = dict(args.pooled)
     pooled = []
     for first, second in zip(args.files[::2], args.files[1::2], strict=True):
         a = by_scenario(first, args.a, args.metric)

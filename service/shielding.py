@@ -23,13 +23,17 @@ WIRE`, which :class:`agent.policy.remote.ServicePolicy` writes):
 - ``scene``: the list sensor's scene of the grid (:class:`agent.contract.sensing.SensedScene`,
   :func:`agent.contract.wire.scene_to_wire`), one JSON object (v1: its text): ``ego_lane``,
   ``ego_speed_mps``, ``n_lanes``, ``steps_left`` and ``vehicles``, each ``[lane, front_m,
-  speed_mps, length_m]``. Where the others keep their speed, the supervisor plans the lane
-  ahead over it to the episode's end (``plan_ahead``), as in-process in our simulator;
-  without it, it plans over the grid alone. It describes one grid: its request holds one.
+  speed_mps, length_m]``, or with ``front_lo_m, front_hi_m`` after them, where a tracker
+  bounds the front (``ServicePolicy`` sends its :class:`agent.policy.tracking.SceneTracker`'s;
+  without them the sensor's error bound about ``front_m``). Where the others keep their
+  speed, the supervisor plans the lane ahead over it to the episode's end (``plan_ahead``),
+  as in-process in our simulator; without it, it plans over the grid alone. It describes one
+  grid: its request holds one.
 
 The supervisor's settings are the service's (``Settings.shield``). The service keeps no state
-between requests, so it has no tracker: a vehicle our simulator hides under another's paint is
-seen only by the in-process supervisor (docs/shield.md).
+between requests: the client tracks the scene for it, but it has no tracker of the grid's
+vehicles, so a vehicle our simulator hides under another's paint is seen only by the in-process
+supervisor (docs/shield.md).
 """
 
 from collections.abc import Mapping
@@ -107,8 +111,9 @@ QUERY_PARAMETERS: list[dict[str, Any]] = [
         "required": False,
         "schema": {"type": "string"},
         "description": "with shield=true: the list sensor's scene, a JSON object (ego_lane, "
-        "ego_speed_mps, n_lanes, steps_left, vehicles: [lane, front_m, speed_mps, length_m]) "
-        "for the supervisor's plan of the lane ahead (docs/shield.md)",
+        "ego_speed_mps, n_lanes, steps_left, vehicles: [lane, front_m, speed_mps, length_m], "
+        "or with front_lo_m, front_hi_m after them, a tracker's bounds of the front) for the "
+        "supervisor's plan of the lane ahead (docs/shield.md)",
     },
 ]
 

@@ -112,7 +112,12 @@ _SCENE_NUMBERS = {
     "speed_mps": WireNumber(0.0, HIGH, at_most=True, json_only=True),
     "length_m": WireNumber(0.0, MAX_SCENE_FRONT_M, above=True, at_most=True, json_only=True),
 }
-_SCENE_NUMBERS["front_lo_m"] = _SCENE_NUMBERS["front_hi_m"] = _SCENE_NUMBERS["front_m"]
+#: A tracker's bounds of a front: wider than the fronts' bound, as a front shown near it may
+#: lie up to shown / (1 - error) away, for any error bound the road allows (below 1).
+MAX_SCENE_BOUND_M = 1000 * MAX_SCENE_FRONT_M
+_SCENE_NUMBERS["front_lo_m"] = _SCENE_NUMBERS["front_hi_m"] = WireNumber(
+    -MAX_SCENE_BOUND_M, MAX_SCENE_BOUND_M, at_most=True, json_only=True
+)
 #: A vehicle on the wire: these, or these and where its front truly lies (a tracker's bounds).
 _VEHICLE = ("lane", "front_m", "speed_mps", "length_m")
 _BOUNDED = (*_VEHICLE, "front_lo_m", "front_hi_m")

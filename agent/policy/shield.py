@@ -426,13 +426,11 @@ def _clear_ahead(
     out, planned = allowed.copy(), np.zeros(len(allowed), dtype=bool)
     if scene is None or not cfg.plan_ahead:
         return out, planned
-    from agent.sim.dp import Traffic, clear_actions  # numba: loaded at the first decision
+    from agent.sim.dp import clear_actions  # numba: loaded at the first decision
 
     for i in np.flatnonzero(ctx.others_keep_speed):
-        traffic = Traffic.sensed(scene, i, float(ctx.position_error[i]))
-        ego = (int(scene.ego_lane[i]), float(scene.ego_speed_mps[i]), int(scene.n_lanes[i]))
-        steps = max(1, int(scene.steps_left[i]))
-        clear = clear_actions(traffic, *ego, steps, driving)
+        traffic, ego = _planned(scene, i, ctx)
+        clear = clear_actions(traffic, *ego, driving)
         for tier in [*tiers, permitted]:  # a millisecond or less each: no threads
             if (tier[i] & clear).any():
                 out[i], planned[i] = tier[i] & clear, True
@@ -448,8 +446,8 @@ def _likely(
     driving: DrivingConfig,
 ) -> np.ndarray:
     """(len(rows), 8): the options after which some continuation stays clear to the episode's
-    end of every vehicle of the scene at the middle of its bounds (where it most likely is:
-    the sensor's error is uniform), for the fallback's last tie. None where the plan does not
+    end of every vehicle of the scene at the middle of its bounds (a central guess where the
+    worst case leaves no option), for the fallback's last tie. None where the plan does not
     run (no scene, or others that brake); never the emergency brake, which the plan's lattice
     does not hold."""
     out = np.zeros((len(rows), _OPTIONS), dtype=bool)
@@ -460,13 +458,22 @@ def _likely(
     for j, i in enumerate(rows):
         if not ctx.others_keep_speed[i]:
             continue
-        bounded = Traffic.sensed(scene, i, float(ctx.position_error[i]))
+        bounded, ego = _planned(scene, i, ctx)
         middle = 0.5 * (bounded.front_lo_m + bounded.front_hi_m)
         at = Traffic(bounded.lanes, bounded.speeds_mps, middle, bounded.since_s)
-        ego = (int(scene.ego_lane[i]), float(scene.ego_speed_mps[i]), int(scene.n_lanes[i]))
-        steps = max(1, int(scene.steps_left[i]))
-        out[j, :EMERGENCY_BRAKE] = clear_actions(at, *ego, steps, driving)
+        out[j, :EMERGENCY_BRAKE] = clear_actions(at, *ego, driving)
     return out
+
+
+def _planned(scene: SensedScene, i: int, ctx: RoadContext):
+    """Scene ``i`` as the plan of the lane ahead takes it: its vehicles within their bounds
+    (:class:`agent.sim.dp.Traffic`), and the ego's lane, speed, the road's lanes and the
+    decisions left (at least one)."""
+    from agent.sim.dp import Traffic
+
+    traffic = Traffic.sensed(scene, i, float(ctx.position_error[i]))
+    ego = (int(scene.ego_lane[i]), float(scene.ego_speed_mps[i]), int(scene.n_lanes[i]))
+    return traffic, (*ego, max(1, int(scene.steps_left[i])))
 
 
 def _fallback(
@@ -483,7 +490,7 @@ def _fallback(
     rear-end in the lane it keeps) beats one that hits something ahead; then the longest
     clear time, then the longest blameless time, then the grid's middle reading (each vehicle
     half a tile smaller at both ends), then a path clear to the end with every vehicle of the
-    scene where it most likely is (``likely``, :func:`_likely`); Q-value only breaks what ties
+    scene at the middle of its bounds (``likely``, :func:`_likely`); Q-value only breaks what ties
     are left. The emergency brake where it alone is best, and where it ties the best when
     every option meets something the ego would be blamed for within the first second and none
     is likely clear: the collision is then this second whatever is chosen, and the option

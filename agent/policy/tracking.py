@@ -95,10 +95,12 @@ class SceneTracker:
     lane ahead (:func:`agent.sim.dp.clear_actions`) then needs a path clear of that, not of
     every place one noisy reading allows.
 
-    A vehicle is last step's if it is in the same lane, at the same speed (the list carries
-    speeds exactly) and the spans overlap. The state is per slot of the env (:meth:`start`
-    clears it); a client of the service tracks for it (:class:`agent.policy.remote.
-    ServicePolicy`), since the service keeps no state between requests."""
+    A vehicle is last step's if it is in the same lane, at exactly the same speed (the list
+    carries speeds exactly: a tolerance let a car entering the window pass for one of nearly
+    its speed leaving it, and take its bounds) and the spans overlap, and no other is. The
+    state is per slot of the env (:meth:`start` clears it); a client of the service tracks for
+    it (:class:`agent.policy.remote.ServicePolicy`), since the service keeps no state between
+    requests."""
 
     def __init__(self, step_s: float) -> None:
         self.step_s = step_s
@@ -118,7 +120,7 @@ class SceneTracker:
         their speed (``keep_speed``); where they do not, the sensor's alone."""
         n = len(scene.ego_lane)
         self._grow(n)
-        lo, hi = np.zeros_like(scene.front_m), np.zeros_like(scene.front_m)
+        lo, hi = np.zeros_like(scene.front_m, float), np.zeros_like(scene.front_m, float)
         for i in range(n):
             lo[i], hi[i] = front_span(scene.front_m[i], float(error[i]))
             known = np.flatnonzero(scene.sensed[i])
@@ -135,17 +137,26 @@ class SceneTracker:
             )
         return replace(scene, front_lo_m=lo, front_hi_m=hi)
 
-    def _intersect(self, scene, i, known, lo, hi, last) -> None:
+    def _intersect(
+        self,
+        scene: SensedScene,
+        i: int,
+        known: np.ndarray,
+        lo: np.ndarray,
+        hi: np.ndarray,
+        last: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float],
+    ) -> None:
+        """Narrow slot ``i``'s bounds ``lo``/``hi`` (in place) by last step's, carried on."""
         lanes, speeds, lo0, hi0, ego_before = last
+        if not len(lanes) or not len(known):
+            return  # nothing to carry forward, or nothing sensed now
         ego_moved = 0.5 * (ego_before + float(scene.ego_speed_mps[i])) * self.step_s
         carried_lo = lo0 + speeds * self.step_s - ego_moved
         carried_hi = hi0 + speeds * self.step_s - ego_moved
         now_lo, now_hi = lo[known], hi[known]
-        if not len(lanes) or not len(known):
-            return  # nothing to carry forward, or nothing sensed now
         same = (
             (scene.lane[i, known][:, None] == lanes[None])
-            & (np.abs(scene.speed_mps[i, known][:, None] - speeds[None]) < SPEED_MATCH_MPS)
+            & (scene.speed_mps[i, known][:, None] == speeds[None])  # the list's, exact
             & (
                 np.maximum(carried_lo[None], now_lo[:, None])
                 <= np.minimum(carried_hi[None], now_hi[:, None])

@@ -151,12 +151,38 @@ _SCENE = {"ego_lane": 0, "ego_speed_mps": 12.5, "n_lanes": 2, "steps_left": 9, "
             "vehicles[0] has front_lo_m 9.5 above front_hi_m 8.5",
         ),
         ({**_SCENE, "vehicles": [[0, 9.0, 2.0, 4.0, 8.5, "9"]]}, "front_hi_m is '9'"),
+        (
+            {**_SCENE, "vehicles": [[0, 9.0, 2.0, 4.0, 8.5, 10.0**7]]},
+            "front_hi_m is 10000000.0; it must be a number at least -1e+06 and at most 1e+06",
+        ),
     ],
 )
 def test_a_scene_that_is_not_one_is_refused_naming_what_is_wrong(change, message):
     with pytest.raises(WireError) as caught:
         scene_from_wire(change, 1, "query")
     assert message in str(caught.value)
+
+
+def test_a_tracked_scene_the_client_builds_near_the_window_is_read_at_any_error_bound():
+    """A front shown near the fronts' bound under a large error bound has bounds beyond it
+    (shown / (1 - 0.9)): the service reads what its client sends."""
+    from agent.contract.sensing import SensedScene
+    from agent.policy.tracking import SceneTracker
+
+    scene = SensedScene(
+        ego_lane=np.array([0]),
+        ego_speed_mps=np.array([12.5]),
+        n_lanes=np.array([2]),
+        steps_left=np.array([9]),
+        lane=np.array([[1]]),
+        front_m=np.array([[104.0]]),
+        speed_mps=np.array([[10.0]]),
+        length_m=np.array([[5.0]]),
+        sensed=np.ones((1, 1), dtype=bool),
+    )
+    tracked = SceneTracker(1.0).narrow(scene, np.array([0.9]), np.ones(1, dtype=bool))
+    back = scene_from_wire(scene_to_wire(tracked, 0), 1, "query")
+    assert back.front_hi_m[0, 0] == tracked.front_hi_m[0, 0] == pytest.approx(1040.0)
 
 
 def test_a_scene_describes_one_grid():

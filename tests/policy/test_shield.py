@@ -1128,3 +1128,31 @@ def test_scene_tracker_carries_on_when_the_road_was_or_is_empty():
     second = tracker.narrow(one(29.0), error, keep)  # 1 m/s slower than the ego: 1 m nearer
     assert lo - 1.0 <= second.front_lo_m[0, 0] and second.front_hi_m[0, 0] <= hi - 1.0 + 1e-9
     tracker.narrow(one(None), error, keep)
+
+
+def test_scene_tracker_takes_a_car_entering_the_window_for_no_other():
+    """B (95 m ahead) leaves the window as A (102 m, in the same lane, 0.5 mm/s faster) enters
+    it: A is not last step's B, so its bounds are the sensor's and hold its true front (with a
+    speed tolerance A took B's bounds, 76.5 to 95 m; a reviewer's case)."""
+    from agent.contract.sensing import SensedScene
+    from agent.policy.tracking import SceneTracker
+
+    def two(fronts: list[float], sensed: list[bool]) -> SensedScene:
+        return SensedScene(
+            ego_lane=np.array([1]),
+            ego_speed_mps=np.array([15.0]),
+            n_lanes=np.array([3]),
+            steps_left=np.array([30]),
+            lane=np.array([[1, 1]]),
+            front_m=np.array([fronts]),
+            speed_mps=np.array([[15.0, 15.0005]]),
+            length_m=np.full((1, 2), 5.0),
+            sensed=np.array([sensed]),
+        )
+
+    tracker, keep, error = SceneTracker(1.0), np.ones(1, dtype=bool), np.full(1, 0.15)
+    tracker.start(keep)
+    tracker.narrow(two([95 * 0.85, 102 * 1.05], [True, False]), error, keep)
+    after = tracker.narrow(two([95 * 1.11, 102 * 0.863], [False, True]), error, keep)
+    truth = 102.0 + 0.0005
+    assert after.front_lo_m[0, 1] <= truth <= after.front_hi_m[0, 1]
