@@ -1,6 +1,7 @@
 """Training's envs as Ray actors, on a head this module starts in-process (two CPUs): stepped as
 gymnasium's own vector env steps them, and an actor that dies ends training naming its env."""
 
+import time
 from functools import partial
 from typing import Any
 
@@ -59,11 +60,16 @@ def test_an_env_that_cannot_be_built_is_a_start_error_naming_why(ray_head):
 
 
 def test_an_actor_that_dies_ends_training_naming_its_env(ray_head):
+    """``ray.kill`` is asynchronous: a step sent before the kill lands may still be answered
+    (a fresh clone's CI saw that once). The first step that meets the dead actor says which
+    env's it was, and one does within 30 s."""
     env = RayVectorEnv([CARTPOLE] * 2, ray_head)
     try:
         env.reset(seed=1)
         ray.kill(env.actors[1])
+        deadline = time.monotonic() + 30
         with pytest.raises(RuntimeError, match="env 1's Ray actor died"):
-            env.step(np.array([0, 0]))
+            while time.monotonic() < deadline:
+                env.step(np.array([0, 0]))
     finally:
         env.close()
