@@ -417,12 +417,12 @@ def _clear_ahead(
     """(N, 7): the plan of the lane ahead over the search's choice (``plan_ahead``), and (N,)
     where it chose. Where the others keep their speed and a scene is read: the actions after
     which some continuation stays clear, until the episode ends, of every vehicle of the scene
-    wherever its bounds let it be (the tracker's, :class:`SceneTracker`, which ``act`` applies;
-    else the sensor's error bound). Of the search's ``tiers`` (safe with the
-    plan margin, then without), the first that has such actions; where none has, the
-    ``permitted`` ones (the search sees three lanes for ``horizon_s``, the plan every lane to
-    the end). The search's ``allowed`` where no action is clear, elsewhere, and without a
-    scene or the setting."""
+    wherever its bounds let it be (the tracker's, :class:`SceneTracker`, which ``act``
+    applies; else the sensor's error bound). Of the search's ``tiers`` (safe with the plan
+    margin, then without), the first that has such actions; where none has, the ``permitted``
+    ones (the search sees three lanes for ``horizon_s``, the plan every lane to the end). The
+    search's ``allowed`` where no action is clear, elsewhere, and without a scene or the
+    setting."""
     out, planned = allowed.copy(), np.zeros(len(allowed), dtype=bool)
     if scene is None or not cfg.plan_ahead:
         return out, planned
@@ -490,8 +490,8 @@ def _fallback(
     rear-end in the lane it keeps) beats one that hits something ahead; then the longest
     clear time, then the longest blameless time, then the grid's middle reading (each vehicle
     half a tile smaller at both ends), then a path clear to the end with every vehicle of the
-    scene at the middle of its bounds (``likely``, :func:`_likely`); Q-value only breaks what ties
-    are left. The emergency brake where it alone is best, and where it ties the best when
+    scene at the middle of its bounds (``likely``, :func:`_likely`); Q-value only breaks what
+    ties are left. The emergency brake where it alone is best, and where it ties the best when
     every option meets something the ego would be blamed for within the first second and none
     is likely clear: the collision is then this second whatever is chosen, and the option
     that sheds the most speed is the one that may still avoid it (the grid's reading was the

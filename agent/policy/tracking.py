@@ -31,6 +31,12 @@ SPEED_MATCH_MPS = 1e-3
 OVERLAP_SLACK_M = 1e-6
 
 
+def ego_moved_m(speed_before: float, speed_now: float, dt: float) -> float:
+    """How far the ego went in a step of ``dt`` from one speed to the other: both simulators
+    hold its acceleration for the step (our simulator's ``step``), so the mean of the two."""
+    return 0.5 * (speed_before + speed_now) * dt
+
+
 def carry_forward(
     vehicles: np.ndarray, action: int, ego_speed_before: float, ego_speed_now: float, dt: float
 ) -> np.ndarray:
@@ -38,7 +44,7 @@ def carry_forward(
     own speed, the ego at its constant acceleration, rows shifted by the ego's lane change."""
     out = np.array(vehicles, dtype=np.float64).reshape(-1, 4)
     delta = 0 if action == EMERGENCY_BRAKE else int(LANE_DELTA[action])
-    ego_moved = 0.5 * (ego_speed_before + ego_speed_now) * dt
+    ego_moved = ego_moved_m(ego_speed_before, ego_speed_now, dt)
     out[:, 0] += delta  # the ego went left (+1): what was on its left is now in its row
     out[:, 1:3] += out[:, 3:4] * dt - ego_moved
     return out[(out[:, 0] >= 0) & (out[:, 0] <= 2)]
@@ -150,7 +156,7 @@ class SceneTracker:
         lanes, speeds, lo0, hi0, ego_before = last
         if not len(lanes) or not len(known):
             return  # nothing to carry forward, or nothing sensed now
-        ego_moved = 0.5 * (ego_before + float(scene.ego_speed_mps[i])) * self.step_s
+        ego_moved = ego_moved_m(ego_before, float(scene.ego_speed_mps[i]), self.step_s)
         carried_lo = lo0 + speeds * self.step_s - ego_moved
         carried_hi = hi0 + speeds * self.step_s - ego_moved
         now_lo, now_hi = lo[known], hi[known]

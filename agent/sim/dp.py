@@ -417,10 +417,9 @@ def clear_actions(
     of every vehicle of ``traffic`` (which keeps its speed and lane) for ``steps`` decisions,
     the contract's collision test at every step, wherever each vehicle may be: anywhere in its
     bounds (``front_lo_m`` to ``front_hi_m``: :meth:`Traffic.sensed`), else at ``front_m``.
-    The lattice of
-    :func:`plan`, searched depth first for one clear path (keep first: on an open road the
-    first path tried is clear) rather than swept whole: the supervisor asks it every second.
-    An infeasible action is never clear."""
+    The lattice of :func:`plan`, searched depth first for one clear path (keep first: on an
+    open road the first path tried is clear) rather than swept whole: the supervisor asks it
+    every second. An infeasible action is never clear."""
     cfg = cfg or DrivingConfig()
     lat, speeds, k0 = _start(ego_speed_mps, cfg, steps)
     lo, hi = traffic.front_lo_m, traffic.front_hi_m
