@@ -20,7 +20,7 @@ Grid = (
     | Annotated[list[Tile], Field(min_length=SIZE, max_length=SIZE)]
 )
 ActionName = Literal[ACTION_NAMES]  # type: ignore[valid-type]
-#: With ``shield=true``: the 7, or the supervisor's emergency brake.
+#: With ``shield=true``: the 7, the supervisor's emergency brake, or one of its lighter steps.
 SupervisedName = Literal[SUPERVISOR_ACTION_NAMES]  # type: ignore[valid-type]
 
 
@@ -50,8 +50,8 @@ class ActRequest(BaseModel):
 
 class ActResponse(BaseModel):
     """The best feasible action (``agent.contract.feasible``) and the Q-values of all seven;
-    with ``shield=true`` the supervisor's action (7: the emergency brake), the network's own
-    choice and which of the 8 options it found safe."""
+    with ``shield=true`` the supervisor's action (7: the emergency brake, 8-13 its lighter
+    steps at 3-8 m/s^2), the network's own choice and which of the 8 options it found safe."""
 
     action: int = Field(
         ge=0, lt=len(SUPERVISOR_ACTION_NAMES), description="index into the action names"

@@ -57,21 +57,46 @@ EMERGENCY_BRAKE = len(ACTION_NAMES)
 EMERGENCY_DECEL_MPS2 = 9.0
 
 
+#: The lighter steps of the emergency brake (m/s^2, whole numbers between the comfort brake's 2
+#: and the emergency brake's 9), indices 8 to 13. The supervisor takes one, also only when no
+#: high-level action is safe, where it keeps the ego as clear as the full brake does: braking
+#: harder than the worst case needs sheds speed that a car behind may then run into (a car
+#: entering the road behind the ego, docs/shield.md). Continuations of the search and the plan
+#: use the full brake only.
+LIGHTER_BRAKES_MPS2 = (3.0, 4.0, 5.0, 6.0, 7.0, 8.0)
+#: Every brake's deceleration, indexed by action - EMERGENCY_BRAKE: the full brake first.
+BRAKE_DECELS_MPS2 = np.array([EMERGENCY_DECEL_MPS2, *LIGHTER_BRAKES_MPS2])
+#: The brakes' action indices: the emergency brake, then its lighter steps, lightest first.
+BRAKES = tuple(range(EMERGENCY_BRAKE, EMERGENCY_BRAKE + len(BRAKE_DECELS_MPS2)))
+
+
+def is_brake(actions: np.ndarray) -> np.ndarray:
+    """Which of ``actions`` are the supervisor's brakes (the emergency brake or a lighter step),
+    beyond the paper's 7: they keep the lane and always act."""
+    return np.asarray(actions, dtype=np.int64) >= EMERGENCY_BRAKE
+
+
 def step_acceleration(actions: np.ndarray, speed_mps: np.ndarray, step_s: float) -> np.ndarray:
-    """The acceleration (N,) each applied action holds for the step, the emergency brake's
-    limited so that the ego stops at 0 rather than reversing."""
+    """The acceleration (N,) each applied action holds for the step, a brake's limited so that
+    the ego stops at 0 rather than reversing."""
     actions = np.asarray(actions, dtype=np.int64)
-    emergency = actions == EMERGENCY_BRAKE
-    a = ACCELERATION_MPS2[np.where(emergency, int(Action.KEEP), actions)]
-    stop = -np.minimum(EMERGENCY_DECEL_MPS2, np.asarray(speed_mps, dtype=np.float64) / step_s)
-    return np.where(emergency, stop, a)
+    brake = is_brake(actions)
+    a = ACCELERATION_MPS2[np.where(brake, int(Action.KEEP), actions)]
+    decel = BRAKE_DECELS_MPS2[np.where(brake, actions - EMERGENCY_BRAKE, 0)]
+    stop = -np.minimum(decel, np.asarray(speed_mps, dtype=np.float64) / step_s)
+    return np.where(brake, stop, a)
 
 
 def step_lane_delta(actions: np.ndarray) -> np.ndarray:
-    """The lane change (N,) of each applied action (the emergency brake keeps the lane)."""
+    """The lane change (N,) of each applied action (a brake keeps the lane)."""
     actions = np.asarray(actions, dtype=np.int64)
-    return LANE_DELTA[np.where(actions == EMERGENCY_BRAKE, int(Action.KEEP), actions)]
+    return LANE_DELTA[np.where(is_brake(actions), int(Action.KEEP), actions)]
 
 
-#: The names of the actions a supervised policy may take: the 7, then the emergency brake.
-SUPERVISOR_ACTION_NAMES: tuple[str, ...] = (*ACTION_NAMES, "emergency_brake")
+#: The names of the actions a supervised policy may take: the 7, the emergency brake, then its
+#: lighter steps (``brake_3`` brakes at 3 m/s^2).
+SUPERVISOR_ACTION_NAMES: tuple[str, ...] = (
+    *ACTION_NAMES,
+    "emergency_brake",
+    *(f"brake_{int(d)}" for d in LIGHTER_BRAKES_MPS2),
+)

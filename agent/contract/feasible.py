@@ -11,7 +11,7 @@ are learned from few samples.
 
 import numpy as np
 
-from agent.contract.actions import ACCELERATION_MPS2, EMERGENCY_BRAKE, LANE_DELTA, Action
+from agent.contract.actions import ACCELERATION_MPS2, LANE_DELTA, Action, is_brake
 from agent.contract.config import DrivingConfig
 
 _DEFAULT = DrivingConfig()
@@ -48,12 +48,12 @@ def feasible_mask(
 
 def applied_actions(actions: np.ndarray, feasible: np.ndarray) -> np.ndarray:
     """The actions (N,) as carried out under ``feasible`` (N, 7): an infeasible one acts as
-    keep; the supervisor's emergency brake always acts. Both simulators apply this."""
+    keep; the supervisor's brakes always act. Both simulators apply this."""
     actions = np.asarray(actions, dtype=np.int64)
-    emergency = actions == EMERGENCY_BRAKE
-    high_level = np.where(emergency, KEEP, actions)
+    brake = is_brake(actions)
+    high_level = np.where(brake, KEEP, actions)
     ok = np.take_along_axis(np.asarray(feasible), high_level[:, None], axis=1)[:, 0]
-    return np.where(emergency | ok, actions, KEEP)
+    return np.where(brake | ok, actions, KEEP)
 
 
 def front_tile(cfg: DrivingConfig = _DEFAULT) -> int:

@@ -30,7 +30,7 @@ class Decision:
     """A choice for N grids, and why: the network's Q-values, what the grid allows, and under
     the supervisor (:func:`agent.policy.shield.decide`) which options it found safe."""
 
-    actions: np.ndarray  # (N,) 0..6; under the supervisor 0..7 (7: the emergency brake)
+    actions: np.ndarray  # (N,) 0..6; under the supervisor 0..13 (7 on: brakes, BRAKES)
     proposed: np.ndarray  # (N,) the network's best feasible action
     q_values: np.ndarray  # (N, 7) in reward units
     feasible: np.ndarray  # (N, 7) what the grid allows (agent.contract.feasible)

@@ -23,6 +23,7 @@ import numpy as np
 import orjson
 
 from agent.contract import ACTION_NAMES, DrivingConfig
+from agent.contract.actions import SUPERVISOR_ACTION_NAMES
 from agent.contract.errors import UsageError
 from agent.contract.policies import PolicyName
 from agent.contract.road import RoadContext
@@ -373,7 +374,7 @@ class ServicePolicy:
                 f"the service at {self.url} answered actions that are not a list of integers: "
                 f"{orjson.dumps(actions)[:100].decode('utf-8', 'replace')}"
             )
-        n_actions = N_ACTIONS + 1 if self.reads_road else N_ACTIONS  # + the emergency brake
+        n_actions = len(SUPERVISOR_ACTION_NAMES) if self.reads_road else N_ACTIONS  # + brakes
         if len(actions) != len(grids) or not all(0 <= a < n_actions for a in actions):
             raise ServiceError(
                 f"the service at {self.url} answered {len(actions)} actions for {len(grids)} "

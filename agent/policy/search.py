@@ -10,7 +10,7 @@ import numba
 import numpy as np
 
 from agent.contract import ACCELERATION_MPS2, LANE_DELTA, Action, DrivingConfig
-from agent.contract.actions import EMERGENCY_BRAKE, EMERGENCY_DECEL_MPS2
+from agent.contract.actions import BRAKE_DECELS_MPS2, BRAKES, EMERGENCY_BRAKE
 from agent.contract.blame import RSS
 from agent.contract.collision import parabola_range
 from agent.contract.feasible import SPEED_SLACK_MPS, speed_feasible
@@ -32,6 +32,11 @@ _SEARCH_ORDER = np.array(
     dtype=np.int64,
 )
 _OPTIONS = len(_SEARCH_ORDER)
+#: The first options of an emergency's search: those, then the emergency brake's lighter steps
+#: (continuations use the full brake only, so the search's cost grows by these first steps).
+_EMERGENCY_ORDER = np.concatenate([_SEARCH_ORDER, np.array(BRAKES[1:], dtype=np.int64)])
+#: Each brake's deceleration, indexed by option - EMERGENCY_BRAKE (compiled as a constant).
+_BRAKE_DECELS = np.asarray(BRAKE_DECELS_MPS2, dtype=np.float64)
 
 # Scalars of the search, packed so the compiled functions take one array: the ego's length,
 # delta0, the plan margin, its speed cap, the speed limit, whether only conflicts the ego would
@@ -189,8 +194,8 @@ def _step_clear(t, row, new_row, x, v, a, rows, extent, motion, ends, p, came=0)
 def _move(option, row, v, p):
     """(feasible, new row, acceleration) of an option from speed v; infeasible or unlawful
     options are not tried (an infeasible action would act as keep, which is tried anyway)."""
-    if option == EMERGENCY_BRAKE:
-        return True, row, -min(EMERGENCY_DECEL_MPS2, v)
+    if option >= EMERGENCY_BRAKE:  # a brake: its deceleration until the ego stops
+        return True, row, -min(_BRAKE_DECELS[option - EMERGENCY_BRAKE], v)
     new_row = row - LANE_DELTA[option]  # grid row 0 is the lane to the left
     if new_row < 0 or new_row > 2:
         return False, row, 0.0
@@ -296,7 +301,7 @@ def _survive(t, row, came, x, v, horizon, rows, extent, motion, ends, p, memo):
 
 
 @numba.njit(cache=True)
-def _first_options_core(vehicles, ends, v0, horizon, slack, p):
+def _first_options_core(vehicles, ends, v0, horizon, slack, p, first):
     rows = vehicles[:, 0].astype(np.int64)
     extent = vehicles[:, 1:3].copy()
     extent[:, 0] -= slack
@@ -310,9 +315,9 @@ def _first_options_core(vehicles, ends, v0, horizon, slack, p):
         (horizon, 3, 2, int(2 * (vmax + 3)) + 1, int(2 * vmax * horizon) + 3), -1, np.int8
     )
     came = 1 if p[_BLAME] and p[_CAME_IN] else 0  # the ego came into its lane a second ago
-    out = np.zeros(_OPTIONS, dtype=np.int64)
-    for n in range(_OPTIONS):
-        option = _SEARCH_ORDER[n]
+    out = np.zeros(len(first), dtype=np.int64)
+    for n in range(len(first)):
+        option = first[n]
         ok, new_row, a = _move(option, 1, v0, p)
         met = (
             _step_clear(0, 1, new_row, 0.0, v0, a, rows, extent, motion, ends, p, came) if ok else 0
@@ -342,23 +347,27 @@ def first_options(
     lane_change_age_s: float,
     error: float,
     driving: DrivingConfig = _DEFAULT,
+    lighter_brakes: bool = False,
 ) -> np.ndarray:
     """(8,) seconds each first option (the 7 actions and the emergency brake, in action order)
-    stays clear, at most ``horizon_s``: ``vehicles`` as :func:`agent.policy.shield.
-    sensed_vehicles` reads them, ``ends`` as ``lane_extent``, ``others`` as the supervisor's
-    model of the others; the rest of :class:`agent.policy.shield.ShieldConfig` and the road."""
+    stays clear, at most ``horizon_s``; (14,) with the emergency brake's ``lighter_brakes``
+    too (an emergency's). ``vehicles`` as :func:`agent.policy.shield.sensed_vehicles` reads
+    them, ``ends`` as ``lane_extent``, ``others`` as the supervisor's model of the others; the
+    rest of :class:`agent.policy.shield.ShieldConfig` and the road."""
     p = np.zeros(13)
     p[_EGO_LEN], p[_DELTA0], p[_MARGIN] = driving.vehicle_length_m, driving.delta0_m, margin_m
     p[_VMAX], p[_LIMIT], p[_BLAME] = driving.max_speed_mps, min(limit_mps, _NO_LIMIT), blame
     p[_BRAKING], p[_FOLLOWER_DECEL], p[_LEADER_DECEL], p[_ACCEL] = others
     p[_REACTION], p[_CAME_IN], p[_ERROR] = reaction_s, lane_change_age_s < _CUT_IN_S, error
-    depth = np.zeros(_OPTIONS, dtype=np.int64)
-    depth[_SEARCH_ORDER] = _first_options_core(
+    first = _EMERGENCY_ORDER if lighter_brakes else _SEARCH_ORDER
+    depth = np.zeros(len(first), dtype=np.int64)
+    depth[first] = _first_options_core(
         np.ascontiguousarray(vehicles, dtype=np.float64),
         np.ascontiguousarray(ends, dtype=np.float64),
         float(v0),
         int(horizon_s),
         float(tile_slack_m),
         p,
+        first,
     )
     return depth

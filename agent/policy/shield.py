@@ -25,8 +25,11 @@ import numpy as np
 
 from agent.contract import ACCELERATION_MPS2, LANE_DELTA, Action, DrivingConfig
 from agent.contract.actions import (
+    BRAKE_DECELS_MPS2,
+    BRAKES,
     EMERGENCY_BRAKE,
     MAX_BRAKE_MPS2,
+    is_brake,
     step_lane_delta,
 )
 from agent.contract.feasible import SPEED_SLACK_MPS, ego_speed, feasible_actions, front_tile
@@ -39,6 +42,8 @@ from agent.policy.tracking import SceneTracker, carry_forward, track
 _DEFAULT = DrivingConfig()
 #: The options of a decision: the 7 actions and the emergency brake (its index).
 _OPTIONS = EMERGENCY_BRAKE + 1
+#: An emergency's: those and the emergency brake's lighter steps.
+_EMERGENCY_OPTIONS = len(BRAKES) + EMERGENCY_BRAKE
 
 
 @dataclass(frozen=True)
@@ -107,7 +112,7 @@ class SupervisorCounts:
         self._grow(n)
         self._counts[:n, 0] += actions != proposed
         self._counts[:n, 1] += emergency
-        self._counts[:n, 2] += actions == EMERGENCY_BRAKE
+        self._counts[:n, 2] += is_brake(actions)
 
     def start(self, slots: np.ndarray) -> None:
         """A new episode in each of ``slots`` (bool mask)."""
@@ -299,7 +304,7 @@ def supervise(
         g = grids.reshape(n, spec.rows, spec.tiles)
         vehicles = [sensed_vehicles(g[i], driving, ctx.position_error[i]) for i in range(n)]
     strict, _ = safety(grids, ctx, cfg, driving, cfg.plan_margin_m, vehicles)
-    relaxed, depth = safety(grids, ctx, cfg, driving, 0.0, vehicles)
+    relaxed, _ = safety(grids, ctx, cfg, driving, 0.0, vehicles)
     permitted = feasible & _lawful(grids, ctx, driving)
     tiers = [permitted & strict[:, :EMERGENCY_BRAKE], permitted & relaxed[:, :EMERGENCY_BRAKE]]
     allowed = tiers[0].copy()
@@ -307,19 +312,19 @@ def supervise(
     allowed[loose] = tiers[1][loose]
     allowed, planned = _clear_ahead(allowed, tiers, permitted, scene, ctx, cfg, driving)
     emergency = ~allowed.any(axis=1)
-    hopeful = np.zeros_like(depth)
-    blameless = np.zeros_like(depth)
-    likely = np.zeros((n, _OPTIONS), dtype=bool)
+    # an emergency's keys, over its options (the lighter brakes too): how long each stays
+    # clear, and clear of everything the ego would be blamed for, the grid's middle reading
+    # and the scene's (:func:`_fallback`)
+    keys = np.zeros((4, n, _EMERGENCY_OPTIONS), dtype=np.int64)
     if emergency.any():
         rows = np.flatnonzero(emergency)
         subset = [vehicles[i] for i in rows]
-        sub = ctx.rows(rows)
-        # how long each option stays clear of everything the ego would be blamed for
-        blameless[rows] = safety(grids[rows], sub, cfg, driving, 0.0, subset, blame=True)[1]
-        # the grid's middle reading, to break the fallback's remaining ties
+        sub, e = ctx.rows(rows), grids[rows]
         middle = replace(cfg, tile_slack_m=-0.5 * driving.grid.tile_m)
-        hopeful[rows] = safety(grids[rows], sub, middle, driving, 0.0, subset)[1]
-        likely[rows] = _likely(scene, rows, ctx, cfg, driving)
+        keys[0, rows] = safety(e, sub, cfg, driving, 0.0, subset, lighter_brakes=True)[1]
+        keys[1, rows] = safety(e, sub, cfg, driving, 0.0, subset, True, lighter_brakes=True)[1]
+        keys[2, rows] = safety(e, sub, middle, driving, 0.0, subset, lighter_brakes=True)[1]
+        keys[3, rows, :_OPTIONS] = _likely(scene, rows, ctx, cfg, driving)
     squeeze = _squeezes(vehicles, ctx, driving)
     purpose = _purposeful(vehicles, grids, driving, cfg, ctx, squeeze)
     escape = _escapes(vehicles, squeeze, cfg, driving)
@@ -331,8 +336,7 @@ def supervise(
     changes = LANE_DELTA != 0
     for i in range(n):
         if emergency[i]:
-            keys = (depth[i], blameless[i], hopeful[i], likely[i])
-            actions[i] = _fallback(*keys, q[i], permitted[i], cfg)
+            actions[i] = _fallback(*keys[:, i], q[i], permitted[i], cfg)
             continue
         in_lane = allowed[i] & ~changes
         out = allowed[i] & escape[i]
@@ -491,19 +495,27 @@ def _fallback(
     clear time, then the longest blameless time, then the grid's middle reading (each vehicle
     half a tile smaller at both ends), then a path clear to the end with every vehicle of the
     scene at the middle of its bounds (``likely``, :func:`_likely`); Q-value only breaks what
-    ties are left. The emergency brake where it alone is best, and where it ties the best when
-    every option meets something the ego would be blamed for within the first second and none
-    is likely clear: the collision is then this second whatever is chosen, and the option
-    that sheds the most speed is the one that may still avoid it (the grid's reading was the
-    worst) or hits the slowest."""
+    ties are left among the high-level actions. A brake where no high-level action is best:
+    where the best stays out of the ego's fault through the horizon, the lightest of the best
+    brakes, shedding no more speed than that needs (a car behind may run into what is shed);
+    where it does not, the hardest, which hits the slowest if it cannot avoid. The emergency
+    brake also where it ties the best when every option meets something the ego would be
+    blamed for within the first second and none is likely clear: the collision is then this
+    second whatever is chosen, and the option that sheds the most speed is the one that may
+    still avoid it (the grid's reading was the worst) or hits the slowest. Each key has an
+    entry per option: the 7, then the brakes (:data:`agent.contract.actions.BRAKES`)."""
     never = blameless >= cfg.horizon_s
-    keys = [(never[k], depth[k], blameless[k], hopeful[k], likely[k]) for k in range(_OPTIONS)]
-    ok = np.r_[permitted, True]  # the emergency brake is always permitted
-    best = max(keys[k] for k in range(_OPTIONS) if ok[k])
+    options = range(len(depth))
+    keys = [(never[k], depth[k], blameless[k], hopeful[k], likely[k]) for k in options]
+    ok = np.r_[permitted, np.ones(len(depth) - len(permitted), dtype=bool)]  # brakes: always
+    best = max(keys[k] for k in options if ok[k])
     high = [k for k in range(EMERGENCY_BRAKE) if ok[k] and keys[k] == best]
-    hopeless = best[2] == 0 and keys[EMERGENCY_BRAKE] == best
-    if not high or hopeless:
+    if best[2] == 0 and keys[EMERGENCY_BRAKE] == best:  # hopeless: shed the most
         return EMERGENCY_BRAKE
+    if not high:
+        brakes = [k for k in options if k >= EMERGENCY_BRAKE and keys[k] == best]
+        decel = BRAKE_DECELS_MPS2[np.array(brakes) - EMERGENCY_BRAKE]
+        return int(brakes[np.argmin(decel) if best[0] else np.argmax(decel)])
     return int(max(high, key=lambda k: q[k]))
 
 
@@ -652,18 +664,19 @@ def safety(
     margin_m: float = 0.0,
     vehicles: list[np.ndarray] | None = None,
     blame: bool = False,
+    lighter_brakes: bool = False,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """For each grid and first option (7 actions + emergency brake): whether a continuation
-    stays clear for the horizon (N, 8), and for how many seconds the best one does (N, 8).
-    ``margin_m``: clearance beyond delta0 asked of every instant after the present; ``blame``:
-    clear only of what the ego would be blamed for (a vehicle from behind in the lane it keeps
-    may hit it: :mod:`agent.contract.blame`)."""
+    """For each grid and first option (7 actions + emergency brake, and its lighter steps with
+    ``lighter_brakes``): whether a continuation stays clear for the horizon (N, 8 or 14), and
+    for how many seconds the best one does. ``margin_m``: clearance beyond delta0 asked of
+    every instant after the present; ``blame``: clear only of what the ego would be blamed
+    for (a vehicle from behind in the lane it keeps may hit it: :mod:`agent.contract.blame`)."""
     from agent.policy.search import first_options  # numba: loaded at the first decision
 
     spec = driving.grid
     g = np.asarray(grids, dtype=np.float32).reshape(-1, spec.rows, spec.tiles)
     n = len(g)
-    depth = np.zeros((n, _OPTIONS), dtype=np.int64)
+    depth = np.zeros((n, _EMERGENCY_OPTIONS if lighter_brakes else _OPTIONS), dtype=np.int64)
     front = front_tile(driving)
     for i in range(n):
         if vehicles is None:
@@ -684,6 +697,7 @@ def safety(
             lane_change_age_s=float(ctx.lane_change_age_s[i]),
             error=float(ctx.position_error[i]),
             driving=driving,
+            lighter_brakes=lighter_brakes,
         )
     return depth >= cfg.horizon_s, depth
 

@@ -20,7 +20,7 @@ from dataclasses import replace
 import numpy as np
 
 from agent.contract import DrivingConfig
-from agent.contract.actions import EMERGENCY_BRAKE, LANE_DELTA
+from agent.contract.actions import step_lane_delta
 from agent.contract.feasible import front_tile
 from agent.contract.sensing import SensedScene, front_span
 
@@ -43,7 +43,7 @@ def carry_forward(
     """Where last step's vehicles are now, seen from the ego after its ``action``: each at its
     own speed, the ego at its constant acceleration, rows shifted by the ego's lane change."""
     out = np.array(vehicles, dtype=np.float64).reshape(-1, 4)
-    delta = 0 if action == EMERGENCY_BRAKE else int(LANE_DELTA[action])
+    delta = int(step_lane_delta([action])[0])
     ego_moved = ego_moved_m(ego_speed_before, ego_speed_now, dt)
     out[:, 0] += delta  # the ego went left (+1): what was on its left is now in its row
     out[:, 1:3] += out[:, 3:4] * dt - ego_moved

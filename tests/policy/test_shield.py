@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from agent.contract import ACCELERATION_MPS2, LANE_DELTA, Action, DrivingConfig
-from agent.contract.actions import EMERGENCY_BRAKE
+from agent.contract.actions import BRAKE_DECELS_MPS2, EMERGENCY_BRAKE, SUPERVISOR_ACTION_NAMES
 from agent.contract.feasible import feasible_actions
 from agent.contract.grid import VehicleView, build_grid
 from agent.contract.road import RoadContext
@@ -219,17 +219,24 @@ def test_leader_braking_hard_keep_and_accelerate_unsafe_braking_allowed():
     assert decide(grid, prefer(KEEP, DEC2))[0] == KEEP
 
 
-def test_leader_braking_hard_at_a_short_gap_emergency_brake():
+def test_leader_braking_hard_at_a_short_gap_brakes_no_harder_than_needed():
     """8 m behind it (its rear stops 20.5 m ahead), none of the 7 actions can stop in time
     (decelerate_2's best plan, 24.5 m, ends 4 m into it); the emergency brake (9 m/s^2, as
-    hard as the leader's) can: 10.5 + 3 = 13.5 m, 7 m short. The supervisor takes it and says
-    so."""
+    hard as the leader's) can: 10.5 + 3 = 13.5 m, 7 m short. So can its lighter step of 6
+    m/s^2 for the first second, then the full brake: 12 + 4.5 = 16.5 m, 3 m short of the rear
+    read a tile nearer (19.5 m). 5 m/s^2 cannot: 12.5 + 5.6 = 18.1 m, 1.4 m short, within
+    delta0 (2 m). The full brake stays clear of everything for the horizon, so the supervisor
+    takes the lightest brake that does as well, and says so."""
     grid = one_lane(15.0, [V(0, 13.0, 15.0)])
     braking = sumo()
     assert safe_set(grid, braking) == {EMERGENCY_BRAKE}
+    _, depth = safety(grid, braking, CFG, DRIVING, 0.0, lighter_brakes=True)
+    by_decel = dict(zip(BRAKE_DECELS_MPS2.tolist(), depth[0, EMERGENCY_BRAKE:], strict=True))
+    assert by_decel == {9.0: 8, 3.0: 1, 4.0: 1, 5.0: 2, 6.0: 8, 7.0: 8, 8.0: 8}
     chosen, d = decide(grid, prefer(KEEP, DEC2), braking)
-    assert chosen == EMERGENCY_BRAKE and d.emergency[0] and d.intervened[0]
-    assert d.proposed[0] == KEEP  # the network never proposes the emergency brake
+    assert SUPERVISOR_ACTION_NAMES[chosen] == "brake_6"
+    assert d.emergency[0] and d.intervened[0]
+    assert d.proposed[0] == KEEP  # the network never proposes a brake
 
 
 def test_leader_braking_with_lanes_beside_changes_lane():
@@ -262,13 +269,33 @@ def test_too_close_to_stop_the_longest_surviving_option():
 
 
 def fallback(depth, q, permitted, blameless=None, hopeful=None, likely=None) -> int:
-    """:func:`_fallback` on options (8,); blameless: as long as each stays clear, by default
+    """:func:`_fallback` on options (8,) or, with the lighter brakes, (14,); blameless: as long as each stays clear, by default
     (every conflict one the ego would be blamed for); likely: none, by default."""
     depth = np.asarray(depth)
     blameless = depth if blameless is None else np.asarray(blameless)
-    hopeful = np.zeros(8, dtype=np.int64) if hopeful is None else np.asarray(hopeful)
-    likely = np.zeros(8, dtype=bool) if likely is None else np.asarray(likely)
+    hopeful = np.zeros(len(depth), dtype=np.int64) if hopeful is None else np.asarray(hopeful)
+    likely = np.zeros(len(depth), dtype=bool) if likely is None else np.asarray(likely)
     return _fallback(depth, blameless, hopeful, likely, q, permitted, CFG)
+
+
+def test_fallback_brakes_no_harder_than_staying_out_of_fault_needs():
+    """Where a brake is best and it stays out of the ego's fault through the horizon, the
+    lightest brake that does as well; where the best brakes meet something ahead within it,
+    the hardest of them (it hits slowest). The brakes' entries: 9 m/s^2, then 3 to 8."""
+    permitted, q, h = np.ones(7, dtype=bool), prefer(KEEP)[0], CFG.horizon_s
+    clear = np.array([0, 0, 0, 0, 0, 2, 2, h, 1, 2, h, h, h, h])
+    assert SUPERVISOR_ACTION_NAMES[fallback(clear, q, permitted)] == "brake_5"
+    # only rear-ends within the horizon (blameless through it): still the lightest of the best
+    rear_ended = np.array([0, 0, 0, 0, 0, 2, 2, 4, 1, 2, 4, 4, 4, 4])
+    never = np.where(rear_ended == 4, h, rear_ended)
+    assert SUPERVISOR_ACTION_NAMES[fallback(rear_ended, q, permitted, never)] == "brake_5"
+    # the best brakes hit something ahead at 4 s: the hardest of them, the full brake
+    assert fallback(rear_ended, q, permitted) == EMERGENCY_BRAKE
+    # and of the lighter steps alone (the full brake worse), the hardest of the best
+    ahead = np.array([0, 0, 0, 0, 0, 2, 2, 3, 1, 2, 4, 4, 4, 3])
+    assert SUPERVISOR_ACTION_NAMES[fallback(ahead, q, permitted)] == "brake_7"
+    # a high-level option as good as the best brake is taken instead
+    assert fallback(np.r_[clear[:6], h, clear[7:]], q, permitted) == KEEP
 
 
 def test_fallback_takes_the_longest_surviving_option():
@@ -848,7 +875,7 @@ def test_counts_per_slot_start_and_finish():
     policy.start(np.ones(3, dtype=bool), {})
     for _ in range(2):
         actions = policy.act(grids, ctx)
-        assert actions.tolist() == [KEEP, LEFT, EMERGENCY_BRAKE]
+        assert actions.tolist() == [KEEP, LEFT, SUPERVISOR_ACTION_NAMES.index("brake_6")]
     assert policy.finish(0) == {"interventions": 2, "emergencies": 0, "emergency_brakes": 0}
     assert policy.finish(1) == {"interventions": 0, "emergencies": 0, "emergency_brakes": 0}
     assert policy.finish(2) == {"interventions": 2, "emergencies": 2, "emergency_brakes": 2}
