@@ -6,12 +6,15 @@ import pytest
 
 from agent.contract.actions import (
     ACTION_NAMES,
+    BRAKES,
     EMERGENCY_BRAKE,
     SUPERVISOR_ACTION_NAMES,
     Action,
+    is_brake,
     step_acceleration,
     step_lane_delta,
 )
+from agent.contract.feasible import applied_actions
 
 
 def test_labels_round_trip_and_an_unknown_label_names_the_choices():
@@ -65,3 +68,18 @@ def test_a_batch_mixes_the_emergency_brake_with_the_seven():
     assert got.tolist() == [-9.0, 2.0, -3.0]
     assert SUPERVISOR_ACTION_NAMES[EMERGENCY_BRAKE] == "emergency_brake"
     assert SUPERVISOR_ACTION_NAMES[: len(ACTION_NAMES)] == ACTION_NAMES
+
+
+def test_the_lighter_brakes_hold_their_whole_step_and_stop_at_zero():
+    """brake_3 to brake_8 (actions 8-13): their deceleration for the step, less where the ego
+    stops first; they keep the lane, and act even where the grid allows no high-level action."""
+    names = [SUPERVISOR_ACTION_NAMES[a] for a in BRAKES]
+    assert names == ["emergency_brake", *(f"brake_{d}" for d in range(3, 9))]
+    lighter = np.array(BRAKES[1:])
+    assert step_acceleration(lighter, np.full(6, 20.0), 1.0).tolist() == [-3, -4, -5, -6, -7, -8]
+    assert step_acceleration(lighter, np.full(6, 4.0), 1.0).tolist() == [-3] + [-4] * 5
+    assert step_lane_delta(lighter).tolist() == [0] * 6
+    assert is_brake(np.array([6, 7, 8, 13])).tolist() == [False, True, True, True]
+    nothing = np.zeros((4, 7), dtype=bool)  # no high-level action feasible: each acts as keep
+    got = applied_actions(np.array([int(Action.LANE_LEFT), 7, 8, 13]), nothing)
+    assert got.tolist() == [int(Action.KEEP), 7, 8, 13]

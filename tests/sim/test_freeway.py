@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from agent.contract import Action, DrivingConfig
-from agent.contract.actions import EMERGENCY_BRAKE, EMERGENCY_DECEL_MPS2
+from agent.contract.actions import EMERGENCY_BRAKE, EMERGENCY_DECEL_MPS2, SUPERVISOR_ACTION_NAMES
 from agent.sim.freeway import FreewayBatch
 from agent.sim.scenario import Scenario, TrafficConfig
 
@@ -126,6 +126,17 @@ def test_emergency_brake_drops_speed_by_9_to_zero_not_below(speed, after, moved)
     assert batch.ego_v[0] == after and batch.ego_lane[0] == 1
     assert batch.ego_x[0] == pytest.approx(moved)
     assert not res.terminated[0] and batch.stats.lane_changes[0] == 0
+
+
+def test_a_lighter_brake_holds_its_deceleration_for_the_second():
+    """brake_5 from 17 m/s: 12 m/s a second later, 14.5 m on, in its lane; from 3 m/s it stops
+    (1.5 m on), never reversing."""
+    brake_5 = SUPERVISOR_ACTION_NAMES.index("brake_5")
+    batch = loaded(scenario(1, 17.0), scenario(0, 3.0))
+    res = batch.step(np.array([brake_5, brake_5]))
+    assert res.applied.tolist() == [brake_5, brake_5]
+    assert batch.ego_v.tolist() == [12.0, 0.0] and batch.ego_lane.tolist() == [1, 0]
+    assert batch.ego_x.tolist() == [pytest.approx(14.5), pytest.approx(1.5)]
 
 
 def test_emergency_brake_acts_in_every_lane_and_speed_of_a_batch():

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from agent.contract import Action, DrivingConfig, crash_penalty
+from agent.contract.actions import EMERGENCY_BRAKE, SUPERVISOR_ACTION_NAMES
 
 
 def test_grid_of_a_hand_placed_scene(scene):
@@ -42,6 +43,22 @@ def test_accelerate_2_gives_plus_2_after_one_second(scene):
     assert scene.episode.last.ego.speed_mps == pytest.approx(17.0, abs=1e-9)
     scene.episode.step(int(Action.DECELERATE_1))
     assert scene.episode.last.ego.speed_mps == pytest.approx(16.0, abs=1e-9)
+
+
+def test_the_supervisors_brakes_hold_their_deceleration_in_sumo(scene):
+    """The emergency brake and a lighter step, carried out by the bridge in SUMO: 9 and 5 m/s^2
+    for the second, in the ego's lane, even where SUMO's own driver would brake less hard."""
+    scene.start(lane=1, front_m=100.0, speed_mps=20.0)
+    brake_5 = SUPERVISOR_ACTION_NAMES.index("brake_5")
+    x0 = scene.episode.last.x_m
+    out = scene.episode.step(brake_5)
+    ego = scene.episode.last
+    assert out.applied == brake_5 and ego.ego.lane == 1
+    assert ego.ego.speed_mps == pytest.approx(15.0, abs=1e-9)
+    assert ego.x_m - x0 == pytest.approx(20.0 - 2.5, abs=1e-6)
+    out = scene.episode.step(EMERGENCY_BRAKE)
+    assert out.applied == EMERGENCY_BRAKE
+    assert scene.episode.last.ego.speed_mps == pytest.approx(6.0, abs=1e-9)
 
 
 def test_lane_changes_and_infeasible_actions(scene):
