@@ -312,18 +312,18 @@ def supervise(
     allowed[loose] = tiers[1][loose]
     allowed, planned = _clear_ahead(allowed, tiers, permitted, scene, ctx, cfg, driving)
     emergency = ~allowed.any(axis=1)
-    # an emergency's keys, over its options (the lighter brakes too): how long each stays
-    # clear, and clear of everything the ego would be blamed for, the grid's middle reading
-    # and the scene's (:func:`_fallback`)
+    # an emergency's keys, over its options (the lighter brakes too, where followers never
+    # brake): how long each stays clear, and clear of everything the ego would be blamed for,
+    # the grid's middle reading and the scene's (:func:`_fallback`)
     keys = np.zeros((4, n, _EMERGENCY_OPTIONS), dtype=np.int64)
     if emergency.any():
         rows = np.flatnonzero(emergency)
         subset = [vehicles[i] for i in rows]
         sub, e = ctx.rows(rows), grids[rows]
         middle = replace(cfg, tile_slack_m=-0.5 * driving.grid.tile_m)
-        keys[0, rows] = safety(e, sub, cfg, driving, 0.0, subset, lighter_brakes=True)[1]
-        keys[1, rows] = safety(e, sub, cfg, driving, 0.0, subset, True, lighter_brakes=True)[1]
-        keys[2, rows] = safety(e, sub, middle, driving, 0.0, subset, lighter_brakes=True)[1]
+        for k, (c, blame) in enumerate([(cfg, False), (cfg, True), (middle, False)]):
+            d = safety(e, sub, c, driving, 0.0, subset, blame, sub.others_keep_speed)[1]
+            keys[k, rows, : d.shape[1]] = d
         keys[3, rows, :_OPTIONS] = _likely(scene, rows, ctx, cfg, driving)
     squeeze = _squeezes(vehicles, ctx, driving)
     purpose = _purposeful(vehicles, grids, driving, cfg, ctx, squeeze)
@@ -336,7 +336,8 @@ def supervise(
     changes = LANE_DELTA != 0
     for i in range(n):
         if emergency[i]:
-            actions[i] = _fallback(*keys[:, i], q[i], permitted[i], cfg)
+            width = _EMERGENCY_OPTIONS if ctx.others_keep_speed[i] else _OPTIONS
+            actions[i] = _fallback(*keys[:, i, :width], q[i], permitted[i], cfg)
             continue
         in_lane = allowed[i] & ~changes
         out = allowed[i] & escape[i]
@@ -497,13 +498,15 @@ def _fallback(
     scene at the middle of its bounds (``likely``, :func:`_likely`); Q-value only breaks what
     ties are left among the high-level actions. A brake where no high-level action is best:
     where the best stays out of the ego's fault through the horizon, the lightest of the best
-    brakes, shedding no more speed than that needs (a car behind may run into what is shed);
+    brakes, shedding no more speed than that needs (a car behind may run into what is shed:
+    the lighter steps are searched only where followers never brake, our simulator's traffic);
     where it does not, the hardest, which hits the slowest if it cannot avoid. The emergency
     brake also where it ties the best when every option meets something the ego would be
     blamed for within the first second and none is likely clear: the collision is then this
     second whatever is chosen, and the option that sheds the most speed is the one that may
     still avoid it (the grid's reading was the worst) or hits the slowest. Each key has an
-    entry per option: the 7, then the brakes (:data:`agent.contract.actions.BRAKES`)."""
+    entry per option: the 7, then the brakes (the emergency brake, or all of
+    :data:`agent.contract.actions.BRAKES`)."""
     never = blameless >= cfg.horizon_s
     options = range(len(depth))
     keys = [(never[k], depth[k], blameless[k], hopeful[k], likely[k]) for k in options]
@@ -664,11 +667,12 @@ def safety(
     margin_m: float = 0.0,
     vehicles: list[np.ndarray] | None = None,
     blame: bool = False,
-    lighter_brakes: bool = False,
+    lighter_brakes: bool | np.ndarray = False,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """For each grid and first option (7 actions + emergency brake, and its lighter steps with
-    ``lighter_brakes``): whether a continuation stays clear for the horizon (N, 8 or 14), and
-    for how many seconds the best one does. ``margin_m``: clearance beyond delta0 asked of
+    """For each grid and first option (7 actions + emergency brake, and its lighter steps where
+    ``lighter_brakes``, for all grids or (N,) each): whether a continuation stays clear for the
+    horizon (N, 8, or 14 with the lighter steps; 0 where a grid's are not searched), and for
+    how many seconds the best one does. ``margin_m``: clearance beyond delta0 asked of
     every instant after the present; ``blame``: clear only of what the ego would be blamed
     for (a vehicle from behind in the lane it keeps may hit it: :mod:`agent.contract.blame`)."""
     from agent.policy.search import first_options  # numba: loaded at the first decision
@@ -676,14 +680,15 @@ def safety(
     spec = driving.grid
     g = np.asarray(grids, dtype=np.float32).reshape(-1, spec.rows, spec.tiles)
     n = len(g)
-    depth = np.zeros((n, _EMERGENCY_OPTIONS if lighter_brakes else _OPTIONS), dtype=np.int64)
+    lighter = np.broadcast_to(np.asarray(lighter_brakes, dtype=bool), (n,))
+    depth = np.zeros((n, _EMERGENCY_OPTIONS if lighter.any() else _OPTIONS), dtype=np.int64)
     front = front_tile(driving)
     for i in range(n):
         if vehicles is None:
             seen = sensed_vehicles(g[i], driving, ctx.position_error[i])
         else:
             seen = vehicles[i]
-        depth[i] = first_options(
+        options = first_options(
             seen,
             lane_extent(g[i], driving),
             float(g[i, 1, front - 1]),
@@ -697,8 +702,9 @@ def safety(
             lane_change_age_s=float(ctx.lane_change_age_s[i]),
             error=float(ctx.position_error[i]),
             driving=driving,
-            lighter_brakes=lighter_brakes,
+            lighter_brakes=bool(lighter[i]),
         )
+        depth[i, : len(options)] = options
     return depth >= cfg.horizon_s, depth
 
 

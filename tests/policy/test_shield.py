@@ -219,14 +219,14 @@ def test_leader_braking_hard_keep_and_accelerate_unsafe_braking_allowed():
     assert decide(grid, prefer(KEEP, DEC2))[0] == KEEP
 
 
-def test_leader_braking_hard_at_a_short_gap_brakes_no_harder_than_needed():
+def test_leader_braking_hard_at_a_short_gap_emergency_brake():
     """8 m behind it (its rear stops 20.5 m ahead), none of the 7 actions can stop in time
     (decelerate_2's best plan, 24.5 m, ends 4 m into it); the emergency brake (9 m/s^2, as
-    hard as the leader's) can: 10.5 + 3 = 13.5 m, 7 m short. So can its lighter step of 6
-    m/s^2 for the first second, then the full brake: 12 + 4.5 = 16.5 m, 3 m short of the rear
-    read a tile nearer (19.5 m). 5 m/s^2 cannot: 12.5 + 5.6 = 18.1 m, 1.4 m short, within
-    delta0 (2 m). The full brake stays clear of everything for the horizon, so the supervisor
-    takes the lightest brake that does as well, and says so."""
+    hard as the leader's) can: 10.5 + 3 = 13.5 m, 7 m short. So could its lighter step of 6
+    m/s^2 for the first second, then the full brake (12 + 4.5 = 16.5 m, 3 m short of the rear
+    read a tile nearer, 19.5 m; 5 m/s^2, 18.1 m, would end within delta0). Where the others
+    brake (SUMO) a follower brakes for the ego too, so the supervisor sheds all it can: the
+    full brake, and says so."""
     grid = one_lane(15.0, [V(0, 13.0, 15.0)])
     braking = sumo()
     assert safe_set(grid, braking) == {EMERGENCY_BRAKE}
@@ -234,9 +234,28 @@ def test_leader_braking_hard_at_a_short_gap_brakes_no_harder_than_needed():
     by_decel = dict(zip(BRAKE_DECELS_MPS2.tolist(), depth[0, EMERGENCY_BRAKE:], strict=True))
     assert by_decel == {9.0: 8, 3.0: 1, 4.0: 1, 5.0: 2, 6.0: 8, 7.0: 8, 8.0: 8}
     chosen, d = decide(grid, prefer(KEEP, DEC2), braking)
-    assert SUPERVISOR_ACTION_NAMES[chosen] == "brake_6"
-    assert d.emergency[0] and d.intervened[0]
+    assert chosen == EMERGENCY_BRAKE and d.emergency[0] and d.intervened[0]
     assert d.proposed[0] == KEEP  # the network never proposes a brake
+
+
+def test_at_the_roads_start_the_lightest_brake_that_keeps_clear():
+    """Our simulator (followers never brake), the road's start under ±15 %: the ego at 17 m/s
+    in the right lane, a car at 12 m/s shown 11 m ahead (truly 9.6-12.9 m). No high-level
+    option is clear of every place it may be (changing left, the ego is in both lanes for the
+    second); the full brake is, and so are its steps from 5 m/s^2 up. The supervisor takes
+    brake_5, 17 to 12 m/s, not the full brake's 8 m/s, into which the next car to enter the
+    road would run (docs/shield.md, what it cannot see)."""
+    grid = scene(17.0, [V(0, 11.0, 12.0)], ego_lane=0)
+    noisy = road(noise=0.15)
+    _, depth = safety(grid, noisy, CFG, DRIVING, 0.0, lighter_brakes=True)
+    h = CFG.horizon_s
+    assert (depth[0, :EMERGENCY_BRAKE] < h).all()
+    by_decel = dict(zip(BRAKE_DECELS_MPS2.tolist(), depth[0, EMERGENCY_BRAKE:], strict=True))
+    assert by_decel == {9.0: h, 3.0: 0, 4.0: 0, 5.0: h, 6.0: h, 7.0: h, 8.0: h}
+    chosen, d = decide(grid, prefer(KEEP), noisy)
+    assert SUPERVISOR_ACTION_NAMES[chosen] == "brake_5" and d.emergency[0]
+    # without the error bound the car is where it is shown: a lighter brake still does
+    assert SUPERVISOR_ACTION_NAMES[decide(grid, prefer(KEEP))[0]] == "brake_3"
 
 
 def test_leader_braking_with_lanes_beside_changes_lane():
@@ -269,8 +288,9 @@ def test_too_close_to_stop_the_longest_surviving_option():
 
 
 def fallback(depth, q, permitted, blameless=None, hopeful=None, likely=None) -> int:
-    """:func:`_fallback` on options (8,) or, with the lighter brakes, (14,); blameless: as long as each stays clear, by default
-    (every conflict one the ego would be blamed for); likely: none, by default."""
+    """:func:`_fallback` on options (8,) or, with the lighter brakes, (14,); blameless: as
+    long as each stays clear, by default (every conflict one the ego would be blamed for);
+    likely: none, by default."""
     depth = np.asarray(depth)
     blameless = depth if blameless is None else np.asarray(blameless)
     hopeful = np.zeros(len(depth), dtype=np.int64) if hopeful is None else np.asarray(hopeful)
@@ -875,7 +895,7 @@ def test_counts_per_slot_start_and_finish():
     policy.start(np.ones(3, dtype=bool), {})
     for _ in range(2):
         actions = policy.act(grids, ctx)
-        assert actions.tolist() == [KEEP, LEFT, SUPERVISOR_ACTION_NAMES.index("brake_6")]
+        assert actions.tolist() == [KEEP, LEFT, EMERGENCY_BRAKE]
     assert policy.finish(0) == {"interventions": 2, "emergencies": 0, "emergency_brakes": 0}
     assert policy.finish(1) == {"interventions": 0, "emergencies": 0, "emergency_brakes": 0}
     assert policy.finish(2) == {"interventions": 2, "emergencies": 2, "emergency_brakes": 2}
