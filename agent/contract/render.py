@@ -14,7 +14,7 @@ import os
 
 import numpy as np
 
-from agent.contract.actions import SUPERVISOR_ACTION_NAMES, Action
+from agent.contract.actions import BRAKES, SUPERVISOR_ACTION_NAMES, Action
 from agent.contract.config import DrivingConfig, GridSpec
 
 _DEFAULT = DrivingConfig()
@@ -132,7 +132,8 @@ _MARKER_ROWS = {
     "keep": ["0000000", "0000000", "1111111", "0000000", "1111111", "0000000", "0000000"],
 }
 _MARKERS = {k: np.array([[c == "1" for c in r] for r in v]) for k, v in _MARKER_ROWS.items()}
-#: Each action's marker on the ego, repeated (accelerate / decelerate by 2: two chevrons).
+#: Each action's marker on the ego, repeated (accelerate / decelerate by 2: two chevrons; the
+#: supervisor's brakes, any step: three).
 ACTION_MARKERS: dict[int, tuple[str, int]] = {
     Action.LANE_LEFT: ("up", 1),  # the left lane is the top row
     Action.LANE_RIGHT: ("down", 1),
@@ -141,6 +142,7 @@ ACTION_MARKERS: dict[int, tuple[str, int]] = {
     Action.DECELERATE_1: ("left", 1),
     Action.DECELERATE_2: ("left", 2),
     Action.KEEP: ("keep", 1),
+    **{brake: ("left", 3) for brake in BRAKES},
 }
 
 

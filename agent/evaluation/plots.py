@@ -19,7 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from agent.contract.actions import Action  # noqa: E402
+from agent.contract.actions import SUPERVISOR_ACTION_NAMES  # noqa: E402
 from agent.contract.config import DrivingConfig  # noqa: E402
 from agent.contract.errors import UsageError  # noqa: E402
 from agent.contract.render import render_tiles  # noqa: E402
@@ -276,9 +276,8 @@ def animate_trajectory(trajectory: Path, out: Path, fps: float = 2.0) -> Path:
         action = step["ego"].get("action")
         end = "  collision" if header.get("collided") and k == len(steps) - 1 else ""
         text = f"t {float(step['t']):.0f} s  {header.get('episode', '')}{end}"
-        frames.append(
-            render_tiles(tiles, ego_row, Action.from_label(action) if action else None, text, cfg)
-        )
+        index = SUPERVISOR_ACTION_NAMES.index(action) if action else None  # brakes too
+        frames.append(render_tiles(tiles, ego_row, index, text, cfg))
     h, w, _ = frames[0].shape
     fig = plt.figure(figsize=(w / 100, h / 100), dpi=100)
     ax = fig.add_axes((0, 0, 1, 1))

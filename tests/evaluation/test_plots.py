@@ -125,6 +125,17 @@ def test_an_episode_animates_to_a_gif_of_a_frame_a_step(tmp_path):
     assert gif.info["duration"] == 250
 
 
+def test_an_episode_with_the_supervisors_brakes_animates(tmp_path):
+    """A supervised episode records its brakes by name (``emergency_brake``, ``brake_5``):
+    they are drawn, not refused as an unknown action."""
+    path, track = _trajectory(tmp_path)
+    track[1]["ego"]["action"], track[2]["ego"]["action"] = "emergency_brake", "brake_5"
+    doc = json.loads(path.read_text())
+    path.write_text(json.dumps({**doc, "steps": track}))
+    out = plots.animate_trajectory(path, tmp_path / "ep.gif", fps=4)
+    assert Image.open(out).n_frames == len(track)
+
+
 def test_the_animation_paints_the_scene_as_the_contracts_grid_does(tmp_path):
     _, track = _trajectory(tmp_path)
     step = track[2]

@@ -82,6 +82,19 @@ def test_rgb_array_frames_show_each_step_and_leave_the_episode_as_it_was():
     assert not np.array_equal(frames[0], frames[1])
 
 
+def test_a_frame_marks_the_supervisors_brakes_too():
+    """The emergency brake and its lighter steps (actions 7-13) are drawn on the ego like the
+    seven, one marker for every brake, and named in the status line."""
+    env = gym.make("freeway/Freeway-v0", render_mode="rgb_array")
+    env.reset(seed=4)
+    frames = {}
+    for action in (6, 7, 10, 13):
+        env.step(action)
+        frames[action] = env.unwrapped.render()
+    assert all(f.shape == (96, 704, 3) for f in frames.values())
+    assert not np.array_equal(frames[6], frames[7])
+
+
 def test_human_mode_without_a_display_names_the_missing_display(monkeypatch):
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
