@@ -132,6 +132,10 @@ class ModelInfo(BaseModel):
     default: bool = Field(description="whether requests without ?model= get this model")
     grid: GridInfo
     actions: list[ActionName]
+    supervisor_actions: list[SupervisedName] = Field(
+        description="with shield=true, what an answer's action indexes: the 7, the emergency "
+        "brake (7), its lighter steps (8-13, only where the others keep their speed)"
+    )
     checksum: str = Field(
         description="sha256 of the weights (agent.policy.checkpoint.weights_checksum)"
     )

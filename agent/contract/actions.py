@@ -59,10 +59,10 @@ EMERGENCY_DECEL_MPS2 = 9.0
 
 #: The lighter steps of the emergency brake (m/s^2, whole numbers between the comfort brake's 2
 #: and the emergency brake's 9), indices 8 to 13. The supervisor takes one, also only when no
-#: high-level action is safe, where it keeps the ego as clear as the full brake does: braking
-#: harder than the worst case needs sheds speed that a car behind may then run into (a car
-#: entering the road behind the ego, docs/shield.md). Continuations of the search and the plan
-#: use the full brake only.
+#: high-level action is safe and only where followers never brake (our simulator), where it
+#: ranks with the best of the brakes: braking harder than the worst case needs sheds speed that
+#: a car behind may then run into (a car entering the road behind the ego, docs/shield.md).
+#: Continuations of the search and the plan use the full brake only.
 LIGHTER_BRAKES_MPS2 = (3.0, 4.0, 5.0, 6.0, 7.0, 8.0)
 #: Every brake's deceleration, indexed by action - EMERGENCY_BRAKE: the full brake first.
 BRAKE_DECELS_MPS2 = np.array([EMERGENCY_DECEL_MPS2, *LIGHTER_BRAKES_MPS2])

@@ -307,7 +307,7 @@ class SumoEpisode:
     # -- one decision step -----------------------------------------------------------------------
     def applied_action(self, action: int | None) -> int | None:
         """What :meth:`step` will do with ``action`` now: an infeasible one acts as keep; the
-        supervisor's emergency brake always acts."""
+        supervisor's brakes always act."""
         if action is None:
             return None
         return int(applied_actions([int(action)], self.action_mask()[None])[0])

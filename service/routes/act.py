@@ -2,8 +2,9 @@
 
 ``?model=NAME`` picks one of the served models (``GET /v1/models``); without it, the default.
 ``?shield=true`` (with the road's values, :mod:`service.shielding`) puts rl-shield's supervisor
-over it: the action may then be 7, the emergency brake, and the answer adds the network's own
-choice (``proposed``).
+over it: the action may then be 7, the emergency brake, or 8-13, its lighter steps
+(``GET /v1/model``'s ``supervisor_actions``), and the answer adds the network's own choice
+(``proposed``).
 """
 
 from collections.abc import Callable, Coroutine

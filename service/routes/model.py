@@ -7,6 +7,7 @@ from typing import Any
 from fastapi import APIRouter
 
 from agent.contract import ACTION_NAMES, GridSpec
+from agent.contract.actions import SUPERVISOR_ACTION_NAMES
 from service.deps import ModelDep, ModelsDep, SettingsDep
 from service.errors import ERROR_RESPONSES
 from service.routes.act import MODEL_PARAMETER
@@ -34,6 +35,7 @@ async def model_info(model: ModelDep, models: ModelsDep, settings: SettingsDep) 
         default=model.name == models.default_name,
         grid=GridInfo(shape=spec.shape, size=spec.size, **spec.as_dict()),
         actions=list(ACTION_NAMES),
+        supervisor_actions=list(SUPERVISOR_ACTION_NAMES),
         checksum=model.checksum,
         format=str(meta.get("format", "")),
         git_commit=meta.get("git_commit"),

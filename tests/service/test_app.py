@@ -70,6 +70,8 @@ def test_model_health_and_metrics(
     info = http.get("/v1/model").json()
     assert info["checksum"] == policy.meta["checksum"]
     assert info["grid"]["shape"] == [3, 175] and info["actions"] == list(ACTION_NAMES)
+    brakes = ["emergency_brake", *(f"brake_{d}" for d in range(3, 9))]  # 7, then 8-13
+    assert info["supervisor_actions"] == [*ACTION_NAMES, *brakes]
     assert info["provenance"] == {"command": "test", "seed": 0}
     assert info["input_encoding"] == "speed-detail"
     served = http.get("/v1/models").json()
