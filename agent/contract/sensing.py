@@ -63,9 +63,17 @@ class SensedScene:
     front_lo_m: np.ndarray | None = None
     front_hi_m: np.ndarray | None = None
 
+    def __post_init__(self) -> None:
+        if (self.front_lo_m is None) != (self.front_hi_m is None):
+            given = "front_lo_m" if self.front_hi_m is None else "front_hi_m"
+            raise ValueError(
+                f"a SensedScene's front bounds come together: {given} was given without the other"
+            )
+
     def spans(self, i: int, error: float) -> tuple[np.ndarray, np.ndarray]:
         """(M,) twice: where each front of scene ``i`` truly lies, the tracker's bounds if the
-        scene has them, else the sensor's error bound ``error`` about the shown front."""
+        scene has them (both: one alone is refused), else the sensor's error bound ``error``
+        about the shown front."""
         if self.front_lo_m is not None and self.front_hi_m is not None:
             return self.front_lo_m[i], self.front_hi_m[i]
         return front_span(self.front_m[i], error)

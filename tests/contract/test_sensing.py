@@ -5,7 +5,7 @@ import pytest
 
 from agent.contract.config import GridSpec
 from agent.contract.grid import VehicleView, build_grid
-from agent.contract.sensing import in_window
+from agent.contract.sensing import SensedScene, in_window
 from agent.sim.dp import in_window_compiled
 
 G = GridSpec()
@@ -49,3 +49,18 @@ def test_python_numpy_and_the_compiled_twin_agree():
     ]
     assert list(as_array) == one_by_one == compiled
     assert 0 < as_array.sum() < len(rels)
+
+
+def test_a_scenes_front_bounds_come_together():
+    """A tracked scene has both bounds or neither: one alone would leave its spans half the
+    tracker's and half the sensor's, so it is refused, naming the one given."""
+    one, row = np.ones(1), np.ones((1, 1))
+    fields = dict(
+        ego_lane=one, ego_speed_mps=one, n_lanes=3 * one, steps_left=one, lane=row,
+        front_m=row, speed_mps=row, length_m=5 * row, sensed=row.astype(bool),
+    )  # fmt: skip
+    assert SensedScene(**fields, front_lo_m=0.9 * row, front_hi_m=1.1 * row).spans(0, 0.1)[0] == 0.9
+    with pytest.raises(ValueError, match="front_lo_m was given without the other"):
+        SensedScene(**fields, front_lo_m=0.9 * row)
+    with pytest.raises(ValueError, match="front_hi_m was given without the other"):
+        SensedScene(**fields, front_hi_m=1.1 * row)
