@@ -316,13 +316,14 @@ def supervise(
     # brake): how long each stays clear, and clear of everything the ego would be blamed for,
     # the grid's middle reading and the scene's (:func:`_fallback`)
     keys = np.zeros((4, n, _EMERGENCY_OPTIONS), dtype=np.int64)
+    lighter = ctx.others_keep_speed  # the lighter brakes: only where followers never brake
     if emergency.any():
         rows = np.flatnonzero(emergency)
         subset = [vehicles[i] for i in rows]
         sub, e = ctx.rows(rows), grids[rows]
         middle = replace(cfg, tile_slack_m=-0.5 * driving.grid.tile_m)
         for k, (c, blame) in enumerate([(cfg, False), (cfg, True), (middle, False)]):
-            d = safety(e, sub, c, driving, 0.0, subset, blame, sub.others_keep_speed)[1]
+            d = safety(e, sub, c, driving, 0.0, subset, blame, lighter[rows])[1]
             keys[k, rows, : d.shape[1]] = d
         keys[3, rows, :_OPTIONS] = _likely(scene, rows, ctx, cfg, driving)
     squeeze = _squeezes(vehicles, ctx, driving)
@@ -336,7 +337,7 @@ def supervise(
     changes = LANE_DELTA != 0
     for i in range(n):
         if emergency[i]:
-            width = _EMERGENCY_OPTIONS if ctx.others_keep_speed[i] else _OPTIONS
+            width = _EMERGENCY_OPTIONS if lighter[i] else _OPTIONS
             actions[i] = _fallback(*keys[:, i, :width], q[i], permitted[i], cfg)
             continue
         in_lane = allowed[i] & ~changes
