@@ -14,6 +14,9 @@ POLICY ?= rl
 # Output folder of demo and scenario (default runs/demo, runs/scenario): make demo OUT=runs/x
 OUT ?=
 
+# The suite's worker processes (pytest-xdist): 2, the CI machine's cores; 0 runs it in one process.
+TEST_WORKERS ?= 2
+
 TABLE_EPISODES ?= 300
 RESULTS := docs/results
 
@@ -33,10 +36,10 @@ $(COMPILED): $(STAMP) $(NUMBA_SOURCES)
 setup: $(STAMP) $(COMPILED)
 
 test: setup
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n $(TEST_WORKERS)
 
 test-fast: setup
-	$(BIN)/python -m pytest -q -m "not slow"
+	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) -m "not slow"
 
 lint: setup
 	$(BIN)/ruff check agent service sumo_scenarios tests
