@@ -3,10 +3,11 @@ PY ?= python3.11
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
-# numba's cached code (freeway warm-up): made after the install, again when a file with a cached
-# function changes, and after make clean (which deletes the code and this stamp).
+# numba's cached code (freeway warm-up): made after the install, again when a source file changes
+# (a cached function's own, or one it imports: agent/jitcache.py makes that code cold), and after
+# make clean (which deletes the code and this stamp). Warm, the warm-up only loads.
 COMPILED := $(VENV)/.compiled
-NUMBA_SOURCES := $(shell grep -rl --include='*.py' 'cache=True' agent service 2>/dev/null)
+NUMBA_SOURCES := $(shell find agent service -name '*.py' 2>/dev/null)
 SEED ?= 0
 EPISODES ?= 20
 NET ?=

@@ -38,8 +38,8 @@ def compile_or_load() -> None:
     install that did not run ``freeway warm-up``, or after ``make clean``) it compiles for tens
     of seconds: it says so.
     numba loads here, at start-up, not when the app is imported."""
+    from agent.jitcache import cached_functions, cold
     from agent.policy import search
-    from agent.policy.jitcache import cached_functions, cold
     from agent.policy.shield import plan_kernels
     from service import fastjson
 
@@ -47,7 +47,8 @@ def compile_or_load() -> None:
     if compiling:
         startup_log.info(
             "compiling the JSON parser and the supervisor's search into numba's cache (first "
-            "start after an install or `make clean`; `freeway warm-up` does it ahead), "
+            "start after an install, `make clean` or an edit of what it compiles; `freeway "
+            "warm-up` does it ahead), "
             "~30 s on 2 busy cores"
         )
     t0 = time.perf_counter()

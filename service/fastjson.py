@@ -12,6 +12,7 @@ import numba
 import numpy as np
 
 from agent.contract.wire import HIGH, LOW, ROWS, SIZE, TILES
+from agent.jitcache import tie_to_imports
 
 _POW10 = np.array([10.0**k for k in range(23)])  # exact in float64 up to 10**22
 _EXACT = 2**53
@@ -212,3 +213,6 @@ def read_grids(body: bytes, batch: bool, limit: int = 1) -> np.ndarray | None:
 def warm_up() -> None:
     """Compile (or load from numba's cache) before the first request."""
     read_grids(b'{"grid": [0]}', batch=False)
+
+
+tie_to_imports(__name__)  # renew the cached code when what it imports changes

@@ -77,3 +77,14 @@ def test_the_readme_links_the_results_and_the_rest():
     readme = (ROOT / "README.md").read_text()
     assert "docs/results.md" in links(ROOT / "README.md")
     assert len(readme.splitlines()) <= 250
+
+
+#: A test file named in a page's text, e.g. `tests/policy/test_search.py`.
+TEST_FILE = re.compile(r"\btests/[a-z0-9_/]+\.py\b")  # a pattern (tests/WING/...) is not one
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
+def test_every_test_file_a_page_names_exists(page):
+    """A page that sends the reader to a test sends them to one that is there."""
+    missing = sorted({t for t in TEST_FILE.findall(page.read_text()) if not (ROOT / t).is_file()})
+    assert missing == []

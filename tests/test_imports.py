@@ -19,6 +19,7 @@ REPO = Path(__file__).resolve().parents[1]
 
 #: Wing -> floor. A module may import its own wing and wings on lower floors, nothing else.
 FLOORS = {
+    "agent.jitcache": -1,  # numba's cache, below the contract (its compiled modules use it)
     "agent.contract": 0,
     "agent.sim": 1,
     "agent.sumo": 1,
@@ -28,7 +29,7 @@ FLOORS = {
     "agent.cli": 5,
 }
 #: The service stands beside the CLI and may import only these wings.
-SERVICE_MAY_IMPORT = ("agent.contract", "agent.policy")
+SERVICE_MAY_IMPORT = ("agent.jitcache", "agent.contract", "agent.policy")
 
 
 def _modules() -> dict[str, Path]:

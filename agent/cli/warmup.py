@@ -111,7 +111,7 @@ def _modules(names: tuple[str, ...]) -> list[ModuleType]:
 
 def cold_steps(steps: tuple[Step, ...] = STEPS) -> list[Step]:
     """The steps that would compile: some function of theirs has no cached code."""
-    from agent.policy.jitcache import cached_functions, cold  # numba
+    from agent.jitcache import cached_functions, cold  # numba
 
     return [s for s in steps if cold(cached_functions(_modules(s.modules)))]
 
@@ -137,8 +137,8 @@ def ensure_warm(say: Callable[[str], None]) -> None:
     about = sum(s.cold_s for s in steps)
     say(
         f"compiling {', '.join(s.what for s in steps)} into numba's cache (its first run after "
-        f"an install or `make clean`), ~{about} s on 2 busy cores; `freeway warm-up` does it "
-        "ahead"
+        f"an install, `make clean` or an edit of what it compiles), ~{about} s on 2 busy "
+        "cores; `freeway warm-up` does it ahead"
     )
     warm_up(steps, say)
 
@@ -175,7 +175,7 @@ def run(args: argparse.Namespace) -> int:
     for step, took in warm_up().items():
         done = "compiled" if step in names else "loaded"
         print(f"  {step}: {done} in {took:.1f} s", file=sys.stderr)
-    from agent.policy.jitcache import cached_functions, cold
+    from agent.jitcache import cached_functions, cold
 
     left = cold(cached_functions(_modules(MODULES)))
     if left:  # nothing the product calls should be left: tests/cli/test_warmup.py

@@ -22,6 +22,8 @@ from enum import StrEnum
 
 import numba
 
+from agent.jitcache import tie_to_imports
+
 
 @dataclass(frozen=True)
 class RssParams:
@@ -155,3 +157,6 @@ def classify(scene: CollisionScene, p: RssParams = RSS) -> Blame:
     if not scene.other_ahead:
         return Blame(CollisionClass.REAR_ENDED, False)
     return Blame(CollisionClass.AHEAD, True)
+
+
+tie_to_imports(__name__)  # renew the cached code when what it imports changes

@@ -13,6 +13,8 @@ so all three drive the same road. In SUMO, SUMO detects collisions itself (minGa
 
 import numba
 
+from agent.jitcache import tie_to_imports
+
 
 @numba.njit(cache=True)
 def parabola_range(g0, dv, half_a, t0, t1):
@@ -41,3 +43,6 @@ def meets(x, lo, hi, reach):
     """Whether an ego starting at ``x`` comes within ``reach`` of an obstacle whose relative
     front spans [lo, hi] over the step (:func:`step_range`): a collision."""
     return lo - reach <= x <= hi + reach
+
+
+tie_to_imports(__name__)  # renew the cached code when what it imports changes

@@ -11,6 +11,7 @@ import numba
 import numpy as np
 
 from agent.contract.config import GridSpec
+from agent.jitcache import tie_to_imports
 
 DEFAULT_SPEC = GridSpec()
 
@@ -149,3 +150,6 @@ def build_grid(
         road_mask=None if road_mask is None else road_mask[None],
         spec=spec,
     )[0]
+
+
+tie_to_imports(__name__)  # renew the cached code when what it imports changes

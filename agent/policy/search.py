@@ -14,6 +14,7 @@ from agent.contract.actions import BRAKE_DECELS_MPS2, BRAKES, EMERGENCY_BRAKE
 from agent.contract.blame import RSS
 from agent.contract.collision import parabola_range
 from agent.contract.feasible import SPEED_SLACK_MPS, speed_feasible
+from agent.jitcache import tie_to_imports
 
 _DEFAULT = DrivingConfig()
 _NO_LIMIT = 1e9
@@ -371,3 +372,6 @@ def first_options(
         first,
     )
     return depth
+
+
+tie_to_imports(__name__)  # renew the cached code when what it imports changes

@@ -23,6 +23,7 @@ from agent.contract import ACCELERATION_MPS2, LANE_DELTA, DrivingConfig, crash_p
 from agent.contract.collision import step_range
 from agent.contract.policies import PolicyName
 from agent.contract.sensing import SensedScene, in_window
+from agent.jitcache import tie_to_imports
 from agent.sim.scenario import Scenario, TrafficConfig
 
 #: The contract's :func:`~agent.contract.sensing.in_window`, compiled from the same source and
@@ -608,3 +609,6 @@ class DPPolicy:
         step = np.minimum(self.t, self.plans.shape[1] - 1)
         self.t += 1
         return self.plans[np.arange(len(step)), step]
+
+
+tie_to_imports(__name__)  # renew the cached code when what it imports changes

@@ -24,6 +24,7 @@ from agent.contract.feasible import applied_actions, feasible_mask
 from agent.contract.sensing import SensedScene, in_window
 from agent.contract.stats import EpisodeStats
 from agent.contract.streams import Stream
+from agent.jitcache import tie_to_imports
 from agent.sim.scenario import Scenario, TrafficConfig, draw_scenario, episode_rng, n_manual
 
 #: RSS's parameters as the compiled collision count takes them.
@@ -343,3 +344,6 @@ _EGO_CHANGING, _APPEARED, _REAR_ENDED, _AHEAD = (
         CollisionClass.AHEAD,
     )
 )
+
+
+tie_to_imports(__name__)  # renew the cached code when what it imports changes

@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from agent.cli.warmup import MODULES, STEPS
-from agent.policy.jitcache import cached_functions
+from agent.jitcache import cached_functions
 
 REPO = Path(__file__).resolve().parents[2]
 FREEWAY = Path(sys.executable).parent / "freeway"
@@ -63,7 +63,7 @@ def test_the_warm_up_knows_every_module_and_function_numba_caches():
 _SIGNATURES = """
 import json
 from agent.cli.warmup import MODULES, _modules
-from agent.policy.jitcache import cached_functions, cached_signatures
+from agent.jitcache import cached_functions, cached_signatures
 fns = cached_functions(_modules(MODULES))
 print(json.dumps({f"{f.py_func.__module__}.{f.__name__}": cached_signatures(f) for f in fns}))
 """
