@@ -730,8 +730,10 @@ def sensed_vehicles(
 
     A vehicle covering tiles j0..j1 has its rear in [j0, j0 + 1) and its front in (j1, j1 + 1]
     (tile metres from the grid's rear edge); the run spans both ends. A run shorter than a
-    vehicle next to another's paint is partly hidden under it, and is stretched to a vehicle's
-    length (and a tile) under that paint. With sensor ``noise`` (a front at distance d is
+    vehicle next to another's paint, or at the window's edge, is partly hidden under it or
+    beyond it, and is stretched to a vehicle's length (and a tile) that way: a car entering
+    the window from behind shows its front tiles only, and its rear, read as the first tile's,
+    would be up to a vehicle nearer than it is (a tracker then keeps that bound). With sensor ``noise`` (a front at distance d is
     shown at d (1 + e), |e| <= noise) the front may be anywhere in d / (1 +- noise), the rear a
     length behind it. A stopped vehicle paints the grid's ``stopped_value`` and is read as
     standing still.
@@ -756,9 +758,9 @@ def sensed_vehicles(
             end = (j1 + 1 - front) * spec.tile_m
             if end - rear <= driving.vehicle_length_m:  # maybe partly under a neighbour's paint
                 hidden = driving.vehicle_length_m + spec.tile_m
-                if j0 > 0 and occupied[j0 - 1]:
+                if j0 == 0 or occupied[j0 - 1]:
                     rear = min(rear, end - hidden)
-                if j1 + 1 < spec.tiles and occupied[j1 + 1]:
+                if j1 + 1 == spec.tiles or occupied[j1 + 1]:
                     end = max(end, rear + hidden)
             if noise > 0:  # the shown front lies in [rear + length, end]; the true one ...
                 low = rear + driving.vehicle_length_m

@@ -736,6 +736,26 @@ def test_partly_hidden_vehicle_is_stretched_under_the_paint():
     assert hidden[1] <= 15.3 and 20.3 <= hidden[2]
 
 
+@pytest.mark.parametrize("error", [0.0, 0.05])
+@pytest.mark.parametrize(
+    "front",
+    [-71.05, -72.5, -74.6, 100.4, 103.2],
+    ids=lambda f: f"front{f}",
+)
+def test_a_vehicle_at_the_windows_edge_is_contained(front, error):
+    """A car across the window's rear edge (75 m behind) shows only its front tiles, one
+    across its front edge (100 m ahead) only its rear tiles: the extent still contains the
+    whole car, shown under the error bound too. Validate episode 813 at +-5 %: a car entered
+    from behind with its rear 0.27 m beyond the edge, its rear was read as the first tile's,
+    the tracker kept that bound for 30 s, and the supervisor changed lanes into a gap it
+    thought 0.27 m longer than it was (at fault)."""
+    grid = build_grid(1, 0.0, 15.0, [V(2, front, 16.0)])
+    shown = sensed_vehicles(grid, DRIVING, error)
+    assert len(shown) == 1
+    _, rear, end, _ = shown[0]
+    assert rear <= front - 5.0 and front <= end
+
+
 def test_vehicle_with_one_tile_hidden_is_still_contained():
     slow, fast = V(2, 20.3, 14.0), V(2, 25.1, 16.0)  # the fast one's rear at 20.1 covers 20..21
     seen = sensed_vehicles(build_grid(1, 0.0, 15.0, [slow, fast]), DRIVING)
