@@ -731,12 +731,12 @@ def sensed_vehicles(
     A vehicle covering tiles j0..j1 has its rear in [j0, j0 + 1) and its front in (j1, j1 + 1]
     (tile metres from the grid's rear edge); the run spans both ends. A run shorter than a
     vehicle next to another's paint, or at the window's edge, is partly hidden under it or
-    beyond it, and is stretched to a vehicle's length (and a tile) that way: a car entering
-    the window from behind shows its front tiles only, and its rear, read as the first tile's,
-    would be up to a vehicle nearer than it is (a tracker then keeps that bound). With sensor ``noise`` (a front at distance d is
-    shown at d (1 + e), |e| <= noise) the front may be anywhere in d / (1 +- noise), the rear a
-    length behind it. A stopped vehicle paints the grid's ``stopped_value`` and is read as
-    standing still.
+    beyond it, and is stretched to a vehicle's length (and a tile) that way, each end from the
+    run as shown: a car entering the window from behind shows its front tiles only, and its
+    rear, read as the first tile's, would be up to a vehicle nearer than it is (a tracker then
+    keeps that bound). With sensor ``noise`` (a front at distance d is shown at d (1 + e),
+    |e| <= noise) the front may be anywhere in d / (1 +- noise), the rear a length behind it.
+    A stopped vehicle paints the grid's ``stopped_value`` and is read as standing still.
     """
     spec = driving.grid
     front = front_tile(driving)
@@ -758,10 +758,11 @@ def sensed_vehicles(
             end = (j1 + 1 - front) * spec.tile_m
             if end - rear <= driving.vehicle_length_m:  # maybe partly under a neighbour's paint
                 hidden = driving.vehicle_length_m + spec.tile_m
+                seen_rear, seen_end = rear, end  # hidden at both ends: each from the run
                 if j0 == 0 or occupied[j0 - 1]:
-                    rear = min(rear, end - hidden)
+                    rear = min(seen_rear, seen_end - hidden)
                 if j1 + 1 == spec.tiles or occupied[j1 + 1]:
-                    end = max(end, rear + hidden)
+                    end = max(seen_end, seen_rear + hidden)
             if noise > 0:  # the shown front lies in [rear + length, end]; the true one ...
                 low = rear + driving.vehicle_length_m
                 end = max(end / (1 + noise), end / (1 - noise))

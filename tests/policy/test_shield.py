@@ -15,7 +15,8 @@ from agent.contract.feasible import feasible_actions
 from agent.contract.grid import VehicleView, build_grid
 from agent.contract.road import RoadContext
 from agent.policy import shield
-from agent.policy.policies import Decision, masked_argmax
+from agent.policy.policies import Decision, QPolicy, masked_argmax
+from agent.policy.registry import SHIPPED_MODELS
 from agent.policy.shield import (
     ShieldConfig,
     ShieldedPolicy,
@@ -756,6 +757,16 @@ def test_a_vehicle_at_the_windows_edge_is_contained(front, error):
     assert rear <= front - 5.0 and front <= end
 
 
+def test_vehicle_hidden_at_both_ends_is_stretched_both_ways():
+    """A slow car with a faster one over each end shows 2 tiles between their paints: it may
+    lie under either, so its extent is stretched both ways, each from the run it shows (the
+    rear stretched first used to leave the front where the run ends)."""
+    behind, slow, ahead = V(2, 16.5, 16.0), V(2, 20.3, 14.0), V(2, 24.6, 17.0)
+    seen = sensed_vehicles(build_grid(1, 0.0, 15.0, [slow, behind, ahead]), DRIVING)
+    hidden = seen[seen[:, 3] == 14.0][0]
+    assert hidden[1] <= 15.3 and 20.3 <= hidden[2]
+
+
 def test_vehicle_with_one_tile_hidden_is_still_contained():
     slow, fast = V(2, 20.3, 14.0), V(2, 25.1, 16.0)  # the fast one's rear at 20.1 covers 20..21
     seen = sensed_vehicles(build_grid(1, 0.0, 15.0, [slow, fast]), DRIVING)
@@ -847,6 +858,53 @@ def test_tracker_narrows_a_vehicle_over_two_steps():
     assert widths[0] == pytest.approx(6.0)
     assert widths[0] > widths[1] > widths[2] >= 5.0
     np.testing.assert_allclose(widths, [6.0, 5.6, 5.4], atol=1e-9)
+
+
+@pytest.mark.parametrize("noise", [0.0, 0.05])
+def test_grid_tracker_extents_hold_every_vehicle_the_grid_shows(monkeypatch, noise):
+    """The supervisor in closed loop on our simulator (the shipped network, 1 veh./s, 8 whole
+    validate episodes): at every decision each vehicle the grid shows (a tile of its lane's
+    row under its shown extent paints its speed) lies within a tracked extent of its row and
+    speed, at its true position, which the grid never shows. The tracker intersects each
+    reading with the last, so one wrong reading would be kept: a car entering the window from
+    behind had its rear read as the window's edge."""
+    from agent.evaluation.rollout import rollout
+    from agent.sim.env import FreewayVectorEnv
+
+    env = FreewayVectorEnv(num_envs=4, entry_interval_s=1.0, noise=noise, stream="validate")
+    spec, checked, misses = DRIVING.grid, [0], []
+    read = ShieldedPolicy._vehicles
+
+    def vehicles(self, slot, grid, now, ctx):
+        out = read(self, slot, grid, now, ctx)
+        b = env.batch
+        x, exists = b.positions()
+        g = np.asarray(grid).reshape(spec.rows, spec.tiles)
+        for k in np.flatnonzero(exists[slot]):
+            row = int(b.ego_lane[slot]) + 1 - int(b.veh_lane[slot, k])
+            shown = b.shown_front[slot, k] - b.ego_x[slot] + spec.behind_m
+            j0 = max(int(np.floor((shown - b.veh_length[slot, k]) / spec.tile_m)), 0)
+            j1 = min(int(np.ceil(shown / spec.tile_m)), spec.tiles)
+            speed = np.float32(b.veh_speed[slot, k])
+            if not (0 <= row < spec.rows and j1 > j0 and (g[row, j0:j1] == speed).any()):
+                continue  # not on the grid, or hidden under others' paint from the start
+            front = x[slot, k] - b.ego_x[slot]
+            rear = front - b.veh_length[slot, k]
+            held = (
+                (out[:, 0] == row)
+                & (np.abs(out[:, 3] - speed) < 1e-3)
+                & (out[:, 1] <= rear + 1e-3)  # a mm: the grid's speeds are float32, so a
+                & (front <= out[:, 2] + 1e-3)  # prediction drifts by micrometres a second
+            )
+            checked[0] += 1
+            if not held.any():
+                misses.append((int(b.t[slot]), row, round(float(rear), 2), round(float(front), 2)))
+        return out
+
+    monkeypatch.setattr(ShieldedPolicy, "_vehicles", vehicles)
+    rollout(env, ShieldedPolicy(QPolicy.from_checkpoint(SHIPPED_MODELS["freeway"])), 8, 999983)
+    assert checked[0] > 2000
+    assert misses == []
 
 
 def test_scene_tracker_bounds_hold_every_true_front_and_narrow():
