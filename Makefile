@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 # (a cached function's own, or one it imports: agent/jitcache.py makes that code cold), and after
 # make clean (which deletes the code and this stamp). Warm, the warm-up only loads.
 COMPILED := $(VENV)/.compiled
-NUMBA_SOURCES := $(shell find agent service -name '*.py' 2>/dev/null)
+SOURCES := $(shell find agent service -name '*.py' 2>/dev/null)
 SEED ?= 0
 EPISODES ?= 20
 NET ?=
@@ -30,7 +30,7 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet --no-cache-dir -e '.[dev,ray]'
 	touch $(STAMP)
 
-$(COMPILED): $(STAMP) $(NUMBA_SOURCES)
+$(COMPILED): $(STAMP) $(SOURCES)
 	$(BIN)/freeway warm-up
 	touch $(COMPILED)
 

@@ -77,13 +77,12 @@ def tie_to_imports(module_name: str) -> None:
     root = path.parents[module_name.count(".")]
     digest = hashlib.sha256()
     for file in imported_files(path, module_name, (*OURS, module_name.partition(".")[0])):
-        if file == _THIS_FILE:  # compiles nothing in
-            continue
-        digest.update(file.relative_to(root).as_posix().encode() + b"\0" + file.read_bytes())
+        if file != _THIS_FILE:  # compiles nothing in
+            digest.update(file.relative_to(root).as_posix().encode() + b"\0")
+            digest.update(_file_digest(file, *_version(file)))
     for function in cached_functions([module]):
         index = function._cache._cache_file
-        numbas = getattr(index, "_numba_stamp", index._source_stamp)  # once, if called again
-        index._numba_stamp, index._source_stamp = numbas, (numbas, digest.hexdigest())
+        index._source_stamp = (index._source_stamp, digest.hexdigest())
 
 
 def imported_files(path: Path, module_name: str, ours: tuple[str, ...] = OURS) -> list[Path]:
@@ -95,8 +94,7 @@ def imported_files(path: Path, module_name: str, ours: tuple[str, ...] = OURS) -
     todo = [(path, module_name)]
     while todo:
         file, name = todo.pop()
-        stat = file.stat()
-        for imported in _imports(file, name, stat.st_mtime_ns, stat.st_size):
+        for imported in module_imports(file, name):
             if imported.partition(".")[0] not in ours:
                 continue
             stem = root.joinpath(*imported.split("."))
@@ -107,11 +105,29 @@ def imported_files(path: Path, module_name: str, ours: tuple[str, ...] = OURS) -
     return sorted(seen - {path})
 
 
+def module_imports(file: Path, name: str) -> frozenset[str]:
+    """Every module name an import statement of ``file`` (the module ``name``) may refer to,
+    anywhere in it (inside functions and ``if TYPE_CHECKING:`` too): ``from a.b import c`` may
+    import ``a.b`` and ``a.b.c``. Read once a process for each version of the file."""
+    return _imports(file, name, *_version(file))
+
+
+def _version(file: Path) -> tuple[int, int]:
+    """A file's modification time and size: the key of what is read from it once."""
+    stat = file.stat()
+    return stat.st_mtime_ns, stat.st_size
+
+
+@functools.cache
+def _file_digest(file: Path, mtime_ns: int, size: int) -> bytes:
+    """A source file's sha256, once a process for each version of it (every tied module hashes
+    the contract's files)."""
+    return hashlib.sha256(file.read_bytes()).digest()
+
+
 @functools.cache
 def _imports(file: Path, name: str, mtime_ns: int, size: int) -> frozenset[str]:
-    """Every module name an import statement of ``file`` (the module ``name``) may refer to:
-    ``from a.b import c`` may import ``a.b`` and ``a.b.c``. Read once a process for each
-    version of the file (its time and size are in the key)."""
+    """:func:`module_imports`, for one version of the file."""
     package = name if file.name == "__init__.py" else name.rpartition(".")[0]
     found: set[str] = set()
     for node in _statements(ast.parse(file.read_bytes(), str(file)).body):

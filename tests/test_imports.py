@@ -8,12 +8,13 @@ a circle to the first call, and a type-only one is still a dependency the reader
 Names computed at run time (``importlib.import_module(f"agent.cli.{name}")``) are not seen.
 """
 
-import ast
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+
+from agent.jitcache import module_imports
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -42,17 +43,10 @@ def _modules() -> dict[str, Path]:
     return out
 
 
-def _imports(path: Path) -> set[str]:
-    """The project modules ``path`` imports anywhere in it (``from x import y`` also counts x.y
-    if a module)."""
-    found = set()
-    for node in ast.walk(ast.parse(path.read_text())):
-        if isinstance(node, ast.Import):
-            found |= {alias.name for alias in node.names}
-        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-            found.add(node.module)
-            found |= {f"{node.module}.{alias.name}" for alias in node.names}
-    return {m for m in found if m.split(".")[0] in ("agent", "service")}
+def _imports(path: Path, name: str) -> set[str]:
+    """The project modules the module ``name`` (at ``path``) imports anywhere in it (``from x
+    import y`` also counts x.y if a module): the parser that numba's cache ties follow."""
+    return {m for m in module_imports(path, name) if m.split(".")[0] in ("agent", "service")}
 
 
 def _wing(module: str) -> str | None:
@@ -70,7 +64,7 @@ def test_every_agent_module_lives_in_a_wing():
 @pytest.mark.parametrize("module", sorted(m for m in MODULES if m.startswith("agent.")))
 def test_no_import_reaches_up_or_sideways(module):
     wing = _wing(module)
-    for target in _imports(MODULES[module]):
+    for target in _imports(MODULES[module], module):
         if target not in MODULES:
             continue  # a name imported from a module, already checked as that module
         other = _wing(target)
@@ -81,7 +75,7 @@ def test_no_import_reaches_up_or_sideways(module):
 
 def test_the_service_imports_only_the_contract_and_the_policy():
     for module in (m for m in MODULES if m.startswith("service")):
-        for target in _imports(MODULES[module]):
+        for target in _imports(MODULES[module], module):
             if target in MODULES and target.startswith("agent."):
                 assert target.startswith(SERVICE_MAY_IMPORT), f"{module} imports {target}"
 
@@ -138,7 +132,7 @@ def _circle(graph: dict[str, set[str]], start: str, group: set[str]) -> list[str
 
 def test_no_import_cycles():
     """Lazy and TYPE_CHECKING imports count (see the module)."""
-    graph = {m: {t for t in _imports(p) if t in MODULES and t != m} for m, p in MODULES.items()}
+    graph = {m: {t for t in _imports(p, m) if t in MODULES and t != m} for m, p in MODULES.items()}
     found = [f"{' -> '.join(c)} (of {', '.join(g)})" for c, g in _cycles(graph)]
     assert found == []
 
@@ -154,7 +148,8 @@ def test_the_cycle_finder_sees_a_lazy_and_a_type_only_circle(tmp_path):
     graph = {}
     for name, text in files.items():
         (tmp_path / f"{name}.py").write_text(text)
-        graph[f"agent.{name}"] = _imports(tmp_path / f"{name}.py") & {f"agent.{n}" for n in files}
+        found = _imports(tmp_path / f"{name}.py", f"agent.{name}")
+        graph[f"agent.{name}"] = found & {f"agent.{n}" for n in files}
     assert _cycles(graph) == [(["agent.a", "agent.b", "agent.a"], ["agent.a", "agent.b"])]
 
 

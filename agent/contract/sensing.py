@@ -74,6 +74,6 @@ class SensedScene:
         """(M,) twice: where each front of scene ``i`` truly lies, the tracker's bounds if the
         scene has them (both: one alone is refused), else the sensor's error bound ``error``
         about the shown front."""
-        if self.front_lo_m is not None and self.front_hi_m is not None:
+        if self.front_lo_m is not None:  # and front_hi_m: they come together
             return self.front_lo_m[i], self.front_hi_m[i]
         return front_span(self.front_m[i], error)
