@@ -12,6 +12,7 @@ docs/shield.md quotes its output.
     .venv/bin/python scripts/shield_validate.py --sumo --episodes 50
     .venv/bin/python scripts/shield_validate.py --baselines dp,mpc --intervals 8,4,2
     .venv/bin/python scripts/shield_validate.py --vary plan_ahead=0,1 --noise 0.05,0.1,0.15
+    .venv/bin/python scripts/shield_validate.py --model models/freeway/model.pt --baselines ""
 """
 
 import argparse
@@ -28,7 +29,7 @@ from agent.contract.streams import Stream
 from agent.evaluation.conditions import FreewayCondition
 from agent.evaluation.evaluate import run_condition
 from agent.learn.simulators import VALIDATION_SEED
-from agent.policy.registry import DEFAULT_SUMO_MODEL, make_policy
+from agent.policy.registry import DEFAULT_MODEL, DEFAULT_SUMO_MODEL, make_policy
 from agent.policy.shield import ShieldConfig, ShieldedPolicy
 
 
@@ -55,8 +56,9 @@ def freeway(
     episodes: int,
     baselines: list[str],
     noises: list[float],
+    model: str,
 ) -> None:
-    base = make_policy("rl")
+    base = make_policy("rl", model)
     beside = [base if name == "rl" else make_policy(name) for name in baselines]
     for interval, noise in itertools.product(intervals, noises):
         cond = FreewayCondition(interval, noise)
@@ -126,6 +128,12 @@ def main() -> None:
         default="rl,dp",
         help="policies run beside rl-shield in our simulator (e.g. rl,dp,mpc)",
     )
+    p.add_argument(
+        "--model",
+        default=str(DEFAULT_MODEL),
+        help="the network of rl and under rl-shield in our simulator (a checkpoint or a shipped "
+        "model's name; default the shipped one)",
+    )
     p.add_argument("--sumo", action="store_true", help="SUMO's Table 3 conditions instead")
     args = p.parse_args()
     if args.sumo:
@@ -139,6 +147,7 @@ def main() -> None:
             args.episodes,
             [name for name in args.baselines.split(",") if name],
             [float(e) for e in args.noise.split(",")],
+            args.model,
         )
 
 
