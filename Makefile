@@ -79,7 +79,8 @@ tables: setup
 # A folder that holds results is refused, as by the command, unless RESUME=1 (finish the same run)
 # or OVERWRITE=1 (replace its results).
 scenario: setup
-	$(BIN)/freeway scenario $(if $(NET),--net $(NET)) --policy $(POLICY) --episodes $(EPISODES) --seed $(SEED) --out $(or $(OUT),runs/scenario) $(if $(RESUME),--resume) $(if $(OVERWRITE),--overwrite)
+	@$(BIN)/freeway scenario $(if $(NET),--net $(NET)) --policy $(POLICY) --episodes $(EPISODES) --seed $(SEED) --out $(or $(OUT),runs/scenario) $(if $(RESUME),--resume) $(if $(OVERWRITE),--overwrite) \
+		|| { rc=$$?; [ $$rc -ne 2 ] || echo "make scenario: through make, --resume is RESUME=1, --overwrite OVERWRITE=1, --out OUT=DIR, --net NET=FILE" >&2; exit $$rc; }
 
 serve: setup
 	$(BIN)/freeway serve

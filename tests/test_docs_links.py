@@ -88,3 +88,13 @@ def test_every_test_file_a_page_names_exists(page):
     """A page that sends the reader to a test sends them to one that is there."""
     missing = sorted({t for t in TEST_FILE.findall(page.read_text()) if not (ROOT / t).is_file()})
     assert missing == []
+
+
+def test_the_architecture_page_names_every_module_and_script():
+    """docs/architecture.md maps the modules: a module or script it does not name is one the next
+    engineer cannot find there (a file's stem, e.g. `cosim` for agent/cli/cosim.py)."""
+    text = (ROOT / "docs" / "architecture.md").read_text()
+    files = [*(ROOT / "agent").rglob("*.py"), *(ROOT / "service").rglob("*.py")]
+    files += [*(ROOT / "scripts").glob("*.py"), *(ROOT / "bench").glob("*.py")]
+    stems = {f.stem for f in files if f.stem not in {"__init__", "__main__"}}
+    assert sorted(s for s in stems if not re.search(rf"\b{s}\b", text)) == []
