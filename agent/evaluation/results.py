@@ -165,6 +165,23 @@ def mean_interval(values: list[float]) -> list[float] | None:
     return [mean - half, mean + half]
 
 
+def ratio_interval(numerators: list[float], denominators: list[float]) -> list[float] | None:
+    """95 % interval of the pooled ratio sum(numerators) / sum(denominators) over episodes (a
+    share of driven steps, say); None below two episodes or without a denominator.
+
+    The ratio's standard error by linearisation, episodes as the independent units: an episode's
+    steps are not independent of each other, its episode is. With equal denominators it is
+    :func:`mean_interval` of the episodes' own ratios.
+    """
+    y, x = np.asarray(numerators, dtype=float), np.asarray(denominators, dtype=float)
+    if len(x) < 2 or x.sum() <= 0:
+        return None
+    ratio = float(y.sum() / x.sum())
+    residual = y - ratio * x  # zero-sum by construction
+    half = float(Z95 * residual.std(ddof=1) / (math.sqrt(len(x)) * x.mean()))
+    return [ratio - half, ratio + half]
+
+
 def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
     """One summary row per (policy, condition), in order of first appearance."""
     groups: dict[tuple[str, str], list[EpisodeRecord]] = {}
@@ -189,6 +206,9 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
                 "lane_changes": lane_changes,
                 "lane_changes_per_episode": lane_changes / n,
                 "desired_speed_pct": float(100.0 * at_desired / steps) if steps else 0.0,
+                "desired_speed_ci95_pct": ratio_interval(
+                    [r.desired_speed_pct * r.steps for r in recs], [r.steps for r in recs]
+                ),  # in %: the numerators are percentages of steps
                 "mean_speed_mps": float(sum(r.mean_speed_mps for r in recs) / n),
                 "mean_speed_ci95_mps": mean_interval([r.mean_speed_mps for r in recs]),
                 "mean_return": float(sum(r.ret for r in recs) / n),
@@ -285,9 +305,21 @@ def speed_text(row: dict[str, Any]) -> str:
     return f"{row['mean_speed_mps']:.2f}{half}"
 
 
+def desired_speed_text(row: dict[str, Any]) -> str:
+    """A summary row's time at the desired speed (%) with the half-width of its interval:
+    "58.8 ± 3.0" (the value alone for older files)."""
+    ci = row.get("desired_speed_ci95_pct")
+    half = f" ± {(ci[1] - ci[0]) / 2:.1f}" if ci else ""
+    return f"{row['desired_speed_pct']:.1f}{half}"
+
+
 #: The lines under the tables that say what their intervals are.
 RATE_INTERVAL_NOTE = (
     "In brackets: the 95 % interval (Wilson) of the share of episodes with a collision, in %."
+)
+DESIRED_SPEED_INTERVAL_NOTE = (
+    "Desired speed: the share of driven steps at the desired speed; after ±, the half-width of"
+    " its 95 % interval (1.96 standard errors of the pooled share, episodes as the units)."
 )
 SPEED_INTERVAL_NOTE = (
     "After ±: the half-width of the 95 % interval of the average speed (1.96 standard errors"

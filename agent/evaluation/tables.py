@@ -27,10 +27,12 @@ from agent.evaluation.conditions import Condition, FreewayCondition, SumoConditi
 from agent.evaluation.paper import TABLE1, TABLE2
 from agent.evaluation.plots import COLLISION_RATE, MEAN_SPEED, Metric, plot_rows, plot_trajectory
 from agent.evaluation.results import (
+    DESIRED_SPEED_INTERVAL_NOTE,
     RATE_INTERVAL_NOTE,
     SUPERVISOR_NOTE,
     EpisodeRecord,
     ResultsDir,
+    desired_speed_text,
     fault_text,
     model_checksums,
     rate_interval_text,
@@ -220,10 +222,10 @@ def render_table1(rows: list[dict], outputs: TableOutputs) -> str:
         lines.append(
             f"| 1 veh./{interval:g} s | {r['policy']} | {_per_100(r)} | {fault_text(r)}"
             f" | {100 * r['lane_changes_per_episode']:.0f} |"
-            f" {r['desired_speed_pct']:.1f} | {supervisor_text(r)} | {paper_txt} |"
+            f" {desired_speed_text(r)} | {supervisor_text(r)} | {paper_txt} |"
             f" [plot]({_plot_path(plots, r)}) |"
         )
-    lines += ["", PER_100_NOTE, RATE_INTERVAL_NOTE, SUPERVISOR_NOTE]
+    lines += ["", PER_100_NOTE, RATE_INTERVAL_NOTE, DESIRED_SPEED_INTERVAL_NOTE, SUPERVISOR_NOTE]
     return "\n".join(lines) + "\n"
 
 

@@ -1,13 +1,17 @@
-"""The summary rows' 95 % intervals: Wilson for collision rates, normal for mean speeds."""
+"""The summary rows' 95 % intervals: Wilson for collision rates, normal for mean speeds and for
+the pooled share of steps at the desired speed."""
 
 import math
 from dataclasses import replace
 
+import numpy as np
 import pytest
 
 from agent.evaluation.results import (
     EpisodeRecord,
+    desired_speed_text,
     mean_interval,
+    ratio_interval,
     speed_text,
     summarize,
     wilson_interval_pct,
@@ -37,6 +41,37 @@ def test_mean_interval_is_mean_plus_minus_1_96_standard_errors():
     assert (low, high) == (pytest.approx(2 - half), pytest.approx(2 + half))
     assert mean_interval([20.0]) is None
     assert mean_interval([20.0, 20.0]) == [20.0, 20.0]
+
+
+def test_ratio_interval_with_equal_denominators_is_the_mean_interval_of_the_ratios():
+    shares = [0.2, 0.5, 0.9, 0.4, 0.7]
+    steps = [60.0] * 5
+    assert ratio_interval([60 * s for s in shares], steps) == pytest.approx(mean_interval(shares))
+    assert ratio_interval([3.0], [60.0]) is None and ratio_interval([0.0, 0.0], [0.0, 0.0]) is None
+
+
+def test_ratio_interval_weighs_episodes_by_their_steps_by_hand():
+    # 30 of 60 and 20 of 20 steps: R = 50 / 80 = 0.625; residuals 30 - 37.5 = -7.5 and
+    # 20 - 12.5 = 7.5, s = 10.6066, mean steps 40: half = 1.96 x 10.6066 / (sqrt(2) x 40).
+    low, high = ratio_interval([30.0, 20.0], [60.0, 20.0])
+    half = 1.959964 * math.sqrt(112.5) / (math.sqrt(2) * 40)
+    assert (low, high) == (pytest.approx(0.625 - half), pytest.approx(0.625 + half))
+
+
+def test_ratio_interval_covers_like_a_bootstrap_of_episodes():
+    """Episodes of 10 to 60 steps (collisions end some early), each a share of its steps at
+    the desired speed: the interval's half-width is the bootstrap's to within 10 %."""
+    rng = np.random.default_rng(0)
+    steps = rng.integers(10, 61, 300).astype(float)
+    shares = np.clip(rng.normal(0.5, 0.25, 300) + (steps - 35) / 200, 0, 1)
+    at = np.round(shares * steps)
+    low, high = ratio_interval(list(at), list(steps))
+    picks = rng.integers(0, 300, (4000, 300))
+    boot = at[picks].sum(1) / steps[picks].sum(1)
+    assert low < at.sum() / steps.sum() < high
+    assert (high - low) == pytest.approx(
+        np.percentile(boot, 97.5) - np.percentile(boot, 2.5), rel=0.1
+    )
 
 
 def _record(i: int, collisions: int, speed: float) -> EpisodeRecord:
@@ -69,6 +104,10 @@ def test_summary_rows_carry_both_intervals():
     assert row["mean_speed_mps"] == 20.5
     assert low == pytest.approx(20.27518, abs=1e-4) and high == pytest.approx(20.72482, abs=1e-4)
     assert speed_text(row) == "20.50 ± 0.22"
+    # Every episode 50 % at the desired speed, 60 steps each: no spread, a zero-width interval.
+    assert row["desired_speed_ci95_pct"] == [pytest.approx(50.0), pytest.approx(50.0)]
+    assert desired_speed_text(row) == "50.0 ± 0.0"
+    assert desired_speed_text({"desired_speed_pct": 50.0}) == "50.0"  # an older summary
 
 
 def test_summary_weighs_desired_speed_by_steps_and_counts_crashed_episodes_once():

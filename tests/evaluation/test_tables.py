@@ -52,12 +52,13 @@ def test_table1_shows_ours_per_100_with_its_interval_beside_the_papers():
     assert cells[2] == "2.0 (0.6-7.0)"  # per 100, interval
     assert cells[3] == "—"  # no blame in these records
     assert cells[4] == "100"  # one lane change an episode: 100 per 100
-    assert cells[5] == "50.0" and cells[6] == "—"
+    assert cells[5] == "50.0 ± 0.0" and cells[6] == "—"  # every episode 50 %: no spread
     assert cells[7] == "0 / 108 / 62"  # the paper's RL at 1 veh./2 s
     assert cells[8] == "[plot](plots/rl-s0-i2-n0-e0000.png)"
     dp = next(line for line in lines if line.startswith("| 1 veh./2 s | dp |"))
     assert "| 0.0 (0.0-3.7) |" in dp and "| 0 / 120 / 87 |" in dp
     assert "dp-s0-i2-n0-e0000.png" in dp
+    assert "half-width of its 95 % interval" in md  # the note says what the ± is
 
 
 def test_a_policy_the_paper_did_not_run_has_no_published_figure():
