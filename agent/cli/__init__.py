@@ -136,7 +136,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"freeway {args.command}: {exc}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
-        parser.exit(130, "interrupted: finished episodes are kept; rerun with --resume\n")
+        if hasattr(args, "resume"):  # the commands that run episodes into --out
+            parser.exit(
+                130,
+                f"interrupted: the finished episodes are kept in {args.out}; rerun the same "
+                "command with --resume to finish the run\n",
+            )
+        parser.exit(130, "interrupted\n")
 
 
 if __name__ == "__main__":

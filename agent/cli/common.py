@@ -137,14 +137,33 @@ def existing_file(text: str) -> Path:
     return path
 
 
-def add_overwrite(p: argparse.ArgumentParser) -> None:
-    """``--overwrite``: replace the results an output folder holds (else a run refuses it)."""
+def add_resume_overwrite(p: argparse.ArgumentParser) -> None:
+    """``--resume`` (finish the run an output folder holds) and ``--overwrite`` (replace it);
+    without either, a run refuses a folder that holds results. :func:`resume_or_overwrite`
+    checks that at most one is given."""
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="finish the run --out holds: skip its finished episodes (refused if the policies, "
+        "seed, conditions or model differ)",
+    )
     p.add_argument(
         "--overwrite",
         action="store_true",
         help="replace the results --out holds (a run into a folder with results refuses "
         "otherwise, so two runs are never mixed)",
     )
+
+
+def resume_or_overwrite(args: argparse.Namespace) -> tuple[bool, bool]:
+    """``(resume, overwrite)``; both given is the user's to fix, said before anything runs."""
+    from agent.contract.errors import UsageError
+
+    if args.resume and args.overwrite:
+        raise UsageError(
+            "--resume keeps the results --out holds, --overwrite replaces them: give one of them"
+        )
+    return args.resume, args.overwrite
 
 
 def ray_address(text: str) -> str:

@@ -5,12 +5,13 @@ import json
 
 from agent.cli.common import (
     add_command,
-    add_overwrite,
+    add_resume_overwrite,
     add_workers,
     chunk_scheduler,
     command_line,
     float_in,
     int_at_least,
+    resume_or_overwrite,
     writable_dir,
 )
 from agent.cli.warmup import compile_cold
@@ -39,7 +40,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int_at_least(0), default=0)
     p.add_argument("--out", type=writable_dir, default="runs/evaluate")
     p.add_argument("--trajectories", action="store_true", help="write trajectories/EPISODE.json")
-    add_overwrite(p)
+    add_resume_overwrite(p)
     add_workers(p)
     p.set_defaults(func=run)
 
@@ -53,6 +54,7 @@ def run(args: argparse.Namespace) -> int:
     from agent.policy.checkpoint import git_commit
     from agent.policy.registry import make_policy
 
+    resume, overwrite = resume_or_overwrite(args)
     policy = make_policy(args.policy, args.model)
     results = ResultsDir(args.out)
     cond = FreewayCondition(args.entry_interval, args.noise)
@@ -60,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
     run = run_description(model_checksums([policy]), args.seed, [cond], command_line())
     scheduler = chunk_scheduler(args)  # --ray: a cluster that cannot be reached fails here
     compile_cold()
-    results.begin(run, overwrite=args.overwrite)
+    results.begin(run, resume=resume, overwrite=overwrite)
     with tqdm(total=args.episodes, desc=f"{args.policy} {cond.as_dict()}", unit="ep") as bar:
         try:
             run_cells(

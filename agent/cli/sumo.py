@@ -13,13 +13,14 @@ from typing import TYPE_CHECKING, NamedTuple
 
 from agent.cli.common import (
     add_command,
-    add_overwrite,
     add_ray,
+    add_resume_overwrite,
     add_sumo_options,
     choice_list,
     command_line,
     float_in,
     int_at_least,
+    resume_or_overwrite,
     sumo_config,
     tcp_port,
     writable_dir,
@@ -68,13 +69,7 @@ def _common(p: argparse.ArgumentParser, episodes: int, workers: int) -> None:
     )
     add_ray(p)
     p.set_defaults(local_workers=workers)
-    p.add_argument(
-        "--resume",
-        action="store_true",
-        help="finish the run --out holds: skip its finished episodes (refused if the policies, "
-        "seed, conditions or model differ)",
-    )
-    add_overwrite(p)
+    add_resume_overwrite(p)
     p.add_argument("--trajectories", action="store_true", help="write trajectories/EPISODE.json")
     p.add_argument(
         "--sumo-mode",
@@ -179,10 +174,7 @@ class Batch:
 def prepare(args: argparse.Namespace, policies: Sequence[str]) -> Batch:
     """Check the network, the route, the models and where SUMO runs; a problem is a
     UsageError (exit 2), found before anything compiles or starts."""
-    if args.resume and args.overwrite:
-        raise UsageError(
-            "--resume keeps the results --out holds, --overwrite replaces them: give one of them"
-        )
+    resume_or_overwrite(args)
     road, route = _road(args.net, getattr(args, "route", None), getattr(args, "routes", None))
     acting = _acting(args, policies)
     runner, workers = _runner(args)

@@ -5,12 +5,13 @@ from typing import TYPE_CHECKING
 
 from agent.cli.common import (
     add_command,
-    add_overwrite,
+    add_resume_overwrite,
     add_workers,
     choice_list,
     chunk_scheduler,
     command_line,
     int_at_least,
+    resume_or_overwrite,
     writable_dir,
 )
 from agent.cli.warmup import compile_cold
@@ -43,7 +44,7 @@ def register(sub: argparse._SubParsersAction) -> None:
             ),
         )
         p.add_argument("--model", default=str(DEFAULT_MODEL), help="checkpoint of the rl policy")
-        add_overwrite(p)
+        add_resume_overwrite(p)
         add_workers(p)
         p.set_defaults(func=run, table=name)
 
@@ -53,6 +54,7 @@ def run(args: argparse.Namespace) -> int:
     from agent.evaluation.tables import run_table
     from agent.policy.registry import make_policy
 
+    resume, overwrite = resume_or_overwrite(args)
     spec = _spec(args.table)
     names = args.policies or spec.default_policies
     policies = [make_policy(name, args.model) for name in names]
@@ -67,7 +69,8 @@ def run(args: argparse.Namespace) -> int:
             BatchConfig(out=args.out),
             command_line(),
             scheduler=scheduler,
-            overwrite=args.overwrite,
+            resume=resume,
+            overwrite=overwrite,
         )
     finally:
         if scheduler is not None:

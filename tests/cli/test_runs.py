@@ -112,3 +112,52 @@ def test_sigterm_leaves_no_temporary_folder(tmp_path):
     proc.send_signal(signal.SIGTERM)
     assert proc.wait(timeout=60) != 0
     assert list(scratch.iterdir()) == []
+
+
+def _table2(out: Path, *extra: str) -> list[str]:
+    return ["table2", "--policies", "rl", "--episodes", "2", "--out", str(out), *extra]
+
+
+def test_our_simulators_commands_resume_too(tmp_path, capsys):
+    """evaluate, table1 and table2 finish a run as the SUMO commands do: the first episodes
+    kept as they were, the rest run, another run refused naming what differs."""
+    out = tmp_path / "evaluate"
+    assert main(_evaluate(out)) == 0
+    first = (out / "episodes.jsonl").read_text()
+    assert main(_evaluate(out, "--episodes", "5", "--resume")) == 0
+    lines = (out / "episodes.jsonl").read_text().splitlines()
+    assert len(lines) == 5 and "\n".join(lines[:3]) + "\n" == first
+    assert json.loads((out / "summary.json").read_text())["rows"][0]["episodes"] == 5
+    with pytest.raises(SystemExit) as exc:
+        main(_evaluate(out, "--resume", "--seed", "4"))
+    assert exc.value.code == 2 and "seed: 0 there, 4 now" in capsys.readouterr().err
+
+    table = tmp_path / "table2"
+    assert main(_table2(table)) == 0
+    assert main(_table2(table, "--episodes", "3", "--resume")) == 0
+    assert len((table / "episodes.jsonl").read_text().splitlines()) == 12 * 3
+    assert "(3 scenarios per cell)" in (table / "table.md").read_text()
+    for both in (["--resume", "--overwrite"], ["--overwrite", "--resume"]):
+        with pytest.raises(SystemExit) as exc:
+            main(_table2(table, *both))
+        assert exc.value.code == 2 and "give one of them" in capsys.readouterr().err
+
+
+def test_an_interrupted_run_names_its_folder_and_the_flag_that_finishes_it(tmp_path):
+    """SIGINT (Ctrl-C) in a table: exit 130, the finished episodes kept, and --resume, which
+    the command takes, finishes the run."""
+    out = tmp_path / "t2"
+    cmd = [sys.executable, "-m", "agent.cli", *_table2(out, "--episodes", "300")]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    episodes = out / "episodes.jsonl"
+    while time.time() < deadline and not (episodes.exists() and episodes.stat().st_size):
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130
+    assert f"the finished episodes are kept in {out}" in err and "with --resume" in err
+    kept = len(episodes.read_text().splitlines())
+    assert 0 < kept < 12 * 300
+    assert main(_table2(out, "--episodes", "300", "--resume")) == 0
+    assert len(episodes.read_text().splitlines()) == 12 * 300
