@@ -169,8 +169,8 @@ def ratio_interval(numerators: list[float], denominators: list[float]) -> list[f
     """95 % interval of the pooled ratio sum(numerators) / sum(denominators) over episodes (a
     share of driven steps, say); None below two episodes or without a denominator.
 
-    The ratio's standard error by linearisation, episodes as the independent units: an episode's
-    steps are not independent of each other, its episode is. With equal denominators it is
+    The ratio's standard error by linearisation, episodes as the independent units (the steps of
+    an episode are not independent of each other; episodes are). With equal denominators it is
     :func:`mean_interval` of the episodes' own ratios.
     """
     y, x = np.asarray(numerators, dtype=float), np.asarray(denominators, dtype=float)
