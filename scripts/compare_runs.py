@@ -55,8 +55,18 @@ def compare(before: Path, after: Path) -> list[str]:
         if not other.exists() or json.loads(t.read_text()) != json.loads(other.read_text()):
             out.append(f"trajectory {t.name} differs or is missing")
     if (before / "summary.json").exists() and _rows(before) != _rows(after):
-        out.append("summary rows differ")
+        out.append(f"summary rows differ in {', '.join(_row_keys(_rows(before), _rows(after)))}")
     return out
+
+
+def _row_keys(a: list[dict[str, Any]], b: list[dict[str, Any]]) -> list[str]:
+    """The summary rows' keys that differ (one side's alone included: a key a newer summary
+    adds, such as ``desired_speed_ci95_pct``), or the row count."""
+    if len(a) != len(b):
+        return [f"their number ({len(a)} before, {len(b)} after)"]
+    return sorted(
+        {k for x, y in zip(a, b, strict=True) for k in x.keys() | y.keys() if x.get(k) != y.get(k)}
+    )
 
 
 def main(argv: list[str] | None = None) -> int:

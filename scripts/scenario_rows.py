@@ -18,17 +18,35 @@ HEADER = (
 )
 
 
-def row(label: str, summary: dict) -> str:
-    """One Markdown row of a run's single summary row (one policy, one condition)."""
-    (r,) = summary["rows"]
-    low, high = r["mean_speed_ci95_mps"]
-    at_fault = round(r["at_fault_rate_pct"] * r["episodes"] / 100)
+def _number(r: dict, key: str, spec: str) -> str:
+    """A row's figure, or "—" where an older or another command's summary lacks it."""
+    value = r.get(key)
+    return "—" if value is None else format(value, spec)
+
+
+def row(label: str, r: dict) -> str:
+    """One Markdown row of a summary row (one policy, one condition)."""
+    ci = r.get("mean_speed_ci95_mps")  # None below two episodes
+    half = f" ± {(ci[1] - ci[0]) / 2:.2f}" if ci else ""
+    fault = r.get("at_fault_rate_pct")
+    at_fault = "—" if fault is None else str(round(fault * r["episodes"] / 100))
     return (
         f"| {label} | {r['episodes']} | {r['collisions']} ({r['collision_rate_pct']:.0f} %) "
-        f"| {at_fault} | {r['collisions_per_km']:.3f} | {r['lane_changes_per_episode']:.2f} "
-        f"| {r['lane_changes_per_km']:.2f} | {r['mean_speed_mps']:.2f} ± {(high - low) / 2:.2f} "
-        f"| {r['km']:.1f} |"
+        f"| {at_fault} | {_number(r, 'collisions_per_km', '.3f')} "
+        f"| {r['lane_changes_per_episode']:.2f} | {_number(r, 'lane_changes_per_km', '.2f')} "
+        f"| {r['mean_speed_mps']:.2f}{half} | {_number(r, 'km', '.1f')} |"
     )
+
+
+def rows(label: str, summary: dict) -> list[str]:
+    """A run's rows: one labelled as given, or, where the run has several (a table3 folder),
+    each labelled with its policy and condition too."""
+    if len(summary["rows"]) == 1:
+        return [row(label, summary["rows"][0])]
+    return [
+        row(f"{label}, {r['policy']} {', '.join(f'{k} {v}' for k, v in r['condition'].items())}", r)
+        for r in summary["rows"]
+    ]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -44,7 +62,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{folder}: no summary.json (not run, or not finished)", file=sys.stderr)
             missing += 1
             continue
-        print(row(label or Path(folder).name, json.loads(path.read_text())))
+        print(*rows(label or Path(folder).name, json.loads(path.read_text())), sep="\n")
     return 1 if missing else 0
 
 

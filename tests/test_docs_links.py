@@ -90,11 +90,33 @@ def test_every_test_file_a_page_names_exists(page):
     assert missing == []
 
 
+def _layout_sections(text: str) -> dict[str, str]:
+    """The layout block of docs/architecture.md by folder: "agent/cli" -> the lines under
+    ``  cli/`` in the ``agent/`` part (a top-level folder's own lines under its name)."""
+    sections: dict[str, str] = {}
+    top = key = ""
+    for line in text.split("```")[1].splitlines():
+        if m := re.match(r"^([\w.]+)/\s", line):
+            top = key = m.group(1)
+        elif (m := re.match(r"^  (\w+)/", line)) and top:
+            key = f"{top}/{m.group(1)}"
+        sections[key] = sections.get(key, "") + line + "\n"
+    return sections
+
+
 def test_the_architecture_page_names_every_module_and_script():
-    """docs/architecture.md maps the modules: a module or script it does not name is one the next
-    engineer cannot find there (a file's stem, e.g. `cosim` for agent/cli/cosim.py)."""
-    text = (ROOT / "docs" / "architecture.md").read_text()
+    """docs/architecture.md maps the modules: each module, script and benchmark is named (its
+    file's stem, e.g. `cosim` for agent/cli/cosim.py) in the part of the layout for its folder,
+    so that one `config` does not stand for three."""
+    sections = _layout_sections((ROOT / "docs" / "architecture.md").read_text())
     files = [*(ROOT / "agent").rglob("*.py"), *(ROOT / "service").rglob("*.py")]
     files += [*(ROOT / "scripts").glob("*.py"), *(ROOT / "bench").glob("*.py")]
-    stems = {f.stem for f in files if f.stem not in {"__init__", "__main__"}}
-    assert sorted(s for s in stems if not re.search(rf"\b{s}\b", text)) == []
+    missing = []
+    for f in files:
+        if f.stem in {"__init__", "__main__"}:
+            continue
+        folder = f.parent.relative_to(ROOT).as_posix()
+        text = "".join(t for k, t in sections.items() if k == folder or k.startswith(folder + "/"))
+        if not re.search(rf"\b{f.stem}\b", text):
+            missing.append(f.relative_to(ROOT).as_posix())
+    assert sorted(missing) == []

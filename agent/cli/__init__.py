@@ -8,6 +8,7 @@ import argparse
 import copy
 import importlib
 import importlib.metadata
+import os
 import signal
 import subprocess
 import sys
@@ -136,13 +137,20 @@ def main(argv: list[str] | None = None) -> int:
         print(f"freeway {args.command}: {exc}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
-        if hasattr(args, "resume"):  # the commands that run episodes into --out
-            parser.exit(
-                130,
-                f"interrupted: the finished episodes are kept in {args.out}; rerun the same "
-                "command with --resume to finish the run\n",
-            )
-        parser.exit(130, "interrupted\n")
+        parser.exit(130, interrupt_message(args))
+
+
+def interrupt_message(args: argparse.Namespace) -> str:
+    """What Ctrl-C leaves: for the commands that run episodes into ``--out``, where they are
+    and the flag that finishes the run; under ``freeway cosim`` (``FREEWAY_PARENT``), which
+    says that itself, and for the rest, only that it stopped."""
+    if not hasattr(args, "resume") or os.environ.get("FREEWAY_PARENT") == "cosim":
+        return "interrupted\n"
+    flag = "--resume in place of --overwrite" if args.overwrite else "--resume"
+    return (
+        f"interrupted: the finished episodes are kept in {args.out}; rerun the same command "
+        f"with {flag} to finish the run\n"
+    )
 
 
 if __name__ == "__main__":

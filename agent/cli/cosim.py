@@ -11,6 +11,7 @@ health checks and the commands: docs/service.md.
 import argparse
 import ctypes
 import json
+import os
 import shlex
 import signal
 import socket
@@ -214,6 +215,7 @@ class Processes:
             stdout=out,
             stderr=None if show_stderr else subprocess.STDOUT,
             stdin=subprocess.DEVNULL,
+            env={**os.environ, "FREEWAY_PARENT": "cosim"},  # its Ctrl-C message is ours to say
             start_new_session=True,  # Ctrl-C reaches us only; we stop the children in order
             preexec_fn=_die_with_parent if sys.platform == "linux" else None,
         )
@@ -434,5 +436,9 @@ def main(args: argparse.Namespace) -> int:
         print(f"cosim: error: {exc}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
-        print("cosim: interrupted; all three processes stopped", file=sys.stderr)
+        print(
+            f"cosim: interrupted; all three processes stopped; the finished episodes are in "
+            f"{plan.out}/episodes.jsonl (the next cosim run into it replaces them)",
+            file=sys.stderr,
+        )
         return 130

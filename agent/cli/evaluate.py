@@ -63,7 +63,11 @@ def run(args: argparse.Namespace) -> int:
     scheduler = chunk_scheduler(args)  # --ray: a cluster that cannot be reached fails here
     compile_cold()
     results.begin(run, resume=resume, overwrite=overwrite)
-    with tqdm(total=args.episodes, desc=f"{args.policy} {cond.as_dict()}", unit="ep") as bar:
+    order = cell_keys(cells, args.episodes, args.seed)
+    resumed = len(set(order) & results.done_keys())
+    with tqdm(
+        total=args.episodes, initial=resumed, desc=f"{args.policy} {cond.as_dict()}", unit="ep"
+    ) as bar:
         try:
             run_cells(
                 cells,
@@ -78,7 +82,6 @@ def run(args: argparse.Namespace) -> int:
         finally:
             if scheduler is not None:
                 scheduler.close()
-    order = cell_keys(cells, args.episodes, args.seed)
     summary = results.write_summary(args.seed, command_line(), order=order)
     print(json.dumps(summary["rows"], indent=2))
     return 0

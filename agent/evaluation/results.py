@@ -182,6 +182,14 @@ def ratio_interval(numerators: list[float], denominators: list[float]) -> list[f
     return [ratio - half, ratio + half]
 
 
+def _share_interval(records: list[EpisodeRecord]) -> list[float] | None:
+    """The 95 % interval of the share of driven steps at the desired speed, in %, within
+    [0, 100] (the normal approximation can reach past either end near them)."""
+    at_desired = [r.desired_speed_pct * r.steps for r in records]  # % x steps
+    ci = ratio_interval(at_desired, [r.steps for r in records])
+    return None if ci is None else [max(0.0, ci[0]), min(100.0, ci[1])]
+
+
 def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
     """One summary row per (policy, condition), in order of first appearance."""
     groups: dict[tuple[str, str], list[EpisodeRecord]] = {}
@@ -206,9 +214,7 @@ def summarize(records: Iterable[EpisodeRecord]) -> list[dict[str, Any]]:
                 "lane_changes": lane_changes,
                 "lane_changes_per_episode": lane_changes / n,
                 "desired_speed_pct": float(100.0 * at_desired / steps) if steps else 0.0,
-                "desired_speed_ci95_pct": ratio_interval(
-                    [r.desired_speed_pct * r.steps for r in recs], [r.steps for r in recs]
-                ),  # in %: the numerators are percentages of steps
+                "desired_speed_ci95_pct": _share_interval(recs),
                 "mean_speed_mps": float(sum(r.mean_speed_mps for r in recs) / n),
                 "mean_speed_ci95_mps": mean_interval([r.mean_speed_mps for r in recs]),
                 "mean_return": float(sum(r.ret for r in recs) / n),

@@ -1,5 +1,6 @@
 """What a run does with its output folder and when it cannot do all it was asked."""
 
+import argparse
 import json
 import multiprocessing
 import os
@@ -12,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from agent.cli import main
+from agent.cli import interrupt_message, main
 from agent.cli.cosim import free_port
 
 
@@ -161,3 +162,15 @@ def test_an_interrupted_run_names_its_folder_and_the_flag_that_finishes_it(tmp_p
     assert 0 < kept < 12 * 300
     assert main(_table2(out, "--episodes", "300", "--resume")) == 0
     assert len(episodes.read_text().splitlines()) == 12 * 300
+
+
+def test_the_interrupt_message_says_what_the_command_can_do(monkeypatch):
+    """A run given --overwrite is finished with --resume in its place; a command without
+    --out's episodes (train, serve) and cosim's bridge, whose parent says what is kept, are
+    told nothing to rerun."""
+    run = argparse.Namespace(resume=False, overwrite=True, out=Path("runs/t"))
+    assert "kept in runs/t" in interrupt_message(run)
+    assert "with --resume in place of --overwrite" in interrupt_message(run)
+    assert interrupt_message(argparse.Namespace(out=Path("m"))) == "interrupted\n"  # train
+    monkeypatch.setenv("FREEWAY_PARENT", "cosim")
+    assert interrupt_message(run) == "interrupted\n"

@@ -151,3 +151,13 @@ def test_summary_keeps_policies_and_conditions_apart_in_order_of_first_appearanc
         ("dp", 2.0),
     ]
     assert [r["collisions"] for r in rows] == [0, 1, 0]
+
+
+def test_the_desired_speed_interval_stays_within_0_and_100():
+    """29 of 30 episodes all at the desired speed, one at none: the normal interval's upper
+    end would pass 100 %."""
+    recs = [replace(_record(i, 0, 20.0), desired_speed_pct=100.0) for i in range(29)]
+    recs.append(replace(_record(29, 0, 20.0), desired_speed_pct=0.0))
+    (row,) = summarize(recs)
+    low, high = row["desired_speed_ci95_pct"]
+    assert 0.0 < low < row["desired_speed_pct"] < high == 100.0

@@ -38,3 +38,14 @@ def test_a_changed_metric_or_trajectory_is_named(tmp_path, capsys):
     assert compare_runs.main([str(tmp_path / "a"), str(tmp_path / "b")]) == 1
     out = capsys.readouterr().out
     assert "rl-e0: steps differ" in out and "trajectory rl-e0.json differs" in out
+
+
+def test_summary_rows_name_the_keys_that_differ(tmp_path, capsys):
+    for side, row in (
+        ("a", {"episodes": 2}),
+        ("b", {"episodes": 2, "desired_speed_ci95_pct": [1, 2]}),
+    ):
+        _run(tmp_path / side)
+        (tmp_path / side / "table1" / "summary.json").write_text(json.dumps({"rows": [row]}))
+    assert compare_runs.main([str(tmp_path / "a"), str(tmp_path / "b")]) == 1
+    assert "summary rows differ in desired_speed_ci95_pct" in capsys.readouterr().out

@@ -45,3 +45,21 @@ def test_a_folder_without_a_summary_is_named(tmp_path, capsys):
     captured = capsys.readouterr()
     assert f"{missing}: no summary.json" in captured.err
     assert "| ramp | 10 |" in captured.out  # the others' rows still come
+
+
+def test_a_run_of_several_rows_one_episode_or_no_route_still_gives_rows(tmp_path, capsys):
+    """A table3 folder (a row a policy and condition), a one-episode batch (no speed interval)
+    and our simulator's summary (no km, no blame in older files): "—" where a figure is
+    missing."""
+    one_episode = {**ROW, "policy": "rl", "condition": {"sigma": 0.5}, "mean_speed_ci95_mps": None}
+    no_route = {
+        k: v for k, v in ROW.items() if k not in {"km", "collisions_per_km", "at_fault_rate_pct"}
+    }
+    no_route.update(policy="dp", condition={"sigma": 0.0}, lane_changes_per_km=None)
+    folder = tmp_path / "t3"
+    folder.mkdir()
+    (folder / "summary.json").write_text(json.dumps({"rows": [one_episode, no_route]}))
+    assert scenario_rows.main([f"{folder}=t3"]) == 0
+    first, second = capsys.readouterr().out.splitlines()[2:]
+    assert first == "| t3, rl sigma 0.5 | 10 | 1 (10 %) | 1 | 0.086 | 1.30 | 1.12 | 19.34 | 11.6 |"
+    assert second == "| t3, dp sigma 0.0 | 10 | 1 (10 %) | — | — | 1.30 | — | 19.34 ± 0.64 | — |"
