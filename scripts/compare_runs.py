@@ -54,8 +54,10 @@ def compare(before: Path, after: Path) -> list[str]:
         other = after / "trajectories" / t.name
         if not other.exists() or json.loads(t.read_text()) != json.loads(other.read_text()):
             out.append(f"trajectory {t.name} differs or is missing")
-    if (before / "summary.json").exists() and _rows(before) != _rows(after):
-        out.append(f"summary rows differ in {', '.join(_row_keys(_rows(before), _rows(after)))}")
+    if (before / "summary.json").exists():
+        rows_before, rows_after = _rows(before), _rows(after)
+        if rows_before != rows_after:
+            out.append(f"summary rows differ in {', '.join(_row_keys(rows_before, rows_after))}")
     return out
 
 

@@ -12,6 +12,8 @@ import json
 import sys
 from pathlib import Path
 
+from agent.evaluation.results import speed_text
+
 HEADER = (
     "| run | episodes | collisions (rate) | at fault | collisions / km | lane changes / episode "
     "| lane changes / km | mean speed m/s | km |\n" + "| --- " * 9 + "|"
@@ -26,15 +28,13 @@ def _number(r: dict, key: str, spec: str) -> str:
 
 def row(label: str, r: dict) -> str:
     """One Markdown row of a summary row (one policy, one condition)."""
-    ci = r.get("mean_speed_ci95_mps")  # None below two episodes
-    half = f" ± {(ci[1] - ci[0]) / 2:.2f}" if ci else ""
     fault = r.get("at_fault_rate_pct")
     at_fault = "—" if fault is None else str(round(fault * r["episodes"] / 100))
     return (
         f"| {label} | {r['episodes']} | {r['collisions']} ({r['collision_rate_pct']:.0f} %) "
         f"| {at_fault} | {_number(r, 'collisions_per_km', '.3f')} "
         f"| {r['lane_changes_per_episode']:.2f} | {_number(r, 'lane_changes_per_km', '.2f')} "
-        f"| {r['mean_speed_mps']:.2f}{half} | {_number(r, 'km', '.1f')} |"
+        f"| {speed_text(r)} | {_number(r, 'km', '.1f')} |"
     )
 
 

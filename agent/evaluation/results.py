@@ -304,19 +304,22 @@ SUPERVISOR_NOTE = (
 )
 
 
+def _with_half_width(value: float, interval: list[float] | None, digits: int) -> str:
+    """A figure and the half-width of its interval, "20.69 ± 0.05"; the figure alone without
+    one (a single episode, an older file)."""
+    half = f" ± {(interval[1] - interval[0]) / 2:.{digits}f}" if interval else ""
+    return f"{value:.{digits}f}{half}"
+
+
 def speed_text(row: dict[str, Any]) -> str:
     """A summary row's average speed with the half-width of its interval: "20.69 ± 0.05"."""
-    ci = row["mean_speed_ci95_mps"]
-    half = f" ± {(ci[1] - ci[0]) / 2:.2f}" if ci else ""
-    return f"{row['mean_speed_mps']:.2f}{half}"
+    return _with_half_width(row["mean_speed_mps"], row["mean_speed_ci95_mps"], 2)
 
 
 def desired_speed_text(row: dict[str, Any]) -> str:
     """A summary row's time at the desired speed (%) with the half-width of its interval:
     "58.8 ± 3.0" (the value alone for older files)."""
-    ci = row.get("desired_speed_ci95_pct")
-    half = f" ± {(ci[1] - ci[0]) / 2:.1f}" if ci else ""
-    return f"{row['desired_speed_pct']:.1f}{half}"
+    return _with_half_width(row["desired_speed_pct"], row.get("desired_speed_ci95_pct"), 1)
 
 
 #: The lines under the tables that say what their intervals are.
