@@ -149,7 +149,15 @@ def test_an_interrupted_run_names_its_folder_and_the_flag_that_finishes_it(tmp_p
     the command takes, finishes the run."""
     out = tmp_path / "t2"
     cmd = [sys.executable, "-m", "agent.cli", *_table2(out, "--episodes", "300")]
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        cmd,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+        # as from a terminal: a suite started in the background (`cmd &` without job control)
+        # ignores SIGINT, the child inherits that, and Python then installs no Ctrl-C handler
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
     deadline = time.time() + 120
     episodes = out / "episodes.jsonl"
     while time.time() < deadline and not (episodes.exists() and episodes.stat().st_size):
